@@ -1,0 +1,163 @@
+"""A robot among obstacles in Drake: RobotDiagram + SceneGraphCollisionChecker.
+
+Every collision query in the project goes through :class:`CollisionWorld`, which wraps Drake's
+``SceneGraphCollisionChecker``; batch calls (many configurations or edges in one call) are the fast path.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.geometry import Box, Capsule, Cylinder, Sphere
+from pydrake.math import RigidTransform
+from pydrake.common.eigen_geometry import Quaternion
+from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
+from pydrake.multibody.tree import ModelInstanceIndex
+from pydrake.planning import (
+    CollisionCheckerParams,
+    RobotDiagram,
+    RobotDiagramBuilder,
+    SceneGraphCollisionChecker,
+)
+from pydrake.common import Parallelism
+
+from mnp_drake.robot import RobotSpec, get_robot
+from mnp_drake.scenes import Obstacle, Scene, ShapeKind
+
+
+def drake_shape(obstacle: Obstacle) -> Box | Sphere | Cylinder | Capsule:
+    """The pydrake.geometry shape of an obstacle."""
+    s = obstacle.size
+    if obstacle.kind is ShapeKind.BOX:
+        return Box(*s)
+    if obstacle.kind is ShapeKind.SPHERE:
+        return Sphere(s[0])
+    if obstacle.kind is ShapeKind.CYLINDER:
+        return Cylinder(s[0], s[1])
+    return Capsule(s[0], s[1])
+
+
+def obstacle_pose(obstacle: Obstacle) -> RigidTransform:
+    """X_WO, the obstacle's pose in the world."""
+    return RigidTransform(Quaternion(np.asarray(obstacle.quaternion)), np.asarray(obstacle.position))
+
+
+def add_obstacles(plant: MultibodyPlant, scene: Scene) -> None:
+    """Register every obstacle of ``scene`` as collision and visual geometry fixed to the world body."""
+    world = plant.world_body()
+    friction = CoulombFriction(0.9, 0.8)
+    for ob in scene.obstacles:
+        shape, X = drake_shape(ob), obstacle_pose(ob)
+        plant.RegisterCollisionGeometry(world, X, shape, f"obstacle::{ob.name}", friction)
+        plant.RegisterVisualGeometry(world, X, shape, f"obstacle::{ob.name}", np.array([0.55, 0.45, 0.35, 1.0]))
+
+
+def apply_collision_filters(checker: SceneGraphCollisionChecker, spec: RobotSpec, instance: ModelInstanceIndex) -> None:
+    """Filter the body pairs that ``spec.collision_filters`` names."""
+    plant = checker.plant()
+    for a, b in spec.collision_filters:
+        checker.SetCollisionFilteredBetween(
+            plant.GetBodyByName(a, instance), plant.GetBodyByName(b, instance), True
+        )
+
+
+@dataclass
+class CollisionWorld:
+    """A robot in a scene: the Drake diagram, the collision checker, and the robot's spec.
+
+    Attributes:
+        robot: the robot spec (limits, edge step).
+        scene: the obstacles (None when the diagram came from the caller).
+        diagram: the ``RobotDiagram`` (MultibodyPlant + SceneGraph).
+        checker: the ``SceneGraphCollisionChecker``; every collision query uses it.
+        model_instance: the robot's model instance in the plant.
+    """
+
+    robot: RobotSpec
+    scene: Scene | None
+    diagram: RobotDiagram
+    checker: SceneGraphCollisionChecker
+    model_instance: ModelInstanceIndex
+
+    @property
+    def plant(self) -> MultibodyPlant:
+        return self.diagram.plant()
+
+    def is_free(self, q: np.ndarray) -> bool:
+        """Whether configuration ``q`` (d,) is collision-free."""
+        return bool(self.checker.CheckConfigCollisionFree(np.asarray(q, dtype=float)))
+
+    def are_free(self, qs: np.ndarray) -> np.ndarray:
+        """Collision-free flags, shape (n,) bool, for configurations ``qs`` (n, d), in one parallel call."""
+        qs = np.asarray(qs, dtype=float)
+        if len(qs) == 0:
+            return np.zeros(0, dtype=bool)
+        return np.asarray(self.checker.CheckConfigsCollisionFree(list(qs), parallelize=True), dtype=bool)
+
+    def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the straight segment a→b (and both ends) is free at the checker's edge step."""
+        return bool(self.checker.CheckEdgeCollisionFree(np.asarray(a, dtype=float), np.asarray(b, dtype=float)))
+
+    def edges_are_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+        """Flags (n,) bool for the edges starts[i]→ends[i] (each (n, d)), in one parallel call."""
+        starts, ends = np.asarray(starts, dtype=float), np.asarray(ends, dtype=float)
+        if len(starts) == 0:
+            return np.zeros(0, dtype=bool)
+        pairs = list(zip(starts, ends))
+        return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=True), dtype=bool)
+
+    def edge_step_size(self) -> float:
+        return float(self.checker.edge_step_size())
+
+
+def make_world(
+    robot: RobotSpec | str,
+    scene: Scene | None = None,
+    *,
+    edge_step_size: float | None = None,
+    parallelism: int | None = None,
+) -> CollisionWorld:
+    """Build the Drake model of ``robot`` among ``scene`` 's obstacles and its collision checker.
+
+    Args:
+        robot: a spec or a robot name.
+        scene: obstacles; None for an empty world.
+        edge_step_size: overrides the spec's edge step (configuration units).
+        parallelism: threads for batch checks (default: all cores).
+    """
+    spec = get_robot(robot) if isinstance(robot, str) else robot
+    builder = RobotDiagramBuilder(time_step=0.0)
+    instance = spec.add_to_plant(builder.plant())
+    if scene is not None:
+        add_obstacles(builder.plant(), scene)
+    builder.plant().Finalize()
+    diagram = builder.Build()
+    return world_from_diagram(spec, diagram, [instance], scene=scene, edge_step_size=edge_step_size, parallelism=parallelism)
+
+
+def world_from_diagram(
+    spec: RobotSpec,
+    diagram: RobotDiagram,
+    robot_instances: list[ModelInstanceIndex],
+    *,
+    scene: Scene | None = None,
+    edge_step_size: float | None = None,
+    parallelism: int | None = None,
+) -> CollisionWorld:
+    """Wrap a caller's own ``RobotDiagram`` (holding our robot model and any obstacles) in a CollisionWorld."""
+    plant = diagram.plant()
+    if plant.num_positions() != spec.dim:
+        raise ValueError(
+            f"diagram: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}"
+        )
+    params = CollisionCheckerParams()
+    params.model = diagram
+    params.robot_model_instances = robot_instances
+    params.edge_step_size = edge_step_size if edge_step_size is not None else spec.edge_step_size
+    params.env_collision_padding = spec.env_collision_padding
+    params.self_collision_padding = spec.self_collision_padding
+    params.implicit_context_parallelism = Parallelism(parallelism) if parallelism else Parallelism.Max()
+    checker = SceneGraphCollisionChecker(params)
+    apply_collision_filters(checker, spec, robot_instances[0])
+    return CollisionWorld(spec, scene, checker.model(), checker, robot_instances[0])

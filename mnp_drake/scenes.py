@@ -1,0 +1,311 @@
+"""Obstacle scenes and seeded scene families.
+
+A :class:`Scene` is a tuple of primitive :class:`Obstacle` s in the world frame. A :class:`SceneFamily` makes
+environment ``index`` of its family from a seed derived from (family name, index), so every environment is
+reproducible and has a name, and it splits indices into *seen* (training) and *unseen* (held-out) ranges.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+import zlib
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+class ShapeKind(str, enum.Enum):
+    """Primitive shapes. Sizes: box (x, y, z) full extents; sphere (radius,); cylinder and capsule (radius,
+    length), the length along the shape's z axis (for a capsule, of its cylindrical part). All in metres."""
+
+    BOX = "box"
+    SPHERE = "sphere"
+    CYLINDER = "cylinder"
+    CAPSULE = "capsule"
+
+
+_SIZE_LEN = {ShapeKind.BOX: 3, ShapeKind.SPHERE: 1, ShapeKind.CYLINDER: 2, ShapeKind.CAPSULE: 2}
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """One primitive obstacle fixed in the world.
+
+    Attributes:
+        kind: the shape.
+        size: see :class:`ShapeKind` (m).
+        position: centre in the world frame (m), 3 numbers.
+        quaternion: orientation as (w, x, y, z), normalised on construction.
+        name: unique within its scene.
+    """
+
+    kind: ShapeKind
+    size: tuple[float, ...]
+    position: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    quaternion: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
+    name: str = "obstacle"
+
+    def __post_init__(self) -> None:
+        kind = ShapeKind(self.kind)
+        object.__setattr__(self, "kind", kind)
+        size = tuple(float(s) for s in self.size)
+        if len(size) != _SIZE_LEN[kind] or not all(math.isfinite(s) and s > 0 for s in size):
+            raise ValueError(
+                f"obstacle {self.name!r}: size of a {kind.value} must be {_SIZE_LEN[kind]} positive numbers, got {self.size}"
+            )
+        pos = tuple(float(p) for p in self.position)
+        if len(pos) != 3 or not all(math.isfinite(p) for p in pos):
+            raise ValueError(f"obstacle {self.name!r}: position must be 3 finite numbers, got {self.position}")
+        quat = np.asarray(self.quaternion, dtype=float)
+        if quat.shape != (4,) or not np.all(np.isfinite(quat)) or np.linalg.norm(quat) < 1e-9:
+            raise ValueError(f"obstacle {self.name!r}: quaternion must be 4 finite numbers (w, x, y, z), not all zero")
+        quat = quat / np.linalg.norm(quat)
+        object.__setattr__(self, "size", size)
+        object.__setattr__(self, "position", pos)
+        object.__setattr__(self, "quaternion", tuple(float(v) for v in quat))
+
+    def to_dict(self) -> dict:
+        return {
+            "name": self.name,
+            "type": self.kind.value,
+            "size": list(self.size),
+            "position": list(self.position),
+            "quaternion_wxyz": list(self.quaternion),
+        }
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A set of obstacles, optionally named by its family and index."""
+
+    obstacles: tuple[Obstacle, ...]
+    family: str | None = None
+    index: int | None = None
+    seed: int | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "obstacles", tuple(self.obstacles))
+        names = [o.name for o in self.obstacles]
+        if len(set(names)) != len(names):
+            raise ValueError(f"scene obstacles: names must be unique, got {names}")
+
+    @property
+    def name(self) -> str:
+        return f"{self.family}/{self.index}" if self.family is not None else "custom"
+
+
+def box_obstacle(name: str, center: tuple[float, float, float], size: tuple[float, float, float], yaw: float = 0.0) -> Obstacle:
+    """A box with full extents ``size`` (m) rotated by ``yaw`` (rad) about the world z axis."""
+    return Obstacle(
+        ShapeKind.BOX, size, center, (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)), name
+    )
+
+
+class SceneFamily(ABC):
+    """A seeded family of environments; environment ``index`` is the same on every machine.
+
+    Indices ``[0, num_seen)`` are the *seen* split (training), ``[num_seen, num_seen + num_unseen)`` the
+    *unseen* split (held out for evaluation).
+    """
+
+    name: str
+    robots: tuple[str, ...]
+    num_seen: int = 900
+    num_unseen: int = 100
+
+    def seed_for(self, index: int) -> int:
+        """The seed of environment ``index``: CRC32 of the family name, then the index."""
+        return int(np.random.SeedSequence([zlib.crc32(self.name.encode()), index]).generate_state(1)[0])
+
+    def split(self, index: int) -> str:
+        """``"seen"`` or ``"unseen"``."""
+        self._check_index(index)
+        return "seen" if index < self.num_seen else "unseen"
+
+    def indices(self, split: str) -> range:
+        if split == "seen":
+            return range(0, self.num_seen)
+        if split == "unseen":
+            return range(self.num_seen, self.num_seen + self.num_unseen)
+        raise ValueError(f"split: expected 'seen' or 'unseen', got {split!r}")
+
+    def _check_index(self, index: int) -> None:
+        if not (0 <= index < self.num_seen + self.num_unseen):
+            raise ValueError(
+                f"index: {self.name} has environments 0..{self.num_seen + self.num_unseen - 1}, got {index}"
+            )
+
+    def make(self, index: int) -> Scene:
+        """Environment ``index`` of this family."""
+        self._check_index(index)
+        seed = self.seed_for(index)
+        return Scene(tuple(self._generate(np.random.default_rng(seed))), self.name, index, seed)
+
+    @abstractmethod
+    def _generate(self, rng: np.random.Generator) -> list[Obstacle]: ...
+
+
+class Simple2D(SceneFamily):
+    """The paper's Simple 2D (after MPNet): 7 axis-aligned 5 x 5 blocks, centres uniform in [-15, 15]²."""
+
+    name = "simple2d"
+    robots = ("point2d", "rigid2d", "link2", "link3")
+    num_blocks = 7
+    block_size = 5.0
+    centre_range = 15.0
+    height = 2.0
+
+    def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
+        centres = rng.uniform(-self.centre_range, self.centre_range, size=(self.num_blocks, 2))
+        s = self.block_size
+        return [
+            box_obstacle(f"block{i}", (float(c[0]), float(c[1]), 0.0), (s, s, self.height)) for i, c in enumerate(centres)
+        ]
+
+
+class Complex3D(SceneFamily):
+    """The paper's Complex 3D: 10 boxes of varied sizes (2 to 8 per side) with centres in [-15, 15]³ (the robot
+    lives in [-20, 20]³)."""
+
+    name = "complex3d"
+    robots = ("point3d",)
+    num_blocks = 10
+
+    def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
+        centres = rng.uniform(-15.0, 15.0, size=(self.num_blocks, 3))
+        sizes = rng.uniform(2.0, 8.0, size=(self.num_blocks, 3))
+        return [box_obstacle(f"box{i}", tuple(map(float, c)), tuple(map(float, s))) for i, (c, s) in enumerate(zip(centres, sizes))]
+
+
+def _table(top_z: float = 0.0) -> Obstacle:
+    return box_obstacle("table", (0.3, 0.0, top_z - 0.02), (1.6, 1.6, 0.04))
+
+
+class PandaCubes(SceneFamily):
+    """The paper's Panda scenes: a table plane under the robot and 8 cubes of about 7.5 cm, one in each octant
+    of the reachable region (x, y in [-0.7, 0.7] m, z in [0.05, 0.85] m), kept 0.25 m from the robot's column."""
+
+    name = "panda_cubes"
+    robots = ("panda",)
+    num_seen = 10
+    num_unseen = 10
+
+    def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
+        obstacles = [_table()]
+        octant = 0
+        for sx in (-1, 1):
+            for sy in (-1, 1):
+                for z_lo, z_hi in ((0.05, 0.45), (0.45, 0.85)):
+                    while True:
+                        x, y = sx * rng.uniform(0.0, 0.7), sy * rng.uniform(0.0, 0.7)
+                        if math.hypot(x, y) > 0.25:
+                            break
+                    z = rng.uniform(z_lo, z_hi)
+                    side = rng.uniform(0.07, 0.08)
+                    obstacles.append(
+                        box_obstacle(f"cube{octant}", (x, y, z), (side, side, side), yaw=float(rng.uniform(-math.pi, math.pi)))
+                    )
+                    octant += 1
+        return obstacles
+
+
+class PandaShelves(SceneFamily):
+    """Our procedural tabletop family, so that a model trained on it can meet MotionBenchMaker-like scenes
+    (bookshelves, tables with objects, open boxes, cubbies) without training on them.
+
+    Each environment: a table below the robot, then one of a bookshelf (2 to 4 boards), an open box, or a
+    cubby (a grid of cells), placed 0.45 to 0.8 m in front of the robot at a random yaw, plus 1 to 4 objects
+    (boxes and cylinders) on a surface.
+    """
+
+    name = "panda_shelves"
+    robots = ("panda",)
+    num_seen = 400
+    num_unseen = 100
+
+    def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
+        table_z = float(rng.uniform(-0.45, -0.05))
+        obstacles = [box_obstacle("table", (0.5, 0.0, table_z - 0.02), (1.2, 1.6, 0.04))]
+        heading = float(rng.uniform(-0.9, 0.9))
+        dist = float(rng.uniform(0.55, 0.8))
+        cx, cy = dist * math.cos(heading), dist * math.sin(heading)
+        yaw = heading + float(rng.uniform(-0.2, 0.2))
+        kind = int(rng.integers(3))
+        width = float(rng.uniform(0.5, 0.9))
+        depth = float(rng.uniform(0.25, 0.4))
+        surfaces: list[tuple[float, float]] = []  # (top z, max half-depth for objects)
+
+        def local(dx: float, dy: float) -> tuple[float, float]:
+            c, s = math.cos(yaw), math.sin(yaw)
+            return cx + c * dx - s * dy, cy + s * dx + c * dy
+
+        t = 0.02
+        if kind == 0:  # bookshelf
+            height = float(rng.uniform(0.8, 1.4))
+            boards = int(rng.integers(2, 5))
+            for side, dy in (("left", -width / 2), ("right", width / 2)):
+                x, y = local(0.0, dy)
+                obstacles.append(box_obstacle(f"shelf_{side}", (x, y, table_z + height / 2), (depth, t, height), yaw))
+            x, y = local(depth / 2, 0.0)
+            obstacles.append(box_obstacle("shelf_back", (x, y, table_z + height / 2), (t, width, height), yaw))
+            for b in range(boards):
+                z = table_z + height * (b + 1) / (boards + 1) if b < boards - 1 else table_z + height
+                x, y = local(0.0, 0.0)
+                obstacles.append(box_obstacle(f"shelf_board{b}", (x, y, z), (depth, width, t), yaw))
+                surfaces.append((z + t / 2, depth / 2))
+        elif kind == 1:  # open box on the table
+            height = float(rng.uniform(0.15, 0.35))
+            z = table_z + height / 2
+            for name, (dx, dy), size in (
+                ("box_front", (-depth / 2, 0.0), (t, width, height)),
+                ("box_back", (depth / 2, 0.0), (t, width, height)),
+                ("box_left", (0.0, -width / 2), (depth, t, height)),
+                ("box_right", (0.0, width / 2), (depth, t, height)),
+            ):
+                x, y = local(dx, dy)
+                obstacles.append(box_obstacle(name, (x, y, z), size, yaw))
+            surfaces.append((table_z, depth / 2 - 0.05))
+        else:  # cubby: a grid of cells
+            rows, cols = int(rng.integers(1, 3)), int(rng.integers(2, 4))
+            cell_h = float(rng.uniform(0.25, 0.4))
+            base = table_z + float(rng.uniform(0.0, 0.3))
+            height = rows * cell_h
+            x, y = local(depth / 2, 0.0)
+            obstacles.append(box_obstacle("cubby_back", (x, y, base + height / 2), (t, width, height), yaw))
+            for c in range(cols + 1):
+                x, y = local(0.0, -width / 2 + width * c / cols)
+                obstacles.append(box_obstacle(f"cubby_wall{c}", (x, y, base + height / 2), (depth, t, height), yaw))
+            for r in range(rows + 1):
+                x, y = local(0.0, 0.0)
+                z = base + r * cell_h
+                obstacles.append(box_obstacle(f"cubby_board{r}", (x, y, z), (depth, width, t), yaw))
+                if r < rows:
+                    surfaces.append((z + t / 2, depth / 2))
+        for i in range(int(rng.integers(1, 5))):
+            top, half_depth = surfaces[int(rng.integers(len(surfaces)))]
+            x, y = local(float(rng.uniform(-half_depth, half_depth) * 0.6), float(rng.uniform(-0.35, 0.35) * width))
+            if rng.random() < 0.5:
+                r, h = float(rng.uniform(0.02, 0.04)), float(rng.uniform(0.08, 0.2))
+                obstacles.append(Obstacle(ShapeKind.CYLINDER, (r, h), (x, y, top + h / 2), name=f"object{i}"))
+            else:
+                s = rng.uniform(0.04, 0.1, size=3)
+                obstacles.append(box_obstacle(f"object{i}", (x, y, top + s[2] / 2), tuple(map(float, s)), float(rng.uniform(-math.pi, math.pi))))
+        return obstacles
+
+
+FAMILIES: dict[str, SceneFamily] = {f.name: f for f in (Simple2D(), Complex3D(), PandaCubes(), PandaShelves())}
+
+
+def get_family(name: str) -> SceneFamily:
+    """The scene family ``name``; raises ValueError listing the known families otherwise."""
+    try:
+        return FAMILIES[name]
+    except KeyError:
+        raise ValueError(f"family: unknown scene family {name!r}; expected one of {', '.join(FAMILIES)}") from None
+
+
+def make_scene(family: str, index: int) -> Scene:
+    """Environment ``index`` of scene family ``family``."""
+    return get_family(family).make(index)

@@ -1,0 +1,10 @@
+# Robot spec: what planners, trajectories and training read. Joint names, position and velocity limits come
+# from the URDF; everything here is in SI units (m, rad, s).
+name: point2d
+model: point2d.urdf
+workspace_dim: 2
+edge_step_size: 0.05
+env_collision_padding: 0.0
+self_collision_padding: 0.0
+acceleration_limits: [20.0, 20.0]
+default_family: simple2d
