@@ -1,0 +1,129 @@
+"""Planning types shared by every planner: the problem, the result and its status, and the planner protocol."""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from mnp_drake.collision import CollisionWorld
+
+
+class PlanStatus(enum.Enum):
+    """How a planning call ended. Only ``SOLVED`` is truthy (see :meth:`PlanResult.__bool__`)."""
+
+    SOLVED = "solved"
+    START_IN_COLLISION = "start_in_collision"
+    GOAL_IN_COLLISION = "goal_in_collision"
+    TIMEOUT = "timeout"
+    """No feasible path within the time limit."""
+    INFEASIBLE_PATH = "infeasible_path"
+    """The planner returned a path with a colliding edge and was not allowed to repair it (MNP(Origin), MPNet(NR))."""
+    FAILED = "failed"
+    """The planner gave up before the time limit (for example all its iterations were spent)."""
+
+
+@dataclass(frozen=True)
+class PlanningProblem:
+    """A query for a robot among obstacles.
+
+    Attributes:
+        world: the robot, obstacles and collision checker.
+        start, goal: configurations, shape (d,); validated against the robot's dimension and joint limits.
+        point_cloud: optional obstacle cloud (N, 2|3) in metres, for learned planners; when None they sample one
+            from the obstacle geometry.
+    """
+
+    world: CollisionWorld
+    start: np.ndarray
+    goal: np.ndarray
+    point_cloud: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        spec = self.world.robot
+        object.__setattr__(self, "start", spec.validate_configuration(self.start, "start"))
+        object.__setattr__(self, "goal", spec.validate_configuration(self.goal, "goal"))
+        if self.point_cloud is not None:
+            cloud = np.asarray(self.point_cloud, dtype=float)
+            if cloud.ndim != 2 or cloud.shape[1] != spec.workspace_dim:
+                raise ValueError(
+                    f"point_cloud: expected shape (N, {spec.workspace_dim}) for {spec.name}, got {cloud.shape}"
+                )
+            if not np.all(np.isfinite(cloud)):
+                raise ValueError("point_cloud: contains NaN or inf")
+            object.__setattr__(self, "point_cloud", cloud)
+
+    def endpoint_status(self) -> PlanStatus | None:
+        """``START_IN_COLLISION`` / ``GOAL_IN_COLLISION`` when an end collides, else None."""
+        if not self.world.is_free(self.start):
+            return PlanStatus.START_IN_COLLISION
+        if not self.world.is_free(self.goal):
+            return PlanStatus.GOAL_IN_COLLISION
+        return None
+
+
+@dataclass
+class PlanStats:
+    """Counters a planner fills in; times in seconds."""
+
+    network_calls: int = 0
+    collision_checks: int = 0
+    replanned_segments: int = 0
+    network_time: float = 0.0
+    collision_time: float = 0.0
+    replan_time: float = 0.0
+    time_to_first_solution: float | None = None
+    time_to_threshold: float | None = None
+    iterations: int | None = None
+    extra: dict = field(default_factory=dict)
+
+
+@dataclass
+class PlanResult:
+    """What every planner returns.
+
+    Attributes:
+        status: how planning ended; the result is truthy only when ``status is PlanStatus.SOLVED``.
+        path: waypoints (K, d) from start to goal; None when no path was found. For ``INFEASIBLE_PATH`` it holds
+            the (colliding) path the planner produced.
+        planning_time: wall-clock seconds of the call.
+        planner: the planner's name, for tables.
+        raw_path: the path before simplification, when the planner simplifies.
+        stats: counters and time split.
+    """
+
+    status: PlanStatus
+    path: np.ndarray | None
+    planning_time: float
+    planner: str
+    raw_path: np.ndarray | None = None
+    stats: PlanStats = field(default_factory=PlanStats)
+
+    def __bool__(self) -> bool:
+        return self.status is PlanStatus.SOLVED
+
+    @property
+    def length(self) -> float:
+        """Path length in the configuration metric (Euclidean), NaN without a path."""
+        if self.path is None or len(self.path) < 2:
+            return float("nan") if self.path is None else 0.0
+        return float(np.linalg.norm(np.diff(self.path, axis=0), axis=1).sum())
+
+
+@runtime_checkable
+class Planner(Protocol):
+    """The one call every planner offers: ``plan(problem, time_limit=...) -> PlanResult``."""
+
+    name: str
+
+    def plan(self, problem: PlanningProblem, *, time_limit: float | None = None) -> PlanResult: ...
+
+
+def validate_time_limit(time_limit: float | None, default: float) -> float:
+    """A positive finite time limit in seconds, or ValueError naming ``time_limit``."""
+    t = default if time_limit is None else float(time_limit)
+    if not np.isfinite(t) or t <= 0:
+        raise ValueError(f"time_limit: expected a positive number of seconds, got {time_limit!r}")
+    return t

@@ -1,0 +1,121 @@
+import math
+
+import numpy as np
+import pytest
+
+from mnp_drake.collision import make_world
+from mnp_drake.robot import available_robots, get_robot
+from mnp_drake.scenes import FAMILIES, Obstacle, Scene, ShapeKind, box_obstacle, make_scene
+
+HOME = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+
+
+def one_box(center, size=(2.0, 2.0, 2.0)):
+    return Scene((box_obstacle("b", center, size),))
+
+
+def test_all_six_robots_ship():
+    assert set(available_robots()) == {"point2d", "rigid2d", "link2", "link3", "point3d", "panda"}
+    dims = {name: get_robot(name).dim for name in available_robots()}
+    assert dims == {"point2d": 2, "rigid2d": 3, "link2": 4, "link3": 5, "point3d": 3, "panda": 7}
+
+
+def test_spec_limits_follow_the_urdf():
+    panda = get_robot("panda")
+    assert panda.lower[3] == pytest.approx(-3.0718) and panda.upper[3] == pytest.approx(-0.0698)
+    assert panda.velocity_limits[4] == pytest.approx(2.61)
+    assert get_robot("link3").upper[2:] == pytest.approx((0.75 * math.pi,) * 3)
+    assert get_robot("rigid2d").lower[2] == pytest.approx(-math.pi)
+
+
+@pytest.mark.parametrize(
+    "robot, scene, free, colliding",
+    [
+        ("point2d", one_box((0, 0, 0)), [(3.0, 0.0), (-10, 10)], [(0.0, 0.0), (0.99, -0.99)]),
+        ("point3d", one_box((0, 0, 5)), [(0, 0, 0), (0, 0, 3.9)], [(0, 0, 5), (0.5, 0.5, 4.5)]),
+        # a 2 x 4 rectangle: along y at theta = 0, along x at theta = pi/2
+        ("rigid2d", one_box((4, 0, 0)), [(1.9, 0, 0), (4, 4.1, math.pi / 2)], [(3.5, 0, math.pi / 2), (4, 2.9, 0)]),
+        # links of 2.5 m from the base along x at zero angles
+        ("link2", one_box((4.5, 0, 0), (1, 1, 1)), [(0, 0, math.pi / 2, 0), (0, 0, 0, 2.0)], [(0, 0, 0, 0), (2.5, -2.5, math.pi / 2, -math.pi / 2)]),
+        ("link3", one_box((7, 0, 0), (1, 1, 1)), [(0, 0, 0, 0, 1.0), (0, 1, 0, 0, 0)], [(0, 0, 0, 0, 0), (2, 2.5, -math.pi / 2, math.pi / 2, 0)]),
+    ],
+)
+def test_planar_and_point_robots_classify_known_configurations(robot, scene, free, colliding):
+    world = make_world(robot, scene)
+    assert all(world.is_free(q) for q in free)
+    assert not any(world.is_free(q) for q in colliding)
+    batch = world.are_free(np.array(free + colliding, dtype=float))
+    assert batch.tolist() == [True] * len(free) + [False] * len(colliding)
+
+
+def test_link3_folds_into_itself():
+    world = make_world("link3")
+    assert world.is_free([0, 0, 0, 0, 0])
+    # theta2 = theta3 = 0.74 pi bends link3 back across link1
+    assert not world.is_free([0, 0, 0, 0.74 * math.pi, 0.74 * math.pi])
+
+
+def test_panda_free_and_colliding():
+    world = make_world("panda")
+    assert world.is_free(HOME)
+    assert world.is_free([0, 0.3, 0, -1.5, 0, 1.8, 0.785])
+    # a box around the hand at home collides; the same box 0.5 m to the side does not
+    hand = world.plant.EvalBodyPoseInWorld(
+        _context_at(world, HOME), world.plant.GetBodyByName("panda_hand")
+    ).translation()
+    assert not make_world("panda", one_box(tuple(hand), (0.05, 0.05, 0.05))).is_free(HOME)
+    assert make_world("panda", one_box(tuple(hand + [0, 0.5, 0]), (0.05, 0.05, 0.05))).is_free(HOME)
+    # the table top under the base does not collide with the base, but the arm folded down does
+    table = Scene((box_obstacle("table", (0.5, 0, -0.02), (1.0, 1.0, 0.04)),))
+    tw = make_world("panda", table)
+    assert tw.is_free(HOME)
+    assert not tw.is_free([0, 1.7, 0, -0.5, 0, 1.5, 0])
+
+
+def _context_at(world, q):
+    ctx = world.plant.CreateDefaultContext()
+    world.plant.SetPositions(ctx, q)
+    return ctx
+
+
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_families_are_reproducible_and_split(family):
+    fam = FAMILIES[family]
+    a, b = fam.make(3), fam.make(3)
+    assert a == b and a.name == f"{family}/3"
+    assert fam.make(4) != a
+    assert fam.split(0) == "seen" and fam.split(fam.num_seen) == "unseen"
+    assert set(fam.indices("seen")).isdisjoint(fam.indices("unseen"))
+    with pytest.raises(ValueError, match="index"):
+        fam.make(fam.num_seen + fam.num_unseen)
+    for robot in fam.robots:  # the family works for its robots: some free configurations exist
+        world = make_world(robot, a)
+        qs = world.robot.sample_uniform(np.random.default_rng(0), 200)
+        assert world.are_free(qs).any()
+
+
+def test_simple2d_matches_the_paper():
+    scene = make_scene("simple2d", 0)
+    assert len(scene.obstacles) == 7
+    for ob in scene.obstacles:
+        assert ob.size[:2] == (5.0, 5.0) and max(abs(ob.position[0]), abs(ob.position[1])) <= 15.0
+
+
+def test_panda_cubes_one_per_octant():
+    scene = make_scene("panda_cubes", 2)
+    cubes = [o for o in scene.obstacles if o.name.startswith("cube")]
+    assert len(cubes) == 8
+    octants = {(o.position[0] > 0, o.position[1] > 0, o.position[2] > 0.45) for o in cubes}
+    assert len(octants) == 8
+    assert all(0.07 <= o.size[0] <= 0.08 for o in cubes)
+
+
+def test_obstacle_validation():
+    with pytest.raises(ValueError, match="size"):
+        Obstacle(ShapeKind.BOX, (1.0, 2.0))
+    with pytest.raises(ValueError, match="position"):
+        Obstacle(ShapeKind.SPHERE, (1.0,), (0.0, float("nan"), 0.0))
+    with pytest.raises(ValueError, match="unique"):
+        Scene((box_obstacle("a", (0, 0, 0), (1, 1, 1)), box_obstacle("a", (1, 0, 0), (1, 1, 1))))
+    with pytest.raises(ValueError, match="unknown robot"):
+        get_robot("ur5")
