@@ -87,6 +87,144 @@ def _scene(args: argparse.Namespace) -> int:
     return 0
 
 
+def _planner_names() -> list[str]:
+    from mnp_drake.ompl_planners import OMPL_PLANNERS
+
+    return sorted(OMPL_PLANNERS)
+
+
+def _make_planner(name: str, seed: int, time_limit: float):
+    from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
+
+    if name not in OMPL_PLANNERS:
+        raise ValueError(f"--planner: expected one of {', '.join(_planner_names())}, got {name!r}")
+    return OMPL_PLANNERS[name](OmplOptions(time_limit=time_limit, seed=seed))
+
+
+def _floats(text: str) -> list[float]:
+    try:
+        return [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected numbers separated by commas or spaces, got {text!r}") from None
+
+
+def _plan_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--robot", help="robot name (default: the family's first robot, or the problem file's)")
+    p.add_argument("--family", help="scene family to take the environment from")
+    p.add_argument("--index", type=int, default=0, help="environment index in the family")
+    p.add_argument("--problems", help="a problem file (JSON) instead of a family")
+    p.add_argument("--problem", type=int, default=0, help="problem number in the problem file")
+    p.add_argument("--query", type=int, default=0, help="query number within the problem")
+    p.add_argument("--start", type=_floats, help="start configuration (comma-separated)")
+    p.add_argument("--goal", type=_floats, help="goal configuration (comma-separated)")
+    p.add_argument("--seed", type=int, default=0, help="seed for the sampled query and the planner")
+    p.add_argument("--planner", default="bitstar", help="planner name")
+    p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
+    p.add_argument("--json", help="write the plan file (input of `mnp-drake simulate`)")
+    p.add_argument("--html", help="write a Meshcat HTML view of the scene and the path")
+    p.add_argument("--png", help="write a PNG of the scene and the path (planar robots)")
+
+
+def load_query_problem(args: argparse.Namespace):
+    """The (robot, Problem) that --family/--index, --problems/--problem/--query and --start/--goal describe."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.problems import Problem, Query, load_problems
+    from mnp_drake.queries import sample_queries
+    from mnp_drake.scenes import get_family
+
+    if args.problems:
+        ps = load_problems(args.problems)
+        if not 0 <= args.problem < len(ps.problems):
+            raise ValueError(f"--problem: the file has problems 0..{len(ps.problems) - 1}, got {args.problem}")
+        robot, problem = ps.robot, ps.problems[args.problem]
+        if args.start is None and not 0 <= args.query < len(problem.queries):
+            raise ValueError(f"--query: problem {problem.name} has queries 0..{len(problem.queries) - 1}, got {args.query}")
+        scene = problem.scene
+        query = problem.queries[args.query] if args.start is None else None
+        cloud = problem.point_cloud
+    else:
+        if not args.family:
+            raise ValueError("--family or --problems: one of them names the scene")
+        family = get_family(args.family)
+        robot = args.robot or family.robots[0]
+        if robot not in family.robots:
+            raise ValueError(f"--robot: family {family.name} is meant for {', '.join(family.robots)}, got {robot}")
+        scene = family.make(args.index)
+        query, cloud = None, None
+    world = make_world(robot, scene)
+    if args.start is not None or args.goal is not None:
+        if args.start is None or args.goal is None:
+            raise ValueError("--start and --goal: give both")
+        query = Query(world.robot.validate_configuration(args.start, "--start"), world.robot.validate_configuration(args.goal, "--goal"))
+    if query is None:
+        query = sample_queries(world, args.query + 1, args.seed)[args.query]
+    return world, Problem(scene.name, scene, (query,), cloud)
+
+
+@command("plan", "plan one query with a planner and print status, times and length", _plan_args)
+def _plan(args: argparse.Namespace) -> int:
+    from mnp_drake.planfile import PlanRecord, save_plan
+    from mnp_drake.planning import PlanningProblem
+
+    world, problem = load_query_problem(args)
+    planner = _make_planner(args.planner, args.seed, args.time_limit)
+    q = problem.queries[0]
+    result = planner.plan(PlanningProblem(world, q.start, q.goal, problem.point_cloud), time_limit=args.time_limit)
+    stats = result.stats
+    print(f"{problem.name} {world.robot.name} {result.planner}: {result.status.value}")
+    print(f"  planning time {result.planning_time:.3f} s, first solution {_fmt(stats.time_to_first_solution)} s")
+    if result:
+        print(f"  length {result.length:.3f} (raw {stats.extra.get('raw_length', result.length):.3f}), {len(result.path)} waypoints, {stats.collision_checks} collision checks")
+    if args.json:
+        save_plan(PlanRecord.from_result(world.robot.name, problem, result), args.json)
+        print(f"wrote {args.json}")
+    paths = [result.path] if result else []
+    if args.html:
+        from mnp_drake.visualization import write_scene_html
+
+        write_scene_html(world, args.html, point_cloud=problem.point_cloud, queries=problem.queries, paths=paths)
+        print(f"wrote {args.html}")
+    if args.png:
+        from mnp_drake.visualization import plot_scene_2d
+
+        plot_scene_2d(world, args.png, queries=problem.queries, paths=paths, title=f"{problem.name}: {result.planner}")
+        print(f"wrote {args.png}")
+    return 0 if result else 1
+
+
+def _fmt(value: float | None) -> str:
+    return "-" if value is None else f"{value:.3f}"
+
+
+def _simulate_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("plan", help="a plan file written by `mnp-drake plan --json`")
+    p.add_argument("--html", help="write the Meshcat HTML replay")
+    p.add_argument("--velocity-scale", type=float, default=1.0, help="fraction of the velocity limits")
+    p.add_argument("--acceleration-scale", type=float, default=1.0, help="fraction of the acceleration limits")
+
+
+@command("simulate", "simulate the robot tracking a plan, headless, and report tracking, torques and collisions", _simulate_args)
+def _simulate(args: argparse.Namespace) -> int:
+    from mnp_drake.collision import make_world
+    from mnp_drake.planfile import load_plan
+    from mnp_drake.simulation import simulate
+    from mnp_drake.trajectory import TrajectoryOptions, timed_trajectory
+
+    record = load_plan(args.plan)
+    if record.path is None:
+        raise ValueError(f"{args.plan}: path: the plan has no path (status {record.status.value})")
+    world = make_world(record.robot, record.problem.scene)
+    trajectory = timed_trajectory(record.path, world.robot, TrajectoryOptions(args.velocity_scale, args.acceleration_scale))
+    report = simulate(world, trajectory, html=args.html, path=record.path, point_cloud=record.problem.point_cloud)
+    print(f"{record.problem.name} {record.robot} ({record.planner}): trajectory {trajectory.end_time():.2f} s, simulated in {report.wall_time:.2f} s")
+    print(f"  max tracking error {report.max_tracking_error:.2e}, final error {report.final_error:.2e}")
+    print(f"  max torque {100 * report.max_torque_ratio:.1f}% of the limit ({np.round(report.max_torques, 2).tolist()})")
+    print(f"  collision-free: {report.collision_free}" + ("" if report.collision_free else f" (first collision at t = {report.colliding_times[0]:.3f} s)"))
+    if args.html:
+        print(f"wrote {args.html}")
+    return 0 if report.collision_free else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="mnp-drake", description=__doc__)
     parser.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")

@@ -1,0 +1,239 @@
+"""OMPL's planners behind the shared ``plan(problem, time_limit=...) -> PlanResult`` call, on Drake's checker.
+
+Each edge goes to ``SceneGraphCollisionChecker.CheckEdgeCollisionFree`` in one call through a Python
+``ompl.base.MotionValidator``; states go to ``CheckConfigCollisionFree``. OMPL holds the GIL while it solves, so
+parallel planning must use processes, not threads.
+
+Seeding: OMPL seeds every random generator it creates from one process-wide seed, which can be set only before
+the first generator exists (``ompl.util.RNG.setSeed``). :func:`seed_ompl` sets it once per process; a
+planner's ``seed`` option is used for it when it is the first. Runs in one process after the first are
+therefore reproducible as a sequence, not one by one; run each query in its own process for exact repeats.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, replace
+from typing import ClassVar
+
+import numpy as np
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from mnp_drake.collision import CollisionWorld
+from mnp_drake.paths import path_length, remove_duplicates
+from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, validate_time_limit
+
+logger = logging.getLogger(__name__)
+
+_OMPL_SEED: int | None = None
+
+
+def seed_ompl(seed: int) -> int:
+    """Set OMPL's process-wide seed if it is not set yet; returns the seed in force."""
+    global _OMPL_SEED
+    if _OMPL_SEED is None:
+        ou.setLogLevel(ou.LogLevel.LOG_WARN)
+        ou.RNG.setSeed(int(seed) % (2**31 - 1) or 1)
+        _OMPL_SEED = int(seed)
+    return _OMPL_SEED
+
+
+@dataclass(frozen=True)
+class OmplOptions:
+    """Options of an OMPL planner.
+
+    Attributes:
+        time_limit: default planning time in seconds (``plan(time_limit=...)`` overrides it).
+        seed: OMPL's process-wide seed, used if no planner has seeded OMPL yet in this process.
+        range: maximum extension of the tree in one step (configuration units); 0 keeps OMPL's default.
+        cost_threshold: stop an optimizing planner once its path is at most this long (configuration units);
+            None runs to the time limit.
+        simplify_time: seconds given to OMPL's PathSimplifier after solving (0 disables it); the result keeps the
+            raw path in ``raw_path``.
+    """
+
+    time_limit: float = 1.0
+    seed: int = 0
+    range: float = 0.0
+    cost_threshold: float | None = None
+    simplify_time: float = 0.1
+
+
+class _DrakeMotionValidator(ob.MotionValidator):
+    """One OMPL motion = one Drake edge check (both ends included)."""
+
+    def __init__(self, si: ob.SpaceInformation, world: CollisionWorld, dim: int, counter: PlanStats) -> None:
+        super().__init__(si)
+        self._world, self._dim, self._counter = world, dim, counter
+
+    def checkMotion(self, s1: ob.State, s2: ob.State) -> bool:  # noqa: N802 (OMPL's name)
+        t = time.perf_counter()
+        free = self._world.edge_is_free(state_to_array(s1, self._dim), state_to_array(s2, self._dim))
+        self._counter.collision_checks += 1
+        self._counter.collision_time += time.perf_counter() - t
+        return bool(free)
+
+
+def state_to_array(state: ob.State, dim: int) -> np.ndarray:
+    return np.fromiter((state[i] for i in range(dim)), dtype=float, count=dim)
+
+
+def _fill_state(state: ob.State, q: np.ndarray) -> None:
+    for i, v in enumerate(q):
+        state[i] = float(v)
+
+
+class OmplPlanner:
+    """An OMPL geometric planner on a :class:`~mnp_drake.collision.CollisionWorld`.
+
+    Subclasses name the OMPL class (``ompl_class``) and whether it optimizes path length.
+    """
+
+    name: ClassVar[str]
+    ompl_class: ClassVar[type]
+    optimizing: ClassVar[bool] = False
+
+    def __init__(self, options: OmplOptions = OmplOptions()) -> None:
+        self.options = options
+
+    def with_options(self, **changes: object) -> "OmplPlanner":
+        """A planner of the same kind with some options changed."""
+        return type(self)(replace(self.options, **changes))
+
+    def plan(
+        self, problem: PlanningProblem, *, time_limit: float | None = None, cost_threshold: float | None = None
+    ) -> PlanResult:
+        """Plan ``problem`` for at most ``time_limit`` seconds.
+
+        ``cost_threshold`` (configuration units; default ``options.cost_threshold``) stops an optimizing planner
+        once its path is at most that long. The result's ``stats`` holds the time to the first solution and to
+        the threshold, and the number of edge checks.
+        """
+        t0 = time.perf_counter()
+        limit = validate_time_limit(time_limit, self.options.time_limit)
+        threshold = self.options.cost_threshold if cost_threshold is None else cost_threshold
+        stats = PlanStats()
+        end_status = problem.endpoint_status()
+        if end_status is not None:
+            return PlanResult(end_status, None, time.perf_counter() - t0, self.name, stats=stats)
+        seed_ompl(self.options.seed)
+        world, spec = problem.world, problem.world.robot
+        d = spec.dim
+        space = ob.RealVectorStateSpace(d)
+        bounds = ob.RealVectorBounds(d)
+        for i in range(d):
+            bounds.setLow(i, spec.lower[i])
+            bounds.setHigh(i, spec.upper[i])
+        space.setBounds(bounds)
+        si = ob.SpaceInformation(space)
+
+        def state_free(state: ob.State) -> bool:
+            stats.collision_checks += 1
+            return bool(world.is_free(state_to_array(state, d)))
+
+        si.setStateValidityChecker(state_free)
+        validator = _DrakeMotionValidator(si, world, d, stats)
+        si.setMotionValidator(validator)
+        si.setup()
+        pdef = ob.ProblemDefinition(si)
+        start, goal = si.allocState(), si.allocState()
+        _fill_state(start, problem.start)
+        _fill_state(goal, problem.goal)
+        pdef.setStartAndGoalStates(start, goal)
+        objective = ob.PathLengthOptimizationObjective(si)
+        if threshold is not None:
+            objective.setCostThreshold(ob.Cost(float(threshold)))
+        pdef.setOptimizationObjective(objective)
+        planner = self.ompl_class(si)
+        if self.options.range > 0 and hasattr(planner, "setRange"):
+            planner.setRange(self.options.range)
+        planner.setProblemDefinition(pdef)
+        planner.setup()
+
+        # Solve in growing slices: OMPL keeps its tree between calls, and the solution's cost after each slice
+        # gives the time to the first solution and to the threshold (to within the slice, 5 ms to 100 ms).
+        # (The intermediate-solution callback is not usable from these bindings.)
+        slice_s = 0.005
+        while True:
+            remaining = limit - (time.perf_counter() - t0)
+            if remaining <= 0:
+                break
+            planner.solve(min(slice_s, remaining))
+            slice_s = min(0.1, slice_s * 1.5)
+            if not pdef.hasExactSolution():
+                continue
+            now = time.perf_counter() - t0
+            if stats.time_to_first_solution is None:
+                stats.time_to_first_solution = now
+            if not self.optimizing:
+                break
+            if threshold is not None and pdef.getSolutionPath().length() <= threshold:
+                stats.time_to_threshold = now
+                break
+        if not pdef.hasExactSolution():
+            return PlanResult(PlanStatus.TIMEOUT, None, time.perf_counter() - t0, self.name, stats=stats)
+        solution = pdef.getSolutionPath()
+        raw = np.array([state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())])
+        path = raw
+        if self.options.simplify_time > 0:
+            simplifier = og.PathSimplifier(si)
+            simplifier.simplify(solution, self.options.simplify_time)
+            path = np.array([state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())])
+        # OMPL keeps the exact start and goal states; make it exact to the last bit anyway.
+        path = remove_duplicates(np.vstack([problem.start, path[1:-1], problem.goal]))
+        raw = np.vstack([problem.start, raw[1:-1], problem.goal])
+        if hasattr(planner, "numIterations"):
+            stats.iterations = int(planner.numIterations())
+        stats.extra["raw_length"] = path_length(raw)
+        return PlanResult(PlanStatus.SOLVED, path, time.perf_counter() - t0, self.name, raw_path=raw, stats=stats)
+
+
+class BITStar(OmplPlanner):
+    """Batch Informed Trees (Gammell et al.), OMPL's ``BITstar``."""
+
+    name = "BITStar"
+    ompl_class = og.BITstar
+    optimizing = True
+
+
+class InformedRRTStar(OmplPlanner):
+    """Informed RRT* (Gammell et al.), OMPL's ``InformedRRTstar``."""
+
+    name = "InformedRRTStar"
+    ompl_class = og.InformedRRTstar
+    optimizing = True
+
+
+class RRTStar(OmplPlanner):
+    """RRT* (Karaman and Frazzoli), OMPL's ``RRTstar``."""
+
+    name = "RRTStar"
+    ompl_class = og.RRTstar
+    optimizing = True
+
+
+class RRTConnect(OmplPlanner):
+    """Bidirectional RRT (Kuffner and LaValle), OMPL's ``RRTConnect``."""
+
+    name = "RRTConnect"
+    ompl_class = og.RRTConnect
+
+
+class RRT(OmplPlanner):
+    """RRT (LaValle), OMPL's ``RRT``: the paper's replanner."""
+
+    name = "RRT"
+    ompl_class = og.RRT
+
+
+OMPL_PLANNERS: dict[str, type[OmplPlanner]] = {
+    "bitstar": BITStar,
+    "informed_rrtstar": InformedRRTStar,
+    "rrtstar": RRTStar,
+    "rrtconnect": RRTConnect,
+    "rrt": RRT,
+}
+"""Command-line names of the OMPL planners."""

@@ -1,0 +1,85 @@
+"""Plan files (JSON): one planned query with its scene, so that ``mnp-drake simulate`` can replay it.
+
+    {"format": "mnp_drake.plan", "version": 1, "robot": "panda",
+     "problem": {...one problem of the problem-file format, with its single query...},
+     "planner": "BITStar", "status": "solved", "planning_time": 0.41, "length": 3.2,
+     "path": [[...], ...]}
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from mnp_drake.planning import PlanResult, PlanStatus
+from mnp_drake.problems import Problem, ProblemSet, atomic_write_text, problems_from_dict, problems_to_dict
+
+PLAN_FORMAT = "mnp_drake.plan"
+PLAN_VERSION = 1
+
+
+@dataclass(frozen=True)
+class PlanRecord:
+    """A problem with one query and the plan made for it."""
+
+    robot: str
+    problem: Problem
+    planner: str
+    status: PlanStatus
+    planning_time: float
+    path: np.ndarray | None
+
+    @classmethod
+    def from_result(cls, robot: str, problem: Problem, result: PlanResult) -> "PlanRecord":
+        return cls(robot, problem, result.planner, result.status, result.planning_time, result.path)
+
+
+def save_plan(record: PlanRecord, path: str | os.PathLike) -> None:
+    """Write a plan file atomically."""
+    problem = problems_to_dict(ProblemSet(record.robot, (record.problem,)))["problems"][0]
+    out = {
+        "format": PLAN_FORMAT,
+        "version": PLAN_VERSION,
+        "robot": record.robot,
+        "problem": problem,
+        "planner": record.planner,
+        "status": record.status.value,
+        "planning_time": record.planning_time,
+        "length": None if record.path is None else float(np.linalg.norm(np.diff(record.path, axis=0), axis=1).sum()),
+        "path": None if record.path is None else np.asarray(record.path).tolist(),
+    }
+    atomic_write_text(path, json.dumps(out, indent=1))
+
+
+def load_plan(path: str | os.PathLike) -> PlanRecord:
+    """Read a plan file; a malformed one raises ValueError naming the field."""
+    path = Path(path)
+    try:
+        raw = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{path}: not valid JSON (line {exc.lineno}): {exc.msg}") from None
+    if not isinstance(raw, dict) or raw.get("format") != PLAN_FORMAT:
+        raise ValueError(f"{path}: format: expected {PLAN_FORMAT!r}")
+    if raw.get("version") != PLAN_VERSION:
+        raise ValueError(f"{path}: version: expected {PLAN_VERSION}, got {raw.get('version')!r}")
+    expected = {"format", "version", "robot", "problem", "planner", "status", "planning_time", "length", "path"}
+    if set(raw) != expected:
+        raise ValueError(f"{path}: expected keys {sorted(expected)}, got {sorted(raw)}")
+    problems = problems_from_dict(
+        {"format": "mnp_drake.problems", "version": 1, "robot": raw["robot"], "problems": [raw["problem"]]}
+    )
+    try:
+        status = PlanStatus(raw["status"])
+    except ValueError:
+        raise ValueError(f"{path}: status: expected one of {[s.value for s in PlanStatus]}, got {raw['status']!r}") from None
+    plan_path = None
+    if raw["path"] is not None:
+        plan_path = np.asarray(raw["path"], dtype=float)
+        d = len(problems.problems[0].queries[0].start)
+        if plan_path.ndim != 2 or plan_path.shape[1] != d:
+            raise ValueError(f"{path}: path: expected a list of {d}-number waypoints")
+    return PlanRecord(raw["robot"], problems.problems[0], str(raw["planner"]), status, float(raw["planning_time"]), plan_path)
