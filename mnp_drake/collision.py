@@ -116,6 +116,8 @@ def make_world(
     scene: Scene | None = None,
     *,
     edge_step_size: float | None = None,
+    env_collision_padding: float | None = None,
+    self_collision_padding: float | None = None,
     parallelism: int | None = None,
 ) -> CollisionWorld:
     """Build the Drake model of ``robot`` among ``scene`` 's obstacles and its collision checker.
@@ -124,6 +126,7 @@ def make_world(
         robot: a spec or a robot name.
         scene: obstacles; None for an empty world.
         edge_step_size: overrides the spec's edge step (configuration units).
+        env_collision_padding, self_collision_padding: override the spec's paddings (m).
         parallelism: threads for batch checks (default: all cores).
     """
     spec = get_robot(robot) if isinstance(robot, str) else robot
@@ -133,7 +136,31 @@ def make_world(
         add_obstacles(builder.plant(), scene)
     builder.plant().Finalize()
     diagram = builder.Build()
-    return world_from_diagram(spec, diagram, [instance], scene=scene, edge_step_size=edge_step_size, parallelism=parallelism)
+    return world_from_diagram(
+        spec,
+        diagram,
+        [instance],
+        scene=scene,
+        edge_step_size=edge_step_size,
+        env_collision_padding=env_collision_padding,
+        self_collision_padding=self_collision_padding,
+        parallelism=parallelism,
+    )
+
+
+def recheck_world(world: CollisionWorld, refine: int = 4) -> CollisionWorld:
+    """The same robot and scene with no padding and an edge step ``refine`` times finer: what a plan is
+    re-checked against. The spec's padding covers the motion between two checked configurations, so a path
+    that is free in ``world`` is free here too."""
+    if world.scene is None:
+        raise ValueError("world: recheck_world needs the world's scene (build it with make_world)")
+    return make_world(
+        world.robot,
+        world.scene,
+        edge_step_size=world.edge_step_size() / refine,
+        env_collision_padding=0.0,
+        self_collision_padding=0.0,
+    )
 
 
 def world_from_diagram(
@@ -143,6 +170,8 @@ def world_from_diagram(
     *,
     scene: Scene | None = None,
     edge_step_size: float | None = None,
+    env_collision_padding: float | None = None,
+    self_collision_padding: float | None = None,
     parallelism: int | None = None,
 ) -> CollisionWorld:
     """Wrap a caller's own ``RobotDiagram`` (holding our robot model and any obstacles) in a CollisionWorld."""
@@ -155,8 +184,8 @@ def world_from_diagram(
     params.model = diagram
     params.robot_model_instances = robot_instances
     params.edge_step_size = edge_step_size if edge_step_size is not None else spec.edge_step_size
-    params.env_collision_padding = spec.env_collision_padding
-    params.self_collision_padding = spec.self_collision_padding
+    params.env_collision_padding = spec.env_collision_padding if env_collision_padding is None else env_collision_padding
+    params.self_collision_padding = spec.self_collision_padding if self_collision_padding is None else self_collision_padding
     params.implicit_context_parallelism = Parallelism(parallelism) if parallelism else Parallelism.Max()
     checker = SceneGraphCollisionChecker(params)
     apply_collision_filters(checker, spec, robot_instances[0])

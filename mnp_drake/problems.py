@@ -9,7 +9,7 @@ Format (``"format": "mnp_drake.problems"``, ``"version": 1``)::
       "problems": [
         {
           "name": "box/0001",                 # unique within the file
-          "family": "panda_cubes", "index": 3,  # optional: where the scene came from
+          "family": "panda_cubes", "index": 3, "seed": 123,  # optional: where the scene came from
           "obstacles": [
             {"name": "base", "type": "box", "size": [0.7, 0.7, 0.04],
              "position": [0.57, 0.16, -0.49], "quaternion_wxyz": [1, 0, 0, 0]},
@@ -107,12 +107,12 @@ def _parse_obstacle(raw: object, field_name: str) -> Obstacle:
 
 
 def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> Problem:
-    pr = _expect_keys(raw, field_name, {"name", "obstacles", "queries"}, {"family", "index", "point_cloud"})
+    pr = _expect_keys(raw, field_name, {"name", "obstacles", "queries"}, {"family", "index", "seed", "point_cloud"})
     if not isinstance(pr["obstacles"], list):
         raise ValueError(f"{field_name}.obstacles: expected a list")
     obstacles = tuple(_parse_obstacle(o, f"{field_name}.obstacles[{i}]") for i, o in enumerate(pr["obstacles"]))
     try:
-        scene = Scene(obstacles, pr.get("family"), pr.get("index"))
+        scene = Scene(obstacles, pr.get("family"), pr.get("index"), pr.get("seed"))
     except ValueError as exc:
         raise ValueError(f"{field_name}: {exc}") from None
     cloud = None
@@ -161,7 +161,7 @@ def problems_to_dict(problem_set: ProblemSet) -> dict:
     for p in problem_set.problems:
         entry: dict = {"name": p.name}
         if p.scene.family is not None:
-            entry["family"], entry["index"] = p.scene.family, p.scene.index
+            entry["family"], entry["index"], entry["seed"] = p.scene.family, p.scene.index, p.scene.seed
         entry["obstacles"] = [o.to_dict() for o in p.scene.obstacles]
         if p.point_cloud is not None:
             entry["point_cloud"] = np.asarray(p.point_cloud).tolist()

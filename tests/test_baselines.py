@@ -1,0 +1,173 @@
+import numpy as np
+import pytest
+
+from mnp_drake.cli import main
+from mnp_drake.collision import make_world, recheck_world
+from mnp_drake.ompl_planners import OMPL_PLANNERS, BITStar, InformedRRTStar, OmplOptions, RRTConnect
+from mnp_drake.paths import interpolate, is_feasible, path_length, segment_feasibility, simplify
+from mnp_drake.planfile import PlanRecord, load_plan, save_plan
+from mnp_drake.planning import PlanningProblem, PlanStatus
+from mnp_drake.problems import Problem
+from mnp_drake.queries import sample_queries
+from mnp_drake.robot import available_robots, get_robot
+from mnp_drake.scenes import make_scene
+from mnp_drake.simulation import simulate
+from mnp_drake.trajectory import path_trajectory, timed_trajectory
+
+WORLDS = {}
+
+
+def world_for(robot, index=1, **kw):
+    key = (robot, index, tuple(sorted(kw.items())))
+    if key not in WORLDS:
+        WORLDS[key] = make_world(robot, make_scene(get_robot(robot).default_family, index), **kw)
+    return WORLDS[key]
+
+
+def fine_world(robot, index=1):
+    """The unpadded world at a quarter of the planning edge step."""
+    key = ("fine", robot, index)
+    if key not in WORLDS:
+        WORLDS[key] = recheck_world(world_for(robot, index))
+    return WORLDS[key]
+
+
+def query_for(robot, index=1, seed=0):
+    return sample_queries(world_for(robot, index), 1, seed)[0]
+
+
+@pytest.mark.parametrize("robot", sorted(available_robots()))
+@pytest.mark.parametrize("planner", sorted(OMPL_PLANNERS))
+def test_baselines_solve_every_robot(robot, planner):
+    q = query_for(robot)
+    # a huge cost threshold stops the optimizing planners at their first solution
+    result = OMPL_PLANNERS[planner](OmplOptions(time_limit=10.0, cost_threshold=1e9)).plan(
+        PlanningProblem(world_for(robot), q.start, q.goal)
+    )
+    assert result, result.status
+    np.testing.assert_array_equal(result.path[0], q.start)
+    np.testing.assert_array_equal(result.path[-1], q.goal)
+    assert is_feasible(fine_world(robot), result.path)
+    assert is_feasible(fine_world(robot), result.raw_path)
+    assert result.stats.time_to_first_solution is not None and result.stats.collision_checks > 0
+    assert result.length <= result.stats.extra["raw_length"] + 1e-9
+
+
+@pytest.mark.parametrize("cls", [BITStar, InformedRRTStar])
+def test_cost_threshold_stops_optimizing_planners_early(cls):
+    world, q = world_for("point2d"), query_for("point2d")
+    problem = PlanningProblem(world, q.start, q.goal)
+    full = cls(OmplOptions(time_limit=1.0)).plan(problem)
+    assert full
+    stopped = cls(OmplOptions(time_limit=1.0)).plan(problem, cost_threshold=1.1 * full.stats.extra["raw_length"])
+    assert stopped and stopped.stats.time_to_threshold is not None
+    assert stopped.stats.iterations < full.stats.iterations
+    assert stopped.planning_time < full.planning_time
+
+
+def test_endpoints_in_collision_are_statuses():
+    world = world_for("point2d")
+    inside = np.array(world.scene.obstacles[0].position[:2])
+    free = query_for("point2d").start
+    for start, goal, status in ((inside, free, PlanStatus.START_IN_COLLISION), (free, inside, PlanStatus.GOAL_IN_COLLISION)):
+        result = BITStar().plan(PlanningProblem(world, start, goal), time_limit=0.2)
+        assert result.status is status and not result and result.path is None
+
+
+def test_bad_time_limit_raises():
+    q = query_for("point2d")
+    with pytest.raises(ValueError, match="time_limit"):
+        RRTConnect().plan(PlanningProblem(world_for("point2d"), q.start, q.goal), time_limit=-1)
+
+
+@pytest.mark.parametrize("robot", ["point2d", "link3", "panda"])
+def test_simplify_never_lengthens_and_stays_feasible(robot):
+    world = world_for(robot)
+    for seed in range(3):
+        q = query_for(robot, seed=seed)
+        raw = OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0)).plan(PlanningProblem(world, q.start, q.goal), time_limit=5.0).path
+        dense = interpolate(raw, 4 * world.robot.edge_step_size)
+        short = simplify(world, dense)
+        assert path_length(short) <= path_length(dense) + 1e-9
+        assert len(short) <= len(dense)
+        np.testing.assert_array_equal(short[[0, -1]], dense[[0, -1]])
+        assert is_feasible(fine_world(robot), short)
+
+
+def test_simplify_keeps_a_colliding_segment_for_replanning():
+    world = world_for("point2d")
+    q = query_for("point2d")
+    straight = np.stack([q.start, (q.start + q.goal) / 2, q.goal])  # non-trivial query: this path collides
+    out = simplify(world, straight)
+    assert not segment_feasibility(world, out).all()
+    np.testing.assert_array_equal(out[[0, -1]], straight[[0, -1]])
+
+
+def test_untimed_trajectory_is_arc_length_polyline():
+    path = np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 10.0]])
+    traj = path_trajectory(path)
+    assert traj.end_time() == pytest.approx(11.0)
+    np.testing.assert_allclose(traj.value(5.0).ravel(), [3.0, 4.0])
+    np.testing.assert_allclose(traj.value(8.0).ravel(), [3.0, 7.0])
+
+
+def _panda_plan():
+    world, q = world_for("panda", 3), query_for("panda", 3)
+    result = BITStar(OmplOptions(time_limit=1.0)).plan(PlanningProblem(world, q.start, q.goal))
+    assert result
+    return world, result
+
+
+def test_timed_panda_trajectory_respects_limits_and_rechecks_free():
+    world, result = _panda_plan()
+    spec = world.robot
+    traj = timed_trajectory(result.path, spec)
+    ts = np.linspace(traj.start_time(), traj.end_time(), 4000)
+    qs = np.array([traj.value(t).ravel() for t in ts])
+    vs = np.array([traj.EvalDerivative(t, 1).ravel() for t in ts])
+    acc = np.array([traj.EvalDerivative(t, 2).ravel() for t in ts])
+    assert np.all(np.abs(vs) <= np.asarray(spec.velocity_limits) * (1 + 1e-9))
+    assert np.all(np.abs(acc) <= np.asarray(spec.acceleration_limits) * (1 + 1e-6))
+    np.testing.assert_allclose(qs[0], result.path[0], atol=1e-12)
+    np.testing.assert_allclose(qs[-1], result.path[-1], atol=1e-12)
+    assert fine_world("panda", 3).are_free(qs).all()
+    # every sample lies on the polyline: within 1e-9 of one of its segments
+    a, b = result.path[:-1], result.path[1:]
+    t = np.clip(np.einsum("kij,ij->ki", qs[:, None] - a[None], b - a) / np.sum((b - a) ** 2, axis=1), 0, 1)
+    dist = np.linalg.norm(qs[:, None] - (a[None] + t[..., None] * (b - a)[None]), axis=2).min(axis=1)
+    assert dist.max() < 1e-9
+
+
+def test_simulated_panda_tracks_plan_collision_free(tmp_path):
+    world, result = _panda_plan()
+    traj = timed_trajectory(result.path, world.robot)
+    report = simulate(world, traj, html=tmp_path / "replay.html", path=result.path)
+    assert report.collision_free
+    assert report.max_tracking_error < 0.01
+    assert report.final_error < 1e-3
+    assert 0 < report.max_torque_ratio < 1.0
+    html = (tmp_path / "replay.html").read_text()
+    assert "<html" in html.lower() and len(html) > 10_000
+
+
+def test_plan_file_round_trips(tmp_path):
+    world, result = _panda_plan()
+    problem = Problem("panda_cubes/3", world.scene, (sample_queries(world, 1, 0)[0],))
+    save_plan(PlanRecord.from_result("panda", problem, result), tmp_path / "p.json")
+    back = load_plan(tmp_path / "p.json")
+    np.testing.assert_array_equal(back.path, result.path)
+    assert back.status is PlanStatus.SOLVED and back.problem.scene == world.scene
+    (tmp_path / "bad.json").write_text('{"format": "mnp_drake.plan", "version": 7}')
+    with pytest.raises(ValueError, match="version"):
+        load_plan(tmp_path / "bad.json")
+
+
+def test_plan_and_simulate_commands(tmp_path, capsys):
+    plan, png = tmp_path / "plan.json", tmp_path / "plan.png"
+    assert main(["plan", "--family", "simple2d", "--robot", "rigid2d", "--index", "2", "--planner", "rrtconnect",
+                 "--time-limit", "2", "--json", str(plan), "--png", str(png)]) == 0
+    assert plan.is_file() and png.stat().st_size > 1000
+    assert main(["simulate", str(plan)]) == 0
+    out = capsys.readouterr().out
+    assert "solved" in out and "collision-free: True" in out
+    assert main(["plan", "--family", "simple2d", "--robot", "panda"]) == 2
