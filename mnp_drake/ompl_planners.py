@@ -154,9 +154,12 @@ class OmplPlanner:
         planner.setup()
 
         # Solve in growing slices: OMPL keeps its tree between calls, and the solution's cost after each slice
-        # gives the time to the first solution and to the threshold (to within the slice, 5 ms to 100 ms).
+        # gives the time to the first solution and to the threshold (to within the slice, 5 ms to 100 ms), and
+        # the cost history [(seconds, raw path length)] in stats.extra["cost_history"].
         # (The intermediate-solution callback is not usable from these bindings.)
         slice_s = 0.005
+        history: list[tuple[float, float]] = []
+        stats.extra["cost_history"] = history
         while True:
             remaining = limit - (time.perf_counter() - t0)
             if remaining <= 0:
@@ -166,11 +169,13 @@ class OmplPlanner:
             if not pdef.hasExactSolution():
                 continue
             now = time.perf_counter() - t0
+            cost = pdef.getSolutionPath().length()
+            history.append((now, cost))
             if stats.time_to_first_solution is None:
                 stats.time_to_first_solution = now
             if not self.optimizing:
                 break
-            if threshold is not None and pdef.getSolutionPath().length() <= threshold:
+            if threshold is not None and cost <= threshold:
                 stats.time_to_threshold = now
                 break
         if not pdef.hasExactSolution():
