@@ -225,7 +225,17 @@ def _simulate(args: argparse.Namespace) -> int:
     return 0 if report.collision_free else 1
 
 
+def _load_plugins() -> None:
+    """Import the modules that register more subcommands (entry-point group ``mnp_drake.commands``), such as
+    the training commands, which the inference package does not import itself."""
+    from importlib.metadata import entry_points
+
+    for ep in entry_points(group="mnp_drake.commands"):
+        ep.load()
+
+
 def build_parser() -> argparse.ArgumentParser:
+    _load_plugins()
     parser = argparse.ArgumentParser(prog="mnp-drake", description=__doc__)
     parser.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
     sub = parser.add_subparsers(dest="command", required=True)

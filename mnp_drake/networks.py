@@ -1,0 +1,226 @@
+"""The networks (inference side): MNP's PointNet encoder (Enet) and mixture-density planning network (Pnet), and
+the MPNet baseline (a fully connected encoder of the flattened cloud and a dropout MLP trained by MSE).
+
+Shapes: B tuples, E environments, N cloud points, wd = 2 or 3 (workspace dimension), d = configuration
+dimension, K = mixture components, Z = latent size. Configurations enter and leave the networks normalized to
+[-1, 1] by the robot's joint limits; clouds in metres, scaled inside by ``cloud_scale``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import torch
+from torch import nn
+
+
+@dataclass(frozen=True)
+class MNPConfig:
+    """Sizes of an MNP model (Enet + Pnet).
+
+    Attributes:
+        dim: configuration dimension d.
+        workspace_dim: cloud point dimension (2 or 3).
+        enet_channels: widths of the shared per-point MLP (Conv1d layers), e.g. (64, 128, 1024).
+        enet_hidden: widths of the MLP after max-pooling, e.g. (128,).
+        latent_dim: size of the environment latent Z.
+        pnet_hidden: widths of the planning MLP (PReLU layers).
+        num_components: K, Gaussians in the mixture (the authors: 20).
+        sigma_eps: added to ELU + 1 so that every sigma is at least this (normalized units).
+        cloud_scale: clouds are divided by this (m) before the encoder.
+    """
+
+    dim: int
+    workspace_dim: int
+    enet_channels: tuple[int, ...] = (64, 128, 1024)
+    enet_hidden: tuple[int, ...] = (128,)
+    latent_dim: int = 28
+    pnet_hidden: tuple[int, ...] = (1024, 1024, 1024, 512, 256, 32)
+    num_components: int = 20
+    sigma_eps: float = 1e-3
+    cloud_scale: float = 1.0
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+MNP_PRESETS: dict[str, dict] = {
+    # The authors' code: Conv1d d->64->128->1024, max-pool, 1024->128->28; Pnet PReLU 1024-1024-1024-512-256-32, K = 20.
+    "paper": dict(enet_channels=(64, 128, 1024), enet_hidden=(128,), latent_dim=28, pnet_hidden=(1024, 1024, 1024, 512, 256, 32), num_components=20),
+    # Trains on a laptop CPU in minutes and plans in well under a millisecond a call.
+    "small": dict(enet_channels=(64, 128, 256), enet_hidden=(128,), latent_dim=28, pnet_hidden=(256, 256, 128, 64), num_components=20),
+    # For tests.
+    "tiny": dict(enet_channels=(16, 32), enet_hidden=(32,), latent_dim=8, pnet_hidden=(32, 32), num_components=4),
+}
+
+
+def mnp_config(preset: str, *, dim: int, workspace_dim: int, cloud_scale: float, **overrides: object) -> MNPConfig:
+    """An MNPConfig from a named preset (``paper``, ``small``, ``tiny``) with keyword overrides."""
+    if preset not in MNP_PRESETS:
+        raise ValueError(f"preset: expected one of {', '.join(MNP_PRESETS)}, got {preset!r}")
+    return MNPConfig(dim=dim, workspace_dim=workspace_dim, cloud_scale=cloud_scale, **{**MNP_PRESETS[preset], **overrides})
+
+
+def _mlp(sizes: list[int], *, final_activation: bool, dropout: float = 0.0) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    for i in range(len(sizes) - 1):
+        layers.append(nn.Linear(sizes[i], sizes[i + 1]))
+        if i < len(sizes) - 2 or final_activation:
+            layers.append(nn.PReLU())
+            if dropout > 0:
+                layers.append(nn.Dropout(dropout))
+    return nn.Sequential(*layers)
+
+
+class Enet(nn.Module):
+    """PointNet-style encoder: a shared per-point MLP, max-pool over points, an MLP to the latent.
+
+    ``forward(clouds)``: clouds (E, N, wd) in metres → Z (E, latent_dim). Works for any N ≥ 1.
+    """
+
+    def __init__(self, config: MNPConfig) -> None:
+        super().__init__()
+        convs: list[nn.Module] = []
+        width = config.workspace_dim
+        for c in config.enet_channels:
+            convs += [nn.Conv1d(width, c, 1), nn.PReLU()]
+            width = c
+        self.point_mlp = nn.Sequential(*convs)
+        self.head = _mlp([width, *config.enet_hidden, config.latent_dim], final_activation=False)
+        self.cloud_scale = float(config.cloud_scale)
+
+    def forward(self, clouds: torch.Tensor) -> torch.Tensor:
+        features = self.point_mlp((clouds / self.cloud_scale).transpose(1, 2))  # (E, C, N)
+        return self.head(features.max(dim=2).values)
+
+
+class Pnet(nn.Module):
+    """Mixture density planning network.
+
+    ``forward(z, current, goal)``: z (B, Z), current and goal (B, d) normalized → (log_weights (B, K),
+    means (B, K, d), sigmas (B, K)): log-softmax weights, linear means, one isotropic sigma per component by
+    ELU + 1 + eps.
+    """
+
+    def __init__(self, config: MNPConfig) -> None:
+        super().__init__()
+        self.dim, self.k, self.eps = config.dim, config.num_components, float(config.sigma_eps)
+        self.body = _mlp([config.latent_dim + 2 * config.dim, *config.pnet_hidden], final_activation=True)
+        last = config.pnet_hidden[-1]
+        self.logits = nn.Linear(last, self.k)
+        self.means = nn.Linear(last, self.k * self.dim)
+        self.sigmas = nn.Linear(last, self.k)
+
+    def forward(self, z: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        h = self.body(torch.cat([z, current, goal], dim=1))
+        log_w = torch.log_softmax(self.logits(h), dim=1)
+        means = self.means(h).view(-1, self.k, self.dim)
+        sigmas = nn.functional.elu(self.sigmas(h)) + 1.0 + self.eps
+        return log_w, means, sigmas
+
+
+def mixture_log_likelihood(log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
+    """log Σ_k α_k N(x; μ_k, σ_k² I), shape (B,), by logsumexp. x (B, d)."""
+    d = x.shape[1]
+    sq = ((x[:, None, :] - means) ** 2).sum(dim=2)
+    log_n = -0.5 * d * math.log(2 * math.pi) - d * torch.log(sigmas) - 0.5 * sq / sigmas**2
+    return torch.logsumexp(log_w + log_n, dim=1)
+
+
+def sample_mixture(log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tensor, num_samples: int, generator: torch.Generator | None = None) -> torch.Tensor:
+    """Draw ``num_samples`` from each of B mixtures: (B, S, d)."""
+    b, k, d = means.shape
+    comp = torch.multinomial(log_w.exp(), num_samples, replacement=True, generator=generator)  # (B, S)
+    mu = torch.gather(means, 1, comp[..., None].expand(b, num_samples, d))
+    sd = torch.gather(sigmas, 1, comp)[..., None]
+    noise = torch.randn(b, num_samples, d, generator=generator, dtype=means.dtype)
+    return mu + sd * noise
+
+
+class MNPModel(nn.Module):
+    """Enet + Pnet. ``forward(clouds, env_index, current, goal)`` encodes each of E clouds once and returns the
+    mixture for each of B tuples (``env_index`` (B,) picks its cloud)."""
+
+    def __init__(self, config: MNPConfig) -> None:
+        super().__init__()
+        self.config = config
+        self.enet = Enet(config)
+        self.pnet = Pnet(config)
+
+    def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        z = self.enet(clouds)[env_index]
+        return self.pnet(z, current, goal)
+
+    def loss(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+        """Mean negative log-likelihood of ``target`` (B, d)."""
+        return -mixture_log_likelihood(*self(clouds, env_index, current, goal), target).mean()
+
+
+@dataclass(frozen=True)
+class MPNetConfig:
+    """Sizes of the MPNet baseline.
+
+    Attributes:
+        dim, workspace_dim: as for MNP.
+        num_points: the encoder reads a fixed-size cloud flattened (num_points × workspace_dim inputs).
+        encoder_hidden: MPNet's contractive encoder widths (512, 256, 128) before the latent.
+        latent_dim: 28 in MPNet.
+        pnet_hidden: MPNet's planning MLP widths.
+        dropout: dropout after every hidden layer, kept on at planning time (MPNet's stochastic sampling).
+        cloud_scale: clouds are divided by this (m).
+    """
+
+    dim: int
+    workspace_dim: int
+    num_points: int
+    encoder_hidden: tuple[int, ...] = (512, 256, 128)
+    latent_dim: int = 28
+    pnet_hidden: tuple[int, ...] = (1280, 1024, 896, 768, 512, 384, 256, 256, 128, 64, 32)
+    dropout: float = 0.5
+    cloud_scale: float = 1.0
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+MPNET_PRESETS: dict[str, dict] = {
+    "paper": dict(encoder_hidden=(512, 256, 128), latent_dim=28, pnet_hidden=(1280, 1024, 896, 768, 512, 384, 256, 256, 128, 64, 32)),
+    "small": dict(encoder_hidden=(256, 128), latent_dim=28, pnet_hidden=(256, 256, 128, 64)),
+    "tiny": dict(encoder_hidden=(32,), latent_dim=8, pnet_hidden=(32, 32)),
+}
+
+
+def mpnet_config(preset: str, *, dim: int, workspace_dim: int, num_points: int, cloud_scale: float, **overrides: object) -> MPNetConfig:
+    """An MPNetConfig from a named preset with keyword overrides."""
+    if preset not in MPNET_PRESETS:
+        raise ValueError(f"preset: expected one of {', '.join(MPNET_PRESETS)}, got {preset!r}")
+    return MPNetConfig(dim=dim, workspace_dim=workspace_dim, num_points=num_points, cloud_scale=cloud_scale, **{**MPNET_PRESETS[preset], **overrides})
+
+
+class MPNetModel(nn.Module):
+    """MPNet: ``forward(clouds (E, N, wd), env_index (B,), current, goal) -> next (B, d)`` (normalized).
+
+    The cloud is flattened, so N must equal ``config.num_points`` (callers resample).
+    """
+
+    def __init__(self, config: MPNetConfig) -> None:
+        super().__init__()
+        self.config = config
+        self.encoder = _mlp([config.num_points * config.workspace_dim, *config.encoder_hidden, config.latent_dim], final_activation=False)
+        self.pnet = nn.Sequential(
+            _mlp([config.latent_dim + 2 * config.dim, *config.pnet_hidden], final_activation=True, dropout=config.dropout),
+            nn.Linear(config.pnet_hidden[-1], config.dim),
+        )
+        self.cloud_scale = float(config.cloud_scale)
+
+    def encode(self, clouds: torch.Tensor) -> torch.Tensor:
+        return self.encoder((clouds / self.cloud_scale).flatten(1))
+
+    def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
+        z = self.encode(clouds)[env_index]
+        return self.pnet(torch.cat([z, current, goal], dim=1))
+
+    def loss(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+        """Mean squared error of the prediction."""
+        return ((self(clouds, env_index, current, goal) - target) ** 2).sum(dim=1).mean()

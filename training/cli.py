@@ -1,0 +1,90 @@
+"""Training subcommands of ``mnp-drake``: generate, validate, train, export (registered as a plugin)."""
+
+from __future__ import annotations
+
+import argparse
+
+from mnp_drake.cli import command
+
+
+def _generate_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", help="a GenerateConfig YAML (training/configs/*_data.yaml); flags below override it")
+    p.add_argument("--out", required=True, help="dataset folder (created; an existing one is resumed)")
+    p.add_argument("--robot")
+    p.add_argument("--family")
+    p.add_argument("--env-start", type=int)
+    p.add_argument("--env-stop", type=int)
+    p.add_argument("--paths-per-env", type=int)
+    p.add_argument("--planner", choices=["bitstar", "rrtstar"])
+    p.add_argument("--time-limit", type=float, help="seconds per planner run")
+    p.add_argument("--seed", type=int)
+    p.add_argument("--workers", type=int)
+    p.add_argument("--ray-address", help="run the shards on a Ray cluster (e.g. 'auto' or 'ray://host:10001')")
+
+
+_FLAG_FIELDS = ("robot", "family", "env_start", "env_stop", "paths_per_env", "planner", "time_limit", "seed", "workers")
+
+
+@command("generate", "make (or resume) an expert-path dataset with OMPL", _generate_args)
+def _generate(args: argparse.Namespace) -> int:
+    from mnp_drake.training.config import from_dict, load_yaml, to_dict
+    from mnp_drake.training.generate import GenerateConfig, generate
+
+    base = to_dict(load_yaml(GenerateConfig, args.config)) if args.config else {}
+    base.update({k: getattr(args, k) for k in _FLAG_FIELDS if getattr(args, k) is not None})
+    config = from_dict(GenerateConfig, base, "generate config")
+    out = generate(config, args.out, ray_address=args.ray_address)
+    print(f"dataset in {out}")
+    return 0
+
+
+def _validate_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("dataset", help="dataset folder")
+
+
+@command("validate", "re-check that every stored expert path is collision-free", _validate_args)
+def _validate(args: argparse.Namespace) -> int:
+    from mnp_drake.training.dataset import validate_dataset
+
+    report = validate_dataset(args.dataset)
+    print(f"{report.paths} paths, {len(report.infeasible)} infeasible")
+    for env, j in report.infeasible:
+        print(f"  environment {env}, path {j}")
+    return 0 if report.ok else 1
+
+
+def _train_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", required=True, help="dataset folder made by `mnp-drake generate`")
+    p.add_argument("--config", help="a TrainConfig YAML (training/configs/*_train.yaml); flags below override it")
+    p.add_argument("--out", required=True, help="run folder (an existing one is resumed)")
+    p.add_argument("--kind", choices=["mnp", "mpnet"])
+    p.add_argument("--preset", choices=["paper", "small", "tiny"])
+    p.add_argument("--epochs", type=int)
+    p.add_argument("--seed", type=int)
+
+
+@command("train", "train an MNP (NLL) or MPNet (MSE) model on an expert dataset", _train_args)
+def _train(args: argparse.Namespace) -> int:
+    from mnp_drake.training.config import from_dict, load_yaml, to_dict
+    from mnp_drake.training.dataset import load_dataset
+    from mnp_drake.training.train import TrainConfig, train
+
+    base = to_dict(load_yaml(TrainConfig, args.config)) if args.config else {}
+    base.update({k: getattr(args, k) for k in ("kind", "preset", "epochs", "seed") if getattr(args, k) is not None})
+    config = from_dict(TrainConfig, base, "train config")
+    best = train(config, load_dataset(args.data), args.out)
+    print(f"best checkpoint: {best}")
+    return 0
+
+
+def _export_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("checkpoint", help="a .pt checkpoint")
+    p.add_argument("--out", required=True, help="TorchScript file to write")
+
+
+@command("export", "export a checkpoint's model to TorchScript", _export_args)
+def _export(args: argparse.Namespace) -> int:
+    from mnp_drake.training.train import export_torchscript
+
+    print(f"wrote {export_torchscript(args.checkpoint, args.out)}")
+    return 0

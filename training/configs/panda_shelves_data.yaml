@@ -1,0 +1,14 @@
+# Expert data for the shipped panda_shelves model: 100 environments x 8 paths (the paper: 900 x 400), BIT* at 0.5 s a run,
+# best of two runs. Rebuild with: mnp-drake generate --config training/configs/panda_shelves_data.yaml --out data/panda_shelves
+robot: panda
+family: panda_shelves
+env_start: 0
+env_stop: 100
+paths_per_env: 8
+planner: bitstar
+time_limit: 0.5
+runs: 2
+max_ratio: 1.3
+envs_per_shard: 10
+seed: 0
+workers: 2

@@ -1,0 +1,153 @@
+"""Reading expert datasets: shards, validation, and training tuples grouped by environment.
+
+A training tuple is (c_t, c_goal, cloud, c_{t+1}) for every step of every path, in both directions (a path
+reversed is an expert path from its goal to its start).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from mnp_drake.paths import interpolate
+from mnp_drake.training.generate import load_config, shard_path
+
+
+@dataclass
+class EnvironmentData:
+    """One environment's cloud and expert paths.
+
+    Attributes:
+        env: index in the family.
+        cloud: (N, 2|3) float32, metres.
+        paths: list of (K_i, d) waypoint arrays.
+    """
+
+    env: int
+    cloud: np.ndarray
+    paths: list[np.ndarray]
+
+
+@dataclass
+class ExpertDataset:
+    """All shards of a dataset folder, by environment."""
+
+    robot: str
+    family: str
+    environments: list[EnvironmentData]
+    digest: str
+    """SHA-256 of the shard files' bytes, in shard order: what a checkpoint records."""
+
+    @property
+    def num_paths(self) -> int:
+        return sum(len(e.paths) for e in self.environments)
+
+    def split(self, validation_fraction: float, seed: int) -> tuple["ExpertDataset", "ExpertDataset"]:
+        """Held-out environments (not paths) for validation."""
+        rng = np.random.default_rng(seed)
+        order = rng.permutation(len(self.environments))
+        n_val = max(1, int(round(validation_fraction * len(order)))) if len(order) > 1 else 0
+        val = sorted(order[:n_val].tolist())
+        train = sorted(order[n_val:].tolist())
+        pick = lambda idx: ExpertDataset(self.robot, self.family, [self.environments[i] for i in idx], self.digest)
+        return pick(train), pick(val)
+
+
+def load_dataset(folder: str | Path) -> ExpertDataset:
+    """Read every shard of a dataset folder (all must be present: run generate to finish an interrupted job)."""
+    folder = Path(folder)
+    config = load_config(folder)
+    digest = hashlib.sha256()
+    envs: list[EnvironmentData] = []
+    for k in range(len(config.shard_ranges())):
+        path = shard_path(folder, k)
+        if not path.is_file():
+            raise ValueError(f"{folder}: shard {path.name} is missing; run `mnp-drake generate` again to finish the job")
+        data = path.read_bytes()
+        digest.update(data)
+        try:
+            with np.load(path) as z:
+                arrays = {key: z[key] for key in z.files}
+        except Exception as exc:  # a truncated or foreign file
+            raise ValueError(f"{path}: not a readable shard ({exc})") from None
+        offsets = arrays["path_offsets"]
+        waypoints = arrays["waypoints"]
+        by_env = {int(e): EnvironmentData(int(e), c, []) for e, c in zip(arrays["env_index"], arrays["cloud"])}
+        for i, env in enumerate(arrays["path_env"]):
+            by_env[int(env)].paths.append(waypoints[offsets[i] : offsets[i + 1]])
+        envs.extend(by_env.values())
+    return ExpertDataset(config.robot, config.family, envs, digest.hexdigest())
+
+
+@dataclass
+class ValidationReport:
+    paths: int
+    infeasible: list[tuple[int, int]]
+    """(environment, path number) of each path with a colliding edge."""
+
+    @property
+    def ok(self) -> bool:
+        return not self.infeasible
+
+
+def validate_dataset(folder: str | Path) -> ValidationReport:
+    """Re-check every stored path with the robot's planning checker (every edge at its edge step)."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.paths import is_feasible
+    from mnp_drake.scenes import get_family
+
+    dataset = load_dataset(folder)
+    family = get_family(dataset.family)
+    bad: list[tuple[int, int]] = []
+    for env in dataset.environments:
+        world = make_world(dataset.robot, family.make(env.env))
+        for j, path in enumerate(env.paths):
+            if not is_feasible(world, path):
+                bad.append((env.env, j))
+    return ValidationReport(dataset.num_paths, bad)
+
+
+@dataclass
+class EnvironmentTuples:
+    """Training tuples of one environment, normalized to [-1, 1] by the joint limits.
+
+    Attributes:
+        cloud: (N, wd) float32, metres (the networks normalize it themselves).
+        current, goal, target: (T, d) float32 each: c_t, c_goal, c_{t+1}.
+    """
+
+    cloud: np.ndarray
+    current: np.ndarray
+    goal: np.ndarray
+    target: np.ndarray
+
+
+def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *, max_step: float | None = None) -> list[EnvironmentTuples]:
+    """Tuples of every path step in both directions, per environment.
+
+    Args:
+        lower, upper: joint limits (d,) used to normalize configurations to [-1, 1].
+        max_step: when given, paths are first resampled so that no step is longer than this (configuration
+            units), so the network learns steps of a bounded size.
+    """
+    scale = lambda q: (2.0 * (q - lower) / (upper - lower) - 1.0).astype(np.float32)
+    out = []
+    for env in dataset.environments:
+        cur, goal, nxt = [], [], []
+        for path in env.paths:
+            p = interpolate(path, max_step) if max_step else path
+            for seq in (p, p[::-1]):
+                cur.append(seq[:-1])
+                nxt.append(seq[1:])
+                goal.append(np.repeat(seq[-1:], len(seq) - 1, axis=0))
+        if cur:
+            out.append(EnvironmentTuples(env.cloud.astype(np.float32), scale(np.concatenate(cur)), scale(np.concatenate(goal)), scale(np.concatenate(nxt))))
+    return out
+
+
+def dataset_summary(dataset: ExpertDataset) -> str:
+    return json.dumps({"robot": dataset.robot, "family": dataset.family, "environments": len(dataset.environments), "paths": dataset.num_paths})

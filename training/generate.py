@@ -1,0 +1,257 @@
+"""Expert data: non-trivial queries in a family's environments, solved by OMPL's BIT* or RRT* on Drake's checker.
+
+A dataset is a folder::
+
+    dataset.yaml          the GenerateConfig that made it, with the package versions
+    shard_00000.npz       environments [start, start + envs_per_shard) of the range, their clouds and paths
+    ...
+
+Each shard is written atomically (a temporary file, then a rename) by the driver process, so a job killed at
+any point leaves only whole shards; running the same command again skips them and makes the rest. Each shard is
+planned in a fresh process seeded from (config seed, shard number), so OMPL's process-wide seed applies to it.
+OMPL's planners are anytime: the same seed gives the same queries, but a path found within a time limit depends
+on the machine's speed.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import tempfile
+import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from mnp_drake.problems import atomic_write_text
+from mnp_drake.training.config import dump_yaml, from_dict, to_dict
+
+import yaml
+
+logger = logging.getLogger(__name__)
+
+DATASET_FILE = "dataset.yaml"
+
+
+@dataclass(frozen=True)
+class GenerateConfig:
+    """An expert-data job.
+
+    Attributes:
+        robot: robot name.
+        family: scene family (must be meant for the robot).
+        env_start, env_stop: environment index range [start, stop) of the family.
+        paths_per_env: expert paths per environment.
+        planner: ``bitstar`` or ``rrtstar`` (OMPL).
+        time_limit: seconds per planner run.
+        runs: planner runs per query; the shortest path is kept ("best of runs").
+        max_ratio: drop a query whose longest run is more than this times its shortest (the planner has not
+            converged there); it is replaced by another query.
+        num_points: point-cloud size per environment (default: the paper's for the robot).
+        envs_per_shard: environments per shard file.
+        seed: seeds the queries, the clouds and OMPL.
+        workers: parallel processes.
+    """
+
+    robot: str
+    family: str
+    env_start: int = 0
+    env_stop: int = 10
+    paths_per_env: int = 10
+    planner: str = "bitstar"
+    time_limit: float = 1.0
+    runs: int = 2
+    max_ratio: float = 1.3
+    num_points: int | None = None
+    envs_per_shard: int = 5
+    seed: int = 0
+    workers: int = 2
+
+    def __post_init__(self) -> None:
+        from mnp_drake.scenes import get_family
+
+        family = get_family(self.family)
+        if self.robot not in family.robots:
+            raise ValueError(f"family: {self.family} is meant for {', '.join(family.robots)}, not {self.robot}")
+        total = family.num_seen + family.num_unseen
+        if not (0 <= self.env_start < self.env_stop <= total):
+            raise ValueError(f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, {self.env_stop}")
+        if self.planner not in ("bitstar", "rrtstar"):
+            raise ValueError(f"planner: expected 'bitstar' or 'rrtstar', got {self.planner!r}")
+        for name in ("paths_per_env", "runs", "envs_per_shard", "workers"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+        if self.time_limit <= 0 or self.max_ratio < 1:
+            raise ValueError("time_limit must be positive and max_ratio at least 1")
+
+    def shard_ranges(self) -> list[tuple[int, int]]:
+        """[start, stop) environment ranges of the shards."""
+        return [(s, min(s + self.envs_per_shard, self.env_stop)) for s in range(self.env_start, self.env_stop, self.envs_per_shard)]
+
+
+def versions() -> dict[str, str]:
+    """Versions of the packages that make and read the data."""
+    import importlib.metadata as md
+
+    out = {}
+    for pkg in ("mnp-drake", "drake", "ompl", "numpy", "torch"):
+        try:
+            out[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            out[pkg] = "not installed"
+    return out
+
+
+def shard_path(out_dir: Path, shard: int) -> Path:
+    return Path(out_dir) / f"shard_{shard:05d}.npz"
+
+
+def _seed(*parts: int) -> int:
+    return int(np.random.SeedSequence(list(parts)).generate_state(1)[0])
+
+
+def generate_shard(config_dict: dict, shard: int) -> dict:
+    """Plan every query of one shard (runs in a worker process) and return the shard's arrays."""
+    import pydrake  # noqa: F401
+
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    from mnp_drake.collision import make_world
+    from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions, seed_ompl
+    from mnp_drake.planning import PlanningProblem
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import sample_queries
+    from mnp_drake.scenes import get_family
+
+    config = from_dict(GenerateConfig, config_dict)
+    seed_ompl(_seed(config.seed, shard, 1))
+    start, stop = config.shard_ranges()[shard]
+    family = get_family(config.family)
+    planner = OMPL_PLANNERS[config.planner](OmplOptions(time_limit=config.time_limit))
+    envs, clouds, path_env, offsets, waypoints, lengths, all_runs, dropped = [], [], [], [0], [], [], [], 0
+    t0 = time.perf_counter()
+    for env in range(start, stop):
+        world = make_world(config.robot, family.make(env))
+        rng = np.random.default_rng(_seed(config.seed, env, 2))
+        clouds.append(sample_surface_points(world, config.num_points, seed=rng).astype(np.float32))
+        envs.append(env)
+        kept = 0
+        while kept < config.paths_per_env:
+            query = sample_queries(world, 1, rng)[0]
+            problem = PlanningProblem(world, query.start, query.goal)
+            results = [planner.plan(problem) for _ in range(config.runs)]
+            solved = [r for r in results if r]
+            if len(solved) < config.runs:
+                dropped += 1
+                continue
+            run_lengths = [r.length for r in solved]
+            if max(run_lengths) > config.max_ratio * min(run_lengths):
+                dropped += 1
+                continue
+            best = solved[int(np.argmin(run_lengths))]
+            path_env.append(env)
+            waypoints.append(best.path)
+            offsets.append(offsets[-1] + len(best.path))
+            lengths.append(best.length)
+            all_runs.append(run_lengths)
+            kept += 1
+    d = len(waypoints[0][0]) if waypoints else 0
+    return {
+        "env_index": np.asarray(envs, dtype=np.int64),
+        "cloud": np.stack(clouds),
+        "path_env": np.asarray(path_env, dtype=np.int64),
+        "path_offsets": np.asarray(offsets, dtype=np.int64),
+        "waypoints": np.concatenate(waypoints).reshape(-1, d),
+        "length": np.asarray(lengths),
+        "run_lengths": np.asarray(all_runs),
+        "meta": json.dumps(
+            {"shard": shard, "envs": [start, stop], "dropped_queries": dropped, "seconds": time.perf_counter() - t0,
+             "ompl_seed": _seed(config.seed, shard, 1), "config": to_dict(config)}
+        ),
+    }
+
+
+def write_shard(path: Path, arrays: dict) -> None:
+    """Write a shard atomically."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        with open(tmp, "wb") as f:
+            np.savez_compressed(f, **arrays)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _check_or_write_header(config: GenerateConfig, out_dir: Path) -> None:
+    header = out_dir / DATASET_FILE
+    if header.exists():
+        existing = yaml.safe_load(header.read_text())
+        if existing.get("config") != to_dict(config):
+            raise ValueError(
+                f"{header}: the folder holds a dataset made with another config; use a new folder or the same config"
+            )
+        return
+    atomic_write_text(header, yaml.safe_dump({"config": to_dict(config), "versions": versions()}, sort_keys=False))
+
+
+def missing_shards(config: GenerateConfig, out_dir: Path) -> list[int]:
+    return [k for k in range(len(config.shard_ranges())) if not shard_path(out_dir, k).exists()]
+
+
+def generate(config: GenerateConfig, out_dir: str | Path, *, ray_address: str | None = None, progress: bool = True) -> Path:
+    """Run (or resume) an expert-data job into ``out_dir``; returns the folder."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for stale in out_dir.glob(".shard_*.tmp"):
+        stale.unlink()
+    _check_or_write_header(config, out_dir)
+    todo = missing_shards(config, out_dir)
+    bar = tqdm(total=len(config.shard_ranges()), initial=len(config.shard_ranges()) - len(todo), desc=f"{config.robot} shards", disable=not progress)
+    if ray_address is not None:
+        _generate_ray(config, out_dir, todo, ray_address, bar)
+    else:
+        with ProcessPoolExecutor(config.workers, max_tasks_per_child=1) as pool:
+            pending = {pool.submit(generate_shard, to_dict(config), k): k for k in todo}
+            while pending:
+                done, _ = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    write_shard(shard_path(out_dir, pending.pop(fut)), fut.result())
+                    bar.update(1)
+    bar.close()
+    return out_dir
+
+
+def _generate_ray(config: GenerateConfig, out_dir: Path, todo: list[int], address: str, bar: tqdm) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise ValueError("ray_address: Ray is not installed; pip install 'mnp-drake[ray]'") from None
+    ray.init(address=address, ignore_reinit_error=True, log_to_driver=False)
+    remote = ray.remote(max_calls=1)(generate_shard)  # a fresh worker per shard, for OMPL's process-wide seed
+    pending = {remote.remote(to_dict(config), k): k for k in todo}
+    while pending:
+        done, _ = ray.wait(list(pending), num_returns=1)
+        for ref in done:
+            write_shard(shard_path(out_dir, pending.pop(ref)), ray.get(ref))
+            bar.update(1)
+
+
+def load_config(out_dir: str | Path) -> GenerateConfig:
+    """The config a dataset folder was made with."""
+    header = Path(out_dir) / DATASET_FILE
+    if not header.is_file():
+        raise ValueError(f"{out_dir}: no {DATASET_FILE}; expected a dataset folder made by mnp-drake generate")
+    return from_dict(GenerateConfig, yaml.safe_load(header.read_text())["config"], str(header))
+
+
+def config_yaml(config: GenerateConfig) -> str:
+    return dump_yaml(config)

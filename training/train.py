@@ -1,0 +1,234 @@
+"""Training MNP (negative log-likelihood) and MPNet (MSE) on an expert dataset.
+
+Batches are grouped by environment: each step takes ``envs_per_batch`` environments and ``tuples_per_env``
+tuples from each, so the encoder runs once per environment per step, not once per tuple (on a CPU the encoder
+over a 1400-point cloud for every tuple of a 512 batch would be hundreds of GFLOP a step).
+
+The output folder holds ``last.pt`` (with the optimizer state, to resume), ``best.pt`` (lowest validation
+loss), ``train.yaml`` (the config), ``loss.png`` and, after export, ``model.ts`` (TorchScript).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
+from mnp_drake.networks import MNPModel, MPNetModel, mnp_config, mpnet_config
+from mnp_drake.problems import atomic_write_text
+from mnp_drake.robot import get_robot
+from mnp_drake.training.config import dump_yaml, to_dict
+from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, dataset_summary, make_tuples
+from mnp_drake.training.generate import versions
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """A training job.
+
+    Attributes:
+        kind: ``mnp`` (mixture density, NLL) or ``mpnet`` (MSE with dropout).
+        preset: network sizes, ``paper``, ``small`` or ``tiny`` (see mnp_drake.networks).
+        num_components: mixture components K for MNP (None: the preset's).
+        epochs: maximum passes over the training tuples.
+        envs_per_batch, tuples_per_env: a step's batch is envs_per_batch × tuples_per_env tuples.
+        learning_rate: Adam's initial step size; it follows a cosine schedule down to 5 % of it.
+        weight_decay: Adam's L2 penalty.
+        validation_fraction: share of environments held out for validation.
+        patience: stop after this many epochs without a better validation loss.
+        max_step: resample expert paths so that no step is longer than this (configuration units); None keeps
+            the planner's waypoints.
+        seed: seeds the split, the batches and the initial weights.
+        threads: torch CPU threads.
+    """
+
+    kind: str = "mnp"
+    preset: str = "small"
+    num_components: int | None = None
+    epochs: int = 50
+    envs_per_batch: int = 4
+    tuples_per_env: int = 128
+    learning_rate: float = 3e-4
+    weight_decay: float = 0.0
+    validation_fraction: float = 0.1
+    patience: int = 10
+    max_step: float | None = None
+    seed: int = 0
+    threads: int = 2
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("mnp", "mpnet"):
+            raise ValueError(f"kind: expected 'mnp' or 'mpnet', got {self.kind!r}")
+        for name in ("epochs", "envs_per_batch", "tuples_per_env", "patience", "threads"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+        if not 0 <= self.validation_fraction < 1:
+            raise ValueError(f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}")
+
+
+def cloud_scale_for(robot_name: str) -> float:
+    """Clouds are divided by the workspace's half-width: 20 m for the planar and 3-D point scenes, 1 m for the Panda."""
+    return 1.0 if robot_name == "panda" else 20.0
+
+
+def build_model(config: TrainConfig, robot_name: str, dim: int, workspace_dim: int, num_points: int) -> torch.nn.Module:
+    scale = cloud_scale_for(robot_name)
+    if config.kind == "mnp":
+        extra = {} if config.num_components is None else {"num_components": config.num_components}
+        return MNPModel(mnp_config(config.preset, dim=dim, workspace_dim=workspace_dim, cloud_scale=scale, **extra))
+    return MPNetModel(mpnet_config(config.preset, dim=dim, workspace_dim=workspace_dim, num_points=num_points, cloud_scale=scale))
+
+
+def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator) -> tuple[torch.Tensor, ...]:
+    clouds, idx, cur, goal, tgt = [], [], [], [], []
+    for slot, e in enumerate(chosen):
+        t = envs[e]
+        pick = rng.integers(0, len(t.current), size=per_env)
+        clouds.append(t.cloud)
+        idx.append(np.full(per_env, slot))
+        cur.append(t.current[pick])
+        goal.append(t.goal[pick])
+        tgt.append(t.target[pick])
+    return (
+        torch.from_numpy(np.stack(clouds)),
+        torch.from_numpy(np.concatenate(idx)),
+        torch.from_numpy(np.concatenate(cur)),
+        torch.from_numpy(np.concatenate(goal)),
+        torch.from_numpy(np.concatenate(tgt)),
+    )
+
+
+@torch.no_grad()
+def evaluate(model: torch.nn.Module, envs: list[EnvironmentTuples], chunk: int = 4096) -> float:
+    """Mean loss per tuple over every tuple of ``envs`` (NLL for MNP, squared error for MPNet; eval mode)."""
+    model.eval()
+    total, count = 0.0, 0
+    for t in envs:
+        cloud = torch.from_numpy(t.cloud[None])
+        for s in range(0, len(t.current), chunk):
+            cur, goal, tgt = (torch.from_numpy(a[s : s + chunk]) for a in (t.current, t.goal, t.target))
+            loss = model.loss(cloud, torch.zeros(len(cur), dtype=torch.long), cur, goal, tgt)
+            total += float(loss) * len(cur)
+            count += len(cur)
+    return total / max(count, 1)
+
+
+def plot_losses(history: list[dict], path: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    epochs = [h["epoch"] for h in history]
+    ax.plot(epochs, [h["train"] for h in history], label="train")
+    if any(h["validation"] is not None for h in history):
+        ax.plot(epochs, [h["validation"] for h in history], label="validation (held-out environments)")
+    ax.set_xlabel("epoch")
+    ax.set_ylabel("loss (NLL per tuple)" if "mnp" in title else "loss (squared error per tuple)")
+    ax.set_title(title)
+    ax.legend()
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, progress: bool = True) -> Path:
+    """Train (or resume) into ``out_dir``; returns the path of ``best.pt``."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(config.threads)
+    robot = get_robot(dataset.robot)
+    train_set, val_set = dataset.split(config.validation_fraction, config.seed)
+    lower, upper = robot.lower_array, robot.upper_array
+    train_envs = make_tuples(train_set, lower, upper, max_step=config.max_step)
+    val_envs = make_tuples(val_set, lower, upper, max_step=config.max_step)
+    if not train_envs:
+        raise ValueError("dataset: no training tuples (is the dataset empty?)")
+    num_points = train_envs[0].cloud.shape[0]
+    torch.manual_seed(config.seed)
+    model = build_model(config, robot.name, robot.dim, robot.workspace_dim, num_points)
+    optimizer = torch.optim.Adam(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
+    n_tuples = sum(len(t.current) for t in train_envs)
+    batch = config.envs_per_batch * config.tuples_per_env
+    steps_per_epoch = max(1, math.ceil(n_tuples / batch))
+    total_steps = steps_per_epoch * config.epochs
+    schedule = lambda step: 0.05 + 0.95 * 0.5 * (1 + math.cos(math.pi * min(step, total_steps) / total_steps))
+    scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, schedule)
+    history: list[dict] = []
+    start_epoch, best, since_best = 0, math.inf, 0
+    last_path, best_path = out_dir / "last.pt", out_dir / "best.pt"
+    meta = {
+        "dataset": {"digest": dataset.digest, "summary": dataset_summary(dataset)},
+        "seed": config.seed,
+        "train_config": to_dict(config),
+        "versions": versions(),
+    }
+    if last_path.exists():
+        previous = load_checkpoint(last_path, robot=robot, kind=config.kind)
+        if previous.data["dataset"]["digest"] != dataset.digest or previous.data["train_config"] != to_dict(config):
+            raise ValueError(f"{last_path}: made from another dataset or config; use a new output folder")
+        model.load_state_dict(previous.model.state_dict())
+        optimizer.load_state_dict(previous.data["optimizer"])
+        scheduler.load_state_dict(previous.data["scheduler"])
+        history = previous.data["history"]
+        start_epoch = previous.data["epoch"] + 1
+        best, since_best = previous.data["best"], previous.data["since_best"]
+        logger.info("resuming %s at epoch %d", out_dir, start_epoch)
+    atomic_write_text(out_dir / "train.yaml", dump_yaml(config))
+    rng = np.random.default_rng([config.seed, start_epoch])
+    bar = tqdm(range(start_epoch, config.epochs), desc=f"train {config.kind} {robot.name}", disable=not progress)
+    for epoch in bar:
+        if since_best >= config.patience:
+            break
+        model.train()
+        t0, running = time.perf_counter(), 0.0
+        for _ in range(steps_per_epoch):
+            chosen = rng.choice(len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False)
+            loss = model.loss(*_batch(train_envs, chosen, config.tuples_per_env, rng))
+            optimizer.zero_grad()
+            loss.backward()
+            optimizer.step()
+            scheduler.step()
+            running += loss.item()
+        train_loss = running / steps_per_epoch
+        val_loss = evaluate(model, val_envs) if val_envs else None
+        seconds = time.perf_counter() - t0
+        history.append({"epoch": epoch, "train": train_loss, "validation": val_loss, "seconds": seconds, "samples_per_second": steps_per_epoch * batch / seconds})
+        score = val_loss if val_loss is not None else train_loss
+        improved = score < best
+        best, since_best = (score, 0) if improved else (best, since_best + 1)
+        state = {**meta, "history": history, "epoch": epoch, "best": best, "since_best": since_best,
+                 "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict()}
+        if improved:
+            save_checkpoint(best_path, model, robot, **{**meta, "history": history, "epoch": epoch, "validation_loss": val_loss})
+        save_checkpoint(last_path, model, robot, **state)
+        plot_losses(history, out_dir / "loss.png", f"{config.kind} {robot.name} ({dataset.family})")
+        bar.set_postfix(train=f"{train_loss:.3f}", val="-" if val_loss is None else f"{val_loss:.3f}")
+    bar.close()
+    return best_path
+
+
+def export_torchscript(checkpoint_path: str | Path, out_path: str | Path) -> Path:
+    """Trace the checkpoint's model (eval mode) to TorchScript; the traced module takes the same arguments
+    as the model's ``forward`` (clouds, env_index, current, goal) and accepts any cloud size for MNP."""
+    ckpt = load_checkpoint(checkpoint_path)
+    model = ckpt.model.eval()
+    cfg = model.config
+    n = getattr(cfg, "num_points", 64)
+    example = (torch.zeros(1, n, cfg.workspace_dim), torch.zeros(3, dtype=torch.long), torch.zeros(3, cfg.dim), torch.zeros(3, cfg.dim))
+    with torch.no_grad():
+        traced = torch.jit.trace(model, example, check_trace=False)
+    out_path = Path(out_path)
+    buffer_path = out_path.with_name(f".{out_path.name}.tmp")
+    traced.save(str(buffer_path))
+    buffer_path.replace(out_path)
+    return out_path
