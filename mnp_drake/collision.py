@@ -93,7 +93,7 @@ class CollisionWorld:
         qs = np.asarray(qs, dtype=float)
         if len(qs) == 0:
             return np.zeros(0, dtype=bool)
-        return np.asarray(self.checker.CheckConfigsCollisionFree(list(qs), parallelize=True), dtype=bool)
+        return np.asarray(self.checker.CheckConfigsCollisionFree(list(qs), parallelize=len(qs) > 16), dtype=bool)
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight segment a→b (and both ends) is free at the checker's edge step."""
@@ -105,7 +105,7 @@ class CollisionWorld:
         if len(starts) == 0:
             return np.zeros(0, dtype=bool)
         pairs = list(zip(starts, ends))
-        return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=True), dtype=bool)
+        return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 1), dtype=bool)
 
     def edge_step_size(self) -> float:
         return float(self.checker.edge_step_size())
@@ -190,3 +190,14 @@ def world_from_diagram(
     checker = SceneGraphCollisionChecker(params)
     apply_collision_filters(checker, spec, robot_instances[0])
     return CollisionWorld(spec, scene, checker.model(), checker, robot_instances[0])
+
+
+def world_from_checker(spec: RobotSpec, checker: SceneGraphCollisionChecker) -> CollisionWorld:
+    """Wrap a caller's own ``SceneGraphCollisionChecker`` (its plant holding our robot model and any
+    obstacles). The robot's collision filters are applied to it."""
+    plant = checker.plant()
+    if plant.num_positions() != spec.dim:
+        raise ValueError(f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}")
+    instance = checker.robot_model_instances()[0]
+    apply_collision_filters(checker, spec, instance)
+    return CollisionWorld(spec, None, checker.model(), checker, instance)

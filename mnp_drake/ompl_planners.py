@@ -24,7 +24,7 @@ from ompl import util as ou
 
 from mnp_drake.collision import CollisionWorld
 from mnp_drake.paths import path_length, remove_duplicates
-from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, validate_time_limit
+from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
 
 logger = logging.getLogger(__name__)
 
@@ -96,23 +96,30 @@ class OmplPlanner:
     ompl_class: ClassVar[type]
     optimizing: ClassVar[bool] = False
 
-    def __init__(self, options: OmplOptions = OmplOptions()) -> None:
+    def __init__(self, options: OmplOptions = OmplOptions(), *, world: CollisionWorld | None = None) -> None:
         self.options = options
+        self.world = world
 
     def with_options(self, **changes: object) -> "OmplPlanner":
         """A planner of the same kind with some options changed."""
-        return type(self)(replace(self.options, **changes))
+        return type(self)(replace(self.options, **changes), world=self.world)
 
     def plan(
-        self, problem: PlanningProblem, *, time_limit: float | None = None, cost_threshold: float | None = None
+        self,
+        problem: PlanningProblem | np.ndarray,
+        goal: np.ndarray | None = None,
+        *,
+        time_limit: float | None = None,
+        cost_threshold: float | None = None,
     ) -> PlanResult:
-        """Plan ``problem`` for at most ``time_limit`` seconds.
+        """Plan ``problem`` (or ``start``, ``goal`` on the planner's world) for at most ``time_limit`` seconds.
 
         ``cost_threshold`` (configuration units; default ``options.cost_threshold``) stops an optimizing planner
         once its path is at most that long. The result's ``stats`` holds the time to the first solution and to
         the threshold, and the number of edge checks.
         """
         t0 = time.perf_counter()
+        problem = as_problem(self.world, problem, goal)
         limit = validate_time_limit(time_limit, self.options.time_limit)
         threshold = self.options.cost_threshold if cost_threshold is None else cost_threshold
         stats = PlanStats()

@@ -114,11 +114,30 @@ class PlanResult:
 
 @runtime_checkable
 class Planner(Protocol):
-    """The one call every planner offers: ``plan(problem, time_limit=...) -> PlanResult``."""
+    """The one call every planner offers: ``plan(problem, time_limit=...) -> PlanResult``, or, for a planner
+    made with a world, ``plan(q_start, q_goal, time_limit=...)``."""
 
     name: str
 
-    def plan(self, problem: PlanningProblem, *, time_limit: float | None = None) -> PlanResult: ...
+    def plan(self, problem: "PlanningProblem | np.ndarray", goal: np.ndarray | None = None, *, time_limit: float | None = None) -> PlanResult: ...
+
+
+def as_problem(
+    world: CollisionWorld | None,
+    problem_or_start: "PlanningProblem | np.ndarray",
+    goal: np.ndarray | None = None,
+    point_cloud: np.ndarray | None = None,
+) -> PlanningProblem:
+    """The PlanningProblem of a ``plan`` call: given as is, or built from a start and goal on the planner's world."""
+    if isinstance(problem_or_start, PlanningProblem):
+        if goal is not None:
+            raise ValueError("goal: give a PlanningProblem or a start and a goal, not both")
+        return problem_or_start
+    if world is None:
+        raise ValueError("problem: this planner has no world; pass a PlanningProblem, or make the planner with world=...")
+    if goal is None:
+        raise ValueError("goal: expected a goal configuration after the start")
+    return PlanningProblem(world, problem_or_start, goal, point_cloud)
 
 
 def validate_time_limit(time_limit: float | None, default: float) -> float:

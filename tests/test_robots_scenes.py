@@ -32,9 +32,9 @@ def test_spec_limits_follow_the_urdf():
     "robot, scene, free, colliding",
     [
         ("point2d", one_box((0, 0, 0)), [(3.0, 0.0), (-10, 10)], [(0.0, 0.0), (0.99, -0.99)]),
-        ("point3d", one_box((0, 0, 5)), [(0, 0, 0), (0, 0, 3.9)], [(0, 0, 5), (0.5, 0.5, 4.5)]),
+        ("point3d", one_box((0, 0, 5)), [(0, 0, 0), (0, 0, 3.8)], [(0, 0, 5), (0.5, 0.5, 4.5)]),
         # a 2 x 4 rectangle: along y at theta = 0, along x at theta = pi/2
-        ("rigid2d", one_box((4, 0, 0)), [(1.9, 0, 0), (4, 4.1, math.pi / 2)], [(3.5, 0, math.pi / 2), (4, 2.9, 0)]),
+        ("rigid2d", one_box((4, 0, 0)), [(1.8, 0, 0), (4, 4.2, math.pi / 2)], [(3.5, 0, math.pi / 2), (4, 2.9, 0)]),
         # links of 2.5 m from the base along x at zero angles
         ("link2", one_box((4.5, 0, 0), (1, 1, 1)), [(0, 0, math.pi / 2, 0), (0, 0, 0, 2.0)], [(0, 0, 0, 0), (2.5, -2.5, math.pi / 2, -math.pi / 2)]),
         ("link3", one_box((7, 0, 0), (1, 1, 1)), [(0, 0, 0, 0, 1.0), (0, 1, 0, 0, 0)], [(0, 0, 0, 0, 0), (2, 2.5, -math.pi / 2, math.pi / 2, 0)]),

@@ -3,10 +3,10 @@
 name: point2d
 model: point2d.urdf
 workspace_dim: 2
-edge_step_size: 0.05
+edge_step_size: 0.3
 # Padding covers the motion of the robot between two checked configurations (at least half of it), so that a
-# path free at this edge step is free when re-checked unpadded at a finer one: a point moves at most one step (m) between checks.
-env_collision_padding: 0.03
+# path free at this edge step is free when re-checked unpadded at a finer one: a point moves at most one step (0.3 m) between checks.
+env_collision_padding: 0.15
 self_collision_padding: 0.0
 acceleration_limits: [20.0, 20.0]
 default_family: simple2d

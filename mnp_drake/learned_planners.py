@@ -1,0 +1,415 @@
+"""The learned planners: MNP (the paper's Algorithms 1 to 3) and the MPNet baseline, in Drake.
+
+Both share one online planner:
+
+1. **Bidirectional planning** (Algorithm 1): path τa grows from the start and τb from the goal; in turn, the end
+   of one is extended toward the end of the other by sampling next configurations from the network (up to
+   N_col candidates, checked lazily in small batches, the first with a free edge kept), then the two ends are
+   tried for a direct connection.
+2. **PathSimplify** (lazy vertex contraction, :func:`mnp_drake.paths.simplify`).
+3. **IsFeasible**, then **Replan** (Algorithm 3): each colliding segment is reconnected (MNP(RRT): by OMPL's
+   RRT; MPNet(NR): by the network again; MPNet(HR): the network, then RRT) and the path simplified again.
+
+The next-configuration sampler is what differs: MNP samples its Gaussian mixture (one network call gives all
+N_col candidates); MPNet runs its MLP with dropout on, once per candidate, in one batched call.
+"""
+
+from __future__ import annotations
+
+import enum
+import hashlib
+import importlib.resources
+import logging
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+import torch
+import yaml
+
+from mnp_drake.checkpoint import Checkpoint, load_checkpoint
+from mnp_drake.collision import CollisionWorld, world_from_checker
+from mnp_drake.networks import MNPModel, MPNetModel, sample_mixture
+from mnp_drake.ompl_planners import RRT, OmplOptions
+from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
+from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
+from mnp_drake.pointcloud import sample_surface_points
+from mnp_drake.robot import RobotSpec, get_robot
+
+logger = logging.getLogger(__name__)
+
+
+class Replanner(str, enum.Enum):
+    """How infeasible segments are repaired after PathSimplify."""
+
+    NONE = "none"
+    """No repair: an infeasible path is reported as ``INFEASIBLE_PATH`` (MNP(Origin), MPNet without replanning)."""
+    RRT = "rrt"
+    """OMPL's RRT for each colliding segment (MNP(RRT); complete)."""
+    NEURAL = "neural"
+    """The network's bidirectional planner again, between the segment's ends (MPNet(NR))."""
+    HYBRID = "hybrid"
+    """Neural replanning first, then RRT for what is left (MPNet(HR))."""
+
+
+@dataclass(frozen=True)
+class NeuralPlannerOptions:
+    """Options of the online planner.
+
+    Attributes:
+        time_limit: default budget of a query (s).
+        max_iterations: N_iter, bidirectional steps (each extends one side); the authors used 20.
+        max_samples: N_col, candidates per step; the authors used 40.
+        check_batch: candidates edge-checked per Drake call (the rest only if these all collide).
+        replanner: how colliding segments are repaired.
+        neural_replan_attempts: rounds of neural replanning (NEURAL and HYBRID).
+        num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
+        seed: seeds the network's sampling and the cloud.
+        torch_threads: torch CPU threads while planning (one is fastest at these sizes).
+    """
+
+    time_limit: float = 1.0
+    max_iterations: int = 20
+    max_samples: int = 40
+    check_batch: int = 4
+    replanner: Replanner = Replanner.RRT
+    neural_replan_attempts: int = 10
+    num_points: int | None = None
+    seed: int = 0
+    torch_threads: int = 1
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "replanner", Replanner(self.replanner))
+        for name in ("max_iterations", "max_samples", "check_batch", "torch_threads"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+
+
+class _Budget:
+    def __init__(self, limit: float) -> None:
+        self.t0, self.limit = time.perf_counter(), limit
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.t0
+
+    def left(self) -> float:
+        return self.limit - self.elapsed()
+
+
+class NeuralPlanner:
+    """The shared online planner; subclasses provide the encoder and the next-configuration sampler."""
+
+    name = "Neural"
+    kind = ""
+
+    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+        if checkpoint.kind != self.kind:
+            raise ValueError(f"checkpoint: {type(self).__name__} needs an {self.kind} checkpoint, got {checkpoint.kind}")
+        self.checkpoint = checkpoint
+        self.model = checkpoint.model.eval()
+        self.robot = get_robot(checkpoint.robot)
+        self.options = options
+        self.world = world
+        if world is not None:
+            self._check_world(world)
+        self._generator = torch.Generator().manual_seed(options.seed)
+        self._rng = np.random.default_rng(options.seed)
+        self._encoding_cache: tuple[str, torch.Tensor] | None = None
+        self._cloud_cache: dict[int, np.ndarray] = {}
+        self._rrt = RRT(OmplOptions(seed=options.seed, simplify_time=0.0))
+
+    def _check_world(self, world: CollisionWorld) -> None:
+        if world.robot.name != self.robot.name or world.robot.dim != self.robot.dim:
+            raise ValueError(f"world: the model was trained for robot {self.robot.name!r}, the world holds {world.robot.name!r}")
+
+    # --- what subclasses provide -------------------------------------------------------------------------------
+    def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
+        raise NotImplementedError
+
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
+        """``n`` candidate next configurations (n, d) in joint units, clipped to the joint limits."""
+        raise NotImplementedError
+
+    # --- the planner -------------------------------------------------------------------------------------------
+    def with_options(self, **changes: object) -> "NeuralPlanner":
+        return type(self)(self.checkpoint, replace(self.options, **changes), world=self.world)
+
+    def encode(self, cloud: np.ndarray) -> torch.Tensor:
+        """The encoder's latent for ``cloud`` (N, wd); cached while the same cloud is passed again."""
+        cloud = np.ascontiguousarray(cloud, dtype=np.float32)
+        key = hashlib.sha1(cloud.tobytes()).hexdigest()
+        if self._encoding_cache is None or self._encoding_cache[0] != key:
+            with torch.inference_mode():
+                self._encoding_cache = (key, self._encode(torch.from_numpy(cloud)[None]))
+        return self._encoding_cache[1]
+
+    def obstacle_cloud(self, world: CollisionWorld) -> np.ndarray:
+        """A cloud sampled from the world's obstacle geometry (cached per world)."""
+        key = id(world)
+        if key not in self._cloud_cache:
+            self._cloud_cache[key] = sample_surface_points(world, self.options.num_points, seed=self.options.seed)
+        return self._cloud_cache[key]
+
+    def plan(
+        self,
+        problem: PlanningProblem | np.ndarray,
+        goal: np.ndarray | None = None,
+        *,
+        time_limit: float | None = None,
+        point_cloud: np.ndarray | None = None,
+    ) -> PlanResult:
+        """Plan a query: a PlanningProblem, or ``start, goal`` on the planner's world.
+
+        The cloud is the problem's, else ``point_cloud``, else sampled from the world's obstacles. The result's
+        stats hold network calls and time, collision checks (edges) and time, replanned segments and time.
+        """
+        budget = _Budget(validate_time_limit(time_limit, self.options.time_limit))
+        problem = as_problem(self.world, problem, goal, point_cloud)
+        self._check_world(problem.world)
+        stats = PlanStats()
+        world = problem.world
+        torch.set_num_threads(self.options.torch_threads)
+        status = problem.endpoint_status()
+        if status is not None:
+            return PlanResult(status, None, budget.elapsed(), self.name, stats=stats)
+        cloud = problem.point_cloud if problem.point_cloud is not None else self.obstacle_cloud(world)
+        if cloud.ndim != 2 or cloud.shape[1] != self.robot.workspace_dim:
+            raise ValueError(f"point_cloud: expected shape (N, {self.robot.workspace_dim}) for {self.robot.name}, got {cloud.shape}")
+        t = time.perf_counter()
+        z = self.encode(cloud)
+        stats.network_time += time.perf_counter() - t
+        stats.network_calls += 1
+        stats.extra["encoder_time"] = stats.network_time
+
+        raw = self._bidirectional(world, z, problem.start, problem.goal, stats, budget)
+        stats.extra["connected"] = raw is not None
+        if raw is None:  # the two trees did not meet: join their ends and let Replan repair the link
+            raw = self._last_trees
+        path = self._simplify(world, raw, stats)
+        if self._feasible(world, path, stats):
+            return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+        if self.options.replanner is Replanner.NONE:
+            return PlanResult(PlanStatus.INFEASIBLE_PATH, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+        t_replan = time.perf_counter()
+        path = self._replan(world, z, path, stats, budget)
+        stats.replan_time += time.perf_counter() - t_replan
+        if path is not None and self._feasible(world, path, stats):
+            return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+        status = PlanStatus.TIMEOUT if budget.left() <= 0 else PlanStatus.FAILED
+        return PlanResult(status, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+
+    def _edges_free(self, world: CollisionWorld, starts: np.ndarray, ends: np.ndarray, stats: PlanStats) -> np.ndarray:
+        t = time.perf_counter()
+        out = world.edges_are_free(starts, ends)
+        stats.collision_time += time.perf_counter() - t
+        stats.collision_checks += len(starts)
+        return out
+
+    def _feasible(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats) -> bool:
+        t = time.perf_counter()
+        ok = is_feasible(world, path)
+        stats.collision_time += time.perf_counter() - t
+        stats.collision_checks += max(len(path) - 1, 1)
+        return ok
+
+    def _simplify(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats) -> np.ndarray:
+        t = time.perf_counter()
+        out = simplify(world, remove_duplicates(path))
+        stats.collision_time += time.perf_counter() - t
+        stats.collision_checks += len(path)
+        return out
+
+    def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats) -> np.ndarray:
+        """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is
+        free; if all collide, the first candidate (Replan repairs that edge later)."""
+        t = time.perf_counter()
+        with torch.inference_mode():
+            candidates = self._sample(z, current, target, self.options.max_samples)
+        stats.network_time += time.perf_counter() - t
+        stats.network_calls += 1
+        b = self.options.check_batch
+        for s in range(0, len(candidates), b):
+            chunk = candidates[s : s + b]
+            free = self._edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats)
+            hits = np.flatnonzero(free)
+            if hits.size:
+                return chunk[hits[0]]
+        return candidates[0]
+
+    def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None) -> np.ndarray | None:
+        """Algorithm 1; returns start…goal waypoints when the two paths connect, else None (``_last_trees``
+        then holds the two paths joined end to end)."""
+        tau_a, tau_b = [start], [goal]
+        forward = True  # tau_a grows from the start
+        if self._edges_free(world, start[None], goal[None], stats)[0]:
+            return np.stack([start, goal])
+        for _ in range(iterations or self.options.max_iterations):
+            if budget.left() <= 0:
+                break
+            new = self._steer(world, z, tau_a[-1], tau_b[-1], stats)
+            tau_a.append(new)
+            if self._edges_free(world, tau_a[-1][None], tau_b[-1][None], stats)[0]:
+                tau_a, tau_b = (tau_a, tau_b) if forward else (tau_b, tau_a)
+                return np.stack(tau_a + tau_b[::-1])
+            tau_a, tau_b = tau_b, tau_a
+            forward = not forward
+        tau_a, tau_b = (tau_a, tau_b) if forward else (tau_b, tau_a)
+        self._last_trees = np.stack(tau_a + tau_b[::-1])
+        return None
+
+    def _replan(self, world: CollisionWorld, z: torch.Tensor, path: np.ndarray, stats: PlanStats, budget: _Budget) -> np.ndarray | None:
+        """Algorithm 3: drop colliding waypoints, reconnect every colliding segment, simplify again."""
+        free = world.are_free(path)
+        free[0] = free[-1] = True
+        path = path[free]
+        mode = self.options.replanner
+        if mode in (Replanner.NEURAL, Replanner.HYBRID):
+            for _ in range(self.options.neural_replan_attempts):
+                if budget.left() <= 0:
+                    break
+                ok = segment_feasibility(world, path)
+                if ok.all():
+                    return path
+                pieces = [path[:1]]
+                for i in range(len(path) - 1):
+                    if ok[i]:
+                        pieces.append(path[i + 1 : i + 2])
+                        continue
+                    stats.replanned_segments += 1
+                    sub = self._bidirectional(world, z, path[i], path[i + 1], stats, budget)
+                    sub = self._last_trees if sub is None else sub
+                    keep = world.are_free(sub)
+                    keep[0] = keep[-1] = True
+                    pieces.append(sub[keep][1:])
+                path = self._simplify(world, np.concatenate(pieces), stats)
+            if mode is Replanner.NEURAL:
+                return path
+        ok = segment_feasibility(world, path)
+        pieces = [path[:1]]
+        for i in range(len(path) - 1):
+            if ok[i]:
+                pieces.append(path[i + 1 : i + 2])
+                continue
+            if budget.left() <= 0:
+                return None
+            stats.replanned_segments += 1
+            result = self._rrt.plan(PlanningProblem(world, path[i], path[i + 1]), time_limit=max(budget.left(), 1e-3))
+            stats.collision_checks += result.stats.collision_checks
+            if not result:
+                return None
+            pieces.append(result.path[1:])
+        return self._simplify(world, np.concatenate(pieces), stats)
+
+
+class MnpPlanner(NeuralPlanner):
+    """The Multimodal Neural Planner: a PointNet encoder and a mixture density network.
+
+    ``MnpPlanner.from_pretrained("panda", checker).plan(q_start, q_goal)`` plans among the obstacles of a
+    caller's own Drake diagram; ``replanner=Replanner.NONE`` gives MNP(Origin), the default ``RRT`` MNP(RRT).
+    """
+
+    name = "MNP(RRT)"
+    kind = "mnp"
+
+    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+        super().__init__(checkpoint, options, world=world)
+        self.name = "MNP(Origin)" if options.replanner is Replanner.NONE else f"MNP({options.replanner.value.upper()})"
+
+    def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
+        return self.model.enet(cloud)
+
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
+        cur = torch.from_numpy(self.robot.normalize(current)[None].astype(np.float32))
+        gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
+        log_w, means, sigmas = self.model.pnet(z, cur, gl)
+        x = sample_mixture(log_w, means, sigmas, n, generator=self._generator)[0].numpy()
+        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+
+    def mixture(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The predicted mixture for the next configuration, in normalized units: weights (K,), means (K, d),
+        sigmas (K,)."""
+        with torch.inference_mode():
+            z = self.encode(cloud)
+            cur = torch.from_numpy(self.robot.normalize(current)[None].astype(np.float32))
+            gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
+            log_w, means, sigmas = self.model.pnet(z, cur, gl)
+        return log_w.exp()[0].numpy(), means[0].numpy(), sigmas[0].numpy()
+
+    @classmethod
+    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions = NeuralPlannerOptions()) -> "MnpPlanner":
+        """A shipped model (a robot name such as ``panda`` or ``point2d``, or a model name such as
+        ``panda_shelves``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
+        :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
+        our robot model."""
+        return cls(_load_pretrained(name, cls.kind), options, world=_as_world(checker, name))
+
+
+class MPNetPlanner(NeuralPlanner):
+    """MPNet (Qureshi et al.), re-implemented: the same online planner with MPNet's deterministic network made
+    stochastic by dropout at planning time. ``replanner=Replanner.NEURAL`` is MPNet(NR), ``HYBRID`` MPNet(HR)."""
+
+    name = "MPNet(HR)"
+    kind = "mpnet"
+
+    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID), *, world: CollisionWorld | None = None) -> None:
+        super().__init__(checkpoint, options, world=world)
+        labels = {Replanner.NONE: "MPNet", Replanner.NEURAL: "MPNet(NR)", Replanner.HYBRID: "MPNet(HR)", Replanner.RRT: "MPNet(RRT)"}
+        self.name = labels[options.replanner]
+
+    def _resampled(self, cloud: torch.Tensor) -> torch.Tensor:
+        n = self.model.config.num_points
+        if cloud.shape[1] == n:
+            return cloud
+        idx = self._rng.choice(cloud.shape[1], size=n, replace=cloud.shape[1] < n)
+        return cloud[:, torch.from_numpy(np.sort(idx))]
+
+    def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
+        return self.model.encode(self._resampled(cloud))
+
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
+        cur = torch.from_numpy(np.repeat(self.robot.normalize(current)[None], n, axis=0).astype(np.float32))
+        gl = torch.from_numpy(np.repeat(self.robot.normalize(goal)[None], n, axis=0).astype(np.float32))
+        self.model.pnet.train()  # dropout on: MPNet's stochastic sampling
+        torch.manual_seed(int(self._rng.integers(2**31)))
+        x = self.model.pnet(torch.cat([z.expand(n, -1), cur, gl], dim=1)).numpy()
+        self.model.pnet.eval()
+        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+
+    @classmethod
+    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID)) -> "MPNetPlanner":
+        """As :meth:`MnpPlanner.from_pretrained`, for the shipped MPNet models."""
+        return cls(_load_pretrained(name, cls.kind), options, world=_as_world(checker, name))
+
+
+def pretrained_models() -> dict[str, dict]:
+    """The shipped models, from ``robots/models.yaml``: name → {robot, family, mnp, mpnet} (files in robots/)."""
+    text = (importlib.resources.files("mnp_drake.robots") / "models.yaml").read_text()
+    return yaml.safe_load(text)["models"]
+
+
+def _load_pretrained(name: str | Path, kind: str) -> Checkpoint:
+    models = pretrained_models()
+    if isinstance(name, Path) or str(name).endswith(".pt"):
+        return load_checkpoint(name, kind=kind)
+    key = str(name)
+    if key not in models:
+        raise ValueError(f"name: no shipped model {key!r}; expected one of {', '.join(models)} or a .pt path")
+    entry = models[key]
+    if kind not in entry:
+        raise ValueError(f"name: the shipped model {key!r} has no {kind} network")
+    resource = importlib.resources.files("mnp_drake.robots") / entry["robot"] / entry[kind]
+    with importlib.resources.as_file(resource) as path:
+        return load_checkpoint(path, robot=get_robot(entry["robot"]), kind=kind)
+
+
+def _as_world(checker: object | None, name: str | Path) -> CollisionWorld | None:
+    if checker is None or isinstance(checker, CollisionWorld):
+        return checker
+    from pydrake.planning import SceneGraphCollisionChecker
+
+    if not isinstance(checker, SceneGraphCollisionChecker):
+        raise ValueError(f"checker: expected a CollisionWorld or a SceneGraphCollisionChecker, got {type(checker).__name__}")
+    models = pretrained_models()
+    robot = models[str(name)]["robot"] if str(name) in models else load_checkpoint(name).robot
+    return world_from_checker(get_robot(robot), checker)
