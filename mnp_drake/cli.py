@@ -260,4 +260,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # Run the imported module's main, so that plugins register into the same command table.
+    from mnp_drake.cli import main as _main
+
+    sys.exit(_main())

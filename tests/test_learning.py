@@ -1,0 +1,226 @@
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import torch
+
+from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
+from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture
+from mnp_drake.robot import get_robot
+from mnp_drake.training.config import from_dict, load_yaml
+from mnp_drake.training.dataset import load_dataset, make_tuples, validate_dataset
+from mnp_drake.training.generate import GenerateConfig, generate, shard_path
+from mnp_drake.training.train import TrainConfig, evaluate, export_torchscript, train
+
+
+def test_generated_dataset_passes_the_validator(tiny_data):
+    folder = tiny_data("point2d")
+    report = validate_dataset(folder)
+    assert report.ok and report.paths == 9
+    ds = load_dataset(folder)
+    assert ds.robot == "point2d" and len(ds.environments) == 3
+    for env in ds.environments:
+        assert env.cloud.shape == (1400, 2)
+        for p in env.paths:
+            assert len(p) >= 3  # non-trivial: the straight line collides
+
+
+def _shard_keys(folder, n):
+    out = []
+    for k in range(n):
+        with np.load(shard_path(folder, k)) as z:
+            wp, off = z["waypoints"], z["path_offsets"]
+            ends = [(wp[off[i]].tolist(), wp[off[i + 1] - 1].tolist()) for i in range(len(off) - 1)]
+            out.append((z["env_index"].tolist(), ends, z["cloud"].tobytes()))
+    return out
+
+
+def test_killed_generation_resumes_to_the_same_shards(tmp_path):
+    config = dict(robot="point2d", family="simple2d", env_start=0, env_stop=4, paths_per_env=2, time_limit=0.05,
+                  workers=1, seed=5, envs_per_shard=1, max_ratio=100.0)
+    # a job killed (SIGKILL, workers included) once its first shard is written
+    cfg_file = tmp_path / "gen.yaml"
+    cfg_file.write_text("\n".join(f"{k}: {v}" for k, v in config.items()))
+    killed = tmp_path / "killed"
+    proc = subprocess.Popen([sys.executable, "-m", "mnp_drake.cli", "generate", "--config", str(cfg_file), "--out", str(killed)],
+                            start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while not shard_path(killed, 0).exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done_before = sorted(p.name for p in killed.glob("shard_*.npz"))
+    assert 1 <= len(done_before) < 4
+    cfg = from_dict(GenerateConfig, config)
+    generate(cfg, killed, progress=False)
+    assert sorted(p.name for p in killed.glob("shard_*.npz")) == [f"shard_{k:05d}.npz" for k in range(4)]
+    assert not list(killed.glob(".*.tmp"))
+    straight = generate(cfg, tmp_path / "straight", progress=False)
+    assert _shard_keys(killed, 4) == _shard_keys(straight, 4)
+    assert validate_dataset(killed).ok
+    # resuming into a folder made with another config is refused
+    with pytest.raises(ValueError, match="another config"):
+        generate(from_dict(GenerateConfig, {**config, "seed": 6}), killed, progress=False)
+
+
+def test_tiny_model_trains_and_validation_loss_goes_down(tiny_data, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    config = TrainConfig(kind="mnp", preset="tiny", epochs=12, envs_per_batch=2, tuples_per_env=64, learning_rate=3e-3, validation_fraction=0.34, patience=50)
+    best = train(config, ds, tmp_path, progress=False)
+    ckpt = load_checkpoint(best, robot=get_robot("point2d"), kind="mnp")
+    history = ckpt.data["history"]
+    assert history[-1]["validation"] < history[0]["validation"]
+    assert ckpt.data["dataset"]["digest"] == ds.digest and ckpt.data["seed"] == 0
+    assert (tmp_path / "loss.png").stat().st_size > 1000 and (tmp_path / "last.pt").exists()
+
+
+def test_training_resumes_from_last_checkpoint(tiny_data, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    short = TrainConfig(preset="tiny", epochs=3, envs_per_batch=2, tuples_per_env=16, validation_fraction=0.34)
+    train(short, ds, tmp_path, progress=False)
+    first = load_checkpoint(tmp_path / "last.pt").data
+    assert first["epoch"] == 2
+    with pytest.raises(ValueError, match="another dataset or config"):
+        train(TrainConfig(preset="tiny", epochs=5, envs_per_batch=2, tuples_per_env=16, validation_fraction=0.34, seed=1), ds, tmp_path, progress=False)
+    train(short, ds, tmp_path, progress=False)  # nothing left to do: the history is kept, not redone
+    assert load_checkpoint(tmp_path / "last.pt").data["history"] == first["history"]
+
+
+def test_tuples_cover_both_directions(tiny_data):
+    ds = load_dataset(tiny_data("point2d"))
+    spec = get_robot("point2d")
+    envs = make_tuples(ds, spec.lower_array, spec.upper_array)
+    steps = sum(len(p) - 1 for e in ds.environments for p in e.paths)
+    assert sum(len(t.current) for t in envs) == 2 * steps
+    assert all(np.abs(t.current).max() <= 1 for t in envs)
+
+
+def _two_mode_data(n=2048, seed=0):
+    """c_t = (-0.5, 0), goal = (0.5, 0); the expert goes round the obstacle at the origin above or below."""
+    rng = np.random.default_rng(seed)
+    cur = np.tile([-0.5, 0.0], (n, 1)).astype(np.float32)
+    goal = np.tile([0.5, 0.0], (n, 1)).astype(np.float32)
+    up = rng.random(n) < 0.5
+    nxt = np.where(up[:, None], [0.0, 0.4], [0.0, -0.4]).astype(np.float32) + rng.normal(0, 0.02, (n, 2)).astype(np.float32)
+    cloud = torch.from_numpy(rng.uniform(-0.1, 0.1, (1, 64, 2)).astype(np.float32))
+    return cloud, torch.from_numpy(cur), torch.from_numpy(goal), torch.from_numpy(nxt)
+
+
+def _fit(model, steps=600, lr=3e-3):
+    torch.manual_seed(0)
+    cloud, cur, goal, nxt = _two_mode_data()
+    idx = torch.zeros(len(cur), dtype=torch.long)
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
+    for _ in range(steps):
+        loss = model.loss(cloud, idx, cur, goal, nxt)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    model.eval()
+    return model(cloud, idx[:1], cur[:1], goal[:1])
+
+
+def test_mdn_keeps_both_modes_mse_averages_them():
+    torch.manual_seed(0)
+    mdn = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=1.0, num_components=4))
+    log_w, means, sigmas = _fit(mdn)
+    w, mu = log_w.exp()[0].detach().numpy(), means[0].detach().numpy()
+    for mode in ([0.0, 0.4], [0.0, -0.4]):
+        near = np.linalg.norm(mu - mode, axis=1) < 0.1
+        assert w[near].sum() > 0.35, (mode, w, mu)
+    samples = sample_mixture(log_w, means, sigmas, 2000, torch.Generator().manual_seed(0))[0].detach().numpy()
+    assert np.mean(np.abs(samples[:, 1]) < 0.15) < 0.1  # few samples in the obstacle between the modes
+    torch.manual_seed(0)
+    mse = MPNetModel(mpnet_config("tiny", dim=2, workspace_dim=2, num_points=64, cloud_scale=1.0, dropout=0.0))
+    pred = _fit(mse)[0].detach().numpy()
+    np.testing.assert_allclose(pred, [0.0, 0.0], atol=0.08)  # the average: inside the obstacle
+
+
+def test_mixture_log_likelihood_matches_a_direct_computation():
+    log_w = torch.log(torch.tensor([[0.3, 0.7]]))
+    means = torch.tensor([[[0.0, 0.0], [1.0, 1.0]]])
+    sigmas = torch.tensor([[0.5, 2.0]])
+    x = torch.tensor([[0.2, -0.1]])
+    direct = sum(
+        w * np.exp(-np.sum((x.numpy()[0] - m.numpy()) ** 2) / (2 * s**2)) / (2 * np.pi * s**2)
+        for w, m, s in zip([0.3, 0.7], means[0], [0.5, 2.0])
+    )
+    assert float(mixture_log_likelihood(log_w, means, sigmas, x)) == pytest.approx(np.log(direct), rel=1e-5)
+
+
+def test_enet_takes_any_number_of_points():
+    model = MNPModel(mnp_config("tiny", dim=3, workspace_dim=3, cloud_scale=20.0))
+    for n in (1, 50, 1000):
+        assert model.enet(torch.zeros(2, n, 3)).shape == (2, 8)
+
+
+def test_checkpoints_round_trip_and_reject_misuse(tiny_checkpoint, tmp_path):
+    best = tiny_checkpoint("point2d")
+    ckpt = load_checkpoint(best, robot=get_robot("point2d"))
+    copy = tmp_path / "copy.pt"
+    save_checkpoint(copy, ckpt.model, get_robot("point2d"), seed=7)
+    again = load_checkpoint(copy)
+    for a, b in zip(ckpt.model.state_dict().values(), again.model.state_dict().values()):
+        assert torch.equal(a, b)
+    with pytest.raises(ValueError, match="trained for robot 'point2d', not 'link2'"):
+        load_checkpoint(best, robot=get_robot("link2"))
+    with pytest.raises(ValueError, match="holds an mnp model"):
+        load_checkpoint(best, kind="mpnet")
+    broken = tmp_path / "broken.pt"
+    broken.write_bytes(best.read_bytes()[:1000])
+    with pytest.raises(ValueError, match="not a readable"):
+        load_checkpoint(broken)
+    with pytest.raises(ValueError, match="does not exist"):
+        load_checkpoint(tmp_path / "nothing.pt")
+
+
+@pytest.mark.parametrize("kind", ["mnp", "mpnet"])
+def test_torchscript_matches_eager(tiny_checkpoint, tmp_path, kind):
+    best = tiny_checkpoint("point2d", kind)
+    model = load_checkpoint(best).model.eval()
+    ts = torch.jit.load(str(export_torchscript(best, tmp_path / "model.ts")))
+    rng = np.random.default_rng(0)
+    n = getattr(model.config, "num_points", 300)
+    args = (torch.from_numpy(rng.normal(size=(2, n, 2)).astype(np.float32)) * 10, torch.tensor([0, 1, 1, 0]),
+            torch.from_numpy(rng.uniform(-1, 1, (4, 2)).astype(np.float32)), torch.from_numpy(rng.uniform(-1, 1, (4, 2)).astype(np.float32)))
+    with torch.no_grad():
+        eager, traced = model(*args), ts(*args)
+    for a, b in zip(eager if isinstance(eager, tuple) else (eager,), traced if isinstance(traced, tuple) else (traced,)):
+        torch.testing.assert_close(a, b)
+
+
+def test_yaml_configs_reject_unknown_keys(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("kind: mnp\nlearning_rat: 0.1\n")
+    with pytest.raises(ValueError, match="unknown keys \\['learning_rat'\\]"):
+        load_yaml(TrainConfig, bad)
+    bad.write_text("robot: point2d\nfamily: simple2d\nenv_stop: ten\n")
+    with pytest.raises(ValueError, match="env_stop: expected an integer"):
+        load_yaml(GenerateConfig, bad)
+    with pytest.raises(ValueError, match="meant for"):
+        GenerateConfig(robot="panda", family="simple2d")
+
+
+def test_shipped_configs_parse():
+    from importlib.resources import files
+
+    configs = list((files("mnp_drake.training") / "configs").iterdir())
+    assert configs
+    for c in configs:
+        cls = GenerateConfig if c.name.endswith("_data.yaml") else TrainConfig
+        load_yaml(cls, c)
+
+
+def test_ray_generation_on_a_local_instance(tmp_path):
+    ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'mnp-drake[ray]')")
+    ray.init(num_cpus=1, include_dashboard=False)
+    try:
+        cfg = GenerateConfig(robot="point2d", family="simple2d", env_stop=2, paths_per_env=1, time_limit=0.05, envs_per_shard=1, max_ratio=100.0)
+        generate(cfg, tmp_path, ray_address="auto", progress=False)
+        assert validate_dataset(tmp_path).ok and len(list(tmp_path.glob("shard_*.npz"))) == 2
+    finally:
+        ray.shutdown()
