@@ -90,15 +90,33 @@ def _scene(args: argparse.Namespace) -> int:
 def _planner_names() -> list[str]:
     from mnp_drake.ompl_planners import OMPL_PLANNERS
 
-    return sorted(OMPL_PLANNERS)
+    return sorted(OMPL_PLANNERS) + sorted(LEARNED_PLANNERS)
 
 
-def _make_planner(name: str, seed: int, time_limit: float):
+LEARNED_PLANNERS = {
+    "mnp": ("MnpPlanner", "rrt"),
+    "mnp_origin": ("MnpPlanner", "none"),
+    "mpnet_nr": ("MPNetPlanner", "neural"),
+    "mpnet_hr": ("MPNetPlanner", "hybrid"),
+}
+"""Command-line names of the learned planners: (class in mnp_drake.learned_planners, replanner)."""
+
+
+def make_planner(name: str, *, seed: int = 0, time_limit: float = 1.0, model: str | None = None, robot: str | None = None):
+    """A planner by its command-line name; learned ones load ``model`` (a shipped model name or a .pt path,
+    default: the robot's shipped model)."""
     from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
 
-    if name not in OMPL_PLANNERS:
-        raise ValueError(f"--planner: expected one of {', '.join(_planner_names())}, got {name!r}")
-    return OMPL_PLANNERS[name](OmplOptions(time_limit=time_limit, seed=seed))
+    if name in OMPL_PLANNERS:
+        return OMPL_PLANNERS[name](OmplOptions(time_limit=time_limit, seed=seed))
+    if name in LEARNED_PLANNERS:
+        from mnp_drake import learned_planners
+
+        cls_name, replanner = LEARNED_PLANNERS[name]
+        cls = getattr(learned_planners, cls_name)
+        options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner)
+        return cls.from_pretrained(model or robot, None, options)
+    raise ValueError(f"--planner: expected one of {', '.join(_planner_names())}, got {name!r}")
 
 
 def _floats(text: str) -> list[float]:
@@ -118,7 +136,8 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--start", type=_floats, help="start configuration (comma-separated)")
     p.add_argument("--goal", type=_floats, help="goal configuration (comma-separated)")
     p.add_argument("--seed", type=int, default=0, help="seed for the sampled query and the planner")
-    p.add_argument("--planner", default="bitstar", help="planner name")
+    p.add_argument("--planner", default="bitstar", help="planner name: an OMPL planner (bitstar, informed_rrtstar, rrtstar, rrtconnect, rrt) or a learned one (mnp, mnp_origin, mpnet_nr, mpnet_hr)")
+    p.add_argument("--model", help="learned planners: a shipped model name (see robots/models.yaml) or a .pt checkpoint")
     p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
     p.add_argument("--json", help="write the plan file (input of `mnp-drake simulate`)")
     p.add_argument("--html", help="write a Meshcat HTML view of the scene and the path")
@@ -167,14 +186,16 @@ def _plan(args: argparse.Namespace) -> int:
     from mnp_drake.planning import PlanningProblem
 
     world, problem = load_query_problem(args)
-    planner = _make_planner(args.planner, args.seed, args.time_limit)
+    planner = make_planner(args.planner, seed=args.seed, time_limit=args.time_limit, model=args.model, robot=world.robot.name)
     q = problem.queries[0]
     result = planner.plan(PlanningProblem(world, q.start, q.goal, problem.point_cloud), time_limit=args.time_limit)
     stats = result.stats
     print(f"{problem.name} {world.robot.name} {result.planner}: {result.status.value}")
     print(f"  planning time {result.planning_time:.3f} s, first solution {_fmt(stats.time_to_first_solution)} s")
     if result:
-        print(f"  length {result.length:.3f} (raw {stats.extra.get('raw_length', result.length):.3f}), {len(result.path)} waypoints, {stats.collision_checks} collision checks")
+        print(f"  length {result.length:.3f}, {len(result.path)} waypoints, {stats.collision_checks} collision checks")
+        if stats.network_calls:
+            print(f"  {stats.network_calls} network calls ({1e3 * stats.network_time:.1f} ms), collision checking {1e3 * stats.collision_time:.1f} ms, {stats.replanned_segments} replanned segments ({1e3 * stats.replan_time:.1f} ms)")
     if args.json:
         save_plan(PlanRecord.from_result(world.robot.name, problem, result), args.json)
         print(f"wrote {args.json}")

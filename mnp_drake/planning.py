@@ -105,6 +105,21 @@ class PlanResult:
         return self.status is PlanStatus.SOLVED
 
     @property
+    def trajectory(self):
+        """The path as a ``pydrake.trajectories.PiecewisePolynomial`` over arc length (untimed), or None without
+        a path; see :meth:`timed_trajectory` for one timed under the robot's limits."""
+        from mnp_drake.trajectory import path_trajectory
+
+        return None if self.path is None else path_trajectory(self.path)
+
+    def timed_trajectory(self, robot, options=None):
+        """The path timed under ``robot`` 's (a RobotSpec) velocity and acceleration limits, stopping at each
+        waypoint (see :func:`mnp_drake.trajectory.timed_trajectory`); None without a path."""
+        from mnp_drake.trajectory import TrajectoryOptions, timed_trajectory
+
+        return None if self.path is None else timed_trajectory(self.path, robot, options or TrajectoryOptions())
+
+    @property
     def length(self) -> float:
         """Path length in the configuration metric (Euclidean), NaN without a path."""
         if self.path is None or len(self.path) < 2:

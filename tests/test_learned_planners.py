@@ -1,0 +1,125 @@
+import numpy as np
+import pytest
+from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
+from pydrake.trajectories import PiecewisePolynomial
+
+from mnp_drake.checkpoint import load_checkpoint
+from mnp_drake.collision import add_obstacles, make_world, recheck_world
+from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
+from mnp_drake.networks import MNPModel, mnp_config
+from mnp_drake.checkpoint import Checkpoint
+from mnp_drake.paths import is_feasible
+from mnp_drake.planning import PlanningProblem, PlanStatus
+from mnp_drake.queries import sample_queries
+from mnp_drake.robot import available_robots, get_robot
+from mnp_drake.scenes import Scene, box_obstacle, make_scene
+
+UNSEEN = {"simple2d": 950, "complex3d": 950, "panda_cubes": 15}
+
+
+def unseen_world(robot):
+    family = get_robot(robot).default_family
+    return make_world(robot, make_scene(family, UNSEEN[family]))
+
+
+@pytest.mark.parametrize("robot", sorted(available_robots()))
+def test_mnp_rrt_solves_every_robot_and_rechecks_free(robot, tiny_checkpoint):
+    ckpt = load_checkpoint(tiny_checkpoint(robot), robot=get_robot(robot))
+    world = unseen_world(robot)
+    fine = recheck_world(world)
+    planner = MnpPlanner(ckpt, NeuralPlannerOptions(time_limit=10.0, seed=1), world=world)
+    for q in sample_queries(world, 2, seed=2):
+        result = planner.plan(q.start, q.goal)
+        assert result, result.status
+        np.testing.assert_array_equal(result.path[0], q.start)
+        np.testing.assert_array_equal(result.path[-1], q.goal)
+        assert is_feasible(fine, result.path)
+        assert result.stats.network_calls >= 1 and result.stats.collision_checks >= 1
+        assert isinstance(result.trajectory, PiecewisePolynomial)
+        assert result.planner == "MNP(RRT)"
+
+
+def _untrained(robot, seed=0):
+    import torch
+
+    torch.manual_seed(seed)
+    spec = get_robot(robot)
+    model = MNPModel(mnp_config("tiny", dim=spec.dim, workspace_dim=spec.workspace_dim, cloud_scale=20.0)).eval()
+    return Checkpoint("mnp", robot, model, spec.lower_array, spec.upper_array, {})
+
+
+def test_mnp_origin_reports_infeasible_paths_as_a_status():
+    world = unseen_world("link3")
+    origin = MnpPlanner(_untrained("link3"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=2), world=world)
+    statuses = []
+    for q in sample_queries(world, 6, seed=0):
+        result = origin.plan(q.start, q.goal)
+        statuses.append(result.status)
+        if result:
+            assert is_feasible(world, result.path)
+        else:
+            assert result.status is PlanStatus.INFEASIBLE_PATH and not is_feasible(world, result.path)
+    assert PlanStatus.INFEASIBLE_PATH in statuses
+    rrt = origin.with_options(replanner=Replanner.RRT, time_limit=10.0)
+    assert all(rrt.plan(q.start, q.goal) for q in sample_queries(world, 3, seed=0))
+
+
+def test_budget_stops_an_unsolvable_query():
+    walls = Scene(tuple(
+        box_obstacle(f"wall{i}", c, s)
+        for i, (c, s) in enumerate([((0, 3, 0), (8, 1, 2)), ((0, -3, 0), (8, 1, 2)), ((3, 0, 0), (1, 8, 2)), ((-3, 0, 0), (1, 8, 2))])
+    ))
+    world = make_world("point2d", walls)
+    planner = MnpPlanner(_untrained("point2d"), NeuralPlannerOptions(time_limit=0.5), world=world)
+    result = planner.plan(np.zeros(2), np.array([10.0, 10.0]))
+    assert not result and result.status in (PlanStatus.TIMEOUT, PlanStatus.FAILED)
+    assert result.planning_time < 0.5 + 1.0
+
+
+def test_mpnet_planners_solve_with_hybrid_replanning(tiny_checkpoint):
+    ckpt = load_checkpoint(tiny_checkpoint("point2d", "mpnet"))
+    world = unseen_world("point2d")
+    hybrid = MPNetPlanner(ckpt, NeuralPlannerOptions(replanner=Replanner.HYBRID, time_limit=10.0), world=world)
+    neural = hybrid.with_options(replanner=Replanner.NEURAL)
+    assert (hybrid.name, neural.name) == ("MPNet(HR)", "MPNet(NR)")
+    for q in sample_queries(world, 2, seed=3):
+        result = hybrid.plan(q.start, q.goal)
+        assert result and is_feasible(recheck_world(world), result.path)
+        nr = neural.plan(q.start, q.goal)
+        assert nr.status in (PlanStatus.SOLVED, PlanStatus.FAILED, PlanStatus.TIMEOUT)
+        if nr:
+            assert is_feasible(world, nr.path)
+
+
+def test_plain_drake_script_with_its_own_diagram(tiny_checkpoint):
+    builder = RobotDiagramBuilder(time_step=0.0)
+    (panda,) = builder.parser().AddModels(str(get_robot("panda").model_path))
+    add_obstacles(builder.plant(), Scene((box_obstacle("crate", (0.5, 0.0, 0.3), (0.2, 0.6, 0.6)),)))
+    builder.plant().Finalize()
+    checker = SceneGraphCollisionChecker(model=builder.Build(), robot_model_instances=[panda], edge_step_size=0.01, env_collision_padding=0.005, self_collision_padding=0.0)
+    planner = MnpPlanner.from_pretrained(tiny_checkpoint("panda"), checker, NeuralPlannerOptions(time_limit=20.0))
+    start = np.array([-1.3, 0.3, 0.0, -1.5, 0.0, 1.8, 0.785])
+    goal = np.array([1.3, 0.3, 0.0, -1.5, 0.0, 1.8, 0.785])
+    assert not checker.CheckEdgeCollisionFree(start, goal)
+    result = planner.plan(start, goal)
+    assert result
+    assert all(checker.CheckEdgeCollisionFree(a, b) for a, b in zip(result.path[:-1], result.path[1:]))
+    with pytest.raises(ValueError, match=r"point_cloud: expected shape \(N, 3\)"):
+        planner.plan(start, goal, point_cloud=np.zeros((10, 2)))
+    with pytest.raises(ValueError, match="trained for robot 'panda'"):
+        MnpPlanner.from_pretrained(tiny_checkpoint("panda"), make_world("link2"))
+
+
+def test_bad_inputs_raise(tiny_checkpoint):
+    world = unseen_world("point2d")
+    planner = MnpPlanner(load_checkpoint(tiny_checkpoint("point2d")), world=world)
+    with pytest.raises(ValueError, match="start: expected shape"):
+        planner.plan(np.zeros(3), np.zeros(2))
+    with pytest.raises(ValueError, match="goal: contains NaN"):
+        planner.plan(np.zeros(2), np.array([np.nan, 0.0]))
+    with pytest.raises(ValueError, match=r"goal\[0\].*outside the limits"):
+        planner.plan(np.zeros(2), np.array([25.0, 0.0]))
+    with pytest.raises(ValueError, match="needs an mpnet checkpoint"):
+        MPNetPlanner(load_checkpoint(tiny_checkpoint("point2d")))
+    inside = np.array(world.scene.obstacles[0].position[:2])
+    assert planner.plan(inside, sample_queries(world, 1, 0)[0].goal).status is PlanStatus.START_IN_COLLISION
