@@ -87,38 +87,6 @@ def _scene(args: argparse.Namespace) -> int:
     return 0
 
 
-def _planner_names() -> list[str]:
-    from mnp_drake.ompl_planners import OMPL_PLANNERS
-
-    return sorted(OMPL_PLANNERS) + sorted(LEARNED_PLANNERS)
-
-
-LEARNED_PLANNERS = {
-    "mnp": ("MnpPlanner", "rrt"),
-    "mnp_origin": ("MnpPlanner", "none"),
-    "mpnet_nr": ("MPNetPlanner", "neural"),
-    "mpnet_hr": ("MPNetPlanner", "hybrid"),
-}
-"""Command-line names of the learned planners: (class in mnp_drake.learned_planners, replanner)."""
-
-
-def make_planner(name: str, *, seed: int = 0, time_limit: float = 1.0, model: str | None = None, robot: str | None = None):
-    """A planner by its command-line name; learned ones load ``model`` (a shipped model name or a .pt path,
-    default: the robot's shipped model)."""
-    from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
-
-    if name in OMPL_PLANNERS:
-        return OMPL_PLANNERS[name](OmplOptions(time_limit=time_limit, seed=seed))
-    if name in LEARNED_PLANNERS:
-        from mnp_drake import learned_planners
-
-        cls_name, replanner = LEARNED_PLANNERS[name]
-        cls = getattr(learned_planners, cls_name)
-        options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner)
-        return cls.from_pretrained(model or robot, None, options)
-    raise ValueError(f"--planner: expected one of {', '.join(_planner_names())}, got {name!r}")
-
-
 def _floats(text: str) -> list[float]:
     try:
         return [float(v) for v in text.replace(",", " ").split()]
@@ -183,6 +151,7 @@ def load_query_problem(args: argparse.Namespace):
 @command("plan", "plan one query with a planner and print status, times and length", _plan_args)
 def _plan(args: argparse.Namespace) -> int:
     from mnp_drake.planfile import PlanRecord, save_plan
+    from mnp_drake.planners import make_planner
     from mnp_drake.planning import PlanningProblem
 
     world, problem = load_query_problem(args)
@@ -244,6 +213,91 @@ def _simulate(args: argparse.Namespace) -> int:
     if args.html:
         print(f"wrote {args.html}")
     return 0 if report.collision_free else 1
+
+
+def _demo_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--model", default="panda_cubes", help="shipped Panda model (panda_cubes or panda_shelves)")
+    p.add_argument("--index", type=int, default=15, help="environment of the model's family (default: an unseen one)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the sampled query and the planners")
+    p.add_argument("--time-limit", type=float, default=5.0, help="planning budget of each planner (s)")
+    p.add_argument("--html", default="mnp_demo.html", help="where to write the Meshcat replay")
+
+
+@command("demo", "plan a Panda query with the pretrained MNP, time it, simulate it headless, compare with BIT*", _demo_args)
+def _demo(args: argparse.Namespace) -> int:
+    from mnp_drake.collision import make_world
+    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, pretrained_models
+    from mnp_drake.ompl_planners import BITStar, OmplOptions
+    from mnp_drake.planning import PlanningProblem
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import sample_queries
+    from mnp_drake.scenes import get_family
+    from mnp_drake.simulation import simulate
+
+    models = pretrained_models()
+    if args.model not in models or models[args.model]["robot"] != "panda":
+        raise ValueError(f"--model: expected a shipped Panda model, one of {[m for m, e in models.items() if e['robot'] == 'panda']}")
+    family = get_family(models[args.model]["family"])
+    scene = family.make(args.index)
+    world = make_world("panda", scene)
+    cloud = sample_surface_points(world, seed=args.seed)
+    query = sample_queries(world, 1, args.seed)[0]
+    problem = PlanningProblem(world, query.start, query.goal, cloud)
+    mnp = MnpPlanner.from_pretrained(args.model, world, NeuralPlannerOptions(time_limit=args.time_limit, seed=args.seed))
+    mnp.encode(cloud)  # the first encoding builds torch's kernels; time the planner as it runs in a loop
+    result = mnp.plan(problem)
+    print(f"scene {scene.name} ({family.split(args.index)}), {len(cloud)} cloud points")
+    print(f"start {np.round(query.start, 3).tolist()}")
+    print(f"goal  {np.round(query.goal, 3).tolist()}")
+    print(f"{result.planner}: {result.status.value}, {1e3 * result.planning_time:.1f} ms, length {result.length:.3f} rad, "
+          f"{result.stats.network_calls} network calls, {result.stats.replanned_segments} replanned segments")
+    bit = BITStar(OmplOptions(time_limit=args.time_limit, seed=args.seed)).plan(problem, cost_threshold=1.1 * result.length if result else None)
+    print(f"BITStar (stops within 110% of MNP's length): {bit.status.value}, {1e3 * bit.planning_time:.1f} ms, length {bit.length:.3f} rad, "
+          f"first solution after {1e3 * (bit.stats.time_to_first_solution or float('nan')):.1f} ms")
+    if not result:
+        return 1
+    trajectory = result.timed_trajectory(world.robot)
+    report = simulate(world, trajectory, html=args.html, path=result.path, point_cloud=cloud)
+    print(f"trajectory {trajectory.end_time():.2f} s; simulated: max tracking error {report.max_tracking_error:.1e} rad, "
+          f"max torque {100 * report.max_torque_ratio:.0f}% of the limit, collision-free {report.collision_free}")
+    print(f"wrote {args.html}")
+    return 0 if report.collision_free else 1
+
+
+def _benchmark_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--robots", nargs="+", default=["point2d", "rigid2d", "link2", "link3", "point3d"], help="robots (each on its default family)")
+    p.add_argument("--planners", nargs="+", default=["mnp_origin", "mnp", "mpnet_nr", "mpnet_hr", "informed_rrtstar", "bitstar"])
+    p.add_argument("--splits", nargs="+", default=["seen", "unseen"], choices=["seen", "unseen"])
+    p.add_argument("--envs", type=int, default=10, help="environments per split")
+    p.add_argument("--queries", type=int, default=10, help="queries per environment")
+    p.add_argument("--learned-time-limit", type=float, default=1.0, help="budget of a learned planner per query (s)")
+    p.add_argument("--baseline-time-limit", type=float, default=10.0, help="budget of an OMPL planner per query (s)")
+    p.add_argument("--model", action="append", default=[], metavar="ROBOT=MODEL", help="use MODEL (shipped name or .pt) for ROBOT")
+    p.add_argument("--problems", help="a problem file (JSON) to plan instead of the families")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--workers", type=int, default=2, help="parallel processes")
+    p.add_argument("--out", required=True, help="results folder (an existing one is resumed)")
+
+
+@command("benchmark", "run planners x robots x environments x queries and write records, tables and plots", _benchmark_args)
+def _benchmark(args: argparse.Namespace) -> int:
+    from mnp_drake.benchmark import BenchmarkConfig, run_benchmark, write_report
+
+    models = []
+    for item in args.model:
+        robot, sep, model = item.partition("=")
+        if not sep:
+            raise ValueError(f"--model: expected ROBOT=MODEL, got {item!r}")
+        models.append((robot, model))
+    config = BenchmarkConfig(
+        robots=tuple(args.robots), planners=tuple(args.planners), splits=tuple(args.splits), envs_per_split=args.envs,
+        queries_per_env=args.queries, learned_time_limit=args.learned_time_limit, baseline_time_limit=args.baseline_time_limit,
+        models=tuple(models), problems=args.problems, seed=args.seed, workers=args.workers,
+    )
+    run_benchmark(config, args.out)
+    tables = write_report(args.out)
+    print(tables.read_text())
+    return 0
 
 
 def _load_plugins() -> None:

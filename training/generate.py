@@ -28,7 +28,7 @@ import numpy as np
 from tqdm import tqdm
 
 from mnp_drake.problems import atomic_write_text
-from mnp_drake.training.config import dump_yaml, from_dict, to_dict
+from mnp_drake.options import dump_yaml, from_dict, to_dict
 
 import yaml
 

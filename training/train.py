@@ -24,7 +24,7 @@ from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.networks import MNPModel, MPNetModel, mnp_config, mpnet_config
 from mnp_drake.problems import atomic_write_text
 from mnp_drake.robot import get_robot
-from mnp_drake.training.config import dump_yaml, to_dict
+from mnp_drake.options import dump_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, dataset_summary, make_tuples
 from mnp_drake.training.generate import versions
 

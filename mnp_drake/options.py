@@ -1,4 +1,4 @@
-"""YAML as the serialised form of frozen option dataclasses: unknown keys and wrong types are errors."""
+"""Frozen option dataclasses and their serialised form (YAML/JSON): unknown keys and wrong types are errors."""
 
 from __future__ import annotations
 

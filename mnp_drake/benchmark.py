@@ -1,0 +1,324 @@
+"""The benchmark: planners × robots × seen/unseen environments × queries, under the paper's rules.
+
+Rules: every query is planned by MNP(RRT) first when it is in the run; IRRT* and BIT* then stop once their
+path is within ``threshold_factor`` (110 %) of MNP(RRT)'s length on the same query (or run to their time limit
+when MNP(RRT) failed). Records go to ``records.jsonl`` (one JSON object per planner run, appended as each
+environment finishes, so an interrupted run resumes where it stopped); tables to Markdown; plots to PNG.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from mnp_drake.problems import atomic_write_text
+
+logger = logging.getLogger(__name__)
+
+OPTIMIZING_WITH_THRESHOLD = ("bitstar", "informed_rrtstar")
+LABELS = {
+    "mpnet_nr": "MPNet(NR)",
+    "mnp_origin": "MNP(Origin)",
+    "mpnet_hr": "MPNet(HR)",
+    "mnp": "MNP(RRT)",
+    "informed_rrtstar": "IRRT*",
+    "bitstar": "BIT*",
+    "rrtconnect": "RRT-Connect",
+    "rrtstar": "RRT*",
+    "rrt": "RRT",
+}
+
+
+@dataclass(frozen=True)
+class BenchmarkConfig:
+    """A benchmark run.
+
+    Attributes:
+        robots: robot names (each on its default family, unless ``problems`` is given).
+        planners: planner names (see mnp_drake.planners).
+        splits: ``seen`` and/or ``unseen`` environments of the family.
+        envs_per_split: environments per split (the first of each split's index range).
+        queries_per_env: non-trivial queries per environment (the paper: 10).
+        learned_time_limit: budget of a learned planner per query (s).
+        baseline_time_limit: budget of an OMPL planner per query (s).
+        threshold_factor: IRRT* and BIT* stop within this factor of MNP(RRT)'s length.
+        models: (robot, model) pairs: a shipped model name or checkpoint path for robots whose model is not the
+            default.
+        problems: a problem file (JSON, see mnp_drake.problems) to plan instead of the families: its robot
+            replaces ``robots``, each of its problems is one "environment" of split ``file``.
+        seed: seeds queries and planners.
+        workers: parallel processes (one environment at a time each).
+    """
+
+    robots: tuple[str, ...]
+    planners: tuple[str, ...] = ("mnp_origin", "mnp", "mpnet_nr", "mpnet_hr", "informed_rrtstar", "bitstar")
+    splits: tuple[str, ...] = ("seen", "unseen")
+    envs_per_split: int = 10
+    queries_per_env: int = 10
+    learned_time_limit: float = 1.0
+    baseline_time_limit: float = 10.0
+    threshold_factor: float = 1.1
+    models: tuple[tuple[str, str], ...] = ()
+    problems: str | None = None
+    seed: int = 0
+    workers: int = 2
+
+
+def _record(robot: str, split: str, env: int, query: int, planner: str, result) -> dict:
+    s = result.stats
+    return {
+        "robot": robot, "split": split, "env": env, "query": query, "planner": planner, "label": LABELS.get(planner, planner),
+        "status": result.status.value, "solved": bool(result), "time": result.planning_time,
+        "length": result.length if result else None, "waypoints": None if result.path is None else len(result.path),
+        "network_calls": s.network_calls, "network_time": s.network_time, "encoder_time": s.extra.get("encoder_time"),
+        "collision_checks": s.collision_checks, "collision_time": s.collision_time,
+        "replanned_segments": s.replanned_segments, "replan_time": s.replan_time,
+        "time_to_first_solution": s.time_to_first_solution, "time_to_threshold": s.time_to_threshold,
+    }
+
+
+def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list[dict]:
+    """Plan every query of one environment with every planner (runs in a worker process)."""
+    import pydrake  # noqa: F401
+
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    from mnp_drake.collision import make_world
+    from mnp_drake.ompl_planners import seed_ompl
+    from mnp_drake.planners import make_planner
+    from mnp_drake.planning import PlanningProblem
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import sample_queries
+    from mnp_drake.robot import get_robot
+    from mnp_drake.scenes import get_family
+
+    from mnp_drake.options import from_dict
+
+    config = from_dict(BenchmarkConfig, config_dict)
+    seed_ompl(int(np.random.SeedSequence([config.seed, env]).generate_state(1)[0]))
+    spec = get_robot(robot)
+    if config.problems is not None:
+        from mnp_drake.problems import load_problems
+
+        problem_entry = load_problems(config.problems).problems[env]
+        world = make_world(spec, problem_entry.scene)
+        cloud = problem_entry.point_cloud
+        if cloud is None:
+            cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
+        queries = list(problem_entry.queries)
+    else:
+        family = get_family(spec.default_family)
+        world = make_world(spec, family.make(env))
+        cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
+        queries = sample_queries(world, config.queries_per_env, seed=np.random.default_rng([config.seed, env, 2]))
+    models = dict(config.models)
+    planners = {}
+    for name in config.planners:
+        learned = name.startswith(("mnp", "mpnet"))
+        planners[name] = make_planner(
+            name, seed=config.seed + env, time_limit=config.learned_time_limit if learned else config.baseline_time_limit,
+            model=models.get(robot), robot=robot,
+        )
+        if learned:
+            planners[name].encode(cloud)  # the first encoding warms torch up; every query then reuses it
+    order = sorted(config.planners, key=lambda n: n != "mnp")  # MNP(RRT) first: its length sets the threshold
+    records = []
+    for qi, q in enumerate(queries):
+        problem = PlanningProblem(world, q.start, q.goal, cloud)
+        mnp_length = None
+        for name in order:
+            planner = planners[name]
+            if name in OPTIMIZING_WITH_THRESHOLD:
+                threshold = config.threshold_factor * mnp_length if mnp_length else None
+                result = planner.plan(problem, cost_threshold=threshold)
+            else:
+                result = planner.plan(problem)
+            if name == "mnp" and result:
+                mnp_length = result.length
+            records.append(_record(robot, split, env, qi, name, result))
+    return records
+
+
+def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
+    from mnp_drake.robot import get_robot
+    from mnp_drake.scenes import get_family
+
+    if config.problems is not None:
+        from mnp_drake.problems import load_problems
+
+        problem_set = load_problems(config.problems)
+        return [(problem_set.robot, "file", i) for i in range(len(problem_set.problems))]
+    tasks = []
+    for robot in config.robots:
+        family = get_family(get_robot(robot).default_family)
+        for split in config.splits:
+            for env in list(family.indices(split))[: config.envs_per_split]:
+                tasks.append((robot, split, env))
+    return tasks
+
+
+def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: bool = True) -> Path:
+    """Run (or resume) a benchmark into ``out_dir``; returns the records file."""
+    from mnp_drake.options import to_dict
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    records_path = out_dir / "records.jsonl"
+    header = out_dir / "benchmark.json"
+    cfg = to_dict(config)
+    if header.exists() and json.loads(header.read_text()) != cfg:
+        raise ValueError(f"{header}: the folder holds a benchmark with another config; use a new folder")
+    header.write_text(json.dumps(cfg, indent=1))
+    _drop_torn_line(records_path)
+    done = {(r["robot"], r["split"], r["env"]) for r in load_records(records_path)}  # whole environments only
+    todo = [t for t in _tasks(config) if t not in done]
+    bar = tqdm(total=len(_tasks(config)), initial=len(_tasks(config)) - len(todo), desc="benchmark environments", disable=not progress)
+    with ProcessPoolExecutor(config.workers, max_tasks_per_child=1) as pool, records_path.open("a") as out:
+        pending = {pool.submit(run_environment, cfg, *t): t for t in todo}
+        while pending:
+            finished, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in finished:
+                robot, split, env = pending.pop(fut)
+                # one line per environment: a line torn by a kill is ignored on resume and the environment redone
+                out.write(json.dumps({"robot": robot, "split": split, "env": env, "records": fut.result()}) + "\n")
+                out.flush()
+                bar.update(1)
+    bar.close()
+    return records_path
+
+
+def _drop_torn_line(path: Path) -> None:
+    """Remove a last line that a killed run left half-written, so that appending starts on a fresh line."""
+    if not path.exists():
+        return
+    text = path.read_text()
+    lines = text.splitlines()
+    if lines and not text.endswith("\n"):
+        try:
+            json.loads(lines[-1])
+            complete = lines
+        except json.JSONDecodeError:
+            complete = lines[:-1]
+        atomic_write_text(path, "".join(line + "\n" for line in complete))
+
+
+def load_records(path: str | Path) -> list[dict]:
+    """The per-run records of a benchmark folder's ``records.jsonl`` (one line per environment); a torn last
+    line (the run was killed while writing it) is ignored."""
+    path = Path(path)
+    if not path.exists():
+        return []
+    out = []
+    lines = path.read_text().splitlines()
+    for i, line in enumerate(lines):
+        try:
+            out.extend(json.loads(line)["records"])
+        except (json.JSONDecodeError, KeyError, TypeError):
+            if i != len(lines) - 1:
+                raise ValueError(f"{path}: line {i + 1} is not a benchmark record line") from None
+    return out
+
+
+def summarize(records: list[dict]) -> dict:
+    """(robot, split, planner) → success rate, mean and median time, mean length relative to BIT* (on the
+    queries both solved)."""
+    table: dict = {}
+    bit = {(r["robot"], r["split"], r["env"], r["query"]): r["length"] for r in records if r["planner"] == "bitstar" and r["solved"]}
+    for key in sorted({(r["robot"], r["split"], r["planner"]) for r in records}):
+        rs = [r for r in records if (r["robot"], r["split"], r["planner"]) == key]
+        solved = [r for r in rs if r["solved"]]
+        times = [r["time"] for r in solved]
+        rel = [r["length"] / bit[(r["robot"], r["split"], r["env"], r["query"])] for r in solved
+               if (r["robot"], r["split"], r["env"], r["query"]) in bit]
+        table[key] = {
+            "runs": len(rs),
+            "success": len(solved) / len(rs) if rs else float("nan"),
+            "mean_time": float(np.mean(times)) if times else float("nan"),
+            "median_time": float(np.median(times)) if times else float("nan"),
+            "relative_length": float(np.mean(rel)) if rel else float("nan"),
+        }
+    return table
+
+
+def markdown_tables(records: list[dict]) -> str:
+    """The paper's three tables (success rate, mean time, relative length) per split, planners as columns."""
+    summary = summarize(records)
+    planners = [p for p in LABELS if any(k[2] == p for k in summary)]
+    robots = sorted({k[0] for k in summary})
+    out = []
+    for split in sorted({k[1] for k in summary}):
+        for metric, title, fmt in (
+            ("success", "Success rate", "{:.3f}"),
+            ("mean_time", "Mean planning time (s) of solved queries", "{:.4f}"),
+            ("median_time", "Median planning time (s) of solved queries", "{:.4f}"),
+            ("relative_length", "Mean path length relative to BIT*", "{:.3f}"),
+        ):
+            out.append(f"### {title}: {split} environments\n")
+            out.append("| robot | " + " | ".join(LABELS[p] for p in planners) + " |")
+            out.append("|---" * (len(planners) + 1) + "|")
+            for robot in robots:
+                cells = []
+                for p in planners:
+                    entry = summary.get((robot, split, p))
+                    cells.append("-" if entry is None or np.isnan(entry[metric]) else fmt.format(entry[metric]))
+                out.append(f"| {robot} | " + " | ".join(cells) + " |")
+            out.append("")
+    return "\n".join(out)
+
+
+def plot_results(records: list[dict], out_dir: str | Path) -> list[Path]:
+    """time_<robot>.png (planning-time distributions per planner, log scale) and success.png."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir = Path(out_dir)
+    written = []
+    summary = summarize(records)
+    robots = sorted({r["robot"] for r in records})
+    planners = [p for p in LABELS if any(r["planner"] == p for r in records)]
+    for robot in robots:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        data = [[r["time"] for r in records if r["robot"] == robot and r["planner"] == p and r["solved"]] or [np.nan] for p in planners]
+        ax.boxplot(data, showfliers=True)
+        ax.set_xticks(range(1, len(planners) + 1), [LABELS[p] for p in planners], rotation=20)
+        ax.set_yscale("log")
+        ax.set_ylabel("planning time of solved queries (s)")
+        ax.set_title(f"{robot}: planning time")
+        path = out_dir / f"time_{robot}.png"
+        fig.savefig(path, dpi=110, bbox_inches="tight")
+        plt.close(fig)
+        written.append(path)
+    fig, ax = plt.subplots(figsize=(8, 4))
+    width = 0.8 / max(len(planners), 1)
+    for i, p in enumerate(planners):
+        vals = [np.nanmean([summary[(robot, s, p)]["success"] for s in ("seen", "unseen") if (robot, s, p) in summary] or [np.nan]) for robot in robots]
+        ax.bar(np.arange(len(robots)) + i * width, vals, width, label=LABELS[p])
+    ax.set_xticks(np.arange(len(robots)) + 0.4 - width / 2, robots)
+    ax.set_ylim(0, 1.05)
+    ax.set_ylabel("success rate")
+    ax.legend(fontsize=7, ncols=3)
+    path = out_dir / "success.png"
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    written.append(path)
+    return written
+
+
+def write_report(out_dir: str | Path) -> Path:
+    """tables.md and the PNG plots of a benchmark folder, from its records."""
+    out_dir = Path(out_dir)
+    records = load_records(out_dir / "records.jsonl")
+    if not records:
+        raise ValueError(f"{out_dir}: no benchmark records yet")
+    tables = out_dir / "tables.md"
+    tables.write_text(markdown_tables(records))
+    plot_results(records, out_dir)
+    return tables

@@ -1,0 +1,78 @@
+import json
+
+import numpy as np
+import pytest
+
+from mnp_drake.benchmark import BenchmarkConfig, load_records, markdown_tables, run_benchmark, write_report
+from mnp_drake.problems import load_problems
+
+
+def _config(ckpt, **kw):
+    base = dict(robots=("point2d",), planners=("mnp", "bitstar"), splits=("seen", "unseen"), envs_per_split=1,
+                queries_per_env=2, learned_time_limit=5.0, baseline_time_limit=2.0, models=(("point2d", str(ckpt)),), workers=1)
+    return BenchmarkConfig(**{**base, **kw})
+
+
+def test_tiny_benchmark_records_tables_plots_and_resume(tiny_checkpoint, tmp_path):
+    config = _config(tiny_checkpoint("point2d"))
+    path = run_benchmark(config, tmp_path, progress=False)
+    records = load_records(path)
+    assert len(records) == 2 * 2 * 2  # 2 environments x 2 queries x 2 planners
+    keys = {"robot", "split", "env", "query", "planner", "status", "solved", "time", "length", "time_to_threshold"}
+    assert all(keys <= set(r) for r in records)
+    assert {r["split"] for r in records} == {"seen", "unseen"}
+    by_query = {}
+    for r in records:
+        by_query.setdefault((r["env"], r["query"]), {})[r["planner"]] = r
+    for pair in by_query.values():
+        mnp, bit = pair["mnp"], pair["bitstar"]
+        assert mnp["solved"]
+        if bit["solved"] and bit["time_to_threshold"] is not None:  # the 110 % rule stopped BIT*
+            assert bit["length"] <= 1.1 * mnp["length"] + 1e-9
+            assert bit["time"] < config.baseline_time_limit
+    assert any(p["bitstar"]["time_to_threshold"] is not None for p in by_query.values())
+    tables = write_report(tmp_path).read_text()
+    assert "| point2d |" in tables and "MNP(RRT)" in tables and "BIT*" in tables
+    assert (tmp_path / "time_point2d.png").stat().st_size > 1000 and (tmp_path / "success.png").exists()
+    # resume: a torn line (killed while writing) is redone, finished environments are not
+    lines = path.read_text().splitlines()
+    path.write_text(lines[0] + "\n" + lines[1][: len(lines[1]) // 2])
+    first_env = json.loads(lines[0])
+    run_benchmark(config, tmp_path, progress=False)
+    again = path.read_text().splitlines()
+    assert len(again) == 2 and json.loads(again[0]) == first_env and len(load_records(path)) == 8
+    with pytest.raises(ValueError, match="another config"):
+        run_benchmark(_config(tiny_checkpoint("point2d"), queries_per_env=3), tmp_path, progress=False)
+
+
+def test_benchmark_reads_problem_files(tiny_checkpoint, tmp_path):
+    from mnp_drake.cli import main
+
+    problems = tmp_path / "p.json"
+    assert main(["scene", "--family", "simple2d", "--index", "960", "--queries", "2", "--problems", str(problems)]) == 0
+    config = _config(tiny_checkpoint("point2d"), problems=str(problems), planners=("mnp", "rrtconnect"))
+    records = load_records(run_benchmark(config, tmp_path / "out", progress=False))
+    assert len(records) == 4 and {r["split"] for r in records} == {"file"}
+    start = load_problems(problems).problems[0].queries[0].start
+    assert start.shape == (2,)
+
+
+def test_malformed_problem_file_is_rejected_with_the_field(tiny_checkpoint, tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"format": "mnp_drake.problems", "version": 1, "robot": "point2d",
+                               "problems": [{"name": "a", "obstacles": [], "queries": [{"start": [0, 0], "goal": [1]}]}]}))
+    with pytest.raises(ValueError, match=r"problems\[0\]\.queries\[0\]\.goal"):
+        run_benchmark(_config(tiny_checkpoint("point2d"), problems=str(bad)), tmp_path / "out", progress=False)
+
+
+def test_markdown_tables_shape():
+    recs = [
+        {"robot": "point2d", "split": "unseen", "env": 0, "query": q, "planner": p, "solved": s, "time": t, "length": l}
+        for q, (p, s, t, l) in enumerate([("mnp", True, 0.01, 11.0), ("bitstar", True, 0.5, 10.0)])
+    ] + [{"robot": "point2d", "split": "unseen", "env": 0, "query": 0, "planner": "bitstar", "solved": True, "time": 0.4, "length": 10.0},
+         {"robot": "point2d", "split": "unseen", "env": 0, "query": 1, "planner": "mnp", "solved": False, "time": 1.0, "length": None}]
+    text = markdown_tables(recs)
+    assert "### Success rate: unseen environments" in text
+    row = [l for l in text.splitlines() if l.startswith("| point2d")][0]
+    assert row == "| point2d | 0.500 | 1.000 |"
+    assert np.isfinite(0.0)
