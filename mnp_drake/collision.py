@@ -105,7 +105,7 @@ class CollisionWorld:
         if len(starts) == 0:
             return np.zeros(0, dtype=bool)
         pairs = list(zip(starts, ends))
-        return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 1), dtype=bool)
+        return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 16), dtype=bool)
 
     def edge_step_size(self) -> float:
         return float(self.checker.edge_step_size())

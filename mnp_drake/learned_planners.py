@@ -64,6 +64,10 @@ class NeuralPlannerOptions:
         check_batch: candidates edge-checked per Drake call (the rest only if these all collide).
         replanner: how colliding segments are repaired.
         neural_replan_attempts: rounds of neural replanning (NEURAL and HYBRID).
+        sigma_scale: MNP: multiplies every mixture component's sigma when sampling candidates (1 samples the
+            learned mixture as it is; larger values explore more widely around its modes, which a model trained on
+            little data needs: its sigmas come out too small). Shipped models carry a value tuned on seen
+            environments (robots/models.yaml).
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
@@ -75,6 +79,7 @@ class NeuralPlannerOptions:
     check_batch: int = 4
     replanner: Replanner = Replanner.RRT
     neural_replan_attempts: int = 10
+    sigma_scale: float = 1.0
     num_points: int | None = None
     seed: int = 0
     torch_threads: int = 1
@@ -323,7 +328,7 @@ class MnpPlanner(NeuralPlanner):
         cur = torch.from_numpy(self.robot.normalize(current)[None].astype(np.float32))
         gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
         log_w, means, sigmas = self.model.pnet(z, cur, gl)
-        x = sample_mixture(log_w, means, sigmas, n, generator=self._generator)[0].numpy()
+        x = sample_mixture(log_w, means, sigmas * self.options.sigma_scale, n, generator=self._generator)[0].numpy()
         return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
 
     def mixture(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -337,12 +342,12 @@ class MnpPlanner(NeuralPlanner):
         return log_w.exp()[0].numpy(), means[0].numpy(), sigmas[0].numpy()
 
     @classmethod
-    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions = NeuralPlannerOptions()) -> "MnpPlanner":
+    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MnpPlanner":
         """A shipped model (a robot name such as ``panda`` or ``point2d``, or a model name such as
         ``panda_shelves``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
         :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
-        our robot model."""
-        return cls(_load_pretrained(name, cls.kind), options, world=_as_world(checker, name))
+        our robot model. Without ``options``, a shipped model's recommended ``sigma_scale`` is used."""
+        return cls(_load_pretrained(name, cls.kind), options or recommended_options(name, NeuralPlannerOptions()), world=_as_world(checker, name))
 
 
 class MPNetPlanner(NeuralPlanner):
@@ -377,9 +382,17 @@ class MPNetPlanner(NeuralPlanner):
         return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
 
     @classmethod
-    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID)) -> "MPNetPlanner":
-        """As :meth:`MnpPlanner.from_pretrained`, for the shipped MPNet models."""
-        return cls(_load_pretrained(name, cls.kind), options, world=_as_world(checker, name))
+    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MPNetPlanner":
+        """As :meth:`MnpPlanner.from_pretrained`, for the shipped MPNet models (default: MPNet(HR))."""
+        return cls(_load_pretrained(name, cls.kind), options or NeuralPlannerOptions(replanner=Replanner.HYBRID), world=_as_world(checker, name))
+
+
+def recommended_options(name: str | Path, options: NeuralPlannerOptions) -> NeuralPlannerOptions:
+    """``options`` with the shipped model's recommended sigma_scale (unchanged for a checkpoint path)."""
+    entry = pretrained_models().get(str(name))
+    if entry is None or "sigma_scale" not in entry:
+        return options
+    return replace(options, sigma_scale=float(entry["sigma_scale"]))
 
 
 def pretrained_models() -> dict[str, dict]:

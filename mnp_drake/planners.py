@@ -27,8 +27,9 @@ def make_planner(name: str, *, seed: int = 0, time_limit: float = 1.0, model: st
 
         cls_name, replanner = LEARNED_PLANNERS[name]
         cls = getattr(learned_planners, cls_name)
-        options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner)
         if model is None and robot is None:
             raise ValueError(f"model: the learned planner {name!r} needs a model or a robot name")
+        options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner)
+        options = learned_planners.recommended_options(model or robot, options)
         return cls.from_pretrained(model or robot, world, options)
     raise ValueError(f"planner: expected one of {', '.join(planner_names())}, got {name!r}")

@@ -88,3 +88,25 @@ def _export(args: argparse.Namespace) -> int:
 
     print(f"wrote {export_torchscript(args.checkpoint, args.out)}")
     return 0
+
+
+def _publish_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--run", required=True, help="MNP run folder (its best.pt is shipped)")
+    p.add_argument("--mpnet-run", help="MPNet run folder to ship beside it")
+    p.add_argument("--name", required=True, help="model name in robots/models.yaml (e.g. point2d, panda_shelves)")
+    p.add_argument("--robots-dir", help="the robots/ folder to write into (default: the installed package's)")
+    p.add_argument("--eval-envs", type=int, default=10, help="unseen environments for the model card")
+
+
+@command("publish", "ship a trained model into robots/: tune, register, evaluate, write its card", _publish_args)
+def _publish(args: argparse.Namespace) -> int:
+    from importlib.resources import files
+    from pathlib import Path
+
+    from mnp_drake.training.publish import PublishOptions, publish
+
+    robots_dir = Path(args.robots_dir) if args.robots_dir else Path(str(files("mnp_drake.robots")))
+    card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
+                   options=PublishOptions(eval_envs=args.eval_envs))
+    print(card.read_text())
+    return 0

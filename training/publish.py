@@ -1,0 +1,131 @@
+"""Shipping a trained model: tune its sampling spread on seen environments, copy it into ``robots/``, register
+it in ``robots/models.yaml``, evaluate it on unseen environments, and write its model card.
+
+    mnp-drake publish --run runs/point2d_mnp --name point2d [--mpnet-run runs/point2d_mpnet]
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import shutil
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from mnp_drake.checkpoint import load_checkpoint
+from mnp_drake.problems import atomic_write_text
+
+logger = logging.getLogger(__name__)
+
+PAPER_DATA = "900 environments x 400 paths (Panda: 10 x 1000)"
+
+
+def origin_success(checkpoint: Path, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0) -> float:
+    """MNP(Origin) success rate with ``sigma_scale`` over ``queries`` queries in each of ``envs``."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner
+    from mnp_drake.planning import PlanningProblem
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import sample_queries
+    from mnp_drake.scenes import get_family
+
+    ckpt = load_checkpoint(checkpoint)
+    fam = get_family(family)
+    ok = []
+    for env in envs:
+        world = make_world(robot, fam.make(env))
+        cloud = sample_surface_points(world, seed=seed)
+        planner = MnpPlanner(ckpt, NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, seed=seed), world=world)
+        for q in sample_queries(world, queries, seed=np.random.default_rng([seed, env, 7])):
+            ok.append(bool(planner.plan(PlanningProblem(world, q.start, q.goal, cloud))))
+    return float(np.mean(ok))
+
+
+def tune_sigma_scale(checkpoint: Path, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = (1.0, 2.0, 4.0, 8.0)) -> tuple[float, dict[float, float]]:
+    """The scale with the best MNP(Origin) success on ``envs`` (seen environments; ties go to the smaller)."""
+    scores = {s: origin_success(checkpoint, robot, family, envs, queries, s) for s in scales}
+    best = max(scales, key=lambda s: (scores[s], -s))
+    return best, scores
+
+
+@dataclass(frozen=True)
+class PublishOptions:
+    """Attributes:
+        tune_envs: seen environments used to tune the sampling spread.
+        eval_envs: unseen environments for the card's numbers.
+        queries: queries per environment.
+        time_limit: planning budget per query for the card (s).
+    """
+
+    tune_envs: int = 5
+    eval_envs: int = 10
+    queries: int = 10
+    time_limit: float = 1.0
+
+
+def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions()) -> Path:
+    """Ship the best checkpoint of ``run`` (and of ``mpnet_run``) as model ``name``; returns the card's path."""
+    from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark, summarize
+    from mnp_drake.scenes import get_family
+
+    run = Path(run)
+    best = run / "best.pt"
+    ckpt = load_checkpoint(best)
+    robot = ckpt.robot
+    digest_summary = json.loads(ckpt.data["dataset"]["summary"])
+    family = digest_summary["family"]
+    fam = get_family(family)
+    t0 = time.perf_counter()
+    sigma, scores = tune_sigma_scale(best, robot, family, list(fam.indices("seen"))[: options.tune_envs], options.queries)
+    target_dir = Path(robots_dir) / robot
+    files = {"mnp": f"mnp_{family}.pt"}
+    shutil.copyfile(best, target_dir / files["mnp"])
+    if mpnet_run is not None:
+        files["mpnet"] = f"mpnet_{family}.pt"
+        shutil.copyfile(Path(mpnet_run) / "best.pt", target_dir / files["mpnet"])
+    registry_path = Path(robots_dir) / "models.yaml"
+    registry = yaml.safe_load(registry_path.read_text()) or {}
+    models = registry.get("models") or {}
+    models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md"}
+    registry["models"] = dict(sorted(models.items()))
+    header = registry_path.read_text().split("models:")[0]
+    atomic_write_text(registry_path, header + yaml.safe_dump({"models": registry["models"]}, sort_keys=False))
+    planners = ("mnp_origin", "mnp") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
+    bench_dir = run / "card_benchmark"
+    config = BenchmarkConfig(robots=(robot,), planners=planners, splits=("unseen",), envs_per_split=options.eval_envs,
+                             queries_per_env=options.queries, learned_time_limit=options.time_limit, models=((robot, name),), workers=1)
+    if bench_dir.exists():
+        shutil.rmtree(bench_dir)
+    run_benchmark(config, bench_dir, progress=False)
+    summary = summarize(load_records(bench_dir / "records.jsonl"))
+    history = ckpt.data["history"]
+    train_seconds = sum(h["seconds"] for h in history)
+    lines = [
+        f"# Model card: {name}",
+        "",
+        f"- Robot `{robot}`, scene family `{family}`; MNP network preset `{ckpt.data['train_config']['preset']}` "
+        f"({sum(p.numel() for p in ckpt.model.parameters()):,} parameters, {ckpt.model.config.num_components} mixture components).",
+        f"- Data: {digest_summary['environments']} environments x about {digest_summary['paths'] // max(digest_summary['environments'], 1)} "
+        f"expert paths ({digest_summary['paths']} paths; the paper used {PAPER_DATA}); dataset digest `{ckpt.data['dataset']['digest'][:12]}`.",
+        f"- Training: {len(history)} epochs, {train_seconds / 60:.1f} min on this machine's CPU; best held-out NLL "
+        f"{min(h['validation'] for h in history if h['validation'] is not None):.3f} per tuple (normalized configuration units).",
+        f"- Sampling spread `sigma_scale = {sigma:g}`, tuned on {options.tune_envs} seen environments (MNP(Origin) success by scale: "
+        + ", ".join(f"{k:g}: {v:.2f}" for k, v in scores.items()) + ").",
+        f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
+        "",
+        "| planner | success | median time (s) | mean time (s) |",
+        "|---|---|---|---|",
+    ]
+    from mnp_drake.benchmark import LABELS
+
+    for p in planners:
+        entry = summary[(robot, "unseen", p)]
+        lines.append(f"| {LABELS[p]} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |")
+    lines += ["", f"Made by `mnp-drake publish` in {time.perf_counter() - t0:.0f} s; see training/configs for the data and training configs."]
+    card = target_dir / f"{name}.md"
+    atomic_write_text(card, "\n".join(lines) + "\n")
+    return card
