@@ -322,3 +322,68 @@ def write_report(out_dir: str | Path) -> Path:
     tables.write_text(markdown_tables(records))
     plot_results(records, out_dir)
     return tables
+
+
+def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], states_per_env: int = 50, seed: int = 0) -> dict[str, float]:
+    """The paper's next-configuration collision rate: from free states c_t toward goals of non-trivial queries
+    in ``envs``, one sample of c_{t+1} from each planner's network; the share whose edge c_t → c_{t+1} collides.
+
+    ``mnp`` and ``mpnet`` are an MnpPlanner and an MPNetPlanner (their sampling options as configured)."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import sample_queries
+    from mnp_drake.robot import get_robot
+    from mnp_drake.scenes import get_family
+
+    spec = get_robot(robot)
+    family = get_family(spec.default_family)
+    hits = {"MNP": [], "MPNet": []}
+    for env in envs:
+        world = make_world(spec, family.make(env))
+        cloud = sample_surface_points(world, seed=seed)
+        for q in sample_queries(world, states_per_env, seed=np.random.default_rng([seed, env, 3])):
+            for label, planner in (("MNP", mnp), ("MPNet", mpnet)):
+                z = planner.encode(cloud)
+                nxt = planner._sample(z, q.start, q.goal, 1)[0]
+                hits[label].append(not world.edge_is_free(q.start, nxt))
+    return {k: float(np.mean(v)) for k, v in hits.items()}
+
+
+def multimodality_figure(mnp, mpnet, path: str | Path, *, samples: int = 300) -> dict[str, float]:
+    """Scatter of next-configuration samples of MNP and MPNet (dropout on) for a 2-D point facing one block
+    with two equally short routes around it. Returns the share of samples inside the block per network."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.patches as mpatches
+    import matplotlib.pyplot as plt
+
+    from mnp_drake.collision import make_world
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.scenes import Scene, box_obstacle
+
+    scene = Scene((box_obstacle("block", (0.0, 0.0, 0.0), (5.0, 5.0, 2.0)),))
+    world = make_world("point2d", scene)
+    cloud = sample_surface_points(world, 1400, seed=0)
+    start, goal = np.array([-8.0, 0.0]), np.array([8.0, 0.0])
+    fig, axes = plt.subplots(1, 2, figsize=(10, 5), sharey=True)
+    inside = {}
+    for ax, (label, planner) in zip(axes, (("MNP (mixture density)", mnp), ("MPNet (MSE, dropout)", mpnet))):
+        z = planner.encode(cloud)
+        pts = planner._sample(z, start, goal, samples)
+        blocked = ~world.are_free(pts) | ~world.edges_are_free(np.repeat(start[None], len(pts), axis=0), pts)
+        inside[label] = float(blocked.mean())
+        ax.add_patch(mpatches.Rectangle((-2.5, -2.5), 5, 5, color="0.6"))
+        ax.scatter(pts[~blocked, 0], pts[~blocked, 1], s=6, c="tab:blue", label="free step")
+        ax.scatter(pts[blocked, 0], pts[blocked, 1], s=6, c="tab:red", label="colliding step")
+        ax.plot(*start, "go", ms=9, label="c_t")
+        ax.plot(*goal, "k*", ms=12, label="goal")
+        ax.set_title(f"{label}: {100 * inside[label]:.0f}% of steps collide")
+        ax.set_xlim(-12, 12)
+        ax.set_ylim(-12, 12)
+        ax.set_aspect("equal")
+        ax.legend(fontsize=7, loc="lower right")
+    fig.suptitle("Next-configuration samples from c_t toward the goal, one block between them")
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return inside

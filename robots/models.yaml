@@ -1,3 +1,10 @@
 # The shipped models: name -> robot folder, scene family trained on, and checkpoint files in that folder.
 # MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
-models: {}
+models:
+  point2d:
+    robot: point2d
+    family: simple2d
+    mnp: mnp_simple2d.pt
+    mpnet: mpnet_simple2d.pt
+    sigma_scale: 16.0
+    card: point2d/point2d.md

@@ -123,3 +123,18 @@ def test_bad_inputs_raise(tiny_checkpoint):
         MPNetPlanner(load_checkpoint(tiny_checkpoint("point2d")))
     inside = np.array(world.scene.obstacles[0].position[:2])
     assert planner.plan(inside, sample_queries(world, 1, 0)[0].goal).status is PlanStatus.START_IN_COLLISION
+
+
+def test_every_shipped_model_loads():
+    from mnp_drake.learned_planners import pretrained_models
+
+    models = pretrained_models()
+    assert models, "robots/models.yaml lists no shipped model"
+    for name, entry in models.items():
+        world = make_world(entry["robot"])
+        planner = MnpPlanner.from_pretrained(name, world)
+        assert planner.robot.name == entry["robot"] and planner.options.sigma_scale == entry["sigma_scale"]
+        if "mpnet" in entry:
+            assert MPNetPlanner.from_pretrained(name, world).name == "MPNet(HR)"
+    with pytest.raises(ValueError, match="no shipped model"):
+        MnpPlanner.from_pretrained("ur5")

@@ -45,7 +45,7 @@ def origin_success(checkpoint: Path, robot: str, family: str, envs: list[int], q
     return float(np.mean(ok))
 
 
-def tune_sigma_scale(checkpoint: Path, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = (1.0, 2.0, 4.0, 8.0)) -> tuple[float, dict[float, float]]:
+def tune_sigma_scale(checkpoint: Path, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = (1.0, 2.0, 4.0, 8.0, 16.0)) -> tuple[float, dict[float, float]]:
     """The scale with the best MNP(Origin) success on ``envs`` (seen environments; ties go to the smaller)."""
     scores = {s: origin_success(checkpoint, robot, family, envs, queries, s) for s in scales}
     best = max(scales, key=lambda s: (scores[s], -s))
@@ -92,7 +92,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     models = registry.get("models") or {}
     models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md"}
     registry["models"] = dict(sorted(models.items()))
-    header = registry_path.read_text().split("models:")[0]
+    header = "".join(line for line in registry_path.read_text().splitlines(keepends=True) if line.startswith("#"))
     atomic_write_text(registry_path, header + yaml.safe_dump({"models": registry["models"]}, sort_keys=False))
     planners = ("mnp_origin", "mnp") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
     bench_dir = run / "card_benchmark"
