@@ -1,9 +1,9 @@
-# Expert data for the shipped panda_shelves model: 100 environments x 8 paths (the paper: 900 x 400), BIT* at 0.5 s a run,
+# Expert data for the shipped panda_shelves model: 60 environments x 8 paths (the paper: 900 x 400), BIT* at 0.5 s a run,
 # best of two runs. Rebuild with: mnp-drake generate --config training/configs/panda_shelves_data.yaml --out data/panda_shelves
 robot: panda
 family: panda_shelves
 env_start: 0
-env_stop: 100
+env_stop: 60
 paths_per_env: 8
 planner: bitstar
 time_limit: 0.5
