@@ -22,7 +22,16 @@ from mnp_drake.problems import atomic_write_text
 
 logger = logging.getLogger(__name__)
 
-OPTIMIZING_WITH_THRESHOLD = ("bitstar", "informed_rrtstar")
+OPTIMIZING_WITH_THRESHOLD: dict[str, tuple[str, float | None]] = {
+    "bitstar": ("bitstar", None),
+    "informed_rrtstar": ("informed_rrtstar", None),
+    "bitstar_40": ("bitstar", 1.4),
+    "bitstar_10": ("bitstar", 1.1),
+}
+"""Benchmark planners that stop at a length threshold: name -> (OMPL planner, factor of MNP(RRT)'s length;
+None: the config's ``threshold_factor``). ``bitstar_40`` and ``bitstar_10`` are the Panda table's BIT*(40%)
+and BIT*(10%): BIT* stopped within 40 % and 10 % of MNP(RRT)'s length (give them a long
+``baseline_time_limit``, the paper's 60 s)."""
 LABELS = {
     "mpnet_nr": "MPNet(NR)",
     "mnp_origin": "MNP(Origin)",
@@ -30,6 +39,8 @@ LABELS = {
     "mnp": "MNP(RRT)",
     "informed_rrtstar": "IRRT*",
     "bitstar": "BIT*",
+    "bitstar_40": "BIT*(40%)",
+    "bitstar_10": "BIT*(10%)",
     "rrtconnect": "RRT-Connect",
     "rrtstar": "RRT*",
     "rrt": "RRT",
@@ -122,7 +133,7 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
     for name in config.planners:
         learned = name.startswith(("mnp", "mpnet"))
         planners[name] = make_planner(
-            name, seed=config.seed + env, time_limit=config.learned_time_limit if learned else config.baseline_time_limit,
+            OPTIMIZING_WITH_THRESHOLD.get(name, (name, None))[0], seed=config.seed + env, time_limit=config.learned_time_limit if learned else config.baseline_time_limit,
             model=models.get(robot), robot=robot,
         )
         if learned:
@@ -135,7 +146,8 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
         for name in order:
             planner = planners[name]
             if name in OPTIMIZING_WITH_THRESHOLD:
-                threshold = config.threshold_factor * mnp_length if mnp_length else None
+                factor = OPTIMIZING_WITH_THRESHOLD[name][1] or config.threshold_factor
+                threshold = factor * mnp_length if mnp_length else None
                 result = planner.plan(problem, cost_threshold=threshold)
             else:
                 result = planner.plan(problem)
@@ -227,9 +239,11 @@ def load_records(path: str | Path) -> list[dict]:
 
 def summarize(records: list[dict]) -> dict:
     """(robot, split, planner) → success rate, mean and median time, mean length relative to BIT* (on the
-    queries both solved)."""
+    queries both solved; BIT*(10%) where the run has no plain BIT*)."""
     table: dict = {}
-    bit = {(r["robot"], r["split"], r["env"], r["query"]): r["length"] for r in records if r["planner"] == "bitstar" and r["solved"]}
+    names = {r["planner"] for r in records}
+    reference = next((n for n in ("bitstar", "bitstar_10", "bitstar_40") if n in names), "bitstar")
+    bit = {(r["robot"], r["split"], r["env"], r["query"]): r["length"] for r in records if r["planner"] == reference and r["solved"]}
     for key in sorted({(r["robot"], r["split"], r["planner"]) for r in records}):
         rs = [r for r in records if (r["robot"], r["split"], r["planner"]) == key]
         solved = [r for r in rs if r["solved"]]

@@ -1,10 +1,10 @@
-# Expert data for the shipped link2 model: 100 environments x 16 paths (the paper: 900 x 400), BIT* at 0.2 s a run,
+# Expert data for the shipped link2 model: 80 environments x 12 paths (the paper: 900 x 400), BIT* at 0.2 s a run,
 # best of two runs. Rebuild with: mnp-drake generate --config training/configs/link2_data.yaml --out data/link2
 robot: link2
 family: simple2d
 env_start: 0
-env_stop: 100
-paths_per_env: 16
+env_stop: 80
+paths_per_env: 12
 planner: bitstar
 time_limit: 0.2
 runs: 2

@@ -1,14 +1,14 @@
-# Expert data for the shipped panda_shelves model: 60 environments x 8 paths (the paper: 900 x 400), BIT* at 0.5 s a run,
+# Expert data for the shipped panda_shelves model: 40 environments x 6 paths (the paper: 900 x 400), BIT* at 0.5 s a run,
 # best of two runs. Rebuild with: mnp-drake generate --config training/configs/panda_shelves_data.yaml --out data/panda_shelves
 robot: panda
 family: panda_shelves
 env_start: 0
-env_stop: 60
-paths_per_env: 8
+env_stop: 40
+paths_per_env: 6
 planner: bitstar
 time_limit: 0.5
 runs: 2
 max_ratio: 1.3
-envs_per_shard: 10
+envs_per_shard: 5
 seed: 0
 workers: 2

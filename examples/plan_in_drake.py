@@ -1,0 +1,53 @@
+"""MnpPlanner inside a plain Drake script: the script builds its own RobotDiagram (our Panda model and its own
+obstacles) and its own SceneGraphCollisionChecker; the planner takes the checker, reads a point cloud off the
+obstacle geometry, and returns a PiecewisePolynomial.
+
+    python examples/plan_in_drake.py
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.geometry import Box
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import CoulombFriction
+from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
+
+from mnp_drake.learned_planners import MnpPlanner
+from mnp_drake.robot import get_robot
+
+
+def main() -> None:
+    builder = RobotDiagramBuilder(time_step=0.0)
+    plant = builder.plant()
+    (panda,) = builder.parser().AddModels(str(get_robot("panda").model_path))
+    for name, xyz, size in (("table", (0.5, 0.0, -0.02), (1.2, 1.4, 0.04)), ("crate", (0.45, 0.0, 0.25), (0.25, 0.25, 0.5))):
+        shape = Box(*size)
+        X = RigidTransform(np.array(xyz))
+        plant.RegisterCollisionGeometry(plant.world_body(), X, shape, name, CoulombFriction(0.5, 0.5))
+        plant.RegisterVisualGeometry(plant.world_body(), X, shape, name, np.array([0.6, 0.5, 0.4, 1.0]))
+    plant.Finalize()
+    checker = SceneGraphCollisionChecker(
+        model=builder.Build(), robot_model_instances=[panda],
+        edge_step_size=0.01, env_collision_padding=0.005, self_collision_padding=0.0,
+    )
+
+    planner = MnpPlanner.from_pretrained("panda_cubes", checker)
+    start = np.array([-1.2, 0.4, 0.0, -1.8, 0.0, 2.2, 0.785])
+    goal = np.array([1.2, 0.4, 0.0, -1.8, 0.0, 2.2, 0.785])
+    print("straight line free:", checker.CheckEdgeCollisionFree(start, goal))
+    result = planner.plan(start, goal)
+    print(f"status: {result.status.name}, planning time: {result.planning_time * 1e3:.1f} ms, "
+          f"length: {result.length:.3f} rad, waypoints: {len(result.path)}")
+    print(f"network calls: {result.stats.network_calls}, collision checks: {result.stats.collision_checks}, "
+          f"replanned segments: {result.stats.replanned_segments}")
+    trajectory = result.trajectory  # a PiecewisePolynomial over arc length
+    samples = np.linspace(trajectory.start_time(), trajectory.end_time(), 2000)
+    free = all(checker.CheckConfigCollisionFree(trajectory.value(s).ravel()) for s in samples)
+    print(f"trajectory: {type(trajectory).__name__}, 2000 samples re-checked free: {free}")
+    timed = result.timed_trajectory(get_robot("panda"))
+    print(f"timed trajectory: {timed.end_time() - timed.start_time():.2f} s under the Panda's velocity and acceleration limits")
+
+
+if __name__ == "__main__":
+    main()
