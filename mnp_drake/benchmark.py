@@ -32,6 +32,8 @@ OPTIMIZING_WITH_THRESHOLD: dict[str, tuple[str, float | None]] = {
 None: the config's ``threshold_factor``). ``bitstar_40`` and ``bitstar_10`` are the Panda table's BIT*(40%)
 and BIT*(10%): BIT* stopped within 40 % and 10 % of MNP(RRT)'s length (give them a long
 ``baseline_time_limit``, the paper's 60 s)."""
+INVALID_QUERY = ("start_in_collision", "goal_in_collision")
+LEARNED = ("mnp_origin", "mnp", "mpnet_nr", "mpnet_hr")
 LABELS = {
     "mpnet_nr": "MPNet(NR)",
     "mnp_origin": "MNP(Origin)",
@@ -131,7 +133,7 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
     models = dict(config.models)
     planners = {}
     for name in config.planners:
-        learned = name.startswith(("mnp", "mpnet"))
+        learned = name in LEARNED
         planners[name] = make_planner(
             OPTIMIZING_WITH_THRESHOLD.get(name, (name, None))[0], seed=config.seed + env, time_limit=config.learned_time_limit if learned else config.baseline_time_limit,
             model=models.get(robot), robot=robot,
@@ -239,19 +241,22 @@ def load_records(path: str | Path) -> list[dict]:
 
 def summarize(records: list[dict]) -> dict:
     """(robot, split, planner) → success rate, mean and median time, mean length relative to BIT* (on the
-    queries both solved; BIT*(10%) where the run has no plain BIT*)."""
+    queries both solved; BIT*(10%) where the run has no plain BIT*). Queries whose start or goal is in
+    collision (possible in problem files) are counted apart as ``invalid``, not as failures."""
     table: dict = {}
     names = {r["planner"] for r in records}
     reference = next((n for n in ("bitstar", "bitstar_10", "bitstar_40") if n in names), "bitstar")
     bit = {(r["robot"], r["split"], r["env"], r["query"]): r["length"] for r in records if r["planner"] == reference and r["solved"]}
     for key in sorted({(r["robot"], r["split"], r["planner"]) for r in records}):
-        rs = [r for r in records if (r["robot"], r["split"], r["planner"]) == key]
+        every = [r for r in records if (r["robot"], r["split"], r["planner"]) == key]
+        rs = [r for r in every if r.get("status") not in INVALID_QUERY]
         solved = [r for r in rs if r["solved"]]
         times = [r["time"] for r in solved]
         rel = [r["length"] / bit[(r["robot"], r["split"], r["env"], r["query"])] for r in solved
                if (r["robot"], r["split"], r["env"], r["query"]) in bit]
         table[key] = {
             "runs": len(rs),
+            "invalid": len(every) - len(rs),
             "success": len(solved) / len(rs) if rs else float("nan"),
             "mean_time": float(np.mean(times)) if times else float("nan"),
             "median_time": float(np.median(times)) if times else float("nan"),
@@ -283,6 +288,10 @@ def markdown_tables(records: list[dict]) -> str:
                     cells.append("-" if entry is None or np.isnan(entry[metric]) else fmt.format(entry[metric]))
                 out.append(f"| {robot} | " + " | ".join(cells) + " |")
             out.append("")
+        invalid = {k[0]: v["invalid"] for k, v in summary.items() if k[1] == split and v["invalid"]}
+        if invalid:
+            out.append(f"Queries left out above because their start or goal is in collision for our robot ({split}): "
+                       + ", ".join(f"{robot}: {n}" for robot, n in sorted(invalid.items())) + "\n")
     return "\n".join(out)
 
 
@@ -326,15 +335,80 @@ def plot_results(records: list[dict], out_dir: str | Path) -> list[Path]:
     return written
 
 
+_STATUS_ORDER = ("solved", "start_in_collision", "goal_in_collision", "timeout", "infeasible_path", "failed")
+_LOG_PROPERTIES = (
+    ("time REAL", lambda r: r["time"]),
+    ("solved BOOLEAN", lambda r: int(r["solved"])),
+    ("status ENUM", lambda r: _STATUS_ORDER.index(r["status"])),
+    ("solution length REAL", lambda r: r["length"]),
+    ("solution segments INTEGER", lambda r: None if r["waypoints"] is None else r["waypoints"] - 1),
+    ("time to first solution REAL", lambda r: r["time_to_first_solution"]),
+    ("network calls INTEGER", lambda r: r["network_calls"]),
+    ("collision checks INTEGER", lambda r: r["collision_checks"]),
+    ("collision time REAL", lambda r: r["collision_time"]),
+    ("replanned segments INTEGER", lambda r: r["replanned_segments"]),
+)
+
+
+def write_ompl_logs(records: list[dict], config: dict, out_dir: str | Path) -> list[Path]:
+    """One OMPL benchmark log per (robot, split) experiment, in the format of OMPL's Benchmark class
+    (``ompl_benchmark_statistics <robot>_<split>.log -d benchmark.db`` turns them into a Planner Arena
+    database). Each query of each environment is one run of every planner."""
+    out_dir = Path(out_dir)
+    written = []
+    learned_limit, baseline_limit = config.get("learned_time_limit", 0.0), config.get("baseline_time_limit", 0.0)
+    for robot, split in sorted({(r["robot"], r["split"]) for r in records}):
+        rs = [r for r in records if (r["robot"], r["split"]) == (robot, split)]
+        planners = [p for p in dict.fromkeys(r["planner"] for r in rs)]
+        runs = len(rs) // max(len(planners), 1)
+        lines = [
+            f"mnp_drake version {_package_version()}",
+            f"Experiment {robot}_{split}",
+            "Running on localhost",
+            f"Starting at {time.strftime('%Y-%m-%d %H:%M:%S')}",
+            "<<<|", json.dumps(config), "|>>>",
+            f"{config.get('seed', 0)} is the random seed",
+            f"{max(learned_limit, baseline_limit):g} seconds per run",
+            "0 MB per run",
+            f"{runs} runs per planner",
+            f"{sum(r['time'] for r in rs):.6f} seconds spent to collect the data",
+            "1 enum type",
+            "status|" + "|".join(_STATUS_ORDER),
+            f"{len(planners)} planners",
+        ]
+        for planner in planners:
+            mine = sorted((r for r in rs if r["planner"] == planner), key=lambda r: (r["env"], r["query"]))
+            limit = learned_limit if planner in LEARNED else baseline_limit
+            lines += [LABELS.get(planner, planner), "1 common properties", f"time_limit REAL = {limit:g}", f"{len(_LOG_PROPERTIES)} properties for each run"]
+            lines += [name for name, _ in _LOG_PROPERTIES]
+            lines.append(f"{len(mine)} runs")
+            for r in mine:
+                values = [value(r) for _, value in _LOG_PROPERTIES]
+                lines.append("".join(("" if v is None else f"{v:.9g}" if isinstance(v, float) else str(v)) + "; " for v in values))
+            lines.append(".")
+        path = out_dir / f"{robot}_{split}.log"
+        atomic_write_text(path, "\n".join(lines) + "\n")
+        written.append(path)
+    return written
+
+
+def _package_version() -> str:
+    from mnp_drake import __version__
+
+    return __version__
+
+
 def write_report(out_dir: str | Path) -> Path:
-    """tables.md and the PNG plots of a benchmark folder, from its records."""
+    """tables.md, the PNG plots and the OMPL-format .log files of a benchmark folder, from its records."""
     out_dir = Path(out_dir)
     records = load_records(out_dir / "records.jsonl")
     if not records:
         raise ValueError(f"{out_dir}: no benchmark records yet")
     tables = out_dir / "tables.md"
-    tables.write_text(markdown_tables(records))
+    atomic_write_text(tables, markdown_tables(records))
     plot_results(records, out_dir)
+    header = out_dir / "benchmark.json"
+    write_ompl_logs(records, json.loads(header.read_text()) if header.exists() else {}, out_dir)
     return tables
 
 

@@ -34,6 +34,7 @@ def test_tiny_benchmark_records_tables_plots_and_resume(tiny_checkpoint, tmp_pat
     tables = write_report(tmp_path).read_text()
     assert "| point2d |" in tables and "MNP(RRT)" in tables and "BIT*" in tables
     assert (tmp_path / "time_point2d.png").stat().st_size > 1000 and (tmp_path / "success.png").exists()
+    _check_ompl_logs(tmp_path, records)
     # resume: a torn line (killed while writing) is redone, finished environments are not
     lines = path.read_text().splitlines()
     path.write_text(lines[0] + "\n" + lines[1][: len(lines[1]) // 2])
@@ -43,6 +44,38 @@ def test_tiny_benchmark_records_tables_plots_and_resume(tiny_checkpoint, tmp_pat
     assert len(again) == 2 and json.loads(again[0]) == first_env and len(load_records(path)) == 8
     with pytest.raises(ValueError, match="another config"):
         run_benchmark(_config(tiny_checkpoint("point2d"), queries_per_env=3), tmp_path, progress=False)
+
+
+def _check_ompl_logs(folder, records):
+    """OMPL's own statistics script reads our logs into a Planner Arena database with every run."""
+    import sqlite3
+
+    from ompl._benchmark_statistics import readBenchmarkLog
+
+    logs = sorted(folder.glob("*.log"))
+    assert [p.name for p in logs] == ["point2d_seen.log", "point2d_unseen.log"]
+    db = folder / "benchmark.db"
+    readBenchmarkLog(str(db), [str(p) for p in logs], moveitformat=False)
+    with sqlite3.connect(db) as conn:
+        rows = conn.execute(
+            "SELECT plannerConfigs.name, runs.solved, runs.solution_length FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id"
+        ).fetchall()
+    assert len(rows) == len(records)
+    assert {name for name, _, _ in rows} == {"MNP(RRT)", "BIT*"}
+    mnp = sorted(r["length"] for r in records if r["planner"] == "mnp")
+    assert sorted(length for name, _, length in rows if name == "MNP(RRT)") == pytest.approx(mnp)
+
+
+def test_invalid_queries_are_counted_apart():
+    from mnp_drake.benchmark import summarize
+
+    base = {"robot": "panda", "split": "file", "planner": "mnp", "env": 0, "length": 1.0, "time": 0.1}
+    records = [{**base, "query": 0, "status": "solved", "solved": True},
+               {**base, "query": 1, "status": "timeout", "solved": False, "length": None},
+               {**base, "query": 2, "status": "goal_in_collision", "solved": False, "length": None}]
+    entry = summarize(records)[("panda", "file", "mnp")]
+    assert entry["runs"] == 2 and entry["invalid"] == 1 and entry["success"] == 0.5
+    assert "start or goal is in collision" in markdown_tables(records) and "panda: 1" in markdown_tables(records)
 
 
 def test_benchmark_reads_problem_files(tiny_checkpoint, tmp_path):
@@ -75,4 +108,3 @@ def test_markdown_tables_shape():
     assert "### Success rate: unseen environments" in text
     row = [l for l in text.splitlines() if l.startswith("| point2d")][0]
     assert row == "| point2d | 0.500 | 1.000 |"
-    assert np.isfinite(0.0)
