@@ -300,6 +300,54 @@ def _benchmark(args: argparse.Namespace) -> int:
     return 0
 
 
+def _import_mbm_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("sets", nargs="+", help="MotionBenchMaker Panda set folders (sceneNNNN.yaml + requestNNNN.yaml)")
+    p.add_argument("--out", required=True, help="problem file (JSON) to write")
+    p.add_argument("--limit", type=int, help="the first LIMIT problems of each set")
+
+
+@command("import-mbm", "convert MotionBenchMaker Panda sets into one problem file for `mnp-drake benchmark --problems`", _import_mbm_args)
+def _import_mbm(args: argparse.Namespace) -> int:
+    from mnp_drake.problems import ProblemSet, load_motionbenchmaker, save_problems
+
+    sets = [load_motionbenchmaker(folder, limit=args.limit) for folder in args.sets]
+    save_problems(ProblemSet("panda", tuple(p for s in sets for p in s.problems)), args.out)
+    print(f"wrote {args.out}: {sum(len(s.problems) for s in sets)} problems from {len(sets)} sets")
+    return 0
+
+
+def _multimodality_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--model", default="point2d", help="shipped point2d model name or MNP checkpoint (.pt)")
+    p.add_argument("--mpnet-model", help="MPNet checkpoint (.pt); default: the shipped model's MPNet")
+    p.add_argument("--png", default="multimodality.png", help="where to write the scatter of next-configuration samples")
+    p.add_argument("--envs", type=int, default=10, help="unseen simple2d environments for the collision rates")
+    p.add_argument("--states", type=int, default=50, help="states per environment")
+    p.add_argument("--sigma-scale", type=float, default=1.0,
+                   help="MNP's sampling spread (1: the mixture as trained; the shipped planners use models.yaml's)")
+    p.add_argument("--seed", type=int, default=0)
+
+
+@command("multimodality", "the paper's multimodality study: MNP vs MPNet next-configuration samples and collision rates", _multimodality_args)
+def _multimodality(args: argparse.Namespace) -> int:
+    from mnp_drake.benchmark import multimodality_figure, next_configuration_collision_rates
+    from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
+    from mnp_drake.scenes import get_family
+
+    mnp = MnpPlanner.from_pretrained(args.model, None, NeuralPlannerOptions(seed=args.seed, sigma_scale=args.sigma_scale))
+    mpnet = MPNetPlanner.from_pretrained(args.mpnet_model or args.model, None, NeuralPlannerOptions(seed=args.seed, replanner=Replanner.NEURAL))
+    if mnp.robot.name != "point2d":
+        raise ValueError(f"--model: the study is on the 2-D point; {args.model!r} is a {mnp.robot.name} model")
+    inside = multimodality_figure(mnp, mpnet, args.png)
+    envs = list(get_family("simple2d").indices("unseen"))[: args.envs]
+    rates = next_configuration_collision_rates(mnp, mpnet, "point2d", envs, args.states, args.seed)
+    for label, share in inside.items():
+        print(f"{label}: {100 * share:.1f}% of next configurations collide in front of the block")
+    for label, rate in rates.items():
+        print(f"{label}: next-configuration collision rate {100 * rate:.1f}% over {len(envs)} unseen environments x {args.states} states")
+    print(f"wrote {args.png}")
+    return 0
+
+
 def _load_plugins() -> None:
     """Import the modules that register more subcommands (entry-point group ``mnp_drake.commands``), such as
     the training commands, which the inference package does not import itself."""

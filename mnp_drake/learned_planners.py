@@ -149,6 +149,12 @@ class NeuralPlanner:
                 self._encoding_cache = (key, self._encode(torch.from_numpy(cloud)[None]))
         return self._encoding_cache[1]
 
+    def sample_next(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
+        """``n`` next configurations (n, d) from ``current`` toward ``goal`` (d,), as the planner samples them
+        (same sigma_scale or dropout), for the cloud (N, wd); joint units, within the joint limits."""
+        with torch.inference_mode():
+            return self._sample(self.encode(cloud), np.asarray(current, dtype=float), np.asarray(goal, dtype=float), n)
+
     def obstacle_cloud(self, world: CollisionWorld) -> np.ndarray:
         """A cloud sampled from the world's obstacle geometry (cached per world)."""
         key = id(world)

@@ -108,3 +108,25 @@ def test_markdown_tables_shape():
     assert "### Success rate: unseen environments" in text
     row = [l for l in text.splitlines() if l.startswith("| point2d")][0]
     assert row == "| point2d | 0.500 | 1.000 |"
+
+
+def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, capsys):
+    from mnp_drake.cli import main
+
+    png = tmp_path / "mm.png"
+    argv = ["multimodality", "--model", str(tiny_checkpoint("point2d")), "--mpnet-model", str(tiny_checkpoint("point2d", "mpnet")),
+            "--png", str(png), "--envs", "1", "--states", "4"]
+    assert main(argv) == 0
+    assert png.stat().st_size > 1000
+    rates = [float(line.split("rate ")[1].split("%")[0]) for line in capsys.readouterr().out.splitlines() if "collision rate" in line]
+    assert len(rates) == 2 and all(0.0 <= r <= 100.0 for r in rates)
+
+
+def test_import_mbm_writes_a_problem_file(mbm_root, tmp_path):
+    from mnp_drake.cli import main
+
+    out = tmp_path / "mbm.json"
+    assert main(["import-mbm", str(mbm_root / "box"), str(mbm_root / "table_pick"), "--limit", "2", "--out", str(out)]) == 0
+    problems = load_problems(out)
+    assert problems.robot == "panda" and [p.name for p in problems.problems] == ["box/0001", "box/0002", "table_pick/0001", "table_pick/0002"]
+    assert problems.problems[0].queries[0].start.shape == (7,)
