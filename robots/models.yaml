@@ -1,6 +1,13 @@
 # The shipped models: name -> robot folder, scene family trained on, and checkpoint files in that folder.
 # MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
 models:
+  panda_cubes:
+    robot: panda
+    family: panda_cubes
+    mnp: mnp_panda_cubes.pt
+    mpnet: mpnet_panda_cubes.pt
+    sigma_scale: 4.0
+    card: panda/panda_cubes.md
   point2d:
     robot: point2d
     family: simple2d
