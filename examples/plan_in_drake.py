@@ -21,7 +21,7 @@ def main() -> None:
     builder = RobotDiagramBuilder(time_step=0.0)
     plant = builder.plant()
     (panda,) = builder.parser().AddModels(str(get_robot("panda").model_path))
-    for name, xyz, size in (("table", (0.5, 0.0, -0.02), (1.2, 1.4, 0.04)), ("crate", (0.45, 0.0, 0.25), (0.25, 0.25, 0.5))):
+    for name, xyz, size in (("table", (0.5, 0.0, -0.02), (1.2, 1.4, 0.04)), ("crate", (0.55, 0.0, 0.2), (0.15, 0.3, 0.4))):
         shape = Box(*size)
         X = RigidTransform(np.array(xyz))
         plant.RegisterCollisionGeometry(plant.world_body(), X, shape, name, CoulombFriction(0.5, 0.5))
@@ -33,8 +33,8 @@ def main() -> None:
     )
 
     planner = MnpPlanner.from_pretrained("panda_cubes", checker)
-    start = np.array([-1.2, 0.4, 0.0, -1.8, 0.0, 2.2, 0.785])
-    goal = np.array([1.2, 0.4, 0.0, -1.8, 0.0, 2.2, 0.785])
+    start = np.array([-0.9, 0.6, 0.0, -1.6, 0.0, 2.2, 0.785])
+    goal = np.array([0.9, 0.6, 0.0, -1.6, 0.0, 2.2, 0.785])
     print("straight line free:", checker.CheckEdgeCollisionFree(start, goal))
     result = planner.plan(start, goal)
     print(f"status: {result.status.name}, planning time: {result.planning_time * 1e3:.1f} ms, "
