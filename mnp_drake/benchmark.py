@@ -65,7 +65,8 @@ class BenchmarkConfig:
         models: (robot, model) pairs: a shipped model name or checkpoint path for robots whose model is not the
             default.
         problems: a problem file (JSON, see mnp_drake.problems) to plan instead of the families: its robot
-            replaces ``robots``, each of its problems is one "environment" of split ``file``.
+            replaces ``robots``, each of its problems is one "environment", reported under the split
+            :func:`problem_group` gives its name.
         seed: seeds queries and planners.
         workers: parallel processes (one environment at a time each).
     """
@@ -159,6 +160,12 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
     return records
 
 
+def problem_group(name: str) -> str:
+    """The "split" a problem file's problem is reported under: its name up to the first ``/`` (the
+    MotionBenchMaker set, such as ``box`` for ``box/0001``), or ``file`` for names without one."""
+    return name.split("/", 1)[0] if "/" in name else "file"
+
+
 def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
@@ -167,7 +174,7 @@ def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
         from mnp_drake.problems import load_problems
 
         problem_set = load_problems(config.problems)
-        return [(problem_set.robot, "file", i) for i in range(len(problem_set.problems))]
+        return [(problem_set.robot, problem_group(p.name), i) for i, p in enumerate(problem_set.problems)]
     tasks = []
     for robot in config.robots:
         family = get_family(get_robot(robot).default_family)

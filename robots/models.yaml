@@ -1,6 +1,13 @@
 # The shipped models: name -> robot folder, scene family trained on, and checkpoint files in that folder.
 # MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
 models:
+  link2:
+    robot: link2
+    family: simple2d
+    mnp: mnp_simple2d.pt
+    mpnet: mpnet_simple2d.pt
+    sigma_scale: 16.0
+    card: link2/link2.md
   panda_cubes:
     robot: panda
     family: panda_cubes

@@ -85,7 +85,7 @@ def test_benchmark_reads_problem_files(tiny_checkpoint, tmp_path):
     assert main(["scene", "--family", "simple2d", "--index", "960", "--queries", "2", "--problems", str(problems)]) == 0
     config = _config(tiny_checkpoint("point2d"), problems=str(problems), planners=("mnp", "rrtconnect"))
     records = load_records(run_benchmark(config, tmp_path / "out", progress=False))
-    assert len(records) == 4 and {r["split"] for r in records} == {"file"}
+    assert len(records) == 4 and {r["split"] for r in records} == {"simple2d"}  # problems named simple2d/960
     start = load_problems(problems).problems[0].queries[0].start
     assert start.shape == (2,)
 

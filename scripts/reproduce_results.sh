@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The full benchmark behind docs/results.md: the paper's tables for the five small robots, the Panda table, the
+# multimodality study, and the MotionBenchMaker sets. Every step resumes if interrupted.
+#
+#   scripts/reproduce_results.sh PATH/TO/motionbenchmaker/panda [OUT_DIR]
+set -euo pipefail
+MBM=${1:?"give the folder holding the MotionBenchMaker Panda sets"}
+OUT=${2:-results}
+export OMP_WAIT_POLICY=PASSIVE
+mkdir -p "$OUT"
+
+mnp-drake benchmark --robots point2d rigid2d link2 link3 point3d --envs 5 --queries 10 \
+  --learned-time-limit 1 --baseline-time-limit 5 --out "$OUT/small_robots"
+
+mnp-drake benchmark --robots panda --model panda=panda_cubes --envs 5 --queries 4 \
+  --planners mnp_origin mnp mpnet_hr bitstar_40 bitstar_10 --learned-time-limit 1 --baseline-time-limit 20 \
+  --out "$OUT/panda_cubes"
+
+mnp-drake multimodality --png "$OUT/multimodality.png" --envs 10 --states 50 | tee "$OUT/multimodality.txt"
+mnp-drake multimodality --sigma-scale 16 --png "$OUT/multimodality_sigma16.png" --envs 10 --states 50 \
+  | tee "$OUT/multimodality_sigma16.txt"
+
+sets=()
+for s in "$MBM"/*/; do sets+=("$s"); done
+mnp-drake import-mbm "${sets[@]}" --limit 10 --out "$OUT/mbm_problems.json"
+mnp-drake benchmark --problems "$OUT/mbm_problems.json" --model panda=panda_shelves \
+  --planners mnp bitstar rrtconnect --learned-time-limit 5 --baseline-time-limit 10 --out "$OUT/motionbenchmaker"
