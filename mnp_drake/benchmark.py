@@ -366,7 +366,7 @@ def write_ompl_logs(records: list[dict], config: dict, out_dir: str | Path) -> l
     learned_limit, baseline_limit = config.get("learned_time_limit", 0.0), config.get("baseline_time_limit", 0.0)
     for robot, split in sorted({(r["robot"], r["split"]) for r in records}):
         rs = [r for r in records if (r["robot"], r["split"]) == (robot, split)]
-        planners = [p for p in dict.fromkeys(r["planner"] for r in rs)]
+        planners = list(dict.fromkeys(r["planner"] for r in rs))
         runs = len(rs) // max(len(planners), 1)
         lines = [
             f"mnp_drake version {_package_version()}",
