@@ -35,7 +35,7 @@ from mnp_drake.ompl_planners import RRT, OmplOptions
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
 from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
 from mnp_drake.pointcloud import sample_surface_points
-from mnp_drake.robot import RobotSpec, get_robot
+from mnp_drake.robot import RobotSpec, available_robots, get_robot
 
 logger = logging.getLogger(__name__)
 
@@ -393,9 +393,26 @@ class MPNetPlanner(NeuralPlanner):
         return cls(_load_pretrained(name, cls.kind), options or NeuralPlannerOptions(replanner=Replanner.HYBRID), world=_as_world(checker, name))
 
 
+def shipped_model_name(name: str | Path) -> str | None:
+    """The shipped model a name means: a model name as it is, a robot name its model for the robot's default
+    family (``panda`` → ``panda_cubes``); None for a checkpoint path or an unknown name."""
+    models = pretrained_models()
+    key = str(name)
+    if isinstance(name, Path) or key.endswith(".pt"):
+        return None
+    if key in models:
+        return key
+    mine = [m for m, e in models.items() if e["robot"] == key]
+    if not mine:
+        return None
+    default_family = get_robot(key).default_family if key in available_robots() else None
+    return next((m for m in mine if models[m]["family"] == default_family), mine[0])
+
+
 def recommended_options(name: str | Path, options: NeuralPlannerOptions) -> NeuralPlannerOptions:
     """``options`` with the shipped model's recommended sigma_scale (unchanged for a checkpoint path)."""
-    entry = pretrained_models().get(str(name))
+    model = shipped_model_name(name)
+    entry = pretrained_models()[model] if model else None
     if entry is None or "sigma_scale" not in entry:
         return options
     return replace(options, sigma_scale=float(entry["sigma_scale"]))
@@ -411,9 +428,9 @@ def _load_pretrained(name: str | Path, kind: str) -> Checkpoint:
     models = pretrained_models()
     if isinstance(name, Path) or str(name).endswith(".pt"):
         return load_checkpoint(name, kind=kind)
-    key = str(name)
-    if key not in models:
-        raise ValueError(f"name: no shipped model {key!r}; expected one of {', '.join(models)} or a .pt path")
+    key = shipped_model_name(name)
+    if key is None:
+        raise ValueError(f"name: no shipped model {str(name)!r}; expected one of {', '.join(models)}, a robot with one, or a .pt path")
     entry = models[key]
     if kind not in entry:
         raise ValueError(f"name: the shipped model {key!r} has no {kind} network")
@@ -429,6 +446,6 @@ def _as_world(checker: object | None, name: str | Path) -> CollisionWorld | None
 
     if not isinstance(checker, SceneGraphCollisionChecker):
         raise ValueError(f"checker: expected a CollisionWorld or a SceneGraphCollisionChecker, got {type(checker).__name__}")
-    models = pretrained_models()
-    robot = models[str(name)]["robot"] if str(name) in models else load_checkpoint(name).robot
+    model = shipped_model_name(name)
+    robot = pretrained_models()[model]["robot"] if model else load_checkpoint(name).robot
     return world_from_checker(get_robot(robot), checker)

@@ -136,5 +136,7 @@ def test_every_shipped_model_loads():
         assert planner.robot.name == entry["robot"] and planner.options.sigma_scale == entry["sigma_scale"]
         if "mpnet" in entry:
             assert MPNetPlanner.from_pretrained(name, world).name == "MPNet(HR)"
+    panda = MnpPlanner.from_pretrained("panda", make_world("panda"))  # a robot name: its default family's model
+    assert panda.robot.name == "panda" and panda.options.sigma_scale == models["panda_cubes"]["sigma_scale"]
     with pytest.raises(ValueError, match="no shipped model"):
         MnpPlanner.from_pretrained("ur5")
