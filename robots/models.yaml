@@ -22,3 +22,17 @@ models:
     mpnet: mpnet_simple2d.pt
     sigma_scale: 16.0
     card: point2d/point2d.md
+  point3d:
+    robot: point3d
+    family: complex3d
+    mnp: mnp_complex3d.pt
+    mpnet: mpnet_complex3d.pt
+    sigma_scale: 8.0
+    card: point3d/point3d.md
+  rigid2d:
+    robot: rigid2d
+    family: simple2d
+    mnp: mnp_simple2d.pt
+    mpnet: mpnet_simple2d.pt
+    sigma_scale: 16.0
+    card: rigid2d/rigid2d.md
