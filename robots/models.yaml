@@ -8,6 +8,13 @@ models:
     mpnet: mpnet_simple2d.pt
     sigma_scale: 16.0
     card: link2/link2.md
+  link3:
+    robot: link3
+    family: simple2d
+    mnp: mnp_simple2d.pt
+    mpnet: mpnet_simple2d.pt
+    sigma_scale: 8.0
+    card: link3/link3.md
   panda_cubes:
     robot: panda
     family: panda_cubes
