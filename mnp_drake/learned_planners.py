@@ -30,7 +30,7 @@ import yaml
 
 from mnp_drake.checkpoint import Checkpoint, load_checkpoint
 from mnp_drake.collision import CollisionWorld, world_from_checker
-from mnp_drake.networks import MNPModel, MPNetModel, sample_mixture
+from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, sample_mixture
 from mnp_drake.ompl_planners import RRT, OmplOptions
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
 from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
@@ -68,6 +68,10 @@ class NeuralPlannerOptions:
             learned mixture as it is; larger values explore more widely around its modes, which a model trained on
             little data needs: its sigmas come out too small). Shipped models carry a value tuned on seen
             environments (robots/models.yaml).
+        rank_candidates: MNP with sigma_scale > 1: the first bidirectional pass tries each step's N_col candidates
+            in order of the learned mixture's density (sigma_scale 1), most likely first, which gives shorter
+            paths; if that pass does not connect, a second pass tries them in sampled order (the paper's rule),
+            which explores more widely. False: the paper's rule only.
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
@@ -80,6 +84,7 @@ class NeuralPlannerOptions:
     replanner: Replanner = Replanner.RRT
     neural_replan_attempts: int = 10
     sigma_scale: float = 1.0
+    rank_candidates: bool = True
     num_points: int | None = None
     seed: int = 0
     torch_threads: int = 1
@@ -135,6 +140,14 @@ class NeuralPlanner:
     def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
         """``n`` candidate next configurations (n, d) in joint units, clipped to the joint limits."""
         raise NotImplementedError
+
+    def _ranks_candidates(self) -> bool:
+        """Whether the first bidirectional pass tries candidates in :meth:`_ranked` order."""
+        return False
+
+    def _ranked(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+        """The order in which a ranked step tries its candidates (n, d); default: as sampled."""
+        return candidates
 
     # --- the planner -------------------------------------------------------------------------------------------
     def with_options(self, **changes: object) -> "NeuralPlanner":
@@ -193,7 +206,10 @@ class NeuralPlanner:
         stats.network_calls += 1
         stats.extra["encoder_time"] = stats.network_time
 
-        raw = self._bidirectional(world, z, problem.start, problem.goal, stats, budget)
+        ranked = self._ranks_candidates()
+        raw = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked)
+        if raw is None and ranked and budget.left() > 0:  # the likeliest steps led nowhere: explore as sampled
+            raw = self._bidirectional(world, z, problem.start, problem.goal, stats, budget)
         stats.extra["connected"] = raw is not None
         if raw is None:  # the two trees did not meet: join their ends and let Replan repair the link
             raw = self._last_trees
@@ -231,12 +247,14 @@ class NeuralPlanner:
         stats.collision_checks += len(path)
         return out
 
-    def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats) -> np.ndarray:
+    def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
         """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is
         free; if all collide, the first candidate (Replan repairs that edge later)."""
         t = time.perf_counter()
         with torch.inference_mode():
             candidates = self._sample(z, current, target, self.options.max_samples)
+            if ranked:
+                candidates = self._ranked(z, current, target, candidates)
         stats.network_time += time.perf_counter() - t
         stats.network_calls += 1
         b = self.options.check_batch
@@ -248,7 +266,7 @@ class NeuralPlanner:
                 return chunk[hits[0]]
         return candidates[0]
 
-    def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None) -> np.ndarray | None:
+    def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None, ranked: bool = False) -> np.ndarray | None:
         """Algorithm 1; returns start…goal waypoints when the two paths connect, else None (``_last_trees``
         then holds the two paths joined end to end)."""
         tau_a, tau_b = [start], [goal]
@@ -258,7 +276,7 @@ class NeuralPlanner:
         for _ in range(iterations or self.options.max_iterations):
             if budget.left() <= 0:
                 break
-            new = self._steer(world, z, tau_a[-1], tau_b[-1], stats)
+            new = self._steer(world, z, tau_a[-1], tau_b[-1], stats, ranked)
             tau_a.append(new)
             if self._edges_free(world, tau_a[-1][None], tau_b[-1][None], stats)[0]:
                 tau_a, tau_b = (tau_a, tau_b) if forward else (tau_b, tau_a)
@@ -336,6 +354,18 @@ class MnpPlanner(NeuralPlanner):
         log_w, means, sigmas = self.model.pnet(z, cur, gl)
         x = sample_mixture(log_w, means, sigmas * self.options.sigma_scale, n, generator=self._generator)[0].numpy()
         return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+
+    def _ranks_candidates(self) -> bool:
+        return self.options.rank_candidates and self.options.sigma_scale != 1.0
+
+    def _ranked(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+        cur = torch.from_numpy(self.robot.normalize(current)[None].astype(np.float32))
+        gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
+        log_w, means, sigmas = self.model.pnet(z, cur, gl)
+        x = torch.from_numpy(self.robot.normalize(candidates).astype(np.float32))
+        n = len(x)
+        ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x)
+        return candidates[torch.argsort(ll, descending=True).numpy()]
 
     def mixture(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The predicted mixture for the next configuration, in normalized units: weights (K,), means (K, d),

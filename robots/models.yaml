@@ -22,6 +22,13 @@ models:
     mpnet: mpnet_panda_cubes.pt
     sigma_scale: 4.0
     card: panda/panda_cubes.md
+  panda_shelves:
+    robot: panda
+    family: panda_shelves
+    mnp: mnp_panda_shelves.pt
+    mpnet: mpnet_panda_shelves.pt
+    sigma_scale: 4.0
+    card: panda/panda_shelves.md
   point2d:
     robot: point2d
     family: simple2d

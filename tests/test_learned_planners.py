@@ -27,7 +27,8 @@ def test_mnp_rrt_solves_every_robot_and_rechecks_free(robot, tiny_checkpoint):
     ckpt = load_checkpoint(tiny_checkpoint(robot), robot=get_robot(robot))
     world = unseen_world(robot)
     fine = recheck_world(world)
-    planner = MnpPlanner(ckpt, NeuralPlannerOptions(time_limit=10.0, seed=1), world=world)
+    # sigma_scale > 1: the ranked first pass, and the sampled-order second pass where it does not connect
+    planner = MnpPlanner(ckpt, NeuralPlannerOptions(time_limit=10.0, seed=1, sigma_scale=4.0), world=world)
     for q in sample_queries(world, 2, seed=2):
         result = planner.plan(q.start, q.goal)
         assert result, result.status
