@@ -13,14 +13,14 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 8.0
+    sigma_scale: 16.0
     card: link3/link3.md
   panda_cubes:
     robot: panda
     family: panda_cubes
     mnp: mnp_panda_cubes.pt
     mpnet: mpnet_panda_cubes.pt
-    sigma_scale: 4.0
+    sigma_scale: 2.0
     card: panda/panda_cubes.md
   panda_shelves:
     robot: panda
@@ -48,5 +48,5 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 16.0
+    sigma_scale: 8.0
     card: rigid2d/rigid2d.md
