@@ -9,6 +9,7 @@ import argparse
 import logging
 from pathlib import Path
 
+import numpy as np
 import pydrake  # noqa: F401
 
 from mnp_drake.collision import make_world
@@ -16,23 +17,25 @@ from mnp_drake.problems import load_motionbenchmaker
 from mnp_drake.robot import get_robot
 
 
-def colliding_pairs(world, q) -> list[str]:
-    """Names of the body pairs in collision at q (obstacles are named by their geometry)."""
+def colliding_pairs(world, q, padding: float) -> list[str]:
+    """The body pairs closer than ``padding`` at q, with their signed distance in mm (obstacles are named by
+    their geometry): what makes the padded checker call q in collision."""
     plant, checker = world.plant, world.checker
     checker.UpdatePositions(q, 0)
     sg = world.diagram.scene_graph()
     query = sg.get_query_output_port().Eval(sg.GetMyContextFromRoot(checker.model_context(0).model_context()))
     inspector = query.inspector()
-    out = set()
-    for p in query.ComputeSignedDistancePairwiseClosestPoints(0.0):
-        if p.distance >= 0:
+    out = {}
+    for p in query.ComputeSignedDistancePairwiseClosestPoints(padding):
+        if p.distance >= padding:
             continue
         a, b = (plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for g in (p.id_A, p.id_B))
         if checker.IsCollisionFilteredBetween(a, b):
             continue
         name = lambda body, g: body.name() if checker.IsPartOfRobot(body) else inspector.GetName(g).split("::")[-1]
-        out.add(f"{name(a, p.id_A)}–{name(b, p.id_B)}")
-    return sorted(out)
+        key = f"{name(a, p.id_A)}-{name(b, p.id_B)}"
+        out[key] = min(out.get(key, np.inf), p.distance)
+    return [f"{k} ({1e3 * d:+.1f} mm)" for k, d in sorted(out.items(), key=lambda kv: kv[1])]
 
 
 def main() -> None:
@@ -40,6 +43,7 @@ def main() -> None:
     parser.add_argument("root", type=Path, help="folder holding the MotionBenchMaker Panda sets")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
+    padding = get_robot("panda").env_collision_padding
     total = invalid = 0
     rows = []
     for set_dir in sorted(p for p in args.root.iterdir() if p.is_dir()):
@@ -51,10 +55,11 @@ def main() -> None:
                 total += 1
                 if not world.is_free(q):
                     bad += 1
-                    rows.append(f"  {problem.name} {which}: {', '.join(colliding_pairs(world, q))}")
+                    rows.append(f"  {problem.name} {which}: {', '.join(colliding_pairs(world, q, padding))}")
         invalid += bad
         print(f"{set_dir.name}: {2 * len(problems.problems) - bad} of {2 * len(problems.problems)} states free")
-    print(f"all sets: {total - invalid} of {total} states free ({100 * (total - invalid) / total:.1f}%)")
+    print(f"all sets: {total - invalid} of {total} states free ({100 * (total - invalid) / total:.1f}%) "
+          f"with the checker's {1e3 * padding:g} mm padding; the pairs closer than it:")
     print("\n".join(rows))
 
 
