@@ -104,7 +104,7 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--start", type=_floats, help="start configuration (comma-separated)")
     p.add_argument("--goal", type=_floats, help="goal configuration (comma-separated)")
     p.add_argument("--seed", type=int, default=0, help="seed for the sampled query and the planner")
-    p.add_argument("--planner", default="bitstar", help="planner name: an OMPL planner (bitstar, informed_rrtstar, rrtstar, rrtconnect, rrt) or a learned one (mnp, mnp_origin, mpnet_nr, mpnet_hr)")
+    p.add_argument("--planner", default="bitstar", help="planner name: an OMPL planner (bitstar, informed_rrtstar, rrtstar, rrtconnect, rrt) or a learned one (mnp, mnp_origin, mnp_rrtconnect, mpnet_nr, mpnet_hr)")
     p.add_argument("--model", help="learned planners: a shipped model name (see robots/models.yaml) or a .pt checkpoint")
     p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
     p.add_argument("--json", help="write the plan file (input of `mnp-drake simulate`)")

@@ -31,7 +31,7 @@ import yaml
 from mnp_drake.checkpoint import Checkpoint, load_checkpoint
 from mnp_drake.collision import CollisionWorld, world_from_checker
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, sample_mixture
-from mnp_drake.ompl_planners import RRT, OmplOptions
+from mnp_drake.ompl_planners import RRT, OmplOptions, RRTConnect
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
 from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
 from mnp_drake.pointcloud import sample_surface_points
@@ -47,6 +47,8 @@ class Replanner(str, enum.Enum):
     """No repair: an infeasible path is reported as ``INFEASIBLE_PATH`` (MNP(Origin), MPNet without replanning)."""
     RRT = "rrt"
     """OMPL's RRT for each colliding segment (MNP(RRT); complete)."""
+    RRT_CONNECT = "rrtconnect"
+    """OMPL's RRT-Connect for each colliding segment (complete; faster than RRT in narrow passages)."""
     NEURAL = "neural"
     """The network's bidirectional planner again, between the segment's ends (MPNet(NR))."""
     HYBRID = "hybrid"
@@ -127,7 +129,8 @@ class NeuralPlanner:
         self._rng = np.random.default_rng(options.seed)
         self._encoding_cache: tuple[str, torch.Tensor] | None = None
         self._cloud_cache: dict[int, np.ndarray] = {}
-        self._rrt = RRT(OmplOptions(seed=options.seed, simplify_time=0.0))
+        repair = RRTConnect if options.replanner is Replanner.RRT_CONNECT else RRT
+        self._rrt = repair(OmplOptions(seed=options.seed, simplify_time=0.0))
 
     def _check_world(self, world: CollisionWorld) -> None:
         if world.robot.name != self.robot.name or world.robot.dim != self.robot.dim:
@@ -343,7 +346,9 @@ class MnpPlanner(NeuralPlanner):
 
     def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
         super().__init__(checkpoint, options, world=world)
-        self.name = "MNP(Origin)" if options.replanner is Replanner.NONE else f"MNP({options.replanner.value.upper()})"
+        labels = {Replanner.NONE: "MNP(Origin)", Replanner.RRT: "MNP(RRT)", Replanner.RRT_CONNECT: "MNP(RRTConnect)",
+                  Replanner.NEURAL: "MNP(NR)", Replanner.HYBRID: "MNP(HR)"}
+        self.name = labels[options.replanner]
 
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.model.enet(cloud)
@@ -395,7 +400,8 @@ class MPNetPlanner(NeuralPlanner):
 
     def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID), *, world: CollisionWorld | None = None) -> None:
         super().__init__(checkpoint, options, world=world)
-        labels = {Replanner.NONE: "MPNet", Replanner.NEURAL: "MPNet(NR)", Replanner.HYBRID: "MPNet(HR)", Replanner.RRT: "MPNet(RRT)"}
+        labels = {Replanner.NONE: "MPNet", Replanner.NEURAL: "MPNet(NR)", Replanner.HYBRID: "MPNet(HR)", Replanner.RRT: "MPNet(RRT)",
+                  Replanner.RRT_CONNECT: "MPNet(RRTConnect)"}
         self.name = labels[options.replanner]
 
     def _resampled(self, cloud: torch.Tensor) -> torch.Tensor:

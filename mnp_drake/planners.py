@@ -7,6 +7,7 @@ from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
 LEARNED_PLANNERS: dict[str, tuple[str, str]] = {
     "mnp": ("MnpPlanner", "rrt"),
     "mnp_origin": ("MnpPlanner", "none"),
+    "mnp_rrtconnect": ("MnpPlanner", "rrtconnect"),
     "mpnet_nr": ("MPNetPlanner", "neural"),
     "mpnet_hr": ("MPNetPlanner", "hybrid"),
 }

@@ -61,8 +61,13 @@ def test_mnp_origin_reports_infeasible_paths_as_a_status():
         else:
             assert result.status is PlanStatus.INFEASIBLE_PATH and not is_feasible(world, result.path)
     assert PlanStatus.INFEASIBLE_PATH in statuses
-    rrt = origin.with_options(replanner=Replanner.RRT, time_limit=10.0)
-    assert all(rrt.plan(q.start, q.goal) for q in sample_queries(world, 3, seed=0))
+    for replanner in (Replanner.RRT, Replanner.RRT_CONNECT):  # an untrained network: the repair does the work
+        repaired = origin.with_options(replanner=replanner, time_limit=10.0)
+        for q in sample_queries(world, 3, seed=0):
+            result = repaired.plan(q.start, q.goal)
+            assert result, result.status
+            assert is_feasible(world, result.path) and np.array_equal(result.path[-1], q.goal)
+    assert repaired.name == "MNP(RRTConnect)"
 
 
 def test_budget_stops_an_unsolvable_query():
