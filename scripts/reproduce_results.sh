@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The full benchmark behind docs/results.md: the paper's tables for the five small robots, the Panda table, the
-# multimodality study, and the MotionBenchMaker sets. Every step resumes if interrupted.
+# multimodality study, the MotionBenchMaker sets, the baseline table and the MotionBenchMaker validity count.
+# The benchmark steps resume if interrupted.
 #
 #   scripts/reproduce_results.sh PATH/TO/motionbenchmaker/panda [OUT_DIR]
 set -euo pipefail
@@ -10,9 +11,9 @@ export OMP_WAIT_POLICY=PASSIVE
 mkdir -p "$OUT"
 
 mnp-drake benchmark --robots point2d rigid2d link2 link3 point3d --envs 5 --queries 10 \
-  --learned-time-limit 1 --baseline-time-limit 5 --out "$OUT/small_robots"
+  --learned-time-limit 1 --baseline-time-limit 5 --workers 1 --out "$OUT/small_robots"
 
-mnp-drake benchmark --robots panda --model panda=panda_cubes --envs 5 --queries 4 \
+mnp-drake benchmark --robots panda --model panda=panda_cubes --envs 5 --queries 4 --workers 2 \
   --planners mnp_origin mnp mpnet_hr bitstar_40 bitstar_10 --learned-time-limit 1 --baseline-time-limit 20 \
   --out "$OUT/panda_cubes"
 
@@ -24,4 +25,7 @@ sets=()
 for s in "$MBM"/*/; do sets+=("$s"); done
 mnp-drake import-mbm "${sets[@]}" --limit 10 --out "$OUT/mbm_problems.json"
 mnp-drake benchmark --problems "$OUT/mbm_problems.json" --model panda=panda_shelves \
-  --planners mnp bitstar rrtconnect --learned-time-limit 5 --baseline-time-limit 10 --out "$OUT/motionbenchmaker"
+  --planners mnp mnp_rrtconnect bitstar rrtconnect --learned-time-limit 5 --baseline-time-limit 10 --out "$OUT/motionbenchmaker"
+
+python "$(dirname "$0")/baseline_table.py" --queries 10 --time-limit 10 --workers 1 --out "$OUT/baselines.json" > "$OUT/baselines.md"
+python "$(dirname "$0")/mbm_validity.py" "$MBM" > "$OUT/mbm_validity.txt"
