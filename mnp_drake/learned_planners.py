@@ -130,7 +130,7 @@ class NeuralPlanner:
         self._encoding_cache: tuple[str, torch.Tensor] | None = None
         self._cloud_cache: dict[int, np.ndarray] = {}
         repair = RRTConnect if options.replanner is Replanner.RRT_CONNECT else RRT
-        self._rrt = repair(OmplOptions(seed=options.seed, simplify_time=0.0))
+        self._repair_planner = repair(OmplOptions(seed=options.seed, simplify_time=0.0))
 
     def _check_world(self, world: CollisionWorld) -> None:
         if world.robot.name != self.robot.name or world.robot.dim != self.robot.dim:
@@ -326,7 +326,7 @@ class NeuralPlanner:
             if budget.left() <= 0:
                 return None
             stats.replanned_segments += 1
-            result = self._rrt.plan(PlanningProblem(world, path[i], path[i + 1]), time_limit=max(budget.left(), 1e-3))
+            result = self._repair_planner.plan(PlanningProblem(world, path[i], path[i + 1]), time_limit=max(budget.left(), 1e-3))
             stats.collision_checks += result.stats.collision_checks
             if not result:
                 return None
