@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from mnp_drake import __version__
 from mnp_drake.problems import atomic_write_text
 
 logger = logging.getLogger(__name__)
@@ -370,7 +371,7 @@ def write_ompl_logs(records: list[dict], config: dict, out_dir: str | Path) -> l
         planners = list(dict.fromkeys(r["planner"] for r in rs))
         runs = len(rs) // max(len(planners), 1)
         lines = [
-            f"mnp_drake version {_package_version()}",
+            f"mnp_drake version {__version__}",
             f"Experiment {robot}_{split}",
             "Running on localhost",
             f"Starting at {time.strftime('%Y-%m-%d %H:%M:%S')}",
@@ -398,12 +399,6 @@ def write_ompl_logs(records: list[dict], config: dict, out_dir: str | Path) -> l
         atomic_write_text(path, "\n".join(lines) + "\n")
         written.append(path)
     return written
-
-
-def _package_version() -> str:
-    from mnp_drake import __version__
-
-    return __version__
 
 
 def write_report(out_dir: str | Path) -> Path:

@@ -140,17 +140,14 @@ class NeuralPlanner:
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         raise NotImplementedError
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
-        """``n`` candidate next configurations (n, d) in joint units, clipped to the joint limits."""
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
+        """``n`` candidate next configurations (n, d) in joint units, clipped to the joint limits; ``ranked``:
+        in the order a ranked step tries them (see :meth:`_ranks_candidates`), else as sampled."""
         raise NotImplementedError
 
     def _ranks_candidates(self) -> bool:
-        """Whether the first bidirectional pass tries candidates in :meth:`_ranked` order."""
+        """Whether the first bidirectional pass asks :meth:`_sample` for ranked candidates."""
         return False
-
-    def _ranked(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, candidates: np.ndarray) -> np.ndarray:
-        """The order in which a ranked step tries its candidates (n, d); default: as sampled."""
-        return candidates
 
     # --- the planner -------------------------------------------------------------------------------------------
     def with_options(self, **changes: object) -> "NeuralPlanner":
@@ -255,9 +252,7 @@ class NeuralPlanner:
         free; if all collide, the first candidate (Replan repairs that edge later)."""
         t = time.perf_counter()
         with torch.inference_mode():
-            candidates = self._sample(z, current, target, self.options.max_samples)
-            if ranked:
-                candidates = self._ranked(z, current, target, candidates)
+            candidates = self._sample(z, current, target, self.options.max_samples, ranked)
         stats.network_time += time.perf_counter() - t
         stats.network_calls += 1
         b = self.options.check_batch
@@ -353,33 +348,31 @@ class MnpPlanner(NeuralPlanner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.model.enet(cloud)
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
+    def _pnet(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The mixture for the next configuration (normalized units): log weights (1, K), means (1, K, d),
+        sigmas (1, K)."""
         cur = torch.from_numpy(self.robot.normalize(current)[None].astype(np.float32))
         gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
-        log_w, means, sigmas = self.model.pnet(z, cur, gl)
-        x = sample_mixture(log_w, means, sigmas * self.options.sigma_scale, n, generator=self._generator)[0].numpy()
+        return self.model.pnet(z, cur, gl)
+
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
+        log_w, means, sigmas = self._pnet(z, current, goal)
+        x = sample_mixture(log_w, means, sigmas * self.options.sigma_scale, n, generator=self._generator)[0]
+        if ranked:  # most likely first under the learned (unwidened) mixture
+            x_in = x.clamp(-1.0, 1.0)
+            ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
+            x = x[torch.argsort(ll, descending=True)]
+        x = x.numpy()
         return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
 
     def _ranks_candidates(self) -> bool:
         return self.options.rank_candidates and self.options.sigma_scale != 1.0
 
-    def _ranked(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, candidates: np.ndarray) -> np.ndarray:
-        cur = torch.from_numpy(self.robot.normalize(current)[None].astype(np.float32))
-        gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
-        log_w, means, sigmas = self.model.pnet(z, cur, gl)
-        x = torch.from_numpy(self.robot.normalize(candidates).astype(np.float32))
-        n = len(x)
-        ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x)
-        return candidates[torch.argsort(ll, descending=True).numpy()]
-
     def mixture(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The predicted mixture for the next configuration, in normalized units: weights (K,), means (K, d),
         sigmas (K,)."""
         with torch.inference_mode():
-            z = self.encode(cloud)
-            cur = torch.from_numpy(self.robot.normalize(current)[None].astype(np.float32))
-            gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
-            log_w, means, sigmas = self.model.pnet(z, cur, gl)
+            log_w, means, sigmas = self._pnet(self.encode(cloud), current, goal)
         return log_w.exp()[0].numpy(), means[0].numpy(), sigmas[0].numpy()
 
     @classmethod
@@ -414,7 +407,7 @@ class MPNetPlanner(NeuralPlanner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.model.encode(self._resampled(cloud))
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
         cur = torch.from_numpy(np.repeat(self.robot.normalize(current)[None], n, axis=0).astype(np.float32))
         gl = torch.from_numpy(np.repeat(self.robot.normalize(goal)[None], n, axis=0).astype(np.float32))
         self.model.pnet.train()  # dropout on: MPNet's stochastic sampling

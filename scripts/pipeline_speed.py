@@ -16,8 +16,8 @@ import json
 from pathlib import Path
 
 import numpy as np
-import torch
 
+from mnp_drake.checkpoint import load_checkpoint
 from mnp_drake.training.generate import load_config, shard_path
 
 
@@ -35,7 +35,7 @@ def dataset_speed(folder: Path) -> dict:
 
 
 def run_speed(folder: Path) -> dict:
-    data = torch.load(folder / "last.pt", map_location="cpu", weights_only=False)
+    data = load_checkpoint(folder / "last.pt").data
     history = data["history"]
     return {"kind": data["train_config"]["kind"], "epochs": len(history),
             "minutes": sum(h["seconds"] for h in history) / 60,
