@@ -34,13 +34,15 @@ None: the config's ``threshold_factor``). ``bitstar_40`` and ``bitstar_10`` are 
 and BIT*(10%): BIT* stopped within 40 % and 10 % of MNP(RRT)'s length (give them a long
 ``baseline_time_limit``, the paper's 60 s)."""
 INVALID_QUERY = ("start_in_collision", "goal_in_collision")
-LEARNED = ("mnp_origin", "mnp", "mnp_rrtconnect", "mpnet_nr", "mpnet_hr")
+LEARNED = ("mnp_origin", "mnp", "mnp_rrtconnect", "mpnet_nr", "mpnet_hr", "uninformed_origin", "uninformed")
 LABELS = {
     "mpnet_nr": "MPNet(NR)",
     "mnp_origin": "MNP(Origin)",
     "mpnet_hr": "MPNet(HR)",
     "mnp": "MNP(RRT)",
     "mnp_rrtconnect": "MNP(RRTConnect)",
+    "uninformed_origin": "Uninformed(Origin)",
+    "uninformed": "Uninformed(RRT)",
     "informed_rrtstar": "IRRT*",
     "bitstar": "BIT*",
     "bitstar_40": "BIT*(40%)",
@@ -74,7 +76,7 @@ class BenchmarkConfig:
     """
 
     robots: tuple[str, ...]
-    planners: tuple[str, ...] = ("mnp_origin", "mnp", "mpnet_nr", "mpnet_hr", "informed_rrtstar", "bitstar")
+    planners: tuple[str, ...] = ("mnp_origin", "mnp", "uninformed_origin", "uninformed", "mpnet_nr", "mpnet_hr", "informed_rrtstar", "bitstar")
     splits: tuple[str, ...] = ("seen", "unseen")
     envs_per_split: int = 10
     queries_per_env: int = 10

@@ -113,14 +113,9 @@ class NeuralPlanner:
     """The shared online planner; subclasses provide the encoder and the next-configuration sampler."""
 
     name = "Neural"
-    kind = ""
 
-    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
-        if checkpoint.kind != self.kind:
-            raise ValueError(f"checkpoint: {type(self).__name__} needs an {self.kind} checkpoint, got {checkpoint.kind}")
-        self.checkpoint = checkpoint
-        self.model = checkpoint.model.eval()
-        self.robot = get_robot(checkpoint.robot)
+    def __init__(self, robot: RobotSpec, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+        self.robot = robot
         self.options = options
         self.world = world
         if world is not None:
@@ -134,7 +129,8 @@ class NeuralPlanner:
 
     def _check_world(self, world: CollisionWorld) -> None:
         if world.robot.name != self.robot.name or world.robot.dim != self.robot.dim:
-            raise ValueError(f"world: the model was trained for robot {self.robot.name!r}, the world holds {world.robot.name!r}")
+            made = "the model was trained" if self.uses_network else "the planner was made"
+            raise ValueError(f"world: {made} for robot {self.robot.name!r}, the world holds {world.robot.name!r}")
 
     # --- what subclasses provide -------------------------------------------------------------------------------
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
@@ -149,9 +145,13 @@ class NeuralPlanner:
         """Whether the first bidirectional pass asks :meth:`_sample` for ranked candidates."""
         return False
 
+    uses_network = True
+    """Whether the sampler is a network that reads the obstacle cloud (when the caller gives no cloud, one is
+    sampled from the obstacles); its calls are counted as network calls."""
+
     # --- the planner -------------------------------------------------------------------------------------------
     def with_options(self, **changes: object) -> "NeuralPlanner":
-        return type(self)(self.checkpoint, replace(self.options, **changes), world=self.world)
+        raise NotImplementedError
 
     def encode(self, cloud: np.ndarray) -> torch.Tensor:
         """The encoder's latent for ``cloud`` (N, wd); cached while the same cloud is passed again."""
@@ -197,14 +197,20 @@ class NeuralPlanner:
         status = problem.endpoint_status()
         if status is not None:
             return PlanResult(status, None, budget.elapsed(), self.name, stats=stats)
-        cloud = problem.point_cloud if problem.point_cloud is not None else self.obstacle_cloud(world)
+        if problem.point_cloud is not None:
+            cloud = problem.point_cloud
+        elif self.uses_network:
+            cloud = self.obstacle_cloud(world)
+        else:
+            cloud = np.zeros((0, self.robot.workspace_dim))
         if cloud.ndim != 2 or cloud.shape[1] != self.robot.workspace_dim:
             raise ValueError(f"point_cloud: expected shape (N, {self.robot.workspace_dim}) for {self.robot.name}, got {cloud.shape}")
         t = time.perf_counter()
         z = self.encode(cloud)
-        stats.network_time += time.perf_counter() - t
-        stats.network_calls += 1
-        stats.extra["encoder_time"] = stats.network_time
+        if self.uses_network:
+            stats.network_time += time.perf_counter() - t
+            stats.network_calls += 1
+            stats.extra["encoder_time"] = stats.network_time
 
         ranked = self._ranks_candidates()
         raw = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked)
@@ -253,8 +259,11 @@ class NeuralPlanner:
         t = time.perf_counter()
         with torch.inference_mode():
             candidates = self._sample(z, current, target, self.options.max_samples, ranked)
-        stats.network_time += time.perf_counter() - t
-        stats.network_calls += 1
+        if self.uses_network:
+            stats.network_time += time.perf_counter() - t
+            stats.network_calls += 1
+        else:
+            stats.extra["sampler_time"] = stats.extra.get("sampler_time", 0.0) + time.perf_counter() - t
         b = self.options.check_batch
         for s in range(0, len(candidates), b):
             chunk = candidates[s : s + b]
@@ -329,7 +338,23 @@ class NeuralPlanner:
         return self._simplify(world, np.concatenate(pieces), stats)
 
 
-class MnpPlanner(NeuralPlanner):
+class _CheckpointPlanner(NeuralPlanner):
+    """An online planner whose sampler is a trained network (``kind`` names the checkpoint kind it needs)."""
+
+    kind = ""
+
+    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+        if checkpoint.kind != self.kind:
+            raise ValueError(f"checkpoint: {type(self).__name__} needs an {self.kind} checkpoint, got {checkpoint.kind}")
+        self.checkpoint = checkpoint
+        self.model = checkpoint.model.eval()
+        super().__init__(get_robot(checkpoint.robot), options, world=world)
+
+    def with_options(self, **changes: object) -> "_CheckpointPlanner":
+        return type(self)(self.checkpoint, replace(self.options, **changes), world=self.world)
+
+
+class MnpPlanner(_CheckpointPlanner):
     """The Multimodal Neural Planner: a PointNet encoder and a mixture density network.
 
     ``MnpPlanner.from_pretrained("panda", checker).plan(q_start, q_goal)`` plans among the obstacles of a
@@ -384,7 +409,7 @@ class MnpPlanner(NeuralPlanner):
         return cls(_load_pretrained(name, cls.kind), options or recommended_options(name, NeuralPlannerOptions()), world=_as_world(checker, name))
 
 
-class MPNetPlanner(NeuralPlanner):
+class MPNetPlanner(_CheckpointPlanner):
     """MPNet (Qureshi et al.), re-implemented: the same online planner with MPNet's deterministic network made
     stochastic by dropout at planning time. ``replanner=Replanner.NEURAL`` is MPNet(NR), ``HYBRID`` MPNet(HR)."""
 
@@ -422,6 +447,103 @@ class MPNetPlanner(NeuralPlanner):
         return cls(_load_pretrained(name, cls.kind), options or NeuralPlannerOptions(replanner=Replanner.HYBRID), world=_as_world(checker, name))
 
 
+@dataclass(frozen=True)
+class UninformedSampler:
+    """The network-free ablation's next-configuration sampler: an isotropic Gaussian centred one fixed step from
+    the current configuration toward the target (the other tree's end; the target itself when it is nearer).
+
+    Fitted by :meth:`fit` to the same expert tuples a model is trained on, it is the best scene-blind,
+    one-component sampler of that data: what the network must beat.
+
+    Attributes:
+        step: step length, in normalized configuration units (each joint's limits mapped to [-1, 1]).
+        sigma: standard deviation per coordinate at ``sigma_scale`` 1, in normalized units.
+    """
+
+    step: float
+    sigma: float
+
+    def __post_init__(self) -> None:
+        for name in ("step", "sigma"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"{name}: expected a positive number (normalized units), got {v!r}")
+
+    @staticmethod
+    def centres(current: np.ndarray, target: np.ndarray, step: float) -> np.ndarray:
+        """Points ``step`` from ``current`` toward ``target`` (or ``target`` when nearer); (B, d) each."""
+        delta = target - current
+        dist = np.linalg.norm(delta, axis=-1, keepdims=True)
+        return current + delta * np.minimum(1.0, step / np.maximum(dist, 1e-12))
+
+    @classmethod
+    def fit(cls, current: np.ndarray, goal: np.ndarray, target: np.ndarray) -> "UninformedSampler":
+        """Maximum-likelihood spread for training tuples (T, d) each, normalized: c_t, c_goal, c_{t+1}. The step
+        is the median expert step length."""
+        current, goal, target = (np.asarray(a, dtype=float) for a in (current, goal, target))
+        if current.ndim != 2 or len(current) == 0 or current.shape != goal.shape or current.shape != target.shape:
+            raise ValueError(f"current, goal, target: expected three (T, d) arrays with T >= 1, got {current.shape}, {goal.shape}, {target.shape}")
+        step = float(np.median(np.linalg.norm(target - current, axis=1)))
+        residual = target - cls.centres(current, goal, step)
+        sigma = float(np.sqrt(np.mean(np.sum(residual**2, axis=1)) / current.shape[1]))
+        return cls(step=max(step, 1e-6), sigma=max(sigma, 1e-6))
+
+
+class UninformedPlanner(NeuralPlanner):
+    """The ablation: the same online planner (bidirectional steps, PathSimplify, replanning) with a sampler that
+    ignores the scene and has no network (:class:`UninformedSampler`). A learned planner that does not beat it
+    has learned nothing from the scene."""
+
+    name = "Uninformed(RRT)"
+
+    def __init__(self, robot: RobotSpec, sampler: UninformedSampler, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+        super().__init__(robot, options, world=world)
+        self.sampler = sampler
+        labels = {Replanner.NONE: "Uninformed(Origin)", Replanner.RRT: "Uninformed(RRT)", Replanner.RRT_CONNECT: "Uninformed(RRTConnect)",
+                  Replanner.NEURAL: "Uninformed(NR)", Replanner.HYBRID: "Uninformed(HR)"}
+        self.name = labels[options.replanner]
+
+    def with_options(self, **changes: object) -> "UninformedPlanner":
+        return type(self)(self.robot, self.sampler, replace(self.options, **changes), world=self.world)
+
+    uses_network = False
+
+    def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
+        return torch.zeros(1, 0)
+
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
+        d = self.robot.dim
+        centre = self.sampler.centres(self.robot.normalize(current)[None], self.robot.normalize(goal)[None], self.sampler.step)
+        noise = torch.randn(n, d, generator=self._generator, dtype=torch.float64).numpy()
+        if ranked:  # most likely first under the calibrated spread: nearest the centre
+            noise = noise[np.argsort(np.linalg.norm(noise, axis=1))]
+        x = centre + self.sampler.sigma * self.options.sigma_scale * noise
+        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+
+    def _ranks_candidates(self) -> bool:
+        return self.options.rank_candidates and self.options.sigma_scale != 1.0
+
+    @classmethod
+    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "UninformedPlanner":
+        """The ablation of a shipped model (name as for :meth:`MnpPlanner.from_pretrained`) or of a checkpoint
+        path: its sampler fitted to the model's training data, and (shipped models) its tuned ``sigma_scale``."""
+        model = shipped_model_name(name)
+        if model is not None:
+            entry = pretrained_models()[model]
+            if "uninformed" not in entry:
+                raise ValueError(f"name: the shipped model {model!r} has no uninformed calibration in robots/models.yaml")
+            calib = entry["uninformed"]
+            robot = get_robot(entry["robot"])
+            base = options or NeuralPlannerOptions(sigma_scale=float(calib.get("sigma_scale", 1.0)))
+        else:
+            ckpt = _load_pretrained(name, "mnp")
+            if "uninformed" not in ckpt.data:
+                raise ValueError(f"name: checkpoint {name} records no uninformed calibration (train it with this version)")
+            calib, robot, base = ckpt.data["uninformed"], get_robot(ckpt.robot), options or NeuralPlannerOptions()
+        sampler = UninformedSampler(step=float(calib["step"]), sigma=float(calib["sigma"]))
+        return cls(robot, sampler, base, world=_as_world(checker, name))
+
+
 def shipped_model_name(name: str | Path) -> str | None:
     """The shipped model a name means: a model name as it is, a robot name its model for the robot's default
     family (``panda`` → ``panda_cubes``); None for a checkpoint path or an unknown name."""
@@ -438,11 +560,14 @@ def shipped_model_name(name: str | Path) -> str | None:
     return next((m for m in mine if models[m]["family"] == default_family), mine[0])
 
 
-def recommended_options(name: str | Path, options: NeuralPlannerOptions) -> NeuralPlannerOptions:
-    """``options`` with the shipped model's recommended sigma_scale (unchanged for a checkpoint path)."""
+def recommended_options(name: str | Path, options: NeuralPlannerOptions, kind: str = "mnp") -> NeuralPlannerOptions:
+    """``options`` with the shipped model's recommended sigma_scale for ``kind`` (``mnp`` or ``uninformed``;
+    unchanged for a checkpoint path or an MPNet)."""
     model = shipped_model_name(name)
     entry = pretrained_models()[model] if model else None
-    if entry is None or "sigma_scale" not in entry:
+    if entry is not None and kind == "uninformed":
+        entry = entry.get("uninformed")
+    if entry is None or kind == "mpnet" or "sigma_scale" not in entry:
         return options
     return replace(options, sigma_scale=float(entry["sigma_scale"]))
 

@@ -29,6 +29,16 @@ class MNPConfig:
         num_components: K, Gaussians in the mixture (the authors: 20).
         sigma_eps: added to ELU + 1 so that every sigma is at least this (normalized units).
         cloud_scale: clouds are divided by this (m) before the encoder.
+        point_frequencies: F, Fourier features of each point coordinate fed to the point MLP beside the
+            coordinates (sin and cos at 2^0 … 2^(F-1) times π·x, x scaled by ``cloud_scale``); 0 feeds the
+            coordinates only. Without them the point MLP starts as a near-monotone function of the coordinates,
+            whose max over a cloud sits at the cloud's extreme points, which most environments share, so the
+            pooled feature (and Z) barely changes between scenes and the NLL's gradient cannot change that.
+        latent_norm: layer-normalize Z (zero mean, unit variance over its entries, no affine part), so that the
+            planning MLP sees the scene on the same scale as the configurations whatever the encoder's gain.
+        occupancy_hidden: widths of the encoder's auxiliary occupancy head (an MLP from [Z, workspace point] to
+            the logit that the point lies inside an obstacle); empty for none. Training only: planning never
+            calls it. It makes Z carry the obstacles, which the NLL alone does not (see training.train).
     """
 
     dim: int
@@ -40,6 +50,9 @@ class MNPConfig:
     num_components: int = 20
     sigma_eps: float = 1e-3
     cloud_scale: float = 1.0
+    point_frequencies: int = 0
+    latent_norm: bool = False
+    occupancy_hidden: tuple[int, ...] = ()
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -82,17 +95,28 @@ class Enet(nn.Module):
     def __init__(self, config: MNPConfig) -> None:
         super().__init__()
         convs: list[nn.Module] = []
-        width = config.workspace_dim
+        self.frequencies = int(config.point_frequencies)
+        width = config.workspace_dim * (1 + 2 * self.frequencies)
         for c in config.enet_channels:
             convs += [nn.Conv1d(width, c, 1), nn.PReLU()]
             width = c
         self.point_mlp = nn.Sequential(*convs)
         self.head = _mlp([width, *config.enet_hidden, config.latent_dim], final_activation=False)
+        self.norm = nn.LayerNorm(config.latent_dim, elementwise_affine=False) if config.latent_norm else nn.Identity()
         self.cloud_scale = float(config.cloud_scale)
 
+    def point_features(self, clouds: torch.Tensor) -> torch.Tensor:
+        """The point MLP's input: clouds (E, N, wd) in metres → (E, wd·(1 + 2F), N)."""
+        x = (clouds / self.cloud_scale).transpose(1, 2)
+        if not self.frequencies:
+            return x
+        scales = (math.pi * 2.0 ** torch.arange(self.frequencies, dtype=x.dtype)).repeat(x.shape[1])  # (wd·F,)
+        angles = x.repeat_interleave(self.frequencies, dim=1) * scales[None, :, None]
+        return torch.cat([x, torch.sin(angles), torch.cos(angles)], dim=1)
+
     def forward(self, clouds: torch.Tensor) -> torch.Tensor:
-        features = self.point_mlp((clouds / self.cloud_scale).transpose(1, 2))  # (E, C, N)
-        return self.head(features.max(dim=2).values)
+        features = self.point_mlp(self.point_features(clouds))  # (E, C, N)
+        return self.norm(self.head(features.max(dim=2).values))
 
 
 class Pnet(nn.Module):
@@ -138,15 +162,42 @@ def sample_mixture(log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tenso
     return mu + sd * noise
 
 
+class OccupancyHead(nn.Module):
+    """``forward(z, points)``: z (E, Z), points (E, M, wd) in metres → logits (E, M) that each point lies
+    inside an obstacle."""
+
+    def __init__(self, config: MNPConfig) -> None:
+        super().__init__()
+        self.mlp = _mlp([config.latent_dim + config.workspace_dim, *config.occupancy_hidden, 1], final_activation=False)
+        self.cloud_scale = float(config.cloud_scale)
+
+    def forward(self, z: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
+        zz = z[:, None, :].expand(-1, points.shape[1], -1)
+        return self.mlp(torch.cat([zz, points / self.cloud_scale], dim=2))[..., 0]
+
+
 class MNPModel(nn.Module):
-    """Enet + Pnet. ``forward(clouds, env_index, current, goal)`` encodes each of E clouds once and returns the
-    mixture for each of B tuples (``env_index`` (B,) picks its cloud)."""
+    """Enet + Pnet (+ the optional training-only occupancy head). ``forward(clouds, env_index, current, goal)``
+    encodes each of E clouds once and returns the mixture for each of B tuples (``env_index`` (B,) picks its
+    cloud)."""
 
     def __init__(self, config: MNPConfig) -> None:
         super().__init__()
         self.config = config
         self.enet = Enet(config)
         self.pnet = Pnet(config)
+        self.occupancy = OccupancyHead(config) if config.occupancy_hidden else None
+
+    def losses(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor,
+               occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """(mean NLL of ``target`` (B, d), mean occupancy BCE or None), encoding each cloud once.
+        occupancy_points (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud."""
+        z_env = self.enet(clouds)
+        nll = -mixture_log_likelihood(*self.pnet(z_env[env_index], current, goal), target).mean()
+        if occupancy_points is None or self.occupancy is None:
+            return nll, None
+        logits = self.occupancy(z_env, occupancy_points)
+        return nll, nn.functional.binary_cross_entropy_with_logits(logits, occupancy_labels)
 
     def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         z = self.enet(clouds)[env_index]

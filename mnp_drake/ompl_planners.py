@@ -42,6 +42,44 @@ def seed_ompl(seed: int) -> int:
 
 
 @dataclass(frozen=True)
+class ConvergenceStop:
+    """Stop an optimizing planner once its path has stopped improving.
+
+    At a time t (s) after the first ``min_time`` seconds, the run has converged when its cost now is less than
+    ``rel_improvement`` better than its cost at t·(1 − ``window``): e.g. less than 0.5 % better over the last half
+    of its elapsed time. A run whose first solution came later than t·(1 − window) has not converged.
+
+    Attributes:
+        rel_improvement: relative cost decrease (a fraction) below which the run counts as converged.
+        window: the share of the elapsed time the improvement is measured over, in (0, 1].
+        min_time: seconds a run plans at least.
+    """
+
+    rel_improvement: float = 0.005
+    window: float = 0.5
+    min_time: float = 0.01
+
+    def __post_init__(self) -> None:
+        if not 0 <= self.rel_improvement < 1:
+            raise ValueError(f"rel_improvement: expected a fraction in [0, 1), got {self.rel_improvement}")
+        if not 0 < self.window <= 1:
+            raise ValueError(f"window: expected a fraction in (0, 1], got {self.window}")
+        if self.min_time < 0:
+            raise ValueError(f"min_time: expected seconds >= 0, got {self.min_time}")
+
+    def converged(self, history: list[tuple[float, float]], now: float) -> bool:
+        """Whether the cost history [(seconds, cost)], recorded up to ``now`` (s), has converged."""
+        if now < self.min_time or not history:
+            return False
+        then = now * (1.0 - self.window)
+        earlier = [cost for t, cost in history if t <= then]
+        if not earlier:
+            return False
+        before, current = earlier[-1], history[-1][1]
+        return before - current < self.rel_improvement * before
+
+
+@dataclass(frozen=True)
 class OmplOptions:
     """Options of an OMPL planner.
 
@@ -53,6 +91,8 @@ class OmplOptions:
             None runs to the time limit.
         simplify_time: seconds given to OMPL's PathSimplifier after solving (0 disables it); the result keeps the
             raw path in ``raw_path``.
+        convergence: stop an optimizing planner when its cost has stopped improving (see
+            :class:`ConvergenceStop`); the time limit stays the maximum. None runs to the time limit (or threshold).
     """
 
     time_limit: float = 1.0
@@ -60,6 +100,7 @@ class OmplOptions:
     range: float = 0.0
     cost_threshold: float | None = None
     simplify_time: float = 0.1
+    convergence: ConvergenceStop | None = None
 
 
 class _DrakeMotionValidator(ob.MotionValidator):
@@ -161,18 +202,17 @@ class OmplPlanner:
         planner.setup()
 
         # Solve in growing slices: OMPL keeps its tree between calls, and the solution's cost after each slice
-        # gives the time to the first solution and to the threshold (to within the slice, 5 ms to 100 ms), and
+        # gives the time to the first solution and to the threshold (to within the slice: a quarter of the elapsed time, 2 ms to 100 ms), and
         # the cost history [(seconds, raw path length)] in stats.extra["cost_history"].
         # (The intermediate-solution callback is not usable from these bindings.)
-        slice_s = 0.005
         history: list[tuple[float, float]] = []
         stats.extra["cost_history"] = history
         while True:
             remaining = limit - (time.perf_counter() - t0)
             if remaining <= 0:
                 break
+            slice_s = min(0.1, max(0.002, 0.25 * (time.perf_counter() - t0)))
             planner.solve(min(slice_s, remaining))
-            slice_s = min(0.1, slice_s * 1.5)
             if not pdef.hasExactSolution():
                 continue
             now = time.perf_counter() - t0
@@ -184,6 +224,9 @@ class OmplPlanner:
                 break
             if threshold is not None and cost <= threshold:
                 stats.time_to_threshold = now
+                break
+            if self.options.convergence is not None and self.options.convergence.converged(history, now):
+                stats.extra["converged_at"] = now
                 break
         if not pdef.hasExactSolution():
             return PlanResult(PlanStatus.TIMEOUT, None, time.perf_counter() - t0, self.name, stats=stats)

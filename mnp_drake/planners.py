@@ -10,6 +10,8 @@ LEARNED_PLANNERS: dict[str, tuple[str, str]] = {
     "mnp_rrtconnect": ("MnpPlanner", "rrtconnect"),
     "mpnet_nr": ("MPNetPlanner", "neural"),
     "mpnet_hr": ("MPNetPlanner", "hybrid"),
+    "uninformed": ("UninformedPlanner", "rrt"),
+    "uninformed_origin": ("UninformedPlanner", "none"),
 }
 """Names of the learned planners: (class in mnp_drake.learned_planners, replanner)."""
 
@@ -31,6 +33,7 @@ def make_planner(name: str, *, seed: int = 0, time_limit: float = 1.0, model: st
         if model is None and robot is None:
             raise ValueError(f"model: the learned planner {name!r} needs a model or a robot name")
         options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner)
-        options = learned_planners.recommended_options(model or robot, options)
+        kind = {"MnpPlanner": "mnp", "MPNetPlanner": "mpnet", "UninformedPlanner": "uninformed"}[cls_name]
+        options = learned_planners.recommended_options(model or robot, options, kind)
         return cls.from_pretrained(model or robot, world, options)
     raise ValueError(f"planner: expected one of {', '.join(planner_names())}, got {name!r}")

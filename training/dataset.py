@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from mnp_drake.paths import interpolate
-from mnp_drake.training.generate import load_config, shard_path
+from mnp_drake.training.generate import environment_cloud, load_config, shard_path
 
 
 @dataclass
@@ -58,7 +58,8 @@ class ExpertDataset:
 
 
 def load_dataset(folder: str | Path) -> ExpertDataset:
-    """Read every shard of a dataset folder (all must be present: run generate to finish an interrupted job)."""
+    """Read every shard of a dataset folder (all must be present: run generate to finish an interrupted job).
+    Clouds left out of the shards (``store_clouds: false``) are remade from the job's seeds."""
     folder = Path(folder)
     config = load_config(folder)
     digest = hashlib.sha256()
@@ -76,7 +77,8 @@ def load_dataset(folder: str | Path) -> ExpertDataset:
             raise ValueError(f"{path}: not a readable shard ({exc})") from None
         offsets = arrays["path_offsets"]
         waypoints = arrays["waypoints"]
-        by_env = {int(e): EnvironmentData(int(e), c, []) for e, c in zip(arrays["env_index"], arrays["cloud"])}
+        clouds = arrays["cloud"] if "cloud" in arrays else [environment_cloud(config, int(e))[0] for e in arrays["env_index"]]
+        by_env = {int(e): EnvironmentData(int(e), c, []) for e, c in zip(arrays["env_index"], clouds)}
         for i, env in enumerate(arrays["path_env"]):
             by_env[int(env)].paths.append(waypoints[offsets[i] : offsets[i + 1]])
         envs.extend(by_env.values())
@@ -116,14 +118,20 @@ class EnvironmentTuples:
     """Training tuples of one environment, normalized to [-1, 1] by the joint limits.
 
     Attributes:
+        env: the environment's index in its family.
         cloud: (N, wd) float32, metres (the networks normalize it themselves).
         current, goal, target: (T, d) float32 each: c_t, c_goal, c_{t+1}.
+        occupancy_points: (M, wd) float32 workspace points (m) for the encoder's occupancy objective, or None.
+        occupancy_labels: (M,) float32, 1 where the point lies inside an obstacle, or None.
     """
 
+    env: int
     cloud: np.ndarray
     current: np.ndarray
     goal: np.ndarray
     target: np.ndarray
+    occupancy_points: np.ndarray | None = None
+    occupancy_labels: np.ndarray | None = None
 
 
 def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *, max_step: float | None = None) -> list[EnvironmentTuples]:
@@ -145,9 +153,32 @@ def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *,
                 nxt.append(seq[1:])
                 goal.append(np.repeat(seq[-1:], len(seq) - 1, axis=0))
         if cur:
-            out.append(EnvironmentTuples(env.cloud.astype(np.float32), scale(np.concatenate(cur)), scale(np.concatenate(goal)), scale(np.concatenate(nxt))))
+            out.append(EnvironmentTuples(env.env, env.cloud.astype(np.float32), scale(np.concatenate(cur)), scale(np.concatenate(goal)), scale(np.concatenate(nxt))))
     return out
 
 
 def dataset_summary(dataset: ExpertDataset) -> str:
     return json.dumps({"robot": dataset.robot, "family": dataset.family, "environments": len(dataset.environments), "paths": dataset.num_paths})
+
+
+def add_occupancy(envs: list[EnvironmentTuples], robot: str, family: str, points_per_env: int, seed: int) -> None:
+    """Label ``points_per_env`` workspace points per environment inside/outside its obstacles (by SceneGraph's
+    signed distance), in place: half uniform in the cloud's bounding box grown by 10 %, half near the cloud
+    (each a cloud point moved by 2 % of the box's size), where the boundary is."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.pointcloud import obstacle_occupancy
+    from mnp_drake.scenes import get_family
+
+    fam = get_family(family)
+    for t in envs:
+        rng = np.random.default_rng([seed, t.env, 11])
+        lo, hi = t.cloud.min(axis=0), t.cloud.max(axis=0)
+        pad = 0.1 * (hi - lo) + 1e-3
+        n_uniform = points_per_env // 2
+        uniform = rng.uniform(lo - pad, hi + pad, size=(n_uniform, t.cloud.shape[1]))
+        near = t.cloud[rng.integers(0, len(t.cloud), size=points_per_env - n_uniform)]
+        near = near + rng.normal(scale=0.02 * (hi - lo + 1e-3), size=near.shape)
+        points = np.concatenate([uniform, near])
+        world = make_world(robot, fam.make(t.env))
+        t.occupancy_points = points.astype(np.float32)
+        t.occupancy_labels = obstacle_occupancy(world, points).astype(np.float32)

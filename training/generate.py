@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from mnp_drake.ompl_planners import ConvergenceStop
 from mnp_drake.problems import atomic_write_text
 from mnp_drake.options import dump_yaml, from_dict, to_dict
 
@@ -47,12 +48,17 @@ class GenerateConfig:
         env_start, env_stop: environment index range [start, stop) of the family.
         paths_per_env: expert paths per environment.
         planner: ``bitstar`` or ``rrtstar`` (OMPL).
-        time_limit: seconds per planner run.
+        time_limit: seconds per planner run at most.
+        convergence: each run stops as soon as its path cost has stopped improving (see
+            :class:`~mnp_drake.ompl_planners.ConvergenceStop`; its ``min_time`` is the least a run plans); None
+            runs every run for the whole ``time_limit``.
         runs: planner runs per query; the shortest path is kept ("best of runs").
         max_ratio: drop a query whose longest run is more than this times its shortest (the planner has not
             converged there); it is replaced by another query.
         num_points: point-cloud size per environment (default: the paper's for the robot).
         envs_per_shard: environments per shard file.
+        store_clouds: keep each environment's cloud in its shard; False leaves it out (a shard then holds only
+            paths, small enough to commit) and :func:`environment_cloud` remakes it from the seed when read.
         seed: seeds the queries, the clouds and OMPL.
         workers: parallel processes.
     """
@@ -64,10 +70,12 @@ class GenerateConfig:
     paths_per_env: int = 10
     planner: str = "bitstar"
     time_limit: float = 1.0
-    runs: int = 2
+    convergence: ConvergenceStop | None = ConvergenceStop()
+    runs: int = 1
     max_ratio: float = 1.3
     num_points: int | None = None
     envs_per_shard: int = 5
+    store_clouds: bool = True
     seed: int = 0
     workers: int = 2
 
@@ -114,6 +122,20 @@ def _seed(*parts: int) -> int:
     return int(np.random.SeedSequence(list(parts)).generate_state(1)[0])
 
 
+def environment_cloud(config: GenerateConfig, env: int, world=None) -> tuple[np.ndarray, np.random.Generator]:
+    """Environment ``env`` 's point cloud (N, wd) float32, as the data job samples it, and the job's random
+    generator for that environment after the cloud (it then draws the queries). ``world``: the environment's
+    CollisionWorld, if already built."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.scenes import get_family
+
+    if world is None:
+        world = make_world(config.robot, get_family(config.family).make(env))
+    rng = np.random.default_rng(_seed(config.seed, env, 2))
+    return sample_surface_points(world, config.num_points, seed=rng).astype(np.float32), rng
+
+
 def generate_shard(config_dict: dict, shard: int) -> dict:
     """Plan every query of one shard (runs in a worker process) and return the shard's arrays."""
     import pydrake  # noqa: F401
@@ -122,7 +144,6 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
     from mnp_drake.collision import make_world
     from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions, seed_ompl
     from mnp_drake.planning import PlanningProblem
-    from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.queries import sample_queries
     from mnp_drake.scenes import get_family
 
@@ -130,19 +151,21 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
     seed_ompl(_seed(config.seed, shard, 1))
     start, stop = config.shard_ranges()[shard]
     family = get_family(config.family)
-    planner = OMPL_PLANNERS[config.planner](OmplOptions(time_limit=config.time_limit))
+    planner = OMPL_PLANNERS[config.planner](OmplOptions(time_limit=config.time_limit, convergence=config.convergence))
     envs, clouds, path_env, offsets, waypoints, lengths, all_runs, dropped = [], [], [], [0], [], [], [], 0
+    run_seconds: list[float] = []
     t0 = time.perf_counter()
     for env in range(start, stop):
         world = make_world(config.robot, family.make(env))
-        rng = np.random.default_rng(_seed(config.seed, env, 2))
-        clouds.append(sample_surface_points(world, config.num_points, seed=rng).astype(np.float32))
+        cloud, rng = environment_cloud(config, env, world)
+        clouds.append(cloud)
         envs.append(env)
         kept = 0
         while kept < config.paths_per_env:
             query = sample_queries(world, 1, rng)[0]
             problem = PlanningProblem(world, query.start, query.goal)
             results = [planner.plan(problem) for _ in range(config.runs)]
+            run_seconds.extend(r.planning_time for r in results)
             solved = [r for r in results if r]
             if len(solved) < config.runs:
                 dropped += 1
@@ -161,7 +184,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
     d = len(waypoints[0][0]) if waypoints else 0
     return {
         "env_index": np.asarray(envs, dtype=np.int64),
-        "cloud": np.stack(clouds),
+        **({"cloud": np.stack(clouds)} if config.store_clouds else {}),
         "path_env": np.asarray(path_env, dtype=np.int64),
         "path_offsets": np.asarray(offsets, dtype=np.int64),
         "waypoints": np.concatenate(waypoints).reshape(-1, d),
@@ -169,6 +192,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
         "run_lengths": np.asarray(all_runs),
         "meta": json.dumps(
             {"shard": shard, "envs": [start, stop], "dropped_queries": dropped, "seconds": time.perf_counter() - t0,
+             "planner_runs": len(run_seconds), "median_run_seconds": float(np.median(run_seconds)) if run_seconds else None,
              "ompl_seed": _seed(config.seed, shard, 1), "config": to_dict(config)}
         ),
     }

@@ -21,11 +21,12 @@ import torch
 from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
+from mnp_drake.learned_planners import UninformedSampler
 from mnp_drake.networks import MNPModel, MPNetModel, mnp_config, mpnet_config
 from mnp_drake.problems import atomic_write_text
 from mnp_drake.robot import get_robot
 from mnp_drake.options import dump_yaml, to_dict
-from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, dataset_summary, make_tuples
+from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, add_occupancy, dataset_summary, make_tuples
 from mnp_drake.training.generate import versions
 
 logger = logging.getLogger(__name__)
@@ -46,7 +47,16 @@ class TrainConfig:
         validation_fraction: share of environments held out for validation.
         patience: stop after this many epochs without a better validation loss.
         max_step: resample expert paths so that no step is longer than this (configuration units); None keeps
-            the planner's waypoints.
+            the planner's waypoints (the paper's tuples).
+        point_frequencies: MNP: Fourier features per point coordinate in the encoder (see MNPConfig); None: the
+            preset's.
+        latent_norm: MNP: layer-normalize Z (see MNPConfig); None: the preset's.
+        occupancy_weight: MNP: weight of the encoder's auxiliary objective (binary cross-entropy of whether a
+            workspace point lies inside an obstacle, predicted from [Z, point]); 0 trains by the NLL alone, which
+            leaves Z nearly the same in every environment (DESIGN.md, round 2).
+        occupancy_hidden: widths of the occupancy head's MLP.
+        occupancy_points: labelled points per environment (half uniform, half near the obstacles' surfaces).
+        occupancy_batch: of those, points per environment in a training step.
         seed: seeds the split, the batches and the initial weights.
         threads: torch CPU threads.
     """
@@ -62,6 +72,12 @@ class TrainConfig:
     validation_fraction: float = 0.1
     patience: int = 10
     max_step: float | None = None
+    point_frequencies: int | None = None
+    latent_norm: bool | None = None
+    occupancy_weight: float = 0.0
+    occupancy_hidden: tuple[int, ...] = (128, 128)
+    occupancy_points: int = 2048
+    occupancy_batch: int = 256
     seed: int = 0
     threads: int = 2
 
@@ -71,6 +87,8 @@ class TrainConfig:
         for name in ("epochs", "envs_per_batch", "tuples_per_env", "patience", "threads"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+        if self.occupancy_weight < 0 or (self.occupancy_weight > 0 and self.kind != "mnp"):
+            raise ValueError(f"occupancy_weight: expected a weight >= 0, and 0 for mpnet; got {self.occupancy_weight} for {self.kind}")
         if not 0 <= self.validation_fraction < 1:
             raise ValueError(f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}")
 
@@ -84,6 +102,12 @@ def build_model(config: TrainConfig, robot_name: str, dim: int, workspace_dim: i
     scale = cloud_scale_for(robot_name)
     if config.kind == "mnp":
         extra = {} if config.num_components is None else {"num_components": config.num_components}
+        if config.occupancy_weight > 0:
+            extra["occupancy_hidden"] = tuple(config.occupancy_hidden)
+        if config.point_frequencies is not None:
+            extra["point_frequencies"] = config.point_frequencies
+        if config.latent_norm is not None:
+            extra["latent_norm"] = config.latent_norm
         return MNPModel(mnp_config(config.preset, dim=dim, workspace_dim=workspace_dim, cloud_scale=scale, **extra))
     return MPNetModel(mpnet_config(config.preset, dim=dim, workspace_dim=workspace_dim, num_points=num_points, cloud_scale=scale))
 
@@ -107,6 +131,14 @@ def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng:
     )
 
 
+def _occupancy_batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator) -> tuple[torch.Tensor, torch.Tensor]:
+    """(points (E, M, wd), labels (E, M)) for the chosen environments."""
+    picks = [rng.integers(0, len(envs[e].occupancy_labels), size=per_env) for e in chosen]
+    points = np.stack([envs[e].occupancy_points[p] for e, p in zip(chosen, picks)])
+    labels = np.stack([envs[e].occupancy_labels[p] for e, p in zip(chosen, picks)])
+    return torch.from_numpy(points), torch.from_numpy(labels)
+
+
 @torch.no_grad()
 def evaluate(model: torch.nn.Module, envs: list[EnvironmentTuples], chunk: int = 4096) -> float:
     """Mean loss per tuple over every tuple of ``envs`` (NLL for MNP, squared error for MPNet; eval mode)."""
@@ -120,6 +152,18 @@ def evaluate(model: torch.nn.Module, envs: list[EnvironmentTuples], chunk: int =
             total += float(loss) * len(cur)
             count += len(cur)
     return total / max(count, 1)
+
+
+@torch.no_grad()
+def evaluate_occupancy(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
+    """Mean occupancy BCE over every labelled point of ``envs`` (eval mode)."""
+    model.eval()
+    total = 0.0
+    for t in envs:
+        z = model.enet(torch.from_numpy(t.cloud[None]))
+        logits = model.occupancy(z, torch.from_numpy(t.occupancy_points[None]))
+        total += float(torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(t.occupancy_labels[None])))
+    return total / max(len(envs), 1)
 
 
 def plot_losses(history: list[dict], path: Path, title: str) -> None:
@@ -153,6 +197,10 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     val_envs = make_tuples(val_set, lower, upper, max_step=config.max_step)
     if not train_envs:
         raise ValueError("dataset: no training tuples (is the dataset empty?)")
+    occupancy = config.kind == "mnp" and config.occupancy_weight > 0
+    if occupancy:
+        add_occupancy(train_envs + val_envs, robot.name, dataset.family, config.occupancy_points, config.seed)
+    uninformed = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in train_envs]) for k in ("current", "goal", "target")))
     num_points = train_envs[0].cloud.shape[0]
     torch.manual_seed(config.seed)
     model = build_model(config, robot.name, robot.dim, robot.workspace_dim, num_points)
@@ -171,6 +219,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         "seed": config.seed,
         "train_config": to_dict(config),
         "versions": versions(),
+        "uninformed": {"step": uninformed.step, "sigma": uninformed.sigma},
     }
     if last_path.exists():
         previous = load_checkpoint(last_path, robot=robot, kind=config.kind)
@@ -190,19 +239,27 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         if since_best >= config.patience:
             break
         model.train()
-        t0, running = time.perf_counter(), 0.0
+        t0, running, running_occ = time.perf_counter(), 0.0, 0.0
         for _ in range(steps_per_epoch):
             chosen = rng.choice(len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False)
-            loss = model.loss(*_batch(train_envs, chosen, config.tuples_per_env, rng))
+            batch_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng)
+            if occupancy:
+                loss, occ = model.losses(*batch_tensors, *_occupancy_batch(train_envs, chosen, config.occupancy_batch, rng))
+                total = loss + config.occupancy_weight * occ
+                running_occ += occ.item()
+            else:
+                loss = total = model.loss(*batch_tensors)
             optimizer.zero_grad()
-            loss.backward()
+            total.backward()
             optimizer.step()
             scheduler.step()
             running += loss.item()
         train_loss = running / steps_per_epoch
         val_loss = evaluate(model, val_envs) if val_envs else None
         seconds = time.perf_counter() - t0
-        history.append({"epoch": epoch, "train": train_loss, "validation": val_loss, "seconds": seconds, "samples_per_second": steps_per_epoch * batch / seconds})
+        history.append({"epoch": epoch, "train": train_loss, "validation": val_loss, "seconds": seconds, "samples_per_second": steps_per_epoch * batch / seconds,
+                        "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
+                        "validation_occupancy_bce": evaluate_occupancy(model, val_envs) if occupancy and val_envs else None})
         score = val_loss if val_loss is not None else train_loss
         improved = score < best
         best, since_best = (score, 0) if improved else (best, since_best + 1)

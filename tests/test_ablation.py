@@ -1,0 +1,142 @@
+"""The learning's checks: the network-free ablation, the converged-expert stop, the encoder's occupancy objective
+and a model whose prediction depends on the scene."""
+
+import numpy as np
+import pytest
+import torch
+
+from mnp_drake.checkpoint import load_checkpoint
+from mnp_drake.collision import make_world, recheck_world
+from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, UninformedPlanner, UninformedSampler
+from mnp_drake.ompl_planners import BITStar, ConvergenceStop, OmplOptions
+from mnp_drake.paths import is_feasible
+from mnp_drake.planners import make_planner
+from mnp_drake.pointcloud import obstacle_occupancy
+from mnp_drake.queries import sample_queries
+from mnp_drake.robot import get_robot
+from mnp_drake.scenes import Scene, box_obstacle, make_scene
+from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset
+from mnp_drake.training.train import TrainConfig, train
+
+
+def test_convergence_rule_on_cost_histories():
+    rule = ConvergenceStop(rel_improvement=0.005, window=0.5, min_time=0.01)
+    flat = [(0.002, 10.0), (0.004, 9.99), (0.02, 9.985)]
+    assert rule.converged(flat, 0.02)  # 0.05 % better than at 0.01 s
+    improving = [(0.002, 10.0), (0.01, 9.0), (0.02, 8.0)]
+    assert not rule.converged(improving, 0.02)  # 11 % better than at 0.01 s
+    assert not rule.converged([(0.015, 10.0)], 0.02)  # the first solution is younger than the window
+    assert not rule.converged(flat, 0.005)  # before min_time
+    assert not rule.converged([], 1.0)
+    with pytest.raises(ValueError, match="window"):
+        ConvergenceStop(window=0.0)
+
+
+def test_convergence_stop_ends_a_converged_run_and_not_one_still_improving():
+    world = make_world("point2d", make_scene("simple2d", 3))
+    query = sample_queries(world, 1, seed=4)[0]
+    limit = 3.0
+    stopped = BITStar(OmplOptions(time_limit=limit, convergence=ConvergenceStop())).plan(world_problem(world, query))
+    assert stopped and stopped.stats.extra["converged_at"] < limit
+    history = stopped.stats.extra["cost_history"]
+    assert ConvergenceStop().converged(history, stopped.stats.extra["converged_at"])
+    # a rule that asks for more improvement than any run can give never fires: the run uses its whole budget
+    strict = ConvergenceStop(rel_improvement=0.0, window=1.0, min_time=0.0)
+    full = BITStar(OmplOptions(time_limit=0.3, convergence=strict)).plan(world_problem(world, query))
+    assert full and "converged_at" not in full.stats.extra and full.planning_time >= 0.3
+
+
+def world_problem(world, query):
+    from mnp_drake.planning import PlanningProblem
+
+    return PlanningProblem(world, query.start, query.goal)
+
+
+def test_uninformed_sampler_fit_recovers_step_and_spread():
+    rng = np.random.default_rng(0)
+    current = rng.uniform(-1, 1, size=(4000, 2))
+    goal = current + rng.normal(size=(4000, 2)) * 3.0
+    true = UninformedSampler(step=0.2, sigma=0.05)
+    target = true.centres(current, goal, true.step) + rng.normal(scale=true.sigma, size=(4000, 2))
+    fit = UninformedSampler.fit(current, goal, target)
+    assert fit.step == pytest.approx(0.2, rel=0.1) and fit.sigma == pytest.approx(0.05, rel=0.15)
+    with pytest.raises(ValueError, match="current, goal, target"):
+        UninformedSampler.fit(current[:0], goal[:0], target[:0])
+
+
+def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkpoint):
+    best = tiny_checkpoint("point2d")
+    world = make_world("point2d", make_scene("simple2d", 950))
+    fine = recheck_world(world)
+    planner = make_planner("uninformed", model=str(best), robot="point2d", world=world, time_limit=10.0, seed=3)
+    assert isinstance(planner, UninformedPlanner) and planner.name == "Uninformed(RRT)"
+    calib = load_checkpoint(best).data["uninformed"]
+    assert planner.sampler == UninformedSampler(step=calib["step"], sigma=calib["sigma"])
+    for q in sample_queries(world, 3, seed=5):
+        result = planner.plan(q.start, q.goal)
+        assert result, result.status
+        np.testing.assert_array_equal(result.path[0], q.start)
+        np.testing.assert_array_equal(result.path[-1], q.goal)
+        assert is_feasible(fine, result.path)
+        assert result.stats.network_calls == 0 and result.stats.collision_checks >= 1
+    origin = make_planner("uninformed_origin", model=str(best), robot="point2d", world=world, seed=3)
+    assert origin.name == "Uninformed(Origin)"
+
+
+def test_occupancy_labels_come_from_the_obstacles():
+    scene = Scene((box_obstacle("b", (0.0, 0.0, 0.0), (2.0, 2.0, 1.0)),))
+    world = make_world("point2d", scene)
+    inside = obstacle_occupancy(world, np.array([[0.0, 0.0], [0.9, -0.9], [1.1, 0.0], [5.0, 5.0]]))
+    assert inside.tolist() == [True, True, False, False]
+    with pytest.raises(ValueError, match="points"):
+        obstacle_occupancy(world, np.zeros((3, 3)))
+
+
+def _wall_cloud(gap_x: float, rng: np.random.Generator) -> np.ndarray:
+    """Points on a wall along y = 0 from x = -15 to 15 with a 4 m gap centred at gap_x."""
+    x = rng.uniform(-15, 15, size=1200)
+    x = x[np.abs(x - gap_x) > 2.0][:1000]
+    return np.column_stack([x, rng.uniform(-0.5, 0.5, size=len(x))]).astype(np.float32)
+
+
+def test_a_model_trained_on_two_scene_types_follows_the_cloud(tmp_path):
+    # two kinds of scene: the wall's gap on the left (x = -8) or on the right (x = +8); every expert path from
+    # below the wall to above it passes through the gap, so the first step's direction depends on the scene only
+    rng = np.random.default_rng(0)
+    envs = []
+    for e in range(8):
+        gap = -8.0 if e % 2 == 0 else 8.0
+        paths = []
+        for _ in range(150):
+            start = np.array([rng.uniform(-4, 4), rng.uniform(-12, -6)])
+            goal = np.array([rng.uniform(-4, 4), rng.uniform(6, 12)])
+            paths.append(np.stack([start, [gap, -1.0], [gap, 1.0], goal]))
+        envs.append(EnvironmentData(e, _wall_cloud(gap, rng), paths))
+    dataset = ExpertDataset("point2d", "simple2d", envs, "synthetic")
+    # the encoder needs Fourier features of the points: without them its pooled features are those of the
+    # cloud's extreme points, the same in both kinds of scene, and the mixture learns both gaps everywhere
+    config = TrainConfig(kind="mnp", preset="tiny", epochs=120, envs_per_batch=4, tuples_per_env=128, learning_rate=3e-3,
+                         validation_fraction=0.25, patience=1000, point_frequencies=6, threads=1)
+    best = train(config, dataset, tmp_path, progress=False)
+    planner = MnpPlanner(load_checkpoint(best), NeuralPlannerOptions())
+    spec = get_robot("point2d")
+    start, goal = np.array([0.0, -9.0]), np.array([0.0, 9.0])
+    left_mass = {}
+    for gap in (-8.0, 8.0):
+        w, mu, _ = planner.mixture(_wall_cloud(gap, np.random.default_rng(7)), start, goal)
+        left_mass[gap] = float(w[spec.denormalize(mu)[:, 0] < 0].sum())
+    assert left_mass[-8.0] > 0.6 and left_mass[8.0] < 0.4, left_mass  # most of the mass at the gap of the scene given
+
+
+def test_occupancy_objective_trains_and_is_recorded(tiny_data, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    config = TrainConfig(kind="mnp", preset="tiny", epochs=3, envs_per_batch=2, tuples_per_env=32, learning_rate=3e-3,
+                         validation_fraction=0.34, occupancy_weight=1.0, occupancy_points=256, occupancy_batch=64, threads=1)
+    ckpt = load_checkpoint(train(config, ds, tmp_path, progress=False))
+    history = ckpt.data["history"]
+    assert all(h["occupancy_bce"] is not None and h["validation_occupancy_bce"] is not None for h in history)
+    assert ckpt.model.occupancy is not None
+    with torch.inference_mode():  # planning never needs the head, and a checkpoint with it plans as any other
+        MnpPlanner(ckpt, NeuralPlannerOptions()).mixture(ds.environments[0].cloud, np.zeros(2), np.ones(2))
+    with pytest.raises(ValueError, match="occupancy_weight"):
+        TrainConfig(kind="mpnet", occupancy_weight=1.0)
