@@ -20,7 +20,7 @@ from mnp_drake.robot import get_robot
 def main() -> None:
     builder = RobotDiagramBuilder(time_step=0.0)
     plant = builder.plant()
-    (panda,) = builder.parser().AddModels(str(get_robot("panda").model_path))
+    panda = get_robot("panda").add_to_plant(builder.plant())  # our URDF, fingers welded at their opening
     for name, xyz, size in (("table", (0.5, 0.0, -0.02), (1.2, 1.4, 0.04)), ("crate", (0.55, 0.0, 0.2), (0.15, 0.3, 0.4))):
         shape = Box(*size)
         X = RigidTransform(np.array(xyz))

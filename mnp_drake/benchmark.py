@@ -124,8 +124,9 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
     if config.problems is not None:
         from mnp_drake.problems import load_problems
 
-        problem_entry = load_problems(config.problems).problems[env]
-        world = make_world(spec, problem_entry.scene)
+        problem_set = load_problems(config.problems)
+        problem_entry = problem_set.problems[env]
+        world = make_world(problem_set.robot_spec(), problem_entry.scene)
         cloud = problem_entry.point_cloud
         if cloud is None:
             cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))

@@ -123,7 +123,7 @@ def load_query_problem(args: argparse.Namespace):
         ps = load_problems(args.problems)
         if not 0 <= args.problem < len(ps.problems):
             raise ValueError(f"--problem: the file has problems 0..{len(ps.problems) - 1}, got {args.problem}")
-        robot, problem = ps.robot, ps.problems[args.problem]
+        robot, problem = ps.robot_spec(), ps.problems[args.problem]
         if args.start is None and not 0 <= args.query < len(problem.queries):
             raise ValueError(f"--query: problem {problem.name} has queries 0..{len(problem.queries) - 1}, got {args.query}")
         scene = problem.scene
@@ -166,7 +166,7 @@ def _plan(args: argparse.Namespace) -> int:
         if stats.network_calls:
             print(f"  {stats.network_calls} network calls ({1e3 * stats.network_time:.1f} ms), collision checking {1e3 * stats.collision_time:.1f} ms, {stats.replanned_segments} replanned segments ({1e3 * stats.replan_time:.1f} ms)")
     if args.json:
-        save_plan(PlanRecord.from_result(world.robot.name, problem, result), args.json)
+        save_plan(PlanRecord.from_result(world.robot, problem, result), args.json)
         print(f"wrote {args.json}")
     paths = [result.path] if result else []
     if args.html:
@@ -203,7 +203,7 @@ def _simulate(args: argparse.Namespace) -> int:
     record = load_plan(args.plan)
     if record.path is None:
         raise ValueError(f"{args.plan}: path: the plan has no path (status {record.status.value})")
-    world = make_world(record.robot, record.problem.scene)
+    world = make_world(record.robot_spec(), record.problem.scene)
     trajectory = timed_trajectory(record.path, world.robot, TrajectoryOptions(args.velocity_scale, args.acceleration_scale))
     report = simulate(world, trajectory, html=args.html, path=record.path, point_cloud=record.problem.point_cloud)
     print(f"{record.problem.name} {record.robot} ({record.planner}): trajectory {trajectory.end_time():.2f} s, simulated in {report.wall_time:.2f} s")

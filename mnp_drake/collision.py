@@ -197,7 +197,8 @@ def world_from_checker(spec: RobotSpec, checker: SceneGraphCollisionChecker) -> 
     obstacles). The robot's collision filters are applied to it."""
     plant = checker.plant()
     if plant.num_positions() != spec.dim:
-        raise ValueError(f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}")
+        welded = f"; add the robot with RobotSpec.add_to_plant, which welds {', '.join(n for n, _ in spec.welded_joints)}" if spec.welded_joints else ""
+        raise ValueError(f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}{welded}")
     instance = checker.robot_model_instances()[0]
     apply_collision_filters(checker, spec, instance)
     return CollisionWorld(spec, None, checker.model(), checker, instance)

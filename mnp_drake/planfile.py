@@ -1,6 +1,6 @@
 """Plan files (JSON): one planned query with its scene, so that ``mnp-drake simulate`` can replay it.
 
-    {"format": "mnp_drake.plan", "version": 1, "robot": "panda",
+    {"format": "mnp_drake.plan", "version": 1, "robot": "panda", "welded_joints": {...},   # optional
      "problem": {...one problem of the problem-file format, with its single query...},
      "planner": "BITStar", "status": "solved", "planning_time": 0.41, "length": 3.2,
      "path": [[...], ...]}
@@ -17,6 +17,7 @@ import numpy as np
 
 from mnp_drake.planning import PlanResult, PlanStatus
 from mnp_drake.problems import Problem, ProblemSet, atomic_write_text, problems_from_dict, problems_to_dict
+from mnp_drake.robot import RobotSpec
 
 PLAN_FORMAT = "mnp_drake.plan"
 PLAN_VERSION = 1
@@ -32,10 +33,15 @@ class PlanRecord:
     status: PlanStatus
     planning_time: float
     path: np.ndarray | None
+    welded_joints: tuple[tuple[str, float], ...] = ()
 
     @classmethod
-    def from_result(cls, robot: str, problem: Problem, result: PlanResult) -> "PlanRecord":
-        return cls(robot, problem, result.planner, result.status, result.planning_time, result.path)
+    def from_result(cls, robot: RobotSpec, problem: Problem, result: PlanResult) -> "PlanRecord":
+        return cls(robot.name, problem, result.planner, result.status, result.planning_time, result.path, robot.welded_joints)
+
+    def robot_spec(self) -> RobotSpec:
+        """The robot as it was planned for (welded joints included)."""
+        return ProblemSet(self.robot, (), self.welded_joints).robot_spec()
 
 
 def save_plan(record: PlanRecord, path: str | os.PathLike) -> None:
@@ -45,6 +51,7 @@ def save_plan(record: PlanRecord, path: str | os.PathLike) -> None:
         "format": PLAN_FORMAT,
         "version": PLAN_VERSION,
         "robot": record.robot,
+        **({"welded_joints": dict(record.welded_joints)} if record.welded_joints else {}),
         "problem": problem,
         "planner": record.planner,
         "status": record.status.value,
@@ -67,10 +74,11 @@ def load_plan(path: str | os.PathLike) -> PlanRecord:
     if raw.get("version") != PLAN_VERSION:
         raise ValueError(f"{path}: version: expected {PLAN_VERSION}, got {raw.get('version')!r}")
     expected = {"format", "version", "robot", "problem", "planner", "status", "planning_time", "length", "path"}
-    if set(raw) != expected:
-        raise ValueError(f"{path}: expected keys {sorted(expected)}, got {sorted(raw)}")
+    if not expected <= set(raw) <= expected | {"welded_joints"}:
+        raise ValueError(f"{path}: expected keys {sorted(expected)} (and optionally welded_joints), got {sorted(raw)}")
     problems = problems_from_dict(
-        {"format": "mnp_drake.problems", "version": 1, "robot": raw["robot"], "problems": [raw["problem"]]}
+        {"format": "mnp_drake.problems", "version": 1, "robot": raw["robot"], "problems": [raw["problem"]],
+         **({"welded_joints": raw["welded_joints"]} if "welded_joints" in raw else {})}
     )
     try:
         status = PlanStatus(raw["status"])
@@ -82,4 +90,5 @@ def load_plan(path: str | os.PathLike) -> PlanRecord:
         d = len(problems.problems[0].queries[0].start)
         if plan_path.ndim != 2 or plan_path.shape[1] != d:
             raise ValueError(f"{path}: path: expected a list of {d}-number waypoints")
-    return PlanRecord(raw["robot"], problems.problems[0], str(raw["planner"]), status, float(raw["planning_time"]), plan_path)
+    return PlanRecord(raw["robot"], problems.problems[0], str(raw["planner"]), status, float(raw["planning_time"]), plan_path,
+                      problems.welded_joints)

@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.geometry import Box, Capsule, Cylinder, Role, Shape, Sphere
+from pydrake.geometry import Box, Capsule, Cylinder, GeometryInstance, ProximityProperties, Role, SceneGraph, Shape, Sphere
 from pydrake.math import RigidTransform
 
 from mnp_drake.collision import CollisionWorld
@@ -287,23 +287,18 @@ def depth_camera_points(
 
 def obstacle_occupancy(world: CollisionWorld, points: np.ndarray) -> np.ndarray:
     """Whether each workspace point lies inside an obstacle (not the robot): (n,) bool, for points (n, wd) in
-    metres (planar points lie in the z = 0 plane). Asks SceneGraph for the signed distance to each point."""
+    metres (planar points lie in the z = 0 plane). Asks SceneGraph for the signed distance to each point, in a
+    SceneGraph that holds the world's obstacles only."""
     points = np.asarray(points, dtype=float)
     dim = world.robot.workspace_dim
     if points.ndim != 2 or points.shape[1] != dim:
         raise ValueError(f"points: expected shape (n, {dim}), got {points.shape}")
-    plant, checker = world.plant, world.checker
-    scene_graph = world.diagram.scene_graph()
-    inspector = scene_graph.model_inspector()
-    robot_ids = set()
-    for gid in inspector.GetAllGeometryIds(Role.kProximity):
-        body = plant.GetBodyFromFrameId(inspector.GetFrameId(gid))
-        if body is not None and checker.IsPartOfRobot(body):
-            robot_ids.add(gid)
-    context = world.diagram.CreateDefaultContext()
-    query = scene_graph.get_query_output_port().Eval(scene_graph.GetMyContextFromRoot(context))
+    scene_graph = SceneGraph()
+    source = scene_graph.RegisterSource("obstacles")
+    for i, (shape, X_WG) in enumerate(obstacle_geometries(world)):
+        geometry = GeometryInstance(X_WG, shape, f"obstacle_{i}")
+        geometry.set_proximity_properties(ProximityProperties())
+        scene_graph.RegisterAnchoredGeometry(source, geometry)
+    query = scene_graph.get_query_output_port().Eval(scene_graph.CreateDefaultContext())
     p3 = points if dim == 3 else np.column_stack([points, np.zeros(len(points))])
-    inside = np.zeros(len(points), dtype=bool)
-    for i, p in enumerate(p3):
-        inside[i] = any(r.id_G not in robot_ids for r in query.ComputeSignedDistanceToPoint(p, 0.0))
-    return inside
+    return np.array([bool(query.ComputeSignedDistanceToPoint(p, 0.0)) for p in p3], dtype=bool)

@@ -6,6 +6,8 @@ Format (``"format": "mnp_drake.problems"``, ``"version": 1``)::
       "format": "mnp_drake.problems",
       "version": 1,
       "robot": "panda",                       # a shipped robot name
+      "welded_joints": {"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065},  # optional: the robot's
+                                              # welded joints (spec.yaml) at other positions, m or rad
       "problems": [
         {
           "name": "box/0001",                 # unique within the file
@@ -62,10 +64,23 @@ class Problem:
 
 @dataclass(frozen=True)
 class ProblemSet:
-    """Problems for one robot: what a problem file holds."""
+    """Problems for one robot: what a problem file holds.
+
+    Attributes:
+        robot: a shipped robot's name.
+        problems: the scenes and their queries.
+        welded_joints: (joint, position) pairs for the robot's welded joints where they differ from its spec
+            (e.g. the Panda's fingers at MotionBenchMaker's 0.065 m); every world of the file is built so.
+    """
 
     robot: str
     problems: tuple[Problem, ...] = field(default_factory=tuple)
+    welded_joints: tuple[tuple[str, float], ...] = ()
+
+    def robot_spec(self) -> RobotSpec:
+        """The robot the problems are for, with the file's welded-joint positions."""
+        spec = get_robot(self.robot)
+        return spec.with_welded_joints(dict(self.welded_joints)) if self.welded_joints else spec
 
 
 def _expect_keys(obj: object, field_name: str, required: set[str], optional: set[str] = frozenset()) -> dict:
@@ -140,19 +155,24 @@ def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> Problem:
 
 def problems_from_dict(raw: object) -> ProblemSet:
     """Validate and parse the JSON object of a problem file."""
-    top = _expect_keys(raw, "problem file", {"format", "version", "robot", "problems"})
+    top = _expect_keys(raw, "problem file", {"format", "version", "robot", "problems"}, {"welded_joints"})
     if top["format"] != FORMAT_NAME:
         raise ValueError(f"format: expected {FORMAT_NAME!r}, got {top['format']!r}")
     if top["version"] != FORMAT_VERSION:
         raise ValueError(f"version: this mnp_drake reads version {FORMAT_VERSION}, got {top['version']!r}")
     spec = get_robot(top["robot"])
+    welded = top.get("welded_joints") or {}
+    if not isinstance(welded, dict) or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in welded.values()):
+        raise ValueError(f"welded_joints: expected an object of joint name to position, got {welded!r}")
+    welded = tuple((str(k), float(v)) for k, v in welded.items())
+    spec = spec.with_welded_joints(dict(welded))
     if not isinstance(top["problems"], list):
         raise ValueError("problems: expected a list")
     problems = tuple(_parse_problem(p, f"problems[{i}]", spec) for i, p in enumerate(top["problems"]))
     names = [p.name for p in problems]
     if len(set(names)) != len(names):
         raise ValueError(f"problems: names must be unique, got duplicates in {names}")
-    return ProblemSet(spec.name, problems)
+    return ProblemSet(spec.name, problems, welded)
 
 
 def problems_to_dict(problem_set: ProblemSet) -> dict:
@@ -167,7 +187,10 @@ def problems_to_dict(problem_set: ProblemSet) -> dict:
             entry["point_cloud"] = np.asarray(p.point_cloud).tolist()
         entry["queries"] = [{"start": q.start.tolist(), "goal": q.goal.tolist()} for q in p.queries]
         out.append(entry)
-    return {"format": FORMAT_NAME, "version": FORMAT_VERSION, "robot": problem_set.robot, "problems": out}
+    top = {"format": FORMAT_NAME, "version": FORMAT_VERSION, "robot": problem_set.robot}
+    if problem_set.welded_joints:
+        top["welded_joints"] = dict(problem_set.welded_joints)
+    return {**top, "problems": out}
 
 
 def load_problems(path: str | os.PathLike) -> ProblemSet:
@@ -226,6 +249,13 @@ def _mbm_scene(path: Path) -> Scene:
     return Scene(tuple(obstacles))
 
 
+def _mbm_welded(path: Path, spec: RobotSpec) -> tuple[tuple[str, float], ...]:
+    """The welded joints' positions (the fingers' opening) in a request's start state."""
+    js = yaml.safe_load(path.read_text())["start_state"]["joint_state"]
+    by_name = dict(zip(js["name"], js["position"]))
+    return tuple((name, float(by_name.get(name, value))) for name, value in spec.welded_joints)
+
+
 def _mbm_query(path: Path, spec: RobotSpec) -> Query:
     raw = yaml.safe_load(path.read_text())
     js = raw["start_state"]["joint_state"]
@@ -243,17 +273,22 @@ def _mbm_query(path: Path, spec: RobotSpec) -> Query:
 
 def load_motionbenchmaker(set_dir: str | os.PathLike, *, limit: int | None = None) -> ProblemSet:
     """Import a MotionBenchMaker Panda set: ``sceneNNNN.yaml`` (MoveIt planning scene) and ``requestNNNN.yaml``
-    (start state and joint goal) pairs, one problem each, named ``<set>/<NNNN>``."""
+    (start state and joint goal) pairs, one problem each, named ``<set>/<NNNN>``. The fingers' opening is read
+    from the start states (MotionBenchMaker's robot: 0.065 m) and must be the same in every request."""
     set_dir = Path(set_dir)
     spec = get_robot("panda")
     scenes = sorted(set_dir.glob("scene*.yaml"))
     if not scenes:
         raise ValueError(f"{set_dir}: no sceneNNNN.yaml files; expected a MotionBenchMaker problem set folder")
-    problems = []
+    problems, welded = [], None
     for scene_path in scenes[:limit]:
         number = scene_path.stem.removeprefix("scene")
         request_path = set_dir / f"request{number}.yaml"
         if not request_path.is_file():
             raise ValueError(f"{set_dir}: {scene_path.name} has no {request_path.name}")
+        opening = _mbm_welded(request_path, spec)
+        if welded is not None and opening != welded:
+            raise ValueError(f"{request_path}: start_state: finger positions {dict(opening)} differ from the set's {dict(welded)}")
+        welded = opening
         problems.append(Problem(f"{set_dir.name}/{number}", _mbm_scene(scene_path), (_mbm_query(request_path, spec),)))
-    return ProblemSet("panda", tuple(problems))
+    return ProblemSet("panda", tuple(problems), welded or ())

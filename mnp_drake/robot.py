@@ -5,16 +5,23 @@ Every planner, trajectory and training job reads the robot from a :class:`RobotS
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import importlib.resources
+import logging
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import yaml
+from pydrake.common.eigen_geometry import AngleAxis
+from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.multibody.tree import ModelInstanceIndex
+from pydrake.multibody.tree import Joint, ModelInstanceIndex, PrismaticJoint, RevoluteJoint
+
+logger = logging.getLogger(__name__)
 
 _SPEC_KEYS = {
     "name",
@@ -26,6 +33,7 @@ _SPEC_KEYS = {
     "acceleration_limits",
     "default_family",
     "collision_filters",
+    "welded_joints",
 }
 
 
@@ -46,6 +54,9 @@ class RobotSpec:
         workspace_dim: 2 for planar robots (obstacle clouds are 2-D), 3 otherwise.
         default_family: the scene family this robot is meant for.
         collision_filters: body-name pairs never checked against each other.
+        welded_joints: (joint name, position) pairs: joints of the model that are not planned but welded at that
+            position (m or rad) when the robot is added to a plant, such as the Panda's fingers at their opening.
+            :meth:`with_welded_joints` gives the same robot welded elsewhere.
     """
 
     name: str
@@ -62,6 +73,7 @@ class RobotSpec:
     workspace_dim: int
     default_family: str
     collision_filters: tuple[tuple[str, str], ...] = ()
+    welded_joints: tuple[tuple[str, float], ...] = ()
 
     @property
     def dim(self) -> int:
@@ -77,9 +89,24 @@ class RobotSpec:
         return np.asarray(self.upper, dtype=float)
 
     def add_to_plant(self, plant: MultibodyPlant) -> ModelInstanceIndex:
-        """Parse the robot's URDF into ``plant`` (not finalized) and return its model instance."""
+        """Parse the robot's URDF into ``plant`` (not finalized), weld its ``welded_joints`` at their positions,
+        and return its model instance."""
         (instance,) = Parser(plant).AddModels(str(self.model_path))
+        for name, position in self.welded_joints:
+            _weld_joint(plant, plant.GetJointByName(name, instance), position)
         return instance
+
+    def with_welded_joints(self, positions: Mapping[str, float]) -> "RobotSpec":
+        """The same robot with some welded joints at other positions (m or rad), e.g. the Panda's fingers at
+        MotionBenchMaker's 0.065 m: ``spec.with_welded_joints({"panda_finger_joint1": 0.065, ...})``."""
+        current = dict(self.welded_joints)
+        for name, value in positions.items():
+            if name not in current:
+                raise ValueError(f"welded_joints: {self.name} has no welded joint {name!r}; expected one of {sorted(current) or 'none'}")
+            if not np.isfinite(value):
+                raise ValueError(f"welded_joints.{name}: expected a finite position, got {value!r}")
+            current[name] = float(value)
+        return dataclasses.replace(self, welded_joints=tuple(current.items()))
 
     def validate_configuration(self, q: object, field: str) -> np.ndarray:
         """Return ``q`` as a float array of shape (d,), or raise ValueError naming ``field``.
@@ -122,6 +149,24 @@ class RobotSpec:
         return rng.uniform(self.lower_array, self.upper_array, size=(n, self.dim))
 
 
+def _weld_joint(plant: MultibodyPlant, joint: Joint, position: float) -> None:
+    """Replace a one-dof joint of a plant that is not finalized by a weld at ``position`` (m or rad)."""
+    if isinstance(joint, PrismaticJoint):
+        X_FM = RigidTransform(np.asarray(joint.translation_axis()) * position)
+    elif isinstance(joint, RevoluteJoint):
+        X_FM = RigidTransform(AngleAxis(position, np.asarray(joint.revolute_axis())), np.zeros(3))
+    else:
+        raise ValueError(f"welded_joints: joint {joint.name()} is a {type(joint).__name__}; expected a prismatic or revolute joint")
+    lo, hi = float(joint.position_lower_limits()[0]), float(joint.position_upper_limits()[0])
+    if not lo - 1e-9 <= position <= hi + 1e-9:
+        logger.debug("welding joint %s at %g, outside its limits [%g, %g]", joint.name(), position, lo, hi)
+    X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
+    X_CM = joint.frame_on_child().GetFixedPoseInBodyFrame()
+    parent, child = joint.parent_body(), joint.child_body()
+    plant.RemoveJoint(joint)
+    plant.WeldFrames(parent.body_frame(), child.body_frame(), X_PF @ X_FM @ X_CM.inverse())
+
+
 def _robots_root() -> importlib.resources.abc.Traversable:
     return importlib.resources.files("mnp_drake.robots")
 
@@ -147,8 +192,16 @@ def load_spec_file(path: Path) -> RobotSpec:
     if unknown:
         raise ValueError(f"{path}: unknown keys {sorted(unknown)}; expected a subset of {sorted(_SPEC_KEYS)}")
     model_path = Path(path).parent / raw["model"]
+    welded_raw = raw.get("welded_joints") or {}
+    if not isinstance(welded_raw, dict):
+        raise ValueError(f"{path}: welded_joints: expected a mapping of joint name to position")
+    welded = tuple((str(k), float(v)) for k, v in welded_raw.items())
     plant = MultibodyPlant(0.0)
     instance = Parser(plant).AddModels(str(model_path))[0]
+    for name, position in welded:
+        if not plant.HasJointNamed(name, instance):
+            raise ValueError(f"{path}: welded_joints: {model_path.name} has no joint {name!r}")
+        _weld_joint(plant, plant.GetJointByName(name, instance), position)
     plant.Finalize()
     names, lower, upper, vel, effort = [], [], [], [], []
     for idx in plant.GetJointIndices(instance):
@@ -182,6 +235,7 @@ def load_spec_file(path: Path) -> RobotSpec:
         workspace_dim=int(raw["workspace_dim"]),
         default_family=str(raw["default_family"]),
         collision_filters=filters,
+        welded_joints=welded,
     )
 
 

@@ -19,9 +19,9 @@ from pydrake.systems.controllers import InverseDynamicsController
 from pydrake.systems.primitives import Demultiplexer, LogVectorOutput, TrajectorySource
 from pydrake.trajectories import Trajectory
 
-from mnp_drake.collision import CollisionWorld
+from mnp_drake.collision import CollisionWorld, recheck_world
 from mnp_drake.problems import atomic_write_text
-from mnp_drake.visualization import add_point_cloud, add_polyline, build_visual_diagram, end_effector_positions
+from mnp_drake.visualization import add_point_cloud, add_polyline, body_positions, build_visual_diagram, camera_view, end_effector_positions, static_html
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,8 @@ class SimulationReport:
         max_tracking_error: largest |q(t) - q_des(t)| over joints and time (m or rad).
         max_torque_ratio: largest |τ_j| / effort limit_j over the run (1 means at the limit).
         max_torques: largest |τ_j| per joint (N·m or N), shape (d,).
-        collision_free: whether every logged state was collision-free by the planning checker.
+        collision_free: whether every logged state was collision-free: by the unpadded geometry where the world was
+            built from a scene, else by the planning checker.
         colliding_times: times (s) of the logged states in collision.
         final_error: |q(T) - q_goal| at the end (max over joints).
         sim_time: simulated seconds; wall_time: seconds it took.
@@ -151,7 +152,9 @@ def simulate(
     desired = desired_log.FindLog(context).data()[:d].T
     torques = np.abs(torque_log.FindLog(context).data().T)
     n = min(len(q), len(desired))
-    free = world.are_free(q)
+    # contact of the real geometry: the unpadded world where the scene is known (the padding is a planning margin)
+    contact_world = recheck_world(world, refine=1) if world.scene is not None else world
+    free = contact_world.are_free(q)
     goal = trajectory.value(trajectory.end_time()).ravel()
     effort = np.asarray(spec.effort_limits)
     max_torques = torques.max(axis=0) if len(torques) else np.zeros(d)
@@ -169,11 +172,15 @@ def simulate(
     )
     if meshcat is not None and visualizer is not None:
         visualizer.StopRecording()
+        recording = visualizer.get_mutable_recording()
+        recording.set_autoplay(True)
+        recording.set_loop_mode(recording.LoopMode.kLoopRepeat)
         visualizer.PublishRecording()
         if point_cloud is not None and len(point_cloud):
             add_point_cloud(meshcat, point_cloud)
         if path is not None:
             add_polyline(meshcat, end_effector_positions(plant, instance, np.asarray(path)), "planned_path")
             add_polyline(meshcat, end_effector_positions(plant, instance, q[:: max(1, len(q) // 400)]), "simulated_path", Rgba(0.1, 0.7, 0.2, 1.0))
-        atomic_write_text(html, meshcat.StaticHtml())
+        camera = camera_view(world, body_positions(plant, instance, q[:: max(1, len(q) // 50)]))
+        atomic_write_text(html, static_html(meshcat, camera))
     return report

@@ -128,6 +128,50 @@ def add_polyline(meshcat: Meshcat, points: np.ndarray, path: str, rgba: Rgba = R
     meshcat.SetLine(path, np.asarray(points, dtype=float).T, line_width=3.0, rgba=rgba)
 
 
+def body_positions(plant: MultibodyPlant, instance: ModelInstanceIndex, qs: np.ndarray) -> np.ndarray:
+    """World positions (K·B, 3) of the robot's B bodies at configurations ``qs`` (K, d)."""
+    context = plant.CreateDefaultContext()
+    bodies = [plant.get_body(i) for i in plant.GetBodyIndices(instance)]
+    out = []
+    for q in qs:
+        plant.SetPositions(context, instance, q)
+        out.extend(plant.EvalBodyPoseInWorld(context, b).translation() for b in bodies)
+    return np.asarray(out)
+
+
+def camera_view(world: CollisionWorld, robot_points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(camera position, target), world frame (m): the target is the middle of the world's obstacles and the
+    robot's positions (N, 3); the camera looks at it from the front right and above, from a distance that shows
+    them all."""
+    from mnp_drake.pointcloud import sample_surface_points
+
+    obstacles = sample_surface_points(world, 2000, seed=0) if world.scene is not None and world.scene.obstacles else np.zeros((0, 3))
+    if obstacles.shape[1] == 2:
+        obstacles = np.column_stack([obstacles, np.zeros(len(obstacles))])
+    points = np.concatenate([np.asarray(robot_points, dtype=float).reshape(-1, 3), obstacles])
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    target = 0.5 * (lo + hi)
+    radius = max(0.5 * float(np.linalg.norm(hi - lo)), 1e-3)
+    direction = np.array([1.0, -0.8, 0.6]) / np.linalg.norm([1.0, -0.8, 0.6])
+    return target + 1.8 * radius * direction, target
+
+
+def static_html(meshcat: Meshcat, camera: tuple[np.ndarray, np.ndarray] | None = None) -> str:
+    """``meshcat.StaticHtml()`` with the camera placed at ``camera`` = (position, target) (world frame, m) once
+    the page has loaded (the static page does not keep a camera set through Meshcat's API)."""
+    html = meshcat.StaticHtml()
+    if camera is None:
+        return html
+    (px, py, pz), (tx, ty, tz) = (np.asarray(c, dtype=float) for c in camera)
+    script = (  # three.js is y-up: world (x, y, z) is (x, z, -y) there
+        "<script>window.addEventListener('load', () => setTimeout(() => {"
+        f"viewer.camera.position.set({px:.4f}, {pz:.4f}, {-py:.4f});"
+        f"viewer.controls.target.set({tx:.4f}, {tz:.4f}, {-ty:.4f});"
+        "viewer.controls.update(); viewer.set_dirty();}, 300));</script>\n"
+    )
+    return html.replace("</body>", script + "</body>", 1)
+
+
 def end_effector_positions(plant: MultibodyPlant, instance: ModelInstanceIndex, qs: np.ndarray) -> np.ndarray:
     """World positions (K, 3) of the last body of the robot at configurations ``qs`` (K, d)."""
     context = plant.CreateDefaultContext()
@@ -172,4 +216,6 @@ def write_scene_html(
             meshcat.SetTransform(f"queries/{i}/{name}", RigidTransform(p))
     for i, p in enumerate(paths):
         add_polyline(meshcat, end_effector_positions(plant, instance, p), f"paths/{i}")
-    atomic_write_text(path, meshcat.StaticHtml())
+    shown = [q.start for q in queries] + [q.goal for q in queries] + [w for p in paths for w in p]
+    camera = camera_view(world, body_positions(plant, instance, np.asarray(shown).reshape(-1, world.robot.dim)))
+    atomic_write_text(path, static_html(meshcat, camera))

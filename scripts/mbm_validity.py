@@ -41,16 +41,17 @@ def colliding_pairs(world, q, padding: float) -> list[str]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("root", type=Path, help="folder holding the MotionBenchMaker Panda sets")
-    args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    padding = get_robot("panda").env_collision_padding
+    parser.add_argument("--padding", type=float, default=None, help="environment padding (m); default: the Panda spec's")
+    args = parser.parse_args()
+    padding = get_robot("panda").env_collision_padding if args.padding is None else args.padding
     total = invalid = 0
     rows = []
     for set_dir in sorted(p for p in args.root.iterdir() if p.is_dir()):
         problems = load_motionbenchmaker(set_dir)
         bad = 0
         for problem in problems.problems:
-            world = make_world(get_robot("panda"), problem.scene)
+            world = make_world(problems.robot_spec(), problem.scene, env_collision_padding=padding)
             for which, q in (("start", problem.queries[0].start), ("goal", problem.queries[0].goal)):
                 total += 1
                 if not world.is_free(q):

@@ -153,10 +153,14 @@ def test_simulated_panda_tracks_plan_collision_free(tmp_path):
 def test_plan_file_round_trips(tmp_path):
     world, result = _panda_plan()
     problem = Problem("panda_cubes/3", world.scene, (sample_queries(world, 1, 0)[0],))
-    save_plan(PlanRecord.from_result("panda", problem, result), tmp_path / "p.json")
+    save_plan(PlanRecord.from_result(world.robot, problem, result), tmp_path / "p.json")
     back = load_plan(tmp_path / "p.json")
     np.testing.assert_array_equal(back.path, result.path)
     assert back.status is PlanStatus.SOLVED and back.problem.scene == world.scene
+    assert back.robot_spec() == world.robot  # the fingers' opening comes back with the plan
+    wide = world.robot.with_welded_joints({"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065})
+    save_plan(PlanRecord.from_result(wide, problem, result), tmp_path / "wide.json")
+    assert load_plan(tmp_path / "wide.json").robot_spec() == wide
     (tmp_path / "bad.json").write_text('{"format": "mnp_drake.plan", "version": 7}')
     with pytest.raises(ValueError, match="version"):
         load_plan(tmp_path / "bad.json")

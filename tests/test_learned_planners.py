@@ -99,7 +99,7 @@ def test_mpnet_planners_solve_with_hybrid_replanning(tiny_checkpoint):
 
 def test_plain_drake_script_with_its_own_diagram(tiny_checkpoint):
     builder = RobotDiagramBuilder(time_step=0.0)
-    (panda,) = builder.parser().AddModels(str(get_robot("panda").model_path))
+    panda = get_robot("panda").add_to_plant(builder.plant())  # the URDF, with the fingers welded at their opening
     add_obstacles(builder.plant(), Scene((box_obstacle("crate", (0.5, 0.0, 0.3), (0.2, 0.6, 0.6)),)))
     builder.plant().Finalize()
     checker = SceneGraphCollisionChecker(model=builder.Build(), robot_model_instances=[panda], edge_step_size=0.01, env_collision_padding=0.005, self_collision_padding=0.0)
@@ -114,6 +114,11 @@ def test_plain_drake_script_with_its_own_diagram(tiny_checkpoint):
         planner.plan(start, goal, point_cloud=np.zeros((10, 2)))
     with pytest.raises(ValueError, match="trained for robot 'panda'"):
         MnpPlanner.from_pretrained(tiny_checkpoint("panda"), make_world("link2"))
+    unwelded = RobotDiagramBuilder(time_step=0.0)
+    (arm,) = unwelded.parser().AddModels(str(get_robot("panda").model_path))  # fingers left free: 9 positions
+    unwelded.plant().Finalize()
+    with pytest.raises(ValueError, match="welds panda_finger_joint1"):
+        MnpPlanner.from_pretrained(tiny_checkpoint("panda"), SceneGraphCollisionChecker(model=unwelded.Build(), robot_model_instances=[arm], edge_step_size=0.01))
 
 
 def test_bad_inputs_raise(tiny_checkpoint):

@@ -8,7 +8,10 @@ from mnp_drake.scenes import Obstacle, Scene, ShapeKind, box_obstacle, make_scen
 
 
 def signed_distances(world, points):
-    """Distance of each point to the nearest obstacle surface, by Drake's signed-distance query."""
+    """Distance of each point to the nearest obstacle surface, by Drake's signed-distance query (asked of the
+    obstacles beside a point robot: the query does not handle every robot mesh)."""
+    if world.robot.workspace_dim == 3:
+        world = make_world("point3d", world.scene)
     diagram = world.diagram
     context = diagram.CreateDefaultContext()
     sg = diagram.scene_graph()

@@ -3,7 +3,9 @@ import json
 import numpy as np
 import pytest
 
-from mnp_drake.collision import make_world
+from mnp_drake.collision import make_world, recheck_world
+from mnp_drake.ompl_planners import OmplOptions, RRTConnect
+from mnp_drake.paths import is_feasible
 from mnp_drake.planning import PlanResult, PlanStatus, PlanningProblem
 from mnp_drake.problems import (
     Problem,
@@ -15,6 +17,7 @@ from mnp_drake.problems import (
     save_problems,
 )
 from mnp_drake.queries import sample_queries
+from mnp_drake.robot import get_robot
 from mnp_drake.scenes import Obstacle, Scene, ShapeKind, make_scene
 
 
@@ -83,6 +86,28 @@ def test_motionbenchmaker_problems_load(mbm_root):
         assert world.is_free(p.queries[0].start) and world.is_free(p.queries[0].goal)
     cylinders = [o for o in load_motionbenchmaker(mbm_root / "box", limit=1).problems[0].scene.obstacles if o.kind is ShapeKind.CYLINDER]
     assert cylinders and cylinders[0].size == (0.03, 0.14)  # MoveIt's [height, radius] becomes (radius, length)
+
+
+def test_motionbenchmaker_grasp_goals_are_free_at_the_sets_finger_opening(mbm_root, tmp_path):
+    ps = load_motionbenchmaker(mbm_root / "table_pick", limit=12)
+    assert dict(ps.welded_joints) == {"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065}
+    save_problems(ps, tmp_path / "mbm.json")
+    back = load_problems(tmp_path / "mbm.json")
+    assert back.welded_joints == ps.welded_joints and back.robot_spec() == ps.robot_spec()
+    for problem in ps.problems:
+        world = make_world(ps.robot_spec(), problem.scene, env_collision_padding=0.0)
+        assert world.is_free(problem.queries[0].start) and world.is_free(problem.queries[0].goal), problem.name
+    with pytest.raises(ValueError, match="welded_joints: panda has no welded joint 'panda_joint1'"):
+        get_robot("panda").with_welded_joints({"panda_joint1": 0.0})
+
+
+def test_plan_in_a_bookshelf_rechecks_free_unpadded_at_a_quarter_step(mbm_root):
+    ps = load_motionbenchmaker(mbm_root / "bookshelf_thin", limit=1)
+    problem = ps.problems[0]
+    world = make_world(ps.robot_spec(), problem.scene)
+    result = RRTConnect(OmplOptions(time_limit=20.0, seed=2)).plan(PlanningProblem(world, problem.queries[0].start, problem.queries[0].goal))
+    assert result, result.status
+    assert is_feasible(recheck_world(world), result.path)
 
 
 @pytest.mark.parametrize("robot, family", [("point2d", "simple2d"), ("link3", "simple2d"), ("point3d", "complex3d"), ("panda", "panda_cubes")])

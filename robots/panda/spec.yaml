@@ -2,11 +2,12 @@ name: panda
 model: panda.urdf
 workspace_dim: 3
 edge_step_size: 0.01
-# Padding covers most of the motion between two checked configurations: the fingertips move at most about
-# 1.6 x the edge step (0.016 m) between checks. It is kept at 5 mm because MotionBenchMaker's grasp goals leave
-# only millimetres between the fingers and the object (5 mm puts 36 of its 1000 states in collision, 10 mm many
-# more), so a graze of up to about 3 mm between two checks can in principle be missed.
-env_collision_padding: 0.005
+# With Franka's collision meshes and MotionBenchMaker's finger opening, 999 of the 1000 shared MotionBenchMaker
+# start/goal states are free with no padding and with 2 mm, but only 995 with 5 mm (grasp goals leave millimetres
+# between the fingers and the object; scripts/mbm_validity.py). So the padding is 2 mm: it does not cover the
+# motion between two checked configurations (a fingertip moves up to ~1.6 cm per 0.01 rad step); plans are
+# re-checked unpadded at a quarter step in the tests.
+env_collision_padding: 0.002
 self_collision_padding: 0.0
 # Franka's published joint acceleration limits (rad/s^2).
 acceleration_limits: [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0]
@@ -48,3 +49,8 @@ collision_filters:
   - [panda_hand, panda_leftfinger]
   - [panda_hand, panda_rightfinger]
   - [panda_leftfinger, panda_rightfinger]
+# Joints welded when the robot is built: the real hand fully open (0.04 m per finger). A MotionBenchMaker problem
+# file records its own opening (0.065 m, MotionBenchMaker's robot), and its worlds are built at that.
+welded_joints:
+  panda_finger_joint1: 0.04
+  panda_finger_joint2: 0.04
