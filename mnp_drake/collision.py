@@ -6,7 +6,8 @@ Every collision query in the project goes through :class:`CollisionWorld`, which
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import enum
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.geometry import Box, Capsule, Cylinder, Sphere
@@ -62,6 +63,17 @@ def apply_collision_filters(checker: SceneGraphCollisionChecker, spec: RobotSpec
         )
 
 
+class EdgeCheck(str, enum.Enum):
+    """How a world checks that a segment between two configurations is free."""
+
+    FIXED_STEP = "fixed_step"
+    """Drake's ``CheckEdgeCollisionFree``: configurations at the edge step, each against the padded geometry; the
+    padding is meant to cover the motion between two of them (not a strict bound)."""
+    CERTIFIED = "certified"
+    """Conservative advancement on Drake's distance queries (:mod:`mnp_drake.certified`): no motion between
+    checks is left unchecked; the padding is only the safety margin."""
+
+
 @dataclass
 class CollisionWorld:
     """A robot in a scene: the Drake diagram, the collision checker, and the robot's spec.
@@ -72,6 +84,9 @@ class CollisionWorld:
         diagram: the ``RobotDiagram`` (MultibodyPlant + SceneGraph).
         checker: the ``SceneGraphCollisionChecker``; every collision query uses it.
         model_instance: the robot's model instance in the plant.
+        edge_check: how segments are checked (every planner's edges go through :meth:`edge_is_free` and
+            :meth:`edges_are_free`).
+        safety_margin: with ``CERTIFIED``, a robot body closer than this (m) to anything counts as colliding.
     """
 
     robot: RobotSpec
@@ -79,6 +94,18 @@ class CollisionWorld:
     diagram: RobotDiagram
     checker: SceneGraphCollisionChecker
     model_instance: ModelInstanceIndex
+    edge_check: EdgeCheck = EdgeCheck.FIXED_STEP
+    safety_margin: float = 0.0
+    _certified: object = field(default=None, repr=False, compare=False)
+
+    def certified_checker(self):
+        """The world's :class:`~mnp_drake.certified.CertifiedEdgeChecker` (made on first use)."""
+        if self._certified is None:
+            from mnp_drake.certified import CertifiedEdgeChecker
+
+            self._certified = CertifiedEdgeChecker(self.checker, self.model_instance, self.robot.lower_array, self.robot.upper_array,
+                                                   safety_margin=self.safety_margin)
+        return self._certified
 
     @property
     def plant(self) -> MultibodyPlant:
@@ -96,14 +123,20 @@ class CollisionWorld:
         return np.asarray(self.checker.CheckConfigsCollisionFree(list(qs), parallelize=len(qs) > 16), dtype=bool)
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
-        """Whether the straight segment a→b (and both ends) is free at the checker's edge step."""
-        return bool(self.checker.CheckEdgeCollisionFree(np.asarray(a, dtype=float), np.asarray(b, dtype=float)))
+        """Whether the straight segment a→b (and both ends) is free, by the world's ``edge_check``."""
+        a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+        if self.edge_check is EdgeCheck.CERTIFIED:
+            return self.certified_checker().edge_is_free(a, b)
+        return bool(self.checker.CheckEdgeCollisionFree(a, b))
 
     def edges_are_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
-        """Flags (n,) bool for the edges starts[i]→ends[i] (each (n, d)), in one parallel call."""
+        """Flags (n,) bool for the edges starts[i]→ends[i] (each (n, d)); fixed-step edges in one parallel call."""
         starts, ends = np.asarray(starts, dtype=float), np.asarray(ends, dtype=float)
         if len(starts) == 0:
             return np.zeros(0, dtype=bool)
+        if self.edge_check is EdgeCheck.CERTIFIED:
+            certified = self.certified_checker()
+            return np.array([certified.edge_is_free(a, b) for a, b in zip(starts, ends)], dtype=bool)
         pairs = list(zip(starts, ends))
         return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 16), dtype=bool)
 
@@ -119,6 +152,8 @@ def make_world(
     env_collision_padding: float | None = None,
     self_collision_padding: float | None = None,
     parallelism: int | None = None,
+    edge_check: EdgeCheck | str = EdgeCheck.FIXED_STEP,
+    safety_margin: float = 0.0,
 ) -> CollisionWorld:
     """Build the Drake model of ``robot`` among ``scene`` 's obstacles and its collision checker.
 
@@ -128,6 +163,9 @@ def make_world(
         edge_step_size: overrides the spec's edge step (configuration units).
         env_collision_padding, self_collision_padding: override the spec's paddings (m).
         parallelism: threads for batch checks (default: all cores).
+        edge_check: ``fixed_step`` (Drake's edge check at the edge step, padded) or ``certified``
+            (conservative advancement; the paddings become ``safety_margin``).
+        safety_margin: certified checks only: the clearance (m) below which a body counts as colliding.
     """
     spec = get_robot(robot) if isinstance(robot, str) else robot
     builder = RobotDiagramBuilder(time_step=0.0)
@@ -136,7 +174,12 @@ def make_world(
         add_obstacles(builder.plant(), scene)
     builder.plant().Finalize()
     diagram = builder.Build()
-    return world_from_diagram(
+    edge_check = EdgeCheck(edge_check)
+    if edge_check is EdgeCheck.CERTIFIED:
+        if safety_margin < 0:
+            raise ValueError(f"safety_margin: expected metres >= 0, got {safety_margin}")
+        env_collision_padding = self_collision_padding = safety_margin
+    world = world_from_diagram(
         spec,
         diagram,
         [instance],
@@ -146,6 +189,8 @@ def make_world(
         self_collision_padding=self_collision_padding,
         parallelism=parallelism,
     )
+    world.edge_check, world.safety_margin = edge_check, float(safety_margin)
+    return world
 
 
 def recheck_world(world: CollisionWorld, refine: int = 4) -> CollisionWorld:

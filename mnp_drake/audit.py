@@ -1,0 +1,137 @@
+"""Does the network use the scene? The measurements that tell a model that learned from one that did not.
+
+- the spread of the latent Z across environments, relative to its magnitude;
+- MNP(Origin) success with the environment's own cloud, with another environment's cloud (the cloud-swap
+  drop), and of the network-free ablation (``UninformedPlanner``) in the same online planner;
+- in blocked states of the 2-D point (the straight line to the goal runs through a block), how many mixture
+  components carry weight and whether two of them go round the block on different sides.
+
+    python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class AuditConfig:
+    """Attributes:
+        envs: unseen environments of the model's family to plan in (the first of the unseen split).
+        queries: non-trivial queries per environment.
+        sigma_scale: the spread both samplers plan with (1: the learned mixture as it is, and the calibrated
+            network-free spread).
+        time_limit: budget per query (s).
+        blocked_states: blocked states for the mixture study (2-D point models only).
+        seed: seeds the queries, the clouds and the samplers.
+    """
+
+    envs: int = 20
+    queries: int = 10
+    sigma_scale: float = 1.0
+    time_limit: float = 1.0
+    blocked_states: int = 100
+    seed: int = 0
+
+
+@dataclass
+class AuditReport:
+    """What :func:`audit` measured; success rates are fractions of ``queries`` queries."""
+
+    queries: int
+    latent_spread: float
+    success: dict[str, float] = field(default_factory=dict)
+    edge_checks: dict[str, float] = field(default_factory=dict)
+    heavy_components: float | None = None
+    two_sided_share: float | None = None
+
+    def lines(self) -> list[str]:
+        out = [f"latent Z: spread across environments {100 * self.latent_spread:.2f}% of its magnitude"]
+        for name, rate in self.success.items():
+            out.append(f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks {self.edge_checks[name]:.1f}")
+        if self.heavy_components is not None:
+            out.append(f"blocked states: {self.heavy_components:.2f} components with weight > 0.1 on average; "
+                       f"{100 * self.two_sided_share:.0f}% have two with weight >= 0.1 on different sides of the block")
+        return out
+
+
+def latent_spread(latents: np.ndarray) -> float:
+    """RMS distance of the latents (E, Z) from their mean, over their RMS norm: 0 when every environment gets the
+    same Z."""
+    latents = np.asarray(latents, dtype=float)
+    norm = float(np.sqrt(np.mean(np.sum(latents**2, axis=1))))
+    return float(np.sqrt(np.mean(np.sum((latents - latents.mean(axis=0)) ** 2, axis=1)))) / max(norm, 1e-12)
+
+
+def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress: bool = True) -> AuditReport:
+    """Measure an MNP checkpoint against its ablation on unseen environments of the family it was trained on."""
+    import json
+
+    from mnp_drake.checkpoint import load_checkpoint
+    from mnp_drake.collision import make_world
+    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner, UninformedSampler
+    from mnp_drake.planning import PlanningProblem
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import sample_queries
+    from mnp_drake.robot import get_robot
+    from mnp_drake.scenes import get_family
+
+    ckpt = load_checkpoint(checkpoint_path, kind="mnp")
+    if "uninformed" not in ckpt.data:
+        raise ValueError(f"checkpoint: {checkpoint_path} records no uninformed calibration (train it with this version)")
+    robot = get_robot(ckpt.robot)
+    family = get_family(json.loads(ckpt.data["dataset"]["summary"])["family"])
+    envs = list(family.indices("unseen"))[: config.envs]
+    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=config.sigma_scale, seed=config.seed, time_limit=config.time_limit)
+    mnp = MnpPlanner(ckpt, options)
+    ablation = UninformedPlanner(robot, UninformedSampler(**ckpt.data["uninformed"]), options)
+    worlds = [make_world(robot, family.make(e)) for e in envs]
+    clouds = [sample_surface_points(w, seed=np.random.default_rng([config.seed, e, 1])) for w, e in zip(worlds, envs)]
+    with torch.inference_mode():
+        latents = np.concatenate([mnp.encode(c).numpy() for c in clouds])
+    ok: dict[str, list[bool]] = {"MNP(Origin)": [], "MNP(Origin), another environment's cloud": [], "Uninformed(Origin)": []}
+    checks: dict[str, list[int]] = {k: [] for k in ok}
+    for i in tqdm(range(len(envs)), desc="audit", disable=not progress):
+        world, swapped = worlds[i], clouds[(i + 1) % len(clouds)]
+        for q in sample_queries(world, config.queries, seed=np.random.default_rng([config.seed, envs[i], 2])):
+            for name, planner, cloud in (("MNP(Origin)", mnp, clouds[i]), ("MNP(Origin), another environment's cloud", mnp, swapped),
+                                         ("Uninformed(Origin)", ablation, None)):
+                result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
+                ok[name].append(bool(result))
+                checks[name].append(result.stats.collision_checks)
+    report = AuditReport(sum(1 for _ in ok["MNP(Origin)"]), latent_spread(latents),
+                         {k: float(np.mean(v)) for k, v in ok.items()}, {k: float(np.mean(v)) for k, v in checks.items()})
+    if robot.name == "point2d":
+        report.heavy_components, report.two_sided_share = blocked_state_modes(mnp, worlds, clouds, config.blocked_states, config.seed)
+    return report
+
+
+def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:
+    """For blocked states of the 2-D point (c_t in front of a block, the goal behind it): the mean number of
+    mixture components with weight > 0.1, and the share of states with two components of weight >= 0.1 whose
+    means lie on different sides of the line c_t → goal."""
+    from mnp_drake.benchmark import _blocked_state
+
+    rng = np.random.default_rng(seed)
+    heavy, two_sided = [], []
+    while len(heavy) < n_states:
+        k = int(rng.integers(len(worlds)))
+        state = _blocked_state(worlds[k], rng)
+        if state is None:
+            continue
+        start, goal = state
+        w, mu, _ = mnp.mixture(clouds[k], start, goal)
+        means = mnp.robot.denormalize(mu)
+        d = (goal - start) / np.linalg.norm(goal - start)
+        side = np.sign(d[0] * (means[:, 1] - start[1]) - d[1] * (means[:, 0] - start[0]))
+        heavy.append(int((w > 0.1).sum()))
+        strong = w >= 0.1
+        two_sided.append(bool((side[strong] > 0).any() and (side[strong] < 0).any()))
+    return float(np.mean(heavy)), float(np.mean(two_sided))

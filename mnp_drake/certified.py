@@ -1,0 +1,229 @@
+"""Certified edge checks: a segment is called free only when Drake's distance queries prove it (conservative
+advancement), instead of sampling it at a fixed step and hoping the padding covers the motion in between.
+
+At a configuration q with clearance d_B between robot body B and everything it may collide with, no point of B
+moves farther than Σ_i L_Bi·|Δq_i| when the configuration moves by Δq, where L_Bi bounds the speed of any point
+of B per unit of joint i (:func:`motion_bounds`, from the plant's kinematic tree and B's collision geometry;
+zero for joints that do not move B). So the walk along the segment may jump by the largest step that keeps every
+body's (and every self-collision pair's) motion below its clearance; it stops with "in collision" when a
+clearance falls below the safety margin. It walks from both ends in turn, so a collision near either end is
+found as early as by a fixed-step check.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.geometry import Box, Capsule, Convex, Cylinder, Ellipsoid, HalfSpace, Mesh, Role, Sphere
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex, PrismaticJoint, RevoluteJoint, WeldJoint
+from pydrake.planning import SceneGraphCollisionChecker
+
+logger = logging.getLogger(__name__)
+
+
+def _shape_radius(shape) -> float:
+    """Largest distance from the shape's own frame origin to a point of the shape (m)."""
+    if isinstance(shape, Sphere):
+        return shape.radius()
+    if isinstance(shape, Box):
+        return 0.5 * float(np.linalg.norm([shape.width(), shape.depth(), shape.height()]))
+    if isinstance(shape, Cylinder):
+        return float(np.hypot(shape.radius(), 0.5 * shape.length()))
+    if isinstance(shape, Capsule):
+        return shape.radius() + 0.5 * shape.length()
+    if isinstance(shape, Ellipsoid):
+        return max(shape.a(), shape.b(), shape.c())
+    if isinstance(shape, (Convex, Mesh)):
+        hull = shape.GetConvexHull()
+        return float(max(np.linalg.norm(hull.vertex(i)) for i in range(hull.num_vertices())))
+    if isinstance(shape, HalfSpace):
+        return np.inf
+    raise ValueError(f"shape: no motion bound for a {type(shape).__name__}")
+
+
+@dataclass(frozen=True)
+class MotionBounds:
+    """Per-body speed bounds of a robot.
+
+    Attributes:
+        bodies: the robot bodies with collision geometry, as BodyIndex values, shape (B,).
+        rates: L, shape (B, d): an upper bound on the speed (m per unit of q_i, i.e. m/rad or m/m) of any point
+            of body b's collision geometry when joint i moves, whatever the configuration.
+        ancestors: (B, d) bool: whether joint i lies between the world and body b (only those move it).
+    """
+
+    bodies: np.ndarray
+    rates: np.ndarray
+    ancestors: np.ndarray
+
+    def pair_rates(self, a: int, b: int) -> np.ndarray:
+        """(d,) speed bound of the distance between bodies ``a`` and ``b`` (rows of ``bodies``): joints that move
+        both move them rigidly together and cannot change their distance."""
+        only_one = self.ancestors[a] ^ self.ancestors[b]
+        return np.where(only_one, self.rates[a] + self.rates[b], 0.0)
+
+
+def motion_bounds(plant: MultibodyPlant, scene_graph_inspector, instance: ModelInstanceIndex, lower: np.ndarray, upper: np.ndarray) -> MotionBounds:
+    """The speed bounds of every body of ``instance`` that has collision geometry, from the plant's kinematic
+    tree: for a revolute joint i and a body b below it, L_bi = the longest chain of fixed offsets from the joint's
+    axis to b's frame (plus the travel of any prismatic joint in between, from its limits) plus the radius of b's
+    geometry; for a prismatic joint, L_bi = 1. The plant must be finalized and its positions must be exactly the
+    robot's joints, in configuration order."""
+    joints = []
+    for idx in plant.GetJointIndices(instance):
+        joint = plant.get_joint(idx)
+        if joint.num_positions() == 1:
+            joints.append(joint)
+    if len(joints) != plant.num_positions():
+        raise ValueError(f"plant: certified checks need one-dof joints for every position; got {len(joints)} joints for {plant.num_positions()} positions")
+    by_child = {int(j.child_body().index()): j for j in joints}
+    welded_parent = {}
+    for idx in plant.GetJointIndices(instance):
+        joint = plant.get_joint(idx)
+        if joint.num_positions() == 0:
+            welded_parent[int(joint.child_body().index())] = joint
+    d = plant.num_positions()
+    bodies, rates, ancestors = [], [], []
+    for bidx in plant.GetBodyIndices(instance):
+        body = plant.get_body(bidx)
+        geometries = plant.GetCollisionGeometriesForBody(body)
+        if not geometries:
+            continue
+        radius = 0.0
+        for gid in geometries:
+            X_BG = scene_graph_inspector.GetPoseInFrame(gid)
+            radius = max(radius, float(np.linalg.norm(X_BG.translation())) + _shape_radius(scene_graph_inspector.GetShape(gid)))
+        L, anc = np.zeros(d), np.zeros(d, dtype=bool)
+        # walk up from the body: reach = the longest distance from the current joint's axis point to b's points
+        reach = radius
+        current = body
+        while True:
+            joint = by_child.get(int(current.index())) or welded_parent.get(int(current.index()))
+            if joint is None:
+                break
+            X_CM = joint.frame_on_child().GetFixedPoseInBodyFrame()
+            reach += float(np.linalg.norm(X_CM.translation()))  # the joint's frame on the child, to the child's origin
+            if isinstance(joint, WeldJoint):
+                reach += float(np.linalg.norm(joint.X_FM().translation()))
+            if joint.num_positions() == 1:
+                i = joint.position_start()
+                anc[i] = True
+                if isinstance(joint, PrismaticJoint):
+                    L[i] = 1.0
+                    reach += max(abs(float(lower[i])), abs(float(upper[i])))
+                elif isinstance(joint, RevoluteJoint):
+                    L[i] = reach
+                else:
+                    raise ValueError(f"plant: joint {joint.name()} is a {type(joint).__name__}; certified checks support revolute and prismatic joints")
+            X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
+            reach += float(np.linalg.norm(X_PF.translation()))
+            current = joint.parent_body()
+        bodies.append(int(bidx))
+        rates.append(L)
+        ancestors.append(anc)
+    return MotionBounds(np.asarray(bodies, dtype=int), np.asarray(rates).reshape(-1, d), np.asarray(ancestors, dtype=bool).reshape(-1, d))
+
+
+@dataclass
+class CertifiedStats:
+    """Counters of a certified checker: edges checked and Drake distance queries made."""
+
+    edges: int = 0
+    queries: int = 0
+
+
+class CertifiedEdgeChecker:
+    """Certifies segments free with a SceneGraphCollisionChecker's plant and SceneGraph.
+
+    Args:
+        checker: the collision checker (its collision filters are respected; its padding is not used).
+        instance: the robot's model instance (its positions are the configuration).
+        lower, upper: joint limits (d,), for the travel of prismatic joints.
+        safety_margin: a body closer than this (m) to anything counts as in collision.
+        max_queries: distance queries per edge before it is given up as not certifiable (counted in collision).
+    """
+
+    def __init__(self, checker: SceneGraphCollisionChecker, instance: ModelInstanceIndex, lower: np.ndarray, upper: np.ndarray,
+                 *, safety_margin: float = 0.0, max_queries: int = 2000) -> None:
+        if safety_margin < 0:
+            raise ValueError(f"safety_margin: expected metres >= 0, got {safety_margin}")
+        self._checker = checker
+        self._plant = checker.plant()
+        self._context = checker.MakeStandaloneModelContext()
+        inspector = checker.model().scene_graph().model_inspector()
+        self.bounds = motion_bounds(self._plant, inspector, instance, lower, upper)
+        self.margin = float(safety_margin)
+        self.max_queries = int(max_queries)
+        self.stats = CertifiedStats()
+        row = {b: k for k, b in enumerate(self.bounds.bodies)}
+        bodies = [self._plant.get_body(BodyIndex(int(b))) for b in self.bounds.bodies]
+        self._row_of_geometry: dict = {}
+        self._env_filtered: set = set()  # (row, geometry id) pairs the checker never checks
+        for gid in inspector.GetAllGeometryIds(Role.kProximity):
+            body = self._plant.GetBodyFromFrameId(inspector.GetFrameId(gid))
+            if body is not None and checker.IsPartOfRobot(body):
+                if int(body.index()) in row:
+                    self._row_of_geometry[gid] = row[int(body.index())]
+                continue
+            other = body if body is not None else self._plant.world_body()
+            for k, b in enumerate(bodies):
+                if checker.IsCollisionFilteredBetween(b, other):
+                    self._env_filtered.add((k, gid))
+        self._pairs = [(i, j) for i in range(len(bodies)) for j in range(i + 1, len(bodies))
+                       if not checker.IsCollisionFilteredBetween(bodies[i], bodies[j])]
+        self._pair_index = {p: k for k, p in enumerate(self._pairs)}
+        d = self.bounds.rates.shape[1]
+        self._pair_rates = np.stack([self.bounds.pair_rates(i, j) for i, j in self._pairs]) if self._pairs else np.zeros((0, d))
+
+    def clearances(self, q: np.ndarray, influence: float) -> tuple[np.ndarray, np.ndarray]:
+        """(clearance of each robot body to the environment (B,), of each checked self pair (P,)), in metres,
+        each capped at ``influence``, at configuration ``q``."""
+        self._plant.SetPositions(self._context.plant_context(), q)
+        self.stats.queries += 1
+        env = np.full(len(self.bounds.bodies), influence)
+        pairs = np.full(len(self._pairs), influence)
+        try:
+            results = self._context.GetQueryObject().ComputeSignedDistancePairwiseClosestPoints(influence)
+        except (SystemExit, RuntimeError):
+            # Drake's box-box distance asserts when two boxes touch exactly (it cannot find a normal): touching
+            # is not free, so report no clearance
+            return np.zeros_like(env), np.zeros_like(pairs)
+        for pair in results:
+            ra, rb = self._row_of_geometry.get(pair.id_A), self._row_of_geometry.get(pair.id_B)
+            if ra is not None and rb is not None:
+                k = self._pair_index.get((min(ra, rb), max(ra, rb)))
+                if k is not None:
+                    pairs[k] = min(pairs[k], pair.distance)
+            elif ra is not None or rb is not None:
+                row, other = (ra, pair.id_B) if ra is not None else (rb, pair.id_A)
+                if (row, other) not in self._env_filtered:
+                    env[row] = min(env[row], pair.distance)
+        return env, pairs
+
+    def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the segment a → b (d,) is certified free (both ends included)."""
+        a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+        self.stats.edges += 1
+        delta = np.abs(b - a)
+        rates = np.concatenate([self.bounds.rates @ delta, self._pair_rates @ delta])  # m per unit of the segment
+        influence = max(float(rates.max(initial=0.0)) + self.margin, 1e-3)
+        moving = rates > 0
+        lo, hi, from_start = 0.0, 1.0, True
+        for _ in range(self.max_queries):
+            env, pairs = self.clearances(a + (lo if from_start else hi) * (b - a), influence)
+            clearance = np.concatenate([env, pairs])
+            if clearance.min(initial=np.inf) <= self.margin:
+                return False
+            step = float(np.min((clearance[moving] - self.margin) / rates[moving], initial=np.inf))
+            if from_start:
+                lo = min(1.0, lo + step)
+            else:
+                hi = max(0.0, hi - step)
+            if lo >= hi:
+                return True
+            from_start = not from_start
+        logger.debug("edge not certified within %d distance queries", self.max_queries)
+        return False

@@ -1,0 +1,30 @@
+"""Does an MNP model use the scene? Latent spread, cloud swap and the network-free ablation on unseen
+environments, in one run (not a test):
+
+    python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10 [--sigma-scale 1]
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+
+from mnp_drake.audit import AuditConfig, audit
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("checkpoint", help="an MNP checkpoint (.pt) trained with this version")
+    parser.add_argument("--envs", type=int, default=20, help="unseen environments (default 20)")
+    parser.add_argument("--queries", type=int, default=10, help="queries per environment (default 10)")
+    parser.add_argument("--sigma-scale", type=float, default=1.0, help="spread of both samplers (default 1)")
+    parser.add_argument("--blocked-states", type=int, default=100, help="blocked states for the 2-D point's mixture study (default 100)")
+    parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    args = parser.parse_args()
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    config = AuditConfig(envs=args.envs, queries=args.queries, sigma_scale=args.sigma_scale, blocked_states=args.blocked_states, seed=args.seed)
+    print("\n".join(audit(args.checkpoint, config).lines()))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,103 @@
+"""Certified edge checks: the bounds from the plant hold, a graze between fixed steps is caught, nothing
+called free collides when re-checked finely, and planners on a certified world give paths that re-check free."""
+
+import numpy as np
+import pytest
+from pydrake.geometry import Box, Convex, Mesh, Sphere
+from pydrake.multibody.tree import BodyIndex
+
+from mnp_drake.collision import EdgeCheck, make_world, recheck_world
+from mnp_drake.ompl_planners import OmplOptions, RRTConnect
+from mnp_drake.paths import is_feasible
+from mnp_drake.planning import PlanningProblem
+from mnp_drake.queries import sample_queries
+from mnp_drake.robot import available_robots, get_robot
+from mnp_drake.scenes import Scene, box_obstacle, make_scene
+
+
+def _geometry_points(shape) -> np.ndarray:
+    """Points of a shape's surface in its own frame: box corners, hull vertices, or 26 points on a sphere-like
+    shape's bounding sphere."""
+    if isinstance(shape, Box):
+        h = np.array([shape.width(), shape.depth(), shape.height()]) / 2
+        return np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * h
+    if isinstance(shape, (Convex, Mesh)):
+        hull = shape.GetConvexHull()
+        return np.array([hull.vertex(i) for i in range(hull.num_vertices())])
+    r = shape.radius() if isinstance(shape, Sphere) else max(shape.radius(), 0.5 * shape.length())
+    dirs = np.array([[x, y, z] for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (-1, 0, 1) if (x, y, z) != (0, 0, 0)], dtype=float)
+    return r * dirs / np.linalg.norm(dirs, axis=1, keepdims=True)
+
+
+@pytest.mark.parametrize("robot", sorted(available_robots()))
+def test_bounds_from_the_plant_exceed_finite_difference_speeds(robot):
+    world = make_world(robot, None, edge_check="certified")
+    bounds = world.certified_checker().bounds
+    plant, inspector = world.plant, world.diagram.scene_graph().model_inspector()
+    context = plant.CreateDefaultContext()
+    points = {}
+    for row, b in enumerate(bounds.bodies):
+        body = plant.get_body(BodyIndex(int(b)))
+        pts = [inspector.GetPoseInFrame(g).multiply(_geometry_points(inspector.GetShape(g)).T).T for g in plant.GetCollisionGeometriesForBody(body)]
+        points[row] = (body, np.concatenate(pts))
+    rng = np.random.default_rng(0)
+    spec, h = world.robot, 1e-6
+    for q in spec.sample_uniform(rng, 20):
+        for i in range(spec.dim):
+            dq = np.zeros(spec.dim)
+            dq[i] = h if q[i] + h <= spec.upper[i] else -h
+            for row, (body, pts) in points.items():
+                plant.SetPositions(context, q)
+                before = plant.EvalBodyPoseInWorld(context, body).multiply(pts.T).T
+                plant.SetPositions(context, q + dq)
+                after = plant.EvalBodyPoseInWorld(context, body).multiply(pts.T).T
+                speed = np.linalg.norm(after - before, axis=1).max() / h
+                assert speed <= bounds.rates[row, i] * (1 + 1e-6) + 1e-6, (robot, row, i, speed, bounds.rates[row, i])
+                if not bounds.ancestors[row, i]:
+                    assert speed < 1e-6
+
+
+def test_a_graze_between_fixed_steps_is_caught():
+    # a 0.2 m wall half-way between two samples of a 1 m edge step: the fixed-step check misses it
+    scene = Scene((box_obstacle("wall", (0.5, 0.0, 0.0), (0.2, 4.0, 1.0)),))
+    fixed = make_world("point2d", scene, edge_step_size=1.0, env_collision_padding=0.0)
+    certified = make_world("point2d", scene, edge_step_size=1.0, edge_check="certified")
+    a, b = np.array([-3.0, 0.0]), np.array([3.0, 0.0])
+    assert fixed.edge_is_free(a, b)
+    assert not certified.edge_is_free(a, b)
+    assert certified.edge_is_free(np.array([-3.0, 0.0]), np.array([-3.0, 1.5]))  # beside the wall
+    assert certified.edge_check is EdgeCheck.CERTIFIED
+    with pytest.raises(ValueError, match="safety_margin"):
+        make_world("point2d", scene, edge_check="certified", safety_margin=-1.0)
+
+
+@pytest.mark.parametrize("robot, edges", [("link2", 150), ("rigid2d", 150), ("panda", 60)])
+def test_seeded_mini_fuzz_no_edge_called_free_collides(robot, edges):
+    spec = get_robot(robot)
+    rng = np.random.default_rng(1)
+    called_free = 0
+    for env in (0, 1):
+        scene = make_scene(spec.default_family, env)
+        certified = make_world(spec, scene, edge_check="certified")
+        reference = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0, self_collision_padding=0.0)
+        starts = spec.sample_uniform(rng, 4 * edges)
+        starts = starts[certified.are_free(starts)][: edges // 2]
+        span = spec.upper_array - spec.lower_array
+        for a in starts:
+            direction = rng.normal(size=spec.dim)
+            b = np.clip(a + direction / np.linalg.norm(direction) * rng.uniform(0.02, 0.15) * np.linalg.norm(span), spec.lower_array, spec.upper_array)
+            if certified.edge_is_free(a, b):
+                called_free += 1
+                assert reference.edge_is_free(a, b), (robot, env, a.tolist(), b.tolist())
+    assert called_free >= 5  # the check is not vacuous
+
+
+def test_planning_on_a_certified_world_rechecks_free():
+    world = make_world("link2", make_scene("simple2d", 950), edge_check="certified")
+    fine = recheck_world(world)
+    planner = RRTConnect(OmplOptions(time_limit=20.0, seed=1))
+    for q in sample_queries(world, 2, seed=3):
+        result = planner.plan(PlanningProblem(world, q.start, q.goal))
+        assert result, result.status
+        assert is_feasible(fine, result.path)
+    assert world.certified_checker().stats.queries > world.certified_checker().stats.edges > 0
