@@ -7,3 +7,48 @@ import os
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 __version__ = "0.1.0"
+
+# The public API, imported on first use so that `import mnp_drake` stays cheap (no Drake, OMPL or torch until a
+# name that needs them is touched).
+_PUBLIC = {
+    "MnpPlanner": "mnp_drake.learned_planners",
+    "MPNetPlanner": "mnp_drake.learned_planners",
+    "UninformedPlanner": "mnp_drake.learned_planners",
+    "UninformedSampler": "mnp_drake.learned_planners",
+    "NeuralPlannerOptions": "mnp_drake.learned_planners",
+    "Replanner": "mnp_drake.learned_planners",
+    "BITStar": "mnp_drake.ompl_planners",
+    "InformedRRTStar": "mnp_drake.ompl_planners",
+    "RRTStar": "mnp_drake.ompl_planners",
+    "RRTConnect": "mnp_drake.ompl_planners",
+    "RRT": "mnp_drake.ompl_planners",
+    "OmplOptions": "mnp_drake.ompl_planners",
+    "ConvergenceStop": "mnp_drake.ompl_planners",
+    "PlanningProblem": "mnp_drake.planning",
+    "PlanResult": "mnp_drake.planning",
+    "PlanStatus": "mnp_drake.planning",
+    "CollisionWorld": "mnp_drake.collision",
+    "EdgeCheck": "mnp_drake.collision",
+    "make_world": "mnp_drake.collision",
+    "world_from_checker": "mnp_drake.collision",
+    "RobotSpec": "mnp_drake.robot",
+    "get_robot": "mnp_drake.robot",
+    "make_scene": "mnp_drake.scenes",
+    "load_problems": "mnp_drake.problems",
+    "load_motionbenchmaker": "mnp_drake.problems",
+    "make_planner": "mnp_drake.planners",
+}
+
+__all__ = ["__version__", *_PUBLIC]
+
+
+def __getattr__(name: str):
+    if name in _PUBLIC:
+        import importlib
+
+        return getattr(importlib.import_module(_PUBLIC[name]), name)
+    raise AttributeError(f"module 'mnp_drake' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)

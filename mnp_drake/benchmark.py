@@ -73,6 +73,8 @@ class BenchmarkConfig:
             :func:`problem_group` gives its name.
         seed: seeds queries and planners.
         workers: parallel processes (one environment at a time each).
+        edge_check: how every planner's edges are checked (``fixed_step`` or ``certified``, see
+            mnp_drake.collision.EdgeCheck).
     """
 
     robots: tuple[str, ...]
@@ -87,6 +89,11 @@ class BenchmarkConfig:
     problems: str | None = None
     seed: int = 0
     workers: int = 2
+    edge_check: str = "fixed_step"
+
+    def __post_init__(self) -> None:
+        if self.edge_check not in ("fixed_step", "certified"):
+            raise ValueError(f"edge_check: expected 'fixed_step' or 'certified', got {self.edge_check!r}")
 
 
 def _record(robot: str, split: str, env: int, query: int, planner: str, result) -> dict:
@@ -126,14 +133,14 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
 
         problem_set = load_problems(config.problems)
         problem_entry = problem_set.problems[env]
-        world = make_world(problem_set.robot_spec(), problem_entry.scene)
+        world = make_world(problem_set.robot_spec(), problem_entry.scene, edge_check=config.edge_check)
         cloud = problem_entry.point_cloud
         if cloud is None:
             cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
         queries = list(problem_entry.queries)
     else:
         family = get_family(spec.default_family)
-        world = make_world(spec, family.make(env))
+        world = make_world(spec, family.make(env), edge_check=config.edge_check)
         cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
         queries = sample_queries(world, config.queries_per_env, seed=np.random.default_rng([config.seed, env, 2]))
     models = dict(config.models)

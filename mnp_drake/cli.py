@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import re
 import sys
 from typing import Callable
 
@@ -107,6 +108,7 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--planner", default="bitstar", help="planner name: an OMPL planner (bitstar, informed_rrtstar, rrtstar, rrtconnect, rrt) or a learned one (mnp, mnp_origin, mnp_rrtconnect, mpnet_nr, mpnet_hr)")
     p.add_argument("--model", help="learned planners: a shipped model name (see robots/models.yaml) or a .pt checkpoint")
     p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
+    p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how edges are checked")
     p.add_argument("--json", help="write the plan file (input of `mnp-drake simulate`)")
     p.add_argument("--html", help="write a Meshcat HTML view of the scene and the path")
     p.add_argument("--png", help="write a PNG of the scene and the path (planar robots)")
@@ -138,7 +140,7 @@ def load_query_problem(args: argparse.Namespace):
             raise ValueError(f"--robot: family {family.name} is meant for {', '.join(family.robots)}, got {robot}")
         scene = family.make(args.index)
         query, cloud = None, None
-    world = make_world(robot, scene)
+    world = make_world(robot, scene, edge_check=getattr(args, "edge_check", "fixed_step"))
     if args.start is not None or args.goal is not None:
         if args.start is None or args.goal is None:
             raise ValueError("--start and --goal: give both")
@@ -266,7 +268,9 @@ def _demo(args: argparse.Namespace) -> int:
 
 def _benchmark_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--robots", nargs="+", default=["point2d", "rigid2d", "link2", "link3", "point3d"], help="robots (each on its default family)")
-    p.add_argument("--planners", nargs="+", default=["mnp_origin", "mnp", "mpnet_nr", "mpnet_hr", "informed_rrtstar", "bitstar"])
+    p.add_argument("--planners", nargs="+", default=["mnp_origin", "mnp", "uninformed_origin", "uninformed", "mpnet_nr", "mpnet_hr", "informed_rrtstar", "bitstar"],
+                   help="planner names (uninformed and uninformed_origin: the network-free ablation of each MNP model)")
+    p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how every planner checks edges")
     p.add_argument("--splits", nargs="+", default=["seen", "unseen"], choices=["seen", "unseen"])
     p.add_argument("--envs", type=int, default=10, help="environments per split")
     p.add_argument("--queries", type=int, default=10, help="queries per environment")
@@ -292,7 +296,7 @@ def _benchmark(args: argparse.Namespace) -> int:
     config = BenchmarkConfig(
         robots=tuple(args.robots), planners=tuple(args.planners), splits=tuple(args.splits), envs_per_split=args.envs,
         queries_per_env=args.queries, learned_time_limit=args.learned_time_limit, baseline_time_limit=args.baseline_time_limit,
-        models=tuple(models), problems=args.problems, seed=args.seed, workers=args.workers,
+        models=tuple(models), problems=args.problems, seed=args.seed, workers=args.workers, edge_check=args.edge_check,
     )
     run_benchmark(config, args.out)
     tables = write_report(args.out)
@@ -359,18 +363,39 @@ def _load_plugins() -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     _load_plugins()
-    parser = argparse.ArgumentParser(prog="mnp-drake", description=__doc__)
+    from mnp_drake import __version__
+
+    parser = argparse.ArgumentParser(prog="mnp-drake", description="The Multimodal Neural Planner for Drake: plan, simulate, "
+                                     "benchmark against OMPL, and make data and models for your robots and scenes.")
     parser.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
+    parser.add_argument("--version", action="version", version=f"mnp-drake {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     for name, (add_arguments, fn, help_text) in _COMMANDS.items():
-        p = sub.add_parser(name, help=help_text, description=help_text)
+        p = sub.add_parser(name, help=help_text, description=help_text, formatter_class=argparse.ArgumentDefaultsHelpFormatter)
         add_arguments(p)
         p.set_defaults(func=fn)
     return parser
 
 
+_CONFIGURATION_OPTIONS = ("--start", "--goal")
+
+
+def _join_negative_configurations(argv: list[str]) -> list[str]:
+    """``--start -0.9,0.2`` as ``--start=-0.9,0.2``: argparse would take the negative list for an option."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in _CONFIGURATION_OPTIONS and i + 1 < len(argv) and re.fullmatch(r"-[\d.][\d.,eE+-]*", argv[i + 1]):
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    args = build_parser().parse_args(_join_negative_configurations(list(sys.argv[1:] if argv is None else argv)))
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     import pydrake  # noqa: F401  (pydrake sets the "drake" logger's level on import; override it after)
 

@@ -24,30 +24,38 @@ logger = logging.getLogger(__name__)
 PAPER_DATA = "900 environments x 400 paths (Panda: 10 x 1000)"
 
 
-def origin_success(checkpoint: Path, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0) -> float:
-    """MNP(Origin) success rate with ``sigma_scale`` over ``queries`` queries in each of ``envs``."""
+def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
+                   *, uninformed=None) -> float:
+    """MNP(Origin) success rate with ``sigma_scale`` over ``queries`` queries in each of ``envs``; with
+    ``uninformed`` (an UninformedSampler), the network-free ablation's (Uninformed(Origin)) instead."""
     from mnp_drake.collision import make_world
-    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner
+    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.queries import sample_queries
     from mnp_drake.scenes import get_family
 
-    ckpt = load_checkpoint(checkpoint)
+    ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
+    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, seed=seed)
     ok = []
     for env in envs:
         world = make_world(robot, fam.make(env))
         cloud = sample_surface_points(world, seed=seed)
-        planner = MnpPlanner(ckpt, NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, seed=seed), world=world)
+        if uninformed is not None:
+            planner = UninformedPlanner(world.robot, uninformed, options, world=world)
+        else:
+            planner = MnpPlanner(ckpt, options, world=world)
         for q in sample_queries(world, queries, seed=np.random.default_rng([seed, env, 7])):
             ok.append(bool(planner.plan(PlanningProblem(world, q.start, q.goal, cloud))))
     return float(np.mean(ok))
 
 
-def tune_sigma_scale(checkpoint: Path, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = (1.0, 2.0, 4.0, 8.0, 16.0)) -> tuple[float, dict[float, float]]:
-    """The scale with the best MNP(Origin) success on ``envs`` (seen environments; ties go to the smaller)."""
-    scores = {s: origin_success(checkpoint, robot, family, envs, queries, s) for s in scales}
+def tune_sigma_scale(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = (1.0, 2.0, 4.0, 8.0, 16.0),
+                     *, uninformed=None) -> tuple[float, dict[float, float]]:
+    """The scale with the best MNP(Origin) success on ``envs`` (seen environments; ties go to the smaller); with
+    ``uninformed`` (an UninformedSampler), the network-free ablation's, by the same rule."""
+    scores = {s: origin_success(checkpoint, robot, family, envs, queries, s, uninformed=uninformed) for s in scales}
     best = max(scales, key=lambda s: (scores[s], -s))
     return best, scores
 
@@ -80,7 +88,13 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     family = digest_summary["family"]
     fam = get_family(family)
     t0 = time.perf_counter()
-    sigma, scores = tune_sigma_scale(best, robot, family, list(fam.indices("seen"))[: options.tune_envs], options.queries)
+    tune_envs = list(fam.indices("seen"))[: options.tune_envs]
+    sigma, scores = tune_sigma_scale(best, robot, family, tune_envs, options.queries)
+    if "uninformed" not in ckpt.data:
+        raise ValueError(f"run: {best} records no uninformed calibration; retrain it with this version")
+    from mnp_drake.learned_planners import UninformedSampler
+
+    u_sigma, u_scores = tune_sigma_scale(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]))
     target_dir = Path(robots_dir) / robot
     files = {"mnp": f"mnp_{family}.pt"}
     shutil.copyfile(best, target_dir / files["mnp"])
@@ -90,11 +104,12 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     registry_path = Path(robots_dir) / "models.yaml"
     registry = yaml.safe_load(registry_path.read_text()) or {}
     models = registry.get("models") or {}
-    models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md"}
+    models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md",
+                    "uninformed": {**ckpt.data["uninformed"], "sigma_scale": u_sigma}}
     registry["models"] = dict(sorted(models.items()))
     header = "".join(line for line in registry_path.read_text().splitlines(keepends=True) if line.startswith("#"))
     atomic_write_text(registry_path, header + yaml.safe_dump({"models": registry["models"]}, sort_keys=False))
-    planners = ("mnp_origin", "mnp") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
+    planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
     bench_dir = run / "card_benchmark"
     config = BenchmarkConfig(robots=(robot,), planners=planners, splits=("unseen",), envs_per_split=options.eval_envs,
                              queries_per_env=options.queries, learned_time_limit=options.time_limit, models=((robot, name),), workers=1)
@@ -125,7 +140,54 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     for p in planners:
         entry = summary[(robot, "unseen", p)]
         lines.append(f"| {LABELS[p]} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |")
+    from mnp_drake.audit import AuditConfig, audit
+
+    report = audit(str(best), AuditConfig(envs=options.eval_envs, queries=options.queries), progress=False)
+    shutil.copyfile(run / "loss.png", target_dir / f"{name}_loss.png")
+    lines += [
+        "",
+        f"Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the target, "
+        f"step {ckpt.data['uninformed']['step']:.4f} and sigma {ckpt.data['uninformed']['sigma']:.4f} in normalized units, fitted to the "
+        f"training tuples; its spread tuned by the same rule: `sigma_scale = {u_sigma:g}`, success by scale: "
+        + ", ".join(f"{k:g}: {v:.2f}" for k, v in u_scores.items()) + "). The rows above use each at its tuned scale.",
+        "",
+        f"Does the model use the scene? Unseen environments, both samplers at `sigma_scale` 1 "
+        f"(`python scripts/ablation.py robots/{robot}/{files['mnp']}`):",
+        "",
+        *[f"- {line}" for line in report.lines()],
+        "",
+        f"NLL curve: ![loss]({name}_loss.png)",
+    ]
     lines += ["", f"Made by `mnp-drake publish` in {time.perf_counter() - t0:.0f} s; see training/configs for the data and training configs."]
     card = target_dir / f"{name}.md"
     atomic_write_text(card, "\n".join(lines) + "\n")
     return card
+
+
+def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: int = 20, paths_per_env: int = 10, options: PublishOptions = PublishOptions()) -> dict:
+    """Give the shipped model ``name`` its network-free ablation, for a model published before the ablation
+    existed: make a small expert dataset of its family's seen environments (the converged expert), fit the
+    sampler to its tuples, tune its spread by the rule ``sigma_scale`` is tuned by, and record it in
+    ``models.yaml``. Returns the entry."""
+    from mnp_drake.learned_planners import UninformedSampler, pretrained_models
+    from mnp_drake.robot import get_robot
+    from mnp_drake.scenes import get_family
+    from mnp_drake.training.dataset import load_dataset, make_tuples
+    from mnp_drake.training.generate import GenerateConfig, generate
+
+    entry = pretrained_models()[name]
+    robot, family = entry["robot"], entry["family"]
+    fam = get_family(family)
+    config = GenerateConfig(robot=robot, family=family, env_start=0, env_stop=min(envs, fam.num_seen), paths_per_env=paths_per_env,
+                            envs_per_shard=5, workers=1, seed=11)
+    dataset = load_dataset(generate(config, Path(data_dir) / f"calibration_{name}", progress=False))
+    spec = get_robot(robot)
+    tuples = make_tuples(dataset, spec.lower_array, spec.upper_array)
+    sampler = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in tuples]) for k in ("current", "goal", "target")))
+    scale, _ = tune_sigma_scale(None, robot, family, list(fam.indices("seen"))[: options.tune_envs], options.queries, uninformed=sampler)
+    registry_path = Path(robots_dir) / "models.yaml"
+    registry = yaml.safe_load(registry_path.read_text())
+    registry["models"][name]["uninformed"] = {"step": sampler.step, "sigma": sampler.sigma, "sigma_scale": scale}
+    header = "".join(line for line in registry_path.read_text().splitlines(keepends=True) if line.startswith("#"))
+    atomic_write_text(registry_path, header + yaml.safe_dump({"models": registry["models"]}, sort_keys=False))
+    return registry["models"][name]["uninformed"]
