@@ -16,10 +16,10 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.geometry import Box, Capsule, Convex, Cylinder, Ellipsoid, HalfSpace, Mesh, Role, Sphere
+from pydrake.geometry import Box, Capsule, Convex, Cylinder, Ellipsoid, HalfSpace, Mesh, Sphere
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex, PrismaticJoint, RevoluteJoint, WeldJoint
-from pydrake.planning import SceneGraphCollisionChecker
+from pydrake.planning import RobotCollisionType, SceneGraphCollisionChecker
 
 logger = logging.getLogger(__name__)
 
@@ -142,36 +142,29 @@ class CertifiedEdgeChecker:
         checker: the collision checker (its collision filters are respected; its padding is not used).
         instance: the robot's model instance (its positions are the configuration).
         lower, upper: joint limits (d,), for the travel of prismatic joints.
-        safety_margin: a body closer than this (m) to anything counts as in collision.
+        safety_margin: a body closer than this (m) to anything counts as in collision; the checker must have
+            been made with it as its environment and self-collision padding (``make_world`` does that).
         max_queries: distance queries per edge before it is given up as not certifiable (counted in collision).
+        max_influence: pairs farther apart than this (m) are not measured (Drake's influence distance): a
+            query then costs less, a step certifies at most this much motion.
     """
 
     def __init__(self, checker: SceneGraphCollisionChecker, instance: ModelInstanceIndex, lower: np.ndarray, upper: np.ndarray,
-                 *, safety_margin: float = 0.0, max_queries: int = 2000) -> None:
+                 *, safety_margin: float = 0.0, max_queries: int = 2000, max_influence: float = np.inf) -> None:
         if safety_margin < 0:
             raise ValueError(f"safety_margin: expected metres >= 0, got {safety_margin}")
         self._checker = checker
         self._plant = checker.plant()
-        self._context = checker.MakeStandaloneModelContext()
         inspector = checker.model().scene_graph().model_inspector()
         self.bounds = motion_bounds(self._plant, inspector, instance, lower, upper)
-        self.margin = float(safety_margin)
+        self.margin = 0.0  # the checker's padding is the margin: CalcRobotClearance takes it off every distance
+        self.safety_margin = float(safety_margin)
         self.max_queries = int(max_queries)
+        self.max_influence = float(max_influence)
         self.stats = CertifiedStats()
         row = {b: k for k, b in enumerate(self.bounds.bodies)}
         bodies = [self._plant.get_body(BodyIndex(int(b))) for b in self.bounds.bodies]
-        self._row_of_geometry: dict = {}
-        self._env_filtered: set = set()  # (row, geometry id) pairs the checker never checks
-        for gid in inspector.GetAllGeometryIds(Role.kProximity):
-            body = self._plant.GetBodyFromFrameId(inspector.GetFrameId(gid))
-            if body is not None and checker.IsPartOfRobot(body):
-                if int(body.index()) in row:
-                    self._row_of_geometry[gid] = row[int(body.index())]
-                continue
-            other = body if body is not None else self._plant.world_body()
-            for k, b in enumerate(bodies):
-                if checker.IsCollisionFilteredBetween(b, other):
-                    self._env_filtered.add((k, gid))
+        self._row_of_body = row
         self._pairs = [(i, j) for i in range(len(bodies)) for j in range(i + 1, len(bodies))
                        if not checker.IsCollisionFilteredBetween(bodies[i], bodies[j])]
         self._pair_index = {p: k for k, p in enumerate(self._pairs)}
@@ -180,27 +173,29 @@ class CertifiedEdgeChecker:
 
     def clearances(self, q: np.ndarray, influence: float) -> tuple[np.ndarray, np.ndarray]:
         """(clearance of each robot body to the environment (B,), of each checked self pair (P,)), in metres,
-        each capped at ``influence``, at configuration ``q``."""
-        self._plant.SetPositions(self._context.plant_context(), q)
+        each capped at ``influence``, at configuration ``q``: Drake's ``CalcRobotClearance`` (it leaves out the
+        filtered pairs and takes the checker's padding, the safety margin, off every distance)."""
         self.stats.queries += 1
         env = np.full(len(self.bounds.bodies), influence)
         pairs = np.full(len(self._pairs), influence)
         try:
-            results = self._context.GetQueryObject().ComputeSignedDistancePairwiseClosestPoints(influence)
+            clearance = self._checker.CalcRobotClearance(q, influence)
         except (SystemExit, RuntimeError):
             # Drake's box-box distance asserts when two boxes touch exactly (it cannot find a normal): touching
             # is not free, so report no clearance
             return np.zeros_like(env), np.zeros_like(pairs)
-        for pair in results:
-            ra, rb = self._row_of_geometry.get(pair.id_A), self._row_of_geometry.get(pair.id_B)
-            if ra is not None and rb is not None:
-                k = self._pair_index.get((min(ra, rb), max(ra, rb)))
-                if k is not None:
-                    pairs[k] = min(pairs[k], pair.distance)
-            elif ra is not None or rb is not None:
-                row, other = (ra, pair.id_B) if ra is not None else (rb, pair.id_A)
-                if (row, other) not in self._env_filtered:
-                    env[row] = min(env[row], pair.distance)
+        distances = clearance.distances()
+        for k, (ra, rb, kind) in enumerate(zip(clearance.robot_indices(), clearance.other_indices(), clearance.collision_types())):
+            row = self._row_of_body.get(int(ra))
+            if row is None:
+                continue
+            if kind == RobotCollisionType.kSelfCollision:
+                other = self._row_of_body.get(int(rb))
+                index = None if other is None else self._pair_index.get((min(row, other), max(row, other)))
+                if index is not None:
+                    pairs[index] = min(pairs[index], distances[k])
+            else:
+                env[row] = min(env[row], distances[k])
         return env, pairs
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
@@ -209,15 +204,20 @@ class CertifiedEdgeChecker:
         self.stats.edges += 1
         delta = np.abs(b - a)
         rates = np.concatenate([self.bounds.rates @ delta, self._pair_rates @ delta])  # m per unit of the segment
-        influence = max(float(rates.max(initial=0.0)) + self.margin, 1e-3)
+        influence = min(max(float(rates.max(initial=0.0)), 1e-3), self.max_influence)
         moving = rates > 0
         lo, hi, from_start = 0.0, 1.0, True
+        self._probe = self._checker.edge_step_size() / max(float(np.linalg.norm(b - a)), 1e-12)
         for _ in range(self.max_queries):
             env, pairs = self.clearances(a + (lo if from_start else hi) * (b - a), influence)
             clearance = np.concatenate([env, pairs])
             if clearance.min(initial=np.inf) <= self.margin:
                 return False
             step = float(np.min((clearance[moving] - self.margin) / rates[moving], initial=np.inf))
+            if step < self._probe:  # slowing down near an obstacle: look one fixed step ahead for a collision
+                probe = lo + self._probe if from_start else hi - self._probe
+                if 0.0 < probe < 1.0 and not self._checker.CheckConfigCollisionFree(a + probe * (b - a)):
+                    return False
             if from_start:
                 lo = min(1.0, lo + step)
             else:
