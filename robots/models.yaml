@@ -8,6 +8,10 @@ models:
     mpnet: mpnet_simple2d.pt
     sigma_scale: 16.0
     card: link2/link2.md
+    uninformed:
+      step: 0.5876185112104613
+      sigma: 0.28302770443053843
+      sigma_scale: 4.0
   link3:
     robot: link3
     family: simple2d
@@ -15,6 +19,10 @@ models:
     mpnet: mpnet_simple2d.pt
     sigma_scale: 16.0
     card: link3/link3.md
+    uninformed:
+      step: 0.6249211109540478
+      sigma: 0.3128277490692977
+      sigma_scale: 4.0
   panda_cubes:
     robot: panda
     family: panda_cubes
@@ -22,6 +30,10 @@ models:
     mpnet: mpnet_panda_cubes.pt
     sigma_scale: 2.0
     card: panda/panda_cubes.md
+    uninformed:
+      step: 0.7421183941110214
+      sigma: 0.268510151575412
+      sigma_scale: 2.0
   panda_shelves:
     robot: panda
     family: panda_shelves
@@ -29,6 +41,10 @@ models:
     mpnet: mpnet_panda_shelves.pt
     sigma_scale: 4.0
     card: panda/panda_shelves.md
+    uninformed:
+      step: 0.9878432393595317
+      sigma: 0.26581178218323753
+      sigma_scale: 2.0
   point2d:
     robot: point2d
     family: simple2d
@@ -36,6 +52,10 @@ models:
     mpnet: mpnet_simple2d.pt
     sigma_scale: 16.0
     card: point2d/point2d.md
+    uninformed:
+      step: 0.29128328893124933
+      sigma: 0.24991089135737993
+      sigma_scale: 4.0
   point3d:
     robot: point3d
     family: complex3d
@@ -43,6 +63,10 @@ models:
     mpnet: mpnet_complex3d.pt
     sigma_scale: 8.0
     card: point3d/point3d.md
+    uninformed:
+      step: 0.586722423593556
+      sigma: 0.2506730899282079
+      sigma_scale: 2.0
   rigid2d:
     robot: rigid2d
     family: simple2d
@@ -50,3 +74,7 @@ models:
     mpnet: mpnet_simple2d.pt
     sigma_scale: 8.0
     card: rigid2d/rigid2d.md
+    uninformed:
+      step: 0.277502982332019
+      sigma: 0.23850572092120526
+      sigma_scale: 2.0
