@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 import logging
 
+import pydrake  # noqa: F401  (pydrake sets the "drake" logger's level on import; quiet it after)
+
 from mnp_drake.audit import AuditConfig, audit
 
 
