@@ -315,7 +315,10 @@ def _import_mbm(args: argparse.Namespace) -> int:
     from mnp_drake.problems import ProblemSet, load_motionbenchmaker, save_problems
 
     sets = [load_motionbenchmaker(folder, limit=args.limit) for folder in args.sets]
-    save_problems(ProblemSet("panda", tuple(p for s in sets for p in s.problems)), args.out)
+    openings = {s.welded_joints for s in sets}
+    if len(openings) > 1:
+        raise ValueError(f"sets: their finger openings differ ({[dict(o) for o in openings]}); import them into separate files")
+    save_problems(ProblemSet("panda", tuple(p for s in sets for p in s.problems), sets[0].welded_joints), args.out)
     print(f"wrote {args.out}: {sum(len(s.problems) for s in sets)} problems from {len(sets)} sets")
     return 0
 

@@ -130,3 +130,4 @@ def test_import_mbm_writes_a_problem_file(mbm_root, tmp_path):
     problems = load_problems(out)
     assert problems.robot == "panda" and [p.name for p in problems.problems] == ["box/0001", "box/0002", "table_pick/0001", "table_pick/0002"]
     assert problems.problems[0].queries[0].start.shape == (7,)
+    assert dict(problems.welded_joints) == {"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065}  # MotionBenchMaker's opening
