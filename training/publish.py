@@ -60,6 +60,12 @@ def tune_sigma_scale(checkpoint: Path | None, robot: str, family: str, envs: lis
     return best, scores
 
 
+def write_registry(path: Path, models: dict) -> None:
+    """Write ``models.yaml`` atomically with ``models``, keeping its comment header."""
+    header = "".join(line for line in Path(path).read_text().splitlines(keepends=True) if line.startswith("#"))
+    atomic_write_text(path, header + yaml.safe_dump({"models": models}, sort_keys=False))
+
+
 @dataclass(frozen=True)
 class PublishOptions:
     """Attributes:
@@ -107,8 +113,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md",
                     "uninformed": {**ckpt.data["uninformed"], "sigma_scale": u_sigma}}
     registry["models"] = dict(sorted(models.items()))
-    header = "".join(line for line in registry_path.read_text().splitlines(keepends=True) if line.startswith("#"))
-    atomic_write_text(registry_path, header + yaml.safe_dump({"models": registry["models"]}, sort_keys=False))
+    write_registry(registry_path, registry["models"])
     planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
     bench_dir = run / "card_benchmark"
     config = BenchmarkConfig(robots=(robot,), planners=planners, splits=("unseen",), envs_per_split=options.eval_envs,
@@ -188,6 +193,5 @@ def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: i
     registry_path = Path(robots_dir) / "models.yaml"
     registry = yaml.safe_load(registry_path.read_text())
     registry["models"][name]["uninformed"] = {"step": sampler.step, "sigma": sampler.sigma, "sigma_scale": scale}
-    header = "".join(line for line in registry_path.read_text().splitlines(keepends=True) if line.startswith("#"))
-    atomic_write_text(registry_path, header + yaml.safe_dump({"models": registry["models"]}, sort_keys=False))
+    write_registry(registry_path, registry["models"])
     return registry["models"][name]["uninformed"]
