@@ -79,7 +79,7 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner, UninformedSampler
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import sample_queries
+    from mnp_drake.queries import family_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
@@ -100,7 +100,7 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     checks: dict[str, list[int]] = {k: [] for k in ok}
     for i in tqdm(range(len(envs)), desc="audit", disable=not progress):
         world, swapped = worlds[i], clouds[(i + 1) % len(clouds)]
-        for q in sample_queries(world, config.queries, seed=np.random.default_rng([config.seed, envs[i], 2])):
+        for q in family_queries(world, config.queries, seed=np.random.default_rng([config.seed, envs[i], 2])):
             for name, planner, cloud in (("MNP(Origin)", mnp, clouds[i]), ("MNP(Origin), another environment's cloud", mnp, swapped),
                                          ("Uninformed(Origin)", ablation, None)):
                 result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))

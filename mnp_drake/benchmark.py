@@ -119,7 +119,7 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
     from mnp_drake.planners import make_planner
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import sample_queries
+    from mnp_drake.queries import family_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
@@ -142,7 +142,7 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
         family = get_family(spec.default_family)
         world = make_world(spec, family.make(env), edge_check=config.edge_check)
         cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
-        queries = sample_queries(world, config.queries_per_env, seed=np.random.default_rng([config.seed, env, 2]))
+        queries = family_queries(world, config.queries_per_env, seed=np.random.default_rng([config.seed, env, 2]))
     models = dict(config.models)
     planners = {}
     for name in config.planners:

@@ -3,10 +3,14 @@ the straight segment between them not."""
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
 from mnp_drake.collision import CollisionWorld
 from mnp_drake.problems import Query
+
+logger = logging.getLogger(__name__)
 
 
 def sample_free_configurations(world: CollisionWorld, n: int, rng: np.random.Generator, *, batch: int = 256, max_batches: int = 1000) -> np.ndarray:
@@ -66,3 +70,90 @@ def sample_queries(
             if len(queries) < num_queries:
                 queries.append(Query(s, g))
     return queries
+
+
+READY = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+"""The Panda's ready configuration, MotionBenchMaker's start state (rad)."""
+
+TCP_OFFSET = 0.1034
+"""Distance (m) from the Panda's hand frame to the point between its fingertips, along the hand's z axis."""
+
+
+def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.random.Generator, *, attempts: int = 20,
+                        position_tolerance: float = 0.01, angle_tolerance: float = 0.15) -> np.ndarray | None:
+    """A collision-free Panda configuration with the hand around a vertical object at ``target`` (3,) (m): the
+    point between the fingertips there and the fingers closing horizontally, the hand approaching horizontally
+    from the robot's side or from above (in turn); by inverse kinematics (Drake, from random initial guesses), or
+    None."""
+    from pydrake.multibody.inverse_kinematics import InverseKinematics
+    from pydrake.solvers import Solve
+
+    plant = world.plant
+    hand = plant.GetBodyByName("panda_hand", world.model_instance).body_frame()
+    side = np.array([target[0], target[1], 0.0])
+    side /= max(np.linalg.norm(side), 1e-9)
+    spec = world.robot
+    for attempt in range(attempts):
+        approach = (side, np.array([0.0, 0.0, -1.0]), (side - [0.0, 0.0, 1.0]) / np.sqrt(2.0))[attempt % 3]
+        context = plant.CreateDefaultContext()
+        ik = InverseKinematics(plant, context, with_joint_limits=True)
+        tol = np.full(3, position_tolerance)
+        ik.AddPositionConstraint(hand, [0.0, 0.0, TCP_OFFSET], plant.world_frame(), target - tol, target + tol)
+        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), approach, hand, [0.0, 0.0, 1.0], 0.0, angle_tolerance)
+        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), [0.0, 0.0, 1.0], hand, [0.0, 1.0, 0.0],
+                                            np.pi / 2 - angle_tolerance, np.pi / 2 + angle_tolerance)
+        guess = spec.sample_uniform(rng, 1)[0]
+        result = Solve(ik.prog(), guess)
+        if not result.is_success():
+            continue
+        q = np.clip(result.GetSolution(ik.q()), spec.lower_array, spec.upper_array)
+        if world.is_free(q):
+            return q
+    return None
+
+
+def grasp_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 50) -> list[Query]:
+    """Seeded MotionBenchMaker-like queries for the Panda among scenes with cans (obstacles named ``can*``): the
+    start is the ready configuration (a random free one where it collides), the goal a grasp of one of the cans
+    (:func:`grasp_configuration`); trivial pairs (straight segment free) are dropped. Raises ValueError when the
+    scene has no can or ``max_attempts`` grasps fail (:func:`family_queries` then falls back to uniform goals)."""
+    if world.robot.name != "panda":
+        raise ValueError(f"world: grasp queries need the Panda, got {world.robot.name}")
+    cans = [o for o in (world.scene.obstacles if world.scene is not None else ()) if o.name.startswith("can")]
+    if not cans:
+        raise ValueError("world: grasp queries need obstacles named can*, none in the scene")
+    rng = np.random.default_rng(seed)
+    queries: list[Query] = []
+    for _ in range(max_attempts):
+        if len(queries) == num_queries:
+            return queries
+        can = cans[int(rng.integers(len(cans)))]
+        goal = grasp_configuration(world, np.asarray(can.position, dtype=float), rng)
+        if goal is None:
+            continue
+        start = READY if world.is_free(READY) else sample_free_configurations(world, 1, rng)[0]
+        if world.edge_is_free(start, goal):
+            continue
+        queries.append(Query(start.copy(), goal))
+    if len(queries) < num_queries:
+        raise ValueError(f"world: found {len(queries)} of {num_queries} grasp queries in {max_attempts} attempts")
+    return queries
+
+
+FAMILY_QUERIES = {"panda_mbm": grasp_queries}
+"""Query samplers of the scene families whose queries are not uniform (family name -> sampler)."""
+
+
+def family_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0) -> list[Query]:
+    """The queries of the world's scene family: its sampler in :data:`FAMILY_QUERIES` (grasp goals for
+    ``panda_mbm``), else :func:`sample_queries`. Where a family sampler finds too few (an environment with no
+    reachable grasp), the rest are uniform."""
+    rng = np.random.default_rng(seed)
+    sampler = FAMILY_QUERIES.get(world.scene.family if world.scene is not None else None)
+    if sampler is None:
+        return sample_queries(world, num_queries, rng)
+    try:
+        return sampler(world, num_queries, rng)
+    except ValueError as exc:
+        logger.info("%s: %s; uniform queries instead", world.scene.name, exc)
+        return sample_queries(world, num_queries, rng)

@@ -295,7 +295,107 @@ class PandaShelves(SceneFamily):
         return obstacles
 
 
-FAMILIES: dict[str, SceneFamily] = {f.name: f for f in (Simple2D(), Complex3D(), PandaCubes(), PandaShelves())}
+class PandaMBM(SceneFamily):
+    """MotionBenchMaker-class scenes, so that a model trained here meets MotionBenchMaker's five Panda sets as
+    unseen examples of known kinds (its ranges read off those sets; never their problems). Each environment is one
+    of: a small bookshelf (two boards), a tall one (four or five boards 0.3 m apart), a thin one on legs (five
+    boards 0.25 m apart), an open box with a tilted lid, or a table with objects; cans of 3 cm radius stand on the
+    boards, in the box or on the table, and their names start with ``can`` (the grasp targets of
+    :func:`mnp_drake.queries.grasp_queries`). The furniture faces the robot from 0.45 to 0.7 m in front of it
+    (the box: 0.2 to 0.35 m, below the robot's base), at any heading up to 1.6 rad to either side."""
+
+    name = "panda_mbm"
+    robots = ("panda",)
+    num_seen = 400
+    num_unseen = 100
+    KINDS = ("bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box", "table_pick")
+
+    def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
+        kind = self.KINDS[int(rng.integers(len(self.KINDS)))]
+        heading = float(rng.uniform(-1.6, 1.6))
+        yaw = heading + float(rng.uniform(-0.15, 0.15))
+        width = float(rng.uniform(0.8, 1.1))
+        depth = float(rng.uniform(0.5, 0.8)) if kind == "bookshelf_thin" else float(rng.uniform(0.9, 1.3))
+        if kind == "box":
+            depth = width = float(rng.uniform(0.6, 0.75))
+        front = float(rng.uniform(0.2, 0.35)) if kind == "box" else float(rng.uniform(0.45, 0.7))
+        centre = front + depth / 2
+        cx, cy = centre * math.cos(heading), centre * math.sin(heading)
+
+        def local(dx: float, dy: float) -> tuple[float, float]:
+            c, s_ = math.cos(yaw), math.sin(yaw)
+            return cx + c * dx - s_ * dy, cy + s_ * dx + c * dy
+
+        t = 0.04
+        obstacles: list[Obstacle] = []
+        surfaces: list[float] = []  # top z of the boards the cans stand on
+
+        def board(name: str, z: float) -> None:
+            x, y = local(0.0, 0.0)
+            obstacles.append(box_obstacle(name, (x, y, z), (depth, width, t), yaw))
+
+        def sides(z_lo: float, z_hi: float) -> None:
+            for side, dy in (("left", -width / 2), ("right", width / 2)):
+                x, y = local(0.0, dy)
+                obstacles.append(box_obstacle(f"side_{side}", (x, y, (z_lo + z_hi) / 2), (depth, t, z_hi - z_lo), yaw))
+
+        if kind in ("bookshelf_small", "bookshelf_tall", "bookshelf_thin"):
+            gap = {"bookshelf_small": 0.3, "bookshelf_tall": 0.3, "bookshelf_thin": 0.25}[kind]
+            boards = {"bookshelf_small": 2, "bookshelf_tall": int(rng.integers(4, 6)), "bookshelf_thin": 5}[kind]
+            z0 = float(rng.uniform(0.15, 0.3)) if kind == "bookshelf_small" else float(rng.uniform(-0.3, 0.05))
+            for b in range(boards):
+                board(f"shelf_{b}", z0 + b * gap)
+                if b < boards - 1:
+                    surfaces.append(z0 + b * gap + t / 2)
+            if kind == "bookshelf_thin":
+                for leg, (dx, dy) in enumerate(((-1, -1), (-1, 1), (1, -1), (1, 1))):
+                    x, y = local(dx * (depth / 2 - 0.02), dy * (width / 2 - 0.02))
+                    z_lo = min(z0, -0.6)
+                    obstacles.append(box_obstacle(f"leg_{leg}", (x, y, (z_lo + z0 + (boards - 1) * gap) / 2), (0.04, 0.04, z0 + (boards - 1) * gap - z_lo), yaw))
+            else:
+                sides(z0, z0 + (boards - 1) * gap)
+        elif kind == "box":
+            base = float(rng.uniform(-0.5, -0.35))
+            height = float(rng.uniform(0.55, 0.7))
+            board("box_base", base)
+            sides(base, base + height)
+            for name, dx in (("box_front", -depth / 2), ("box_back", depth / 2)):
+                x, y = local(dx, 0.0)
+                h = height - (0.1 if name == "box_front" else 0.0)
+                obstacles.append(box_obstacle(name, (x, y, base + h / 2), (t, width, h), yaw))
+            x, y = local(depth / 2 * 0.3, 0.0)
+            lid_pitch = float(rng.uniform(0.5, 0.9))  # the lid leans back, open toward the robot
+            qw, qy = math.cos(lid_pitch / 2), math.sin(lid_pitch / 2)
+            cz, sz = math.cos(yaw / 2), math.sin(yaw / 2)
+            quaternion = (cz * qw, -sz * qy, cz * qy, sz * qw)  # yaw about z, then pitch about the box's y
+            obstacles.append(Obstacle(ShapeKind.BOX, (depth, width, t), (x, y, base + height + 0.1), quaternion, "box_lid"))
+            surfaces.append(base + t / 2)
+        else:  # table_pick
+            top = float(rng.uniform(0.1, 0.25))
+            board("table_top", top)
+            for leg, (dx, dy) in enumerate(((-1, -1), (-1, 1), (1, -1), (1, 1))):
+                x, y = local(dx * (depth / 2 - 0.05), dy * (width / 2 - 0.05))
+                obstacles.append(box_obstacle(f"table_leg_{leg}", (x, y, (top - 0.7) / 2), (0.05, 0.05, top + 0.7), yaw))
+            surfaces.append(top + t / 2)
+            for i in range(int(rng.integers(2, 6))):
+                x, y = local(float(rng.uniform(-depth / 2 + 0.1, depth / 2 - 0.1)), float(rng.uniform(-width / 2 + 0.1, width / 2 - 0.1)))
+                if rng.random() < 0.5:
+                    r, h = float(rng.uniform(0.03, 0.06)), float(rng.uniform(0.2, 0.4))
+                    obstacles.append(Obstacle(ShapeKind.CYLINDER, (r, h), (x, y, top + t / 2 + h / 2), name=f"object{i}"))
+                else:
+                    size = (float(rng.uniform(0.02, 0.25)), float(rng.uniform(0.02, 0.25)), float(rng.uniform(0.2, 0.4)))
+                    obstacles.append(box_obstacle(f"object{i}", (x, y, top + t / 2 + size[2] / 2), size, float(rng.uniform(-math.pi, math.pi))))
+        cans = int(rng.integers(1, 4)) if kind in ("bookshelf_small", "box", "table_pick") else int(rng.integers(4, 10))
+        for i in range(cans):
+            z = surfaces[int(rng.integers(len(surfaces)))]
+            # a hand's width (0.21 m) from the sides, so that it fits around the can
+            x, y = local(float(rng.uniform(-depth / 2 + 0.08, min(-depth / 2 + 0.35, depth / 2 - 0.08))), float(rng.uniform(-width / 2 + 0.16, width / 2 - 0.16)))
+            h = float(rng.uniform(0.12, 0.14))
+            obstacles.append(Obstacle(ShapeKind.CYLINDER, (0.03, h), (x, y, z + h / 2), name=f"can{i}"))
+        return obstacles
+
+
+FAMILIES: dict[str, SceneFamily] = {f.name: f for f in (Simple2D(), Complex3D(), PandaCubes(), PandaShelves(), PandaMBM())}
 
 
 def get_family(name: str) -> SceneFamily:

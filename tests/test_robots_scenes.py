@@ -119,3 +119,32 @@ def test_obstacle_validation():
         Scene((box_obstacle("a", (0, 0, 0), (1, 1, 1)), box_obstacle("a", (1, 0, 0), (1, 1, 1))))
     with pytest.raises(ValueError, match="unknown robot"):
         get_robot("ur5")
+
+
+def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
+    import numpy as np
+
+    from mnp_drake.collision import make_world
+    from mnp_drake.queries import TCP_OFFSET, grasp_queries
+
+    family = FAMILIES["panda_mbm"]
+    first = {make_scene("panda_mbm", i).obstacles[0].name for i in range(40)}
+    assert {"shelf_0", "box_base", "table_top"} <= first
+    solved = 0
+    for index in range(1, 8):
+        scene = make_scene("panda_mbm", index)
+        world = make_world("panda", scene)
+        try:
+            queries = grasp_queries(world, 1, seed=index)
+        except ValueError:
+            continue
+        q = queries[0]
+        assert world.is_free(q.start) and world.is_free(q.goal) and not world.edge_is_free(q.start, q.goal)
+        plant = world.plant
+        context = plant.CreateDefaultContext()
+        plant.SetPositions(context, q.goal)
+        tcp = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName("panda_hand")).multiply([0.0, 0.0, TCP_OFFSET])
+        cans = [np.asarray(o.position) for o in scene.obstacles if o.name.startswith("can")]
+        assert min(np.linalg.norm(tcp - c) for c in cans) < 0.02  # the fingertips' midpoint at a can's centre
+        solved += 1
+    assert solved >= 3 and family.split(0) == "seen" and family.split(450) == "unseen"
