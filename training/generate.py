@@ -144,7 +144,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
     from mnp_drake.collision import make_world
     from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions, seed_ompl
     from mnp_drake.planning import PlanningProblem
-    from mnp_drake.queries import sample_queries
+    from mnp_drake.queries import family_queries
     from mnp_drake.scenes import get_family
 
     config = from_dict(GenerateConfig, config_dict)
@@ -162,7 +162,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
         envs.append(env)
         kept = 0
         while kept < config.paths_per_env:
-            query = sample_queries(world, 1, rng)[0]
+            query = family_queries(world, 1, rng)[0]
             problem = PlanningProblem(world, query.start, query.goal)
             results = [planner.plan(problem) for _ in range(config.runs)]
             run_seconds.extend(r.planning_time for r in results)

@@ -32,7 +32,7 @@ def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import sample_queries
+    from mnp_drake.queries import family_queries
     from mnp_drake.scenes import get_family
 
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
@@ -46,7 +46,7 @@ def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[
             planner = UninformedPlanner(world.robot, uninformed, options, world=world)
         else:
             planner = MnpPlanner(ckpt, options, world=world)
-        for q in sample_queries(world, queries, seed=np.random.default_rng([seed, env, 7])):
+        for q in family_queries(world, queries, seed=np.random.default_rng([seed, env, 7])):
             ok.append(bool(planner.plan(PlanningProblem(world, q.start, q.goal, cloud))))
     return float(np.mean(ok))
 
