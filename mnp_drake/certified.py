@@ -227,3 +227,33 @@ class CertifiedEdgeChecker:
             from_start = not from_start
         logger.debug("edge not certified within %d distance queries", self.max_queries)
         return False
+
+
+@dataclass(frozen=True)
+class FuzzResult:
+    """Attributes:
+        edges: edges drawn; called_free: edges the certified check called free; false_free: of those, edges the
+        reference (the fixed step at a tenth of the robot's edge step, no padding) finds in collision."""
+
+    edges: int
+    called_free: int
+    false_free: int
+
+
+def fuzz_edges(world, reference, edges: int, rng: np.random.Generator, *, min_length: float = 0.02, max_length: float = 0.15) -> FuzzResult:
+    """Draw ``edges`` edges from free configurations of ``world`` (a certified CollisionWorld), each
+    ``min_length`` to ``max_length`` of the joint-limit box's diagonal long (a planner's steps and connections), and
+    re-check every edge called free with ``reference`` (a fine, unpadded fixed-step world of the same scene)."""
+    spec = world.robot
+    span = float(np.linalg.norm(spec.upper_array - spec.lower_array))
+    starts = np.zeros((0, spec.dim))
+    while len(starts) < edges:
+        batch = spec.sample_uniform(rng, 4 * edges)
+        starts = np.concatenate([starts, batch[world.are_free(batch)]])
+    starts = starts[:edges]
+    direction = rng.normal(size=starts.shape)
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    ends = np.clip(starts + direction * rng.uniform(min_length, max_length, size=(edges, 1)) * span, spec.lower_array, spec.upper_array)
+    called = np.array([world.edge_is_free(a, b) for a, b in zip(starts, ends)], dtype=bool)
+    truth = reference.edges_are_free(starts[called], ends[called]) if called.any() else np.zeros(0, dtype=bool)
+    return FuzzResult(edges, int(called.sum()), int((~truth).sum()))

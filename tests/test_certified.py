@@ -6,6 +6,7 @@ import pytest
 from pydrake.geometry import Box, Convex, Mesh, Sphere
 from pydrake.multibody.tree import BodyIndex
 
+from mnp_drake.certified import fuzz_edges
 from mnp_drake.collision import EdgeCheck, make_world, recheck_world
 from mnp_drake.ompl_planners import OmplOptions, RRTConnect
 from mnp_drake.paths import is_feasible
@@ -71,7 +72,7 @@ def test_a_graze_between_fixed_steps_is_caught():
         make_world("point2d", scene, edge_check="certified", safety_margin=-1.0)
 
 
-@pytest.mark.parametrize("robot, edges", [("link2", 150), ("rigid2d", 150), ("panda", 60)])
+@pytest.mark.parametrize("robot, edges", [("link2", 75), ("rigid2d", 75), ("panda", 30)])
 def test_seeded_mini_fuzz_no_edge_called_free_collides(robot, edges):
     spec = get_robot(robot)
     rng = np.random.default_rng(1)
@@ -80,15 +81,9 @@ def test_seeded_mini_fuzz_no_edge_called_free_collides(robot, edges):
         scene = make_scene(spec.default_family, env)
         certified = make_world(spec, scene, edge_check="certified")
         reference = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0, self_collision_padding=0.0)
-        starts = spec.sample_uniform(rng, 4 * edges)
-        starts = starts[certified.are_free(starts)][: edges // 2]
-        span = spec.upper_array - spec.lower_array
-        for a in starts:
-            direction = rng.normal(size=spec.dim)
-            b = np.clip(a + direction / np.linalg.norm(direction) * rng.uniform(0.02, 0.15) * np.linalg.norm(span), spec.lower_array, spec.upper_array)
-            if certified.edge_is_free(a, b):
-                called_free += 1
-                assert reference.edge_is_free(a, b), (robot, env, a.tolist(), b.tolist())
+        result = fuzz_edges(certified, reference, edges, rng)
+        assert result.false_free == 0, (robot, env)
+        called_free += result.called_free
     assert called_free >= 5  # the check is not vacuous
 
 
