@@ -29,6 +29,7 @@ class AuditConfig:
         sigma_scale: the spread both samplers plan with (1: the learned mixture as it is, and the calibrated
             network-free spread).
         time_limit: budget per query (s).
+        max_iterations: N_iter of the online planner (the paper: 20).
         blocked_states: blocked states for the mixture study (2-D point models only).
         seed: seeds the queries, the clouds and the samplers.
     """
@@ -37,6 +38,7 @@ class AuditConfig:
     queries: int = 10
     sigma_scale: float = 1.0
     time_limit: float = 1.0
+    max_iterations: int = 20
     blocked_states: int = 100
     seed: int = 0
 
@@ -89,7 +91,8 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     robot = get_robot(ckpt.robot)
     family = get_family(json.loads(ckpt.data["dataset"]["summary"])["family"])
     envs = list(family.indices("unseen"))[: config.envs]
-    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=config.sigma_scale, seed=config.seed, time_limit=config.time_limit)
+    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=config.sigma_scale, seed=config.seed, time_limit=config.time_limit,
+                                   max_iterations=config.max_iterations)
     mnp = MnpPlanner(ckpt, options)
     ablation = UninformedPlanner(robot, UninformedSampler(**ckpt.data["uninformed"]), options)
     worlds = [make_world(robot, family.make(e)) for e in envs]
