@@ -405,7 +405,7 @@ def main(argv: list[str] | None = None) -> int:
     logging.getLogger("drake").setLevel(logging.INFO if args.verbose else logging.WARNING)
     try:
         return int(args.func(args))
-    except ValueError as exc:
+    except (ValueError, OSError) as exc:  # misuse and missing or unreadable files: one line, no traceback
         print(f"mnp-drake {args.command}: error: {exc}", file=sys.stderr)
         return 2
 

@@ -197,6 +197,9 @@ class NeuralPlanner:
         status = problem.endpoint_status()
         if status is not None:
             return PlanResult(status, None, budget.elapsed(), self.name, stats=stats)
+        if self._edges_free(world, problem.start[None], problem.goal[None], stats)[0]:  # Algorithm 1's first check
+            path = np.stack([problem.start, problem.goal])
+            return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=path, stats=stats)
         if problem.point_cloud is not None:
             cloud = problem.point_cloud
         elif self.uses_network:
@@ -205,6 +208,9 @@ class NeuralPlanner:
             cloud = np.zeros((0, self.robot.workspace_dim))
         if cloud.ndim != 2 or cloud.shape[1] != self.robot.workspace_dim:
             raise ValueError(f"point_cloud: expected shape (N, {self.robot.workspace_dim}) for {self.robot.name}, got {cloud.shape}")
+        if self.uses_network and len(cloud) == 0:
+            raise ValueError("point_cloud: empty, but the straight line collides (the robot with itself, or obstacles the "
+                             "cloud misses); the encoder needs at least one obstacle point")
         t = time.perf_counter()
         z = self.encode(cloud)
         if self.uses_network:

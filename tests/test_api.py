@@ -36,3 +36,24 @@ def test_cli_takes_negative_configurations_and_reports_its_version(capsys):
     with pytest.raises(SystemExit):
         main(["--version"])
     assert mnp_drake.__version__ in capsys.readouterr().out
+
+
+def test_a_missing_file_is_one_line_not_a_traceback(capsys, tmp_path):
+    from mnp_drake.cli import main
+
+    assert main(["simulate", str(tmp_path / "nofile.json")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("mnp-drake simulate: error:") and "nofile.json" in err and "Traceback" not in err
+
+
+def test_learned_planner_in_an_obstacle_free_world_plans_the_straight_line(tiny_checkpoint):
+    import numpy as np
+
+    from mnp_drake.checkpoint import load_checkpoint
+    from mnp_drake.collision import make_world
+    from mnp_drake.learned_planners import MnpPlanner
+
+    world = make_world("point2d", None)
+    planner = MnpPlanner(load_checkpoint(tiny_checkpoint("point2d")), world=world)
+    result = planner.plan(np.array([-5.0, -5.0]), np.array([5.0, 5.0]))
+    assert result and len(result.path) == 2 and result.stats.network_calls == 0
