@@ -161,7 +161,7 @@ def _plan(args: argparse.Namespace) -> int:
     q = problem.queries[0]
     result = planner.plan(PlanningProblem(world, q.start, q.goal, problem.point_cloud), time_limit=args.time_limit)
     stats = result.stats
-    print(f"{problem.name} {world.robot.name} {result.planner}: {result.status.value}")
+    print(f"{problem.name} {world.robot.name} {result.planner}: {result.status.value}" + (f" ({result.message})" if result.message else ""))
     print(f"  planning time {result.planning_time:.3f} s, first solution {_fmt(stats.time_to_first_solution)} s")
     if result:
         print(f"  length {result.length:.3f}, {len(result.path)} waypoints, {stats.collision_checks} collision checks")

@@ -143,6 +143,32 @@ class CollisionWorld:
     def edge_step_size(self) -> float:
         return float(self.checker.edge_step_size())
 
+    def colliding_pairs(self, q: np.ndarray, padding: float | None = None) -> list[tuple[str, str, float]]:
+        """The checked pairs closer than their padding at configuration ``q`` (d,), closest first: (robot body,
+        other body or obstacle, signed distance in m). What makes the checker call ``q`` in collision. ``padding``
+        (m) overrides the checker's largest padding."""
+        plant, checker = self.plant, self.checker
+        limit = checker.GetLargestPadding() if padding is None else float(padding)
+        context = checker.MakeStandaloneModelContext()
+        plant.SetPositions(context.plant_context(), np.asarray(q, dtype=float))
+        query = context.GetQueryObject()
+        inspector = query.inspector()
+        out: dict[tuple[str, str], float] = {}
+        for pair in query.ComputeSignedDistancePairwiseClosestPoints(max(limit, 0.0)):
+            a, b = (plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for g in (pair.id_A, pair.id_B))
+            if checker.IsCollisionFilteredBetween(a, b):
+                continue
+            pad = limit if padding is not None else checker.GetPaddingBetween(a, b)
+            if pair.distance >= pad:
+                continue
+            name = lambda body, g: body.name() if checker.IsPartOfRobot(body) else inspector.GetName(g).split("::")[-1]
+            first, second = (a, pair.id_A), (b, pair.id_B)
+            if not checker.IsPartOfRobot(a):
+                first, second = second, first
+            key = (name(*first), name(*second))
+            out[key] = min(out.get(key, np.inf), float(pair.distance))
+        return [(k[0], k[1], d) for k, d in sorted(out.items(), key=lambda kv: kv[1])]
+
 
 def make_world(
     robot: RobotSpec | str,

@@ -194,9 +194,9 @@ class NeuralPlanner:
         stats = PlanStats()
         world = problem.world
         torch.set_num_threads(self.options.torch_threads)
-        status = problem.endpoint_status()
-        if status is not None:
-            return PlanResult(status, None, budget.elapsed(), self.name, stats=stats)
+        failure = problem.endpoint_failure(self.name, stats, budget.elapsed())
+        if failure is not None:
+            return failure
         if self._edges_free(world, problem.start[None], problem.goal[None], stats)[0]:  # Algorithm 1's first check
             path = np.stack([problem.start, problem.goal])
             return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=path, stats=stats)

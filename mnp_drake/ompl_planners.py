@@ -164,9 +164,9 @@ class OmplPlanner:
         limit = validate_time_limit(time_limit, self.options.time_limit)
         threshold = self.options.cost_threshold if cost_threshold is None else cost_threshold
         stats = PlanStats()
-        end_status = problem.endpoint_status()
-        if end_status is not None:
-            return PlanResult(end_status, None, time.perf_counter() - t0, self.name, stats=stats)
+        failure = problem.endpoint_failure(self.name, stats, time.perf_counter() - t0)
+        if failure is not None:
+            return failure
         seed_ompl(self.options.seed)
         world, spec = problem.world, problem.world.robot
         d = spec.dim

@@ -63,6 +63,20 @@ class PlanningProblem:
             return PlanStatus.GOAL_IN_COLLISION
         return None
 
+    def endpoint_failure(self, planner: str, stats: "PlanStats", elapsed: float) -> "PlanResult | None":
+        """The result of a query whose start or goal collides, naming what collides; None when both are free."""
+        status = self.endpoint_status()
+        if status is None:
+            return None
+        which = "start" if status is PlanStatus.START_IN_COLLISION else "goal"
+        q = self.start if which == "start" else self.goal
+        try:
+            pairs = self.world.colliding_pairs(q)
+        except (RuntimeError, SystemExit):  # a distance query Drake cannot answer (two boxes touching exactly)
+            pairs = []
+        detail = ", ".join(f"{a}-{b} ({1e3 * d:+.1f} mm)" for a, b, d in pairs[:3]) or "pairs not measurable"
+        return PlanResult(status, None, elapsed, planner, stats=stats, message=f"{which} in collision: {detail}")
+
 
 @dataclass
 class PlanStats:
@@ -92,6 +106,8 @@ class PlanResult:
         planner: the planner's name, for tables.
         raw_path: the path before simplification, when the planner simplifies.
         stats: counters and time split.
+        message: why a query could not be planned, where there is more to say than the status (for a start or
+            goal in collision: the closest colliding pairs and their signed distances).
     """
 
     status: PlanStatus
@@ -100,6 +116,7 @@ class PlanResult:
     planner: str
     raw_path: np.ndarray | None = None
     stats: PlanStats = field(default_factory=PlanStats)
+    message: str = ""
 
     def __bool__(self) -> bool:
         return self.status is PlanStatus.SOLVED

@@ -9,33 +9,11 @@ import argparse
 import logging
 from pathlib import Path
 
-import numpy as np
 import pydrake  # noqa: F401
 
 from mnp_drake.collision import make_world
 from mnp_drake.problems import load_motionbenchmaker
 from mnp_drake.robot import get_robot
-
-
-def colliding_pairs(world, q, padding: float) -> list[str]:
-    """The body pairs closer than ``padding`` at q, with their signed distance in mm (obstacles are named by
-    their geometry): what makes the padded checker call q in collision."""
-    plant, checker = world.plant, world.checker
-    checker.UpdatePositions(q, 0)
-    sg = world.diagram.scene_graph()
-    query = sg.get_query_output_port().Eval(sg.GetMyContextFromRoot(checker.model_context(0).model_context()))
-    inspector = query.inspector()
-    out = {}
-    for p in query.ComputeSignedDistancePairwiseClosestPoints(padding):
-        if p.distance >= padding:
-            continue
-        a, b = (plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for g in (p.id_A, p.id_B))
-        if checker.IsCollisionFilteredBetween(a, b):
-            continue
-        name = lambda body, g: body.name() if checker.IsPartOfRobot(body) else inspector.GetName(g).split("::")[-1]
-        key = f"{name(a, p.id_A)}-{name(b, p.id_B)}"
-        out[key] = min(out.get(key, np.inf), p.distance)
-    return [f"{k} ({1e3 * d:+.1f} mm)" for k, d in sorted(out.items(), key=lambda kv: kv[1])]
 
 
 def main() -> None:
@@ -56,7 +34,8 @@ def main() -> None:
                 total += 1
                 if not world.is_free(q):
                     bad += 1
-                    rows.append(f"  {problem.name} {which}: {', '.join(colliding_pairs(world, q, padding))}")
+                    pairs = world.colliding_pairs(q, padding)
+                    rows.append(f"  {problem.name} {which}: {', '.join(f'{a}-{b} ({1e3 * d:+.1f} mm)' for a, b, d in pairs)}")
         invalid += bad
         print(f"{set_dir.name}: {2 * len(problems.problems) - bad} of {2 * len(problems.problems)} states free")
     print(f"all sets: {total - invalid} of {total} states free ({100 * (total - invalid) / total:.1f}%) "

@@ -72,6 +72,10 @@ def test_endpoints_in_collision_are_statuses():
     for start, goal, status in ((inside, free, PlanStatus.START_IN_COLLISION), (free, inside, PlanStatus.GOAL_IN_COLLISION)):
         result = BITStar().plan(PlanningProblem(world, start, goal), time_limit=0.2)
         assert result.status is status and not result and result.path is None
+        # the message names the robot body and the obstacle it is inside (negative distance)
+        which = "start" if status is PlanStatus.START_IN_COLLISION else "goal"
+        obstacle = world.scene.obstacles[0].name
+        assert result.message.startswith(f"{which} in collision: ") and obstacle in result.message and "(-" in result.message
 
 
 def test_bad_time_limit_raises():
