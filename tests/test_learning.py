@@ -224,3 +224,16 @@ def test_ray_generation_on_a_local_instance(tmp_path):
         assert validate_dataset(tmp_path).ok and len(list(tmp_path.glob("shard_*.npz"))) == 2
     finally:
         ray.shutdown()
+
+
+def test_a_truncated_shard_is_detected_and_made_again(tmp_path):
+    config = GenerateConfig(robot="point2d", family="simple2d", env_start=0, env_stop=2, paths_per_env=2, time_limit=0.05,
+                            workers=1, seed=5, envs_per_shard=1)
+    out = generate(config, tmp_path / "data", progress=False)
+    before = _shard_keys(out, 2)
+    path = shard_path(out, 0)
+    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+    with pytest.raises(ValueError, match="not a readable shard"):
+        load_dataset(out)
+    generate(config, out, progress=False)
+    assert _shard_keys(out, 2) == before and len(load_dataset(out).environments) == 2

@@ -227,8 +227,29 @@ def _check_or_write_header(config: GenerateConfig, out_dir: Path) -> None:
     atomic_write_text(header, yaml.safe_dump({"config": to_dict(config), "versions": versions()}, sort_keys=False))
 
 
+SHARD_KEYS = ("env_index", "path_env", "path_offsets", "waypoints", "length", "run_lengths", "meta")
+
+
+def shard_is_whole(path: Path) -> bool:
+    """Whether ``path`` is a readable shard with every array (a truncated or foreign file is not)."""
+    try:
+        with np.load(path) as z:
+            return all(key in z.files for key in SHARD_KEYS) and len(z["path_offsets"]) == len(z["path_env"]) + 1
+    except Exception:  # noqa: BLE001  (any failure to read it means it must be made again)
+        return False
+
+
 def missing_shards(config: GenerateConfig, out_dir: Path) -> list[int]:
-    return [k for k in range(len(config.shard_ranges())) if not shard_path(out_dir, k).exists()]
+    """The shards of the job still to make: absent, or present but not whole (those are logged and remade)."""
+    todo = []
+    for k in range(len(config.shard_ranges())):
+        path = shard_path(out_dir, k)
+        whole = path.exists() and shard_is_whole(path)
+        if path.exists() and not whole:
+            logger.warning("%s is not a whole shard; making it again", path)
+        if not whole:
+            todo.append(k)
+    return todo
 
 
 def generate(config: GenerateConfig, out_dir: str | Path, *, ray_address: str | None = None, progress: bool = True) -> Path:
