@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import re
 import sys
 from typing import Callable
@@ -398,6 +399,9 @@ def _join_negative_configurations(argv: list[str]) -> list[str]:
 
 
 def main(argv: list[str] | None = None) -> int:
+    import signal
+
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # Ctrl-C stops a command even where SIGINT came ignored
     args = build_parser().parse_args(_join_negative_configurations(list(sys.argv[1:] if argv is None else argv)))
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     import pydrake  # noqa: F401  (pydrake sets the "drake" logger's level on import; override it after)
@@ -408,6 +412,13 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, OSError) as exc:  # misuse and missing or unreadable files: one line, no traceback
         print(f"mnp-drake {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"mnp-drake {args.command}: interrupted; what was finished is kept, and the same command resumes", file=sys.stderr)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        # every write is atomic, so nothing is lost by leaving now; a normal exit could wait on worker processes
+        # that were being started when the interrupt came
+        os._exit(130)
 
 
 if __name__ == "__main__":

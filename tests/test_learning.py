@@ -13,7 +13,7 @@ from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp
 from mnp_drake.robot import get_robot
 from mnp_drake.options import from_dict, load_yaml
 from mnp_drake.training.dataset import load_dataset, make_tuples, validate_dataset
-from mnp_drake.training.generate import GenerateConfig, generate, shard_path
+from mnp_drake.training.generate import GenerateConfig, generate, shard_is_whole, shard_path
 from mnp_drake.training.train import TrainConfig, evaluate, export_torchscript, train
 
 
@@ -237,3 +237,25 @@ def test_a_truncated_shard_is_detected_and_made_again(tmp_path):
         load_dataset(out)
     generate(config, out, progress=False)
     assert _shard_keys(out, 2) == before and len(load_dataset(out).environments) == 2
+
+
+def test_ctrl_c_stops_generate_within_seconds_keeping_whole_shards(tmp_path):
+    config = dict(robot="point2d", family="simple2d", env_start=0, env_stop=20, paths_per_env=3, time_limit=0.05,
+                  workers=1, seed=5, envs_per_shard=1)
+    cfg_file = tmp_path / "gen.yaml"
+    cfg_file.write_text("\n".join(f"{k}: {v}" for k, v in config.items()))
+    out = tmp_path / "data"
+    log = tmp_path / "stderr.txt"
+    with open(log, "w") as err:
+        proc = subprocess.Popen([sys.executable, "-m", "mnp_drake.cli", "generate", "--config", str(cfg_file), "--out", str(out)],
+                                stdout=subprocess.DEVNULL, stderr=err)
+    deadline = time.time() + 120
+    while not shard_path(out, 0).exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    t0 = time.time()
+    code = proc.wait(timeout=30)
+    assert code == 130 and time.time() - t0 < 5, log.read_text()[-2000:]
+    assert "interrupted" in log.read_text()
+    done = sorted(out.glob("shard_*.npz"))
+    assert 1 <= len(done) < 20 and all(shard_is_whole(p) for p in done)

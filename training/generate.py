@@ -264,15 +264,31 @@ def generate(config: GenerateConfig, out_dir: str | Path, *, ray_address: str | 
     if ray_address is not None:
         _generate_ray(config, out_dir, todo, ray_address, bar)
     else:
-        with ProcessPoolExecutor(config.workers, max_tasks_per_child=1) as pool:
+        pool = ProcessPoolExecutor(config.workers, max_tasks_per_child=1, initializer=_ignore_interrupts)
+        try:
             pending = {pool.submit(generate_shard, to_dict(config), k): k for k in todo}
             while pending:
                 done, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for fut in done:
                     write_shard(shard_path(out_dir, pending.pop(fut)), fut.result())
                     bar.update(1)
+        except KeyboardInterrupt:
+            # Ctrl-C: stop the workers now (their shards are lost, the written ones are whole) and tell the caller
+            for process in list(getattr(pool, "_processes", {}).values()):
+                process.terminate()
+            pool.shutdown(wait=False, cancel_futures=True)
+            bar.close()
+            raise
+        pool.shutdown()
     bar.close()
     return out_dir
+
+
+def _ignore_interrupts() -> None:
+    """Workers leave Ctrl-C to the driver, which stops them."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _generate_ray(config: GenerateConfig, out_dir: Path, todo: list[int], address: str, bar: tqdm) -> None:
