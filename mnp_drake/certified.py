@@ -6,7 +6,7 @@ moves farther than Σ_i L_Bi·|Δq_i| when the configuration moves by Δq, where
 of B per unit of joint i (:func:`motion_bounds`, from the plant's kinematic tree and B's collision geometry;
 zero for joints that do not move B). So the walk along the segment may jump by the largest step that keeps every
 body's (and every self-collision pair's) motion below its clearance; it stops with "in collision" when a
-clearance falls below the safety margin. It walks from both ends in turn, so a collision near either end is
+clearance falls to zero (the checker's padding, the safety margin, is taken off every distance). It walks from both ends in turn, so a collision near either end is
 found as early as by a fixed-step check.
 """
 
@@ -139,26 +139,22 @@ class CertifiedEdgeChecker:
     """Certifies segments free with a SceneGraphCollisionChecker's plant and SceneGraph.
 
     Args:
-        checker: the collision checker (its collision filters are respected; its padding is not used).
+        checker: the collision checker. Its collision filters are respected, and its padding is the safety margin:
+            ``CalcRobotClearance`` takes it off every distance, so a body closer than its padding to anything
+            counts as in collision (``make_world(..., edge_check="certified", safety_margin=...)`` sets it).
         instance: the robot's model instance (its positions are the configuration).
         lower, upper: joint limits (d,), for the travel of prismatic joints.
-        safety_margin: a body closer than this (m) to anything counts as in collision; the checker must have
-            been made with it as its environment and self-collision padding (``make_world`` does that).
         max_queries: distance queries per edge before it is given up as not certifiable (counted in collision).
         max_influence: pairs farther apart than this (m) are not measured (Drake's influence distance): a
             query then costs less, a step certifies at most this much motion.
     """
 
     def __init__(self, checker: SceneGraphCollisionChecker, instance: ModelInstanceIndex, lower: np.ndarray, upper: np.ndarray,
-                 *, safety_margin: float = 0.0, max_queries: int = 2000, max_influence: float = np.inf) -> None:
-        if safety_margin < 0:
-            raise ValueError(f"safety_margin: expected metres >= 0, got {safety_margin}")
+                 *, max_queries: int = 2000, max_influence: float = np.inf) -> None:
         self._checker = checker
         self._plant = checker.plant()
         inspector = checker.model().scene_graph().model_inspector()
         self.bounds = motion_bounds(self._plant, inspector, instance, lower, upper)
-        self.margin = 0.0  # the checker's padding is the margin: CalcRobotClearance takes it off every distance
-        self.safety_margin = float(safety_margin)
         self.max_queries = int(max_queries)
         self.max_influence = float(max_influence)
         self.stats = CertifiedStats()
@@ -207,15 +203,15 @@ class CertifiedEdgeChecker:
         influence = min(max(float(rates.max(initial=0.0)), 1e-3), self.max_influence)
         moving = rates > 0
         lo, hi, from_start = 0.0, 1.0, True
-        self._probe = self._checker.edge_step_size() / max(float(np.linalg.norm(b - a)), 1e-12)
+        probe_step = self._checker.edge_step_size() / max(float(np.linalg.norm(b - a)), 1e-12)  # one fixed step
         for _ in range(self.max_queries):
             env, pairs = self.clearances(a + (lo if from_start else hi) * (b - a), influence)
             clearance = np.concatenate([env, pairs])
-            if clearance.min(initial=np.inf) <= self.margin:
+            if clearance.min(initial=np.inf) <= 0.0:
                 return False
-            step = float(np.min((clearance[moving] - self.margin) / rates[moving], initial=np.inf))
-            if step < self._probe:  # slowing down near an obstacle: look one fixed step ahead for a collision
-                probe = lo + self._probe if from_start else hi - self._probe
+            step = float(np.min(clearance[moving] / rates[moving], initial=np.inf))
+            if step < probe_step:  # slowing down near an obstacle: look one fixed step ahead for a collision
+                probe = lo + probe_step if from_start else hi - probe_step
                 if 0.0 < probe < 1.0 and not self._checker.CheckConfigCollisionFree(a + probe * (b - a)):
                     return False
             if from_start:

@@ -85,8 +85,7 @@ class CollisionWorld:
         checker: the ``SceneGraphCollisionChecker``; every collision query uses it.
         model_instance: the robot's model instance in the plant.
         edge_check: how segments are checked (every planner's edges go through :meth:`edge_is_free` and
-            :meth:`edges_are_free`).
-        safety_margin: with ``CERTIFIED``, a robot body closer than this (m) to anything counts as colliding.
+            :meth:`edges_are_free`); with ``CERTIFIED`` the checker's padding is the safety margin.
     """
 
     robot: RobotSpec
@@ -95,7 +94,6 @@ class CollisionWorld:
     checker: SceneGraphCollisionChecker
     model_instance: ModelInstanceIndex
     edge_check: EdgeCheck = EdgeCheck.FIXED_STEP
-    safety_margin: float = 0.0
     _certified: object = field(default=None, repr=False, compare=False)
 
     def certified_checker(self):
@@ -103,8 +101,7 @@ class CollisionWorld:
         if self._certified is None:
             from mnp_drake.certified import CertifiedEdgeChecker
 
-            self._certified = CertifiedEdgeChecker(self.checker, self.model_instance, self.robot.lower_array, self.robot.upper_array,
-                                                   safety_margin=self.safety_margin)
+            self._certified = CertifiedEdgeChecker(self.checker, self.model_instance, self.robot.lower_array, self.robot.upper_array)
         return self._certified
 
     @property
@@ -170,6 +167,11 @@ class CollisionWorld:
         return [(k[0], k[1], d) for k, d in sorted(out.items(), key=lambda kv: kv[1])]
 
 
+def describe_pairs(pairs: list[tuple[str, str, float]]) -> str:
+    """``colliding_pairs`` as text: ``panda_hand-shelf (-3.2 mm), ...``."""
+    return ", ".join(f"{a}-{b} ({1e3 * d:+.1f} mm)" for a, b, d in pairs)
+
+
 def make_world(
     robot: RobotSpec | str,
     scene: Scene | None = None,
@@ -215,7 +217,7 @@ def make_world(
         self_collision_padding=self_collision_padding,
         parallelism=parallelism,
     )
-    world.edge_check, world.safety_margin = edge_check, float(safety_margin)
+    world.edge_check = edge_check
     return world
 
 
