@@ -449,7 +449,7 @@ def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], 
     return {k: float(np.mean(v)) for k, v in hits.items()}
 
 
-def _blocked_state(world, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0):
+def blocked_state(world, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0):
     """A free c_t ``gap`` in front of one face of a block and a free goal ``behind`` past the opposite face,
     the straight line between them through the block (two routes around it), or None."""
     for obstacle in rng.permutation(list(world.scene.obstacles)):
@@ -482,7 +482,7 @@ def multimodality_figure(mnp, mpnet, path: str | Path, *, env: int | None = None
     env = family.indices("unseen")[0] if env is None else env
     world = make_world("point2d", family.make(env))
     cloud = sample_surface_points(world, 1400, seed=seed)
-    state = _blocked_state(world, np.random.default_rng(seed))
+    state = blocked_state(world, np.random.default_rng(seed))
     if state is None:
         raise ValueError(f"env: simple2d environment {env} has no block with free space in front of and behind it")
     start, goal = state

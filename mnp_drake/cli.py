@@ -141,7 +141,7 @@ def load_query_problem(args: argparse.Namespace):
             raise ValueError(f"--robot: family {family.name} is meant for {', '.join(family.robots)}, got {robot}")
         scene = family.make(args.index)
         query, cloud = None, None
-    world = make_world(robot, scene, edge_check=getattr(args, "edge_check", "fixed_step"))
+    world = make_world(robot, scene, edge_check=args.edge_check)
     if args.start is not None or args.goal is not None:
         if args.start is None or args.goal is None:
             raise ValueError("--start and --goal: give both")

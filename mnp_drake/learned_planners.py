@@ -280,12 +280,11 @@ class NeuralPlanner:
         return candidates[0]
 
     def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None, ranked: bool = False) -> np.ndarray | None:
-        """Algorithm 1; returns start…goal waypoints when the two paths connect, else None (``_last_trees``
-        then holds the two paths joined end to end)."""
+        """Algorithm 1 for a start and goal whose straight segment collides (every caller has checked it: ``plan``
+        before encoding, Replan by IsFeasible); returns start…goal waypoints when the two paths connect, else None
+        (``_last_trees`` then holds the two paths joined end to end)."""
         tau_a, tau_b = [start], [goal]
         forward = True  # tau_a grows from the start
-        if self._edges_free(world, start[None], goal[None], stats)[0]:
-            return np.stack([start, goal])
         for _ in range(iterations or self.options.max_iterations):
             if budget.left() <= 0:
                 break

@@ -205,7 +205,7 @@ class MNPModel(nn.Module):
 
     def loss(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
         """Mean negative log-likelihood of ``target`` (B, d)."""
-        return -mixture_log_likelihood(*self(clouds, env_index, current, goal), target).mean()
+        return self.losses(clouds, env_index, current, goal, target)[0]
 
 
 @dataclass(frozen=True)

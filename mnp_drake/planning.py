@@ -8,7 +8,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from mnp_drake.collision import CollisionWorld
+from mnp_drake.collision import CollisionWorld, describe_pairs
 
 
 class PlanStatus(enum.Enum):
@@ -74,7 +74,7 @@ class PlanningProblem:
             pairs = self.world.colliding_pairs(q)
         except (RuntimeError, SystemExit):  # a distance query Drake cannot answer (two boxes touching exactly)
             pairs = []
-        detail = ", ".join(f"{a}-{b} ({1e3 * d:+.1f} mm)" for a, b, d in pairs[:3]) or "pairs not measurable"
+        detail = describe_pairs(pairs[:3]) or "pairs not measurable"
         return PlanResult(status, None, elapsed, planner, stats=stats, message=f"{which} in collision: {detail}")
 
 

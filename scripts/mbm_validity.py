@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pydrake  # noqa: F401
 
-from mnp_drake.collision import make_world
+from mnp_drake.collision import describe_pairs, make_world
 from mnp_drake.problems import load_motionbenchmaker
 from mnp_drake.robot import get_robot
 
@@ -34,8 +34,7 @@ def main() -> None:
                 total += 1
                 if not world.is_free(q):
                     bad += 1
-                    pairs = world.colliding_pairs(q, padding)
-                    rows.append(f"  {problem.name} {which}: {', '.join(f'{a}-{b} ({1e3 * d:+.1f} mm)' for a, b, d in pairs)}")
+                    rows.append(f"  {problem.name} {which}: {describe_pairs(world.colliding_pairs(q, padding))}")
         invalid += bad
         print(f"{set_dir.name}: {2 * len(problems.problems) - bad} of {2 * len(problems.problems)} states free")
     print(f"all sets: {total - invalid} of {total} states free ({100 * (total - invalid) / total:.1f}%) "
