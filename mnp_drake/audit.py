@@ -120,7 +120,7 @@ def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: i
     """For blocked states of the 2-D point (c_t in front of a block, the goal behind it): the mean number of
     mixture components with weight > 0.1, and the share of states with two components of weight >= 0.1 whose
     means lie on different sides of the line c_t → goal."""
-    from mnp_drake.benchmark import blocked_state
+    from mnp_drake.multimodality import blocked_state
 
     rng = np.random.default_rng(seed)
     heavy, two_sided = [], []

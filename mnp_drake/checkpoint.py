@@ -8,9 +8,7 @@ history, and for resuming the optimizer state and epoch.
 
 from __future__ import annotations
 
-import io
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -18,6 +16,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from mnp_drake.files import atomic_write
 from mnp_drake.networks import MNPConfig, MNPModel, MPNetConfig, MPNetModel
 from mnp_drake.robot import RobotSpec
 
@@ -33,6 +32,7 @@ class Checkpoint:
 
     kind: str
     robot: str
+    """The robot's reference (:func:`mnp_drake.robot.get_robot` resolves it): a shipped name or the user's model."""
     model: torch.nn.Module
     lower: np.ndarray
     upper: np.ndarray
@@ -54,27 +54,15 @@ def save_checkpoint(path: str | os.PathLike, model: torch.nn.Module, robot: Robo
         "version": CHECKPOINT_VERSION,
         "kind": kind,
         "robot": robot.name,
+        "robot_reference": robot.reference,
+        "joint_names": list(robot.joint_names),
         "lower": list(robot.lower),
         "upper": list(robot.upper),
         "model_config": _plain(model.config.to_dict()),
         "state_dict": model.state_dict(),
         **metadata,
     }
-    buffer = io.BytesIO()
-    torch.save(data, buffer)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(buffer.getvalue())
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda f: torch.save(data, f))
 
 
 def _plain(d: dict) -> dict:
@@ -102,6 +90,8 @@ def load_checkpoint(path: str | os.PathLike, *, robot: RobotSpec | None = None, 
     if robot is not None:
         if data["robot"] != robot.name:
             raise ValueError(f"checkpoint: {path} was trained for robot {data['robot']!r}, not {robot.name!r}")
+        if "joint_names" in data and tuple(data["joint_names"]) != robot.joint_names:
+            raise ValueError(f"checkpoint: {path} was trained for joints {data['joint_names']}, robot {robot.name!r} has {list(robot.joint_names)}")
         if not (np.allclose(data["lower"], robot.lower) and np.allclose(data["upper"], robot.upper)):
             raise ValueError(f"checkpoint: {path} was trained with other joint limits than robot {robot.name!r} has")
     config_cls, model_cls = _KINDS[data["kind"]]
@@ -115,4 +105,4 @@ def load_checkpoint(path: str | os.PathLike, *, robot: RobotSpec | None = None, 
     except (TypeError, RuntimeError) as exc:
         raise ValueError(f"checkpoint: {path} does not match its model config ({exc})") from None
     model.eval()
-    return Checkpoint(data["kind"], data["robot"], model, np.asarray(data["lower"]), np.asarray(data["upper"]), data)
+    return Checkpoint(data["kind"], data.get("robot_reference", data["robot"]), model, np.asarray(data["lower"]), np.asarray(data["upper"]), data)

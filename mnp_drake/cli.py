@@ -7,6 +7,7 @@ import logging
 import os
 import re
 import sys
+from pathlib import Path
 from typing import Callable
 
 import numpy as np
@@ -23,6 +24,47 @@ def command(name: str, help_text: str, add_arguments: Callable[[argparse.Argumen
         return fn
 
     return register
+
+
+def add_robot_arguments(p: argparse.ArgumentParser, default: str = "the family's first robot") -> None:
+    """``--robot`` (a shipped robot) or ``--robot-model`` (the user's own, with ``--srdf`` and ``--base-frame``)."""
+    group = p.add_argument_group("robot")
+    group.add_argument("--robot", help=f"a shipped robot (`mnp-drake robots` lists them); default: {default}")
+    group.add_argument("--robot-model", metavar="PATH", help="your own robot instead: a URDF or SDF file, or a robot YAML "
+                       "(the keys of robots/*/spec.yaml, only `model` required)")
+    group.add_argument("--srdf", metavar="PATH", help="with --robot-model: an SRDF whose disable_collisions pairs are never checked")
+    group.add_argument("--base-frame", metavar="NAME", help="with --robot-model: a frame of the model welded to the world "
+                       "(for a model whose base is not welded in the file)")
+
+
+def robot_from_arguments(args: argparse.Namespace) -> str | None:
+    """The robot reference that --robot / --robot-model / --srdf / --base-frame give, or None for none."""
+    from mnp_drake.robot import get_robot, robot_reference
+
+    if args.robot_model is None:
+        if args.srdf or args.base_frame:
+            raise ValueError("--srdf, --base-frame: they go with --robot-model")
+        if args.robot is not None:
+            get_robot(args.robot)  # an unknown name fails here, naming the shipped robots
+        return args.robot
+    if args.robot is not None:
+        raise ValueError("--robot, --robot-model: give one of them")
+    path = Path(args.robot_model)
+    if path.suffix.lower() in (".yaml", ".yml"):
+        if args.srdf or args.base_frame:
+            raise ValueError("--srdf, --base-frame: a robot YAML names its own (keys srdf, base_frame)")
+        reference = str(path.resolve())
+    else:
+        reference = robot_reference(path, srdf=args.srdf, base_frame=args.base_frame)
+    get_robot(reference)  # a model that cannot be planned fails here, naming the joint or body
+    return reference
+
+
+def family_argument(name: str | None) -> str | None:
+    """A --family value as the library takes it: a built-in name as it is, a family file as an absolute path."""
+    if name is not None and name.endswith((".yaml", ".yml")):
+        return str(Path(name).resolve())
+    return name
 
 
 def _robots_args(p: argparse.ArgumentParser) -> None:
@@ -42,9 +84,10 @@ def _robots(args: argparse.Namespace) -> int:
 
 
 def _scene_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--family", required=True, help="scene family (simple2d, complex3d, panda_cubes, panda_shelves)")
+    p.add_argument("--family", required=True, help="scene family: a built-in one (simple2d, complex3d, panda_cubes, panda_shelves, "
+                   "panda_mbm) or a family file (.yaml)")
     p.add_argument("--index", type=int, required=True, help="environment index in the family")
-    p.add_argument("--robot", help="robot (default: the family's first robot)")
+    add_robot_arguments(p)
     p.add_argument("--queries", type=int, default=3, help="number of sampled non-trivial queries to draw")
     p.add_argument("--seed", type=int, default=0, help="seed for the cloud and the queries")
     p.add_argument("--points", type=int, help="point-cloud size (default: the paper's for the robot)")
@@ -59,18 +102,20 @@ def _scene(args: argparse.Namespace) -> int:
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.problems import Problem, ProblemSet, save_problems
     from mnp_drake.queries import sample_queries
+    from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
-    family = get_family(args.family)
-    robot = args.robot or family.robots[0]
-    if robot not in family.robots:
-        raise ValueError(f"--robot: family {family.name} is meant for {', '.join(family.robots)}, got {robot}")
+    family = get_family(family_argument(args.family))
+    robot = get_robot(robot_from_arguments(args) or family.default_robot())
+    family.check_robot(robot)
+    if args.png and robot.workspace_dim != 2:
+        raise ValueError(f"--png: draws planar robots; {robot.name} is {robot.workspace_dim}-D (use --html)")
     scene = family.make(args.index)
     world = make_world(robot, scene)
     rng = np.random.default_rng(args.seed)
     cloud = sample_surface_points(world, args.points, seed=rng)
     queries = sample_queries(world, args.queries, rng)
-    print(f"{scene.name} ({family.split(args.index)}): {len(scene.obstacles)} obstacles, {len(cloud)} cloud points, robot {robot}")
+    print(f"{scene.name} ({family.split(args.index)}): {len(scene.obstacles)} obstacles, {len(cloud)} cloud points, robot {robot.name}")
     for i, q in enumerate(queries):
         print(f"  query {i}: start {np.round(q.start, 3).tolist()} goal {np.round(q.goal, 3).tolist()}")
     if args.png:
@@ -84,7 +129,7 @@ def _scene(args: argparse.Namespace) -> int:
         write_scene_html(world, args.html, point_cloud=cloud, queries=queries)
         print(f"wrote {args.html}")
     if args.problems:
-        save_problems(ProblemSet(robot, (Problem(scene.name, scene, tuple(queries), None),)), args.problems)
+        save_problems(ProblemSet(robot.reference, (Problem(scene.name, scene, tuple(queries), None),)), args.problems)
         print(f"wrote {args.problems}")
     return 0
 
@@ -97,8 +142,8 @@ def _floats(text: str) -> list[float]:
 
 
 def _plan_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--robot", help="robot name (default: the family's first robot, or the problem file's)")
-    p.add_argument("--family", help="scene family to take the environment from")
+    add_robot_arguments(p)
+    p.add_argument("--family", help="scene family to take the environment from: a built-in name or a family file (.yaml)")
     p.add_argument("--index", type=int, default=0, help="environment index in the family")
     p.add_argument("--problems", help="a problem file (JSON) instead of a family")
     p.add_argument("--problem", type=int, default=0, help="problem number in the problem file")
@@ -106,8 +151,12 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--start", type=_floats, help="start configuration (comma-separated)")
     p.add_argument("--goal", type=_floats, help="goal configuration (comma-separated)")
     p.add_argument("--seed", type=int, default=0, help="seed for the sampled query and the planner")
-    p.add_argument("--planner", default="bitstar", help="planner name: an OMPL planner (bitstar, informed_rrtstar, rrtstar, rrtconnect, rrt) or a learned one (mnp, mnp_origin, mnp_rrtconnect, mpnet_nr, mpnet_hr)")
-    p.add_argument("--model", help="learned planners: a shipped model name (see robots/models.yaml) or a .pt checkpoint")
+    from mnp_drake.planners import PLANNERS
+
+    p.add_argument("--planner", default="bitstar", choices=list(PLANNERS), metavar="PLANNER",
+                   help="one of: " + "; ".join(f"{r.name} ({r.description})" for r in PLANNERS.values()))
+    p.add_argument("--model", help="learned planners: a shipped model name (see robots/models.yaml) or a .pt checkpoint; "
+                   "default: the robot's shipped model")
     p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
     p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how edges are checked")
     p.add_argument("--json", help="write the plan file (input of `mnp-drake simulate`)")
@@ -120,9 +169,13 @@ def load_query_problem(args: argparse.Namespace):
     from mnp_drake.collision import make_world
     from mnp_drake.problems import Problem, Query, load_problems
     from mnp_drake.queries import sample_queries
+    from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
+    robot_ref = robot_from_arguments(args)
     if args.problems:
+        if robot_ref is not None or args.family:
+            raise ValueError("--robot, --robot-model, --family: a problem file names its own robot and scenes; leave them out with --problems")
         ps = load_problems(args.problems)
         if not 0 <= args.problem < len(ps.problems):
             raise ValueError(f"--problem: the file has problems 0..{len(ps.problems) - 1}, got {args.problem}")
@@ -135,10 +188,9 @@ def load_query_problem(args: argparse.Namespace):
     else:
         if not args.family:
             raise ValueError("--family or --problems: one of them names the scene")
-        family = get_family(args.family)
-        robot = args.robot or family.robots[0]
-        if robot not in family.robots:
-            raise ValueError(f"--robot: family {family.name} is meant for {', '.join(family.robots)}, got {robot}")
+        family = get_family(family_argument(args.family))
+        robot = get_robot(robot_ref or family.default_robot())
+        family.check_robot(robot)
         scene = family.make(args.index)
         query, cloud = None, None
     world = make_world(robot, scene, edge_check=args.edge_check)
@@ -155,17 +207,23 @@ def load_query_problem(args: argparse.Namespace):
 def _plan(args: argparse.Namespace) -> int:
     from mnp_drake.planfile import PlanRecord, save_plan
     from mnp_drake.planners import make_planner
-    from mnp_drake.planning import PlanningProblem
 
+    from mnp_drake.planners import planner_record
+
+    record = planner_record(args.planner)
+    if args.model is not None and not record.learned:
+        raise ValueError(f"--model: {args.planner} is an OMPL planner and takes no model")
     world, problem = load_query_problem(args)
-    planner = make_planner(args.planner, seed=args.seed, time_limit=args.time_limit, model=args.model, robot=world.robot.name)
+    if args.png and world.robot.workspace_dim != 2:
+        raise ValueError(f"--png: draws planar robots; {world.robot.name} is {world.robot.workspace_dim}-D (use --html)")
+    planner = make_planner(args.planner, world, seed=args.seed, time_limit=args.time_limit, model=args.model)
     q = problem.queries[0]
-    result = planner.plan(PlanningProblem(world, q.start, q.goal, problem.point_cloud), time_limit=args.time_limit)
+    result = planner.plan(q.start, q.goal, point_cloud=problem.point_cloud)
     stats = result.stats
     print(f"{problem.name} {world.robot.name} {result.planner}: {result.status.value}" + (f" ({result.message})" if result.message else ""))
     print(f"  planning time {result.planning_time:.3f} s, first solution {_fmt(stats.time_to_first_solution)} s")
     if result:
-        print(f"  length {result.length:.3f}, {len(result.path)} waypoints, {stats.collision_checks} collision checks")
+        print(f"  length {result.length:.3f}, {len(result.path)} waypoints, {stats.edge_checks} edge and {stats.config_checks} configuration checks")
         if stats.network_calls:
             print(f"  {stats.network_calls} network calls ({1e3 * stats.network_time:.1f} ms), collision checking {1e3 * stats.collision_time:.1f} ms, {stats.replanned_segments} replanned segments ({1e3 * stats.replan_time:.1f} ms)")
     if args.json:
@@ -229,7 +287,8 @@ def _demo_args(p: argparse.ArgumentParser) -> None:
 @command("demo", "plan a Panda query with the pretrained MNP, time it, simulate it headless, compare with BIT*", _demo_args)
 def _demo(args: argparse.Namespace) -> int:
     from mnp_drake.collision import make_world
-    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, pretrained_models
+    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions
+    from mnp_drake.models import pretrained_models
     from mnp_drake.ompl_planners import BITStar, OmplOptions
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
@@ -254,7 +313,7 @@ def _demo(args: argparse.Namespace) -> int:
     print(f"goal  {np.round(query.goal, 3).tolist()}")
     print(f"{result.planner}: {result.status.value}, {1e3 * result.planning_time:.1f} ms, length {result.length:.3f} rad, "
           f"{result.stats.network_calls} network calls, {result.stats.replanned_segments} replanned segments")
-    bit = BITStar(OmplOptions(time_limit=args.time_limit, seed=args.seed)).plan(problem, cost_threshold=1.1 * result.length if result else None)
+    bit = BITStar(OmplOptions(time_limit=args.time_limit, seed=args.seed, cost_threshold=1.1 * result.length if result else None)).plan(problem)
     print(f"BITStar (stops within 110% of MNP's length): {bit.status.value}, {1e3 * bit.planning_time:.1f} ms, length {bit.length:.3f} rad, "
           f"first solution after {1e3 * (bit.stats.time_to_first_solution or float('nan')):.1f} ms")
     if not result:
@@ -268,9 +327,19 @@ def _demo(args: argparse.Namespace) -> int:
 
 
 def _benchmark_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--robots", nargs="+", default=["point2d", "rigid2d", "link2", "link3", "point3d"], help="robots (each on its default family)")
-    p.add_argument("--planners", nargs="+", default=["mnp_origin", "mnp", "uninformed_origin", "uninformed", "mpnet_nr", "mpnet_hr", "informed_rrtstar", "bitstar"],
-                   help="planner names (uninformed and uninformed_origin: the network-free ablation of each MNP model)")
+    p.add_argument("--robots", nargs="+", help="shipped robots (each on its default family, or on --family); default: "
+                   "point2d rigid2d link2 link3 point3d, or none with --robot-model")
+    group = p.add_argument_group("your own robot")
+    group.add_argument("--robot-model", metavar="PATH", help="benchmark your robot (a URDF/SDF file or robot YAML) on --family")
+    group.add_argument("--srdf", metavar="PATH", help="with --robot-model: an SRDF whose disable_collisions pairs are never checked")
+    group.add_argument("--base-frame", metavar="NAME", help="with --robot-model: a frame welded to the world")
+    p.add_argument("--family", help="the scene family of every robot (built-in name or family file); default: each robot's own")
+    from mnp_drake.benchmark import BenchmarkConfig
+    from mnp_drake.planners import PLANNERS
+
+    p.add_argument("--planners", nargs="+", default=list(BenchmarkConfig.planners), choices=list(PLANNERS), metavar="PLANNER",
+                   help="registry names (" + ", ".join(PLANNERS) + "); uninformed and uninformed_origin are the network-free "
+                   "ablation of each MNP model")
     p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how every planner checks edges")
     p.add_argument("--splits", nargs="+", default=["seen", "unseen"], choices=["seen", "unseen"])
     p.add_argument("--envs", type=int, default=10, help="environments per split")
@@ -286,8 +355,16 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
 
 @command("benchmark", "run planners x robots x environments x queries and write records, tables and plots", _benchmark_args)
 def _benchmark(args: argparse.Namespace) -> int:
-    from mnp_drake.benchmark import BenchmarkConfig, run_benchmark, write_report
+    from mnp_drake.benchmark import BenchmarkConfig, run_benchmark
+    from mnp_drake.reports import write_report
 
+    robots = list(args.robots or ([] if args.robot_model else ["point2d", "rigid2d", "link2", "link3", "point3d"]))
+    if args.robot_model:
+        robots.append(robot_from_arguments(argparse.Namespace(robot=None, robot_model=args.robot_model, srdf=args.srdf, base_frame=args.base_frame)))
+    elif args.srdf or args.base_frame:
+        raise ValueError("--srdf, --base-frame: they go with --robot-model")
+    if args.problems and (args.robots or args.robot_model or args.family):
+        raise ValueError("--robots, --robot-model, --family: a problem file names its own robot and scenes; leave them out with --problems")
     models = []
     for item in args.model:
         robot, sep, model = item.partition("=")
@@ -295,7 +372,7 @@ def _benchmark(args: argparse.Namespace) -> int:
             raise ValueError(f"--model: expected ROBOT=MODEL, got {item!r}")
         models.append((robot, model))
     config = BenchmarkConfig(
-        robots=tuple(args.robots), planners=tuple(args.planners), splits=tuple(args.splits), envs_per_split=args.envs,
+        robots=tuple(robots), family=family_argument(args.family), planners=tuple(args.planners), splits=tuple(args.splits), envs_per_split=args.envs,
         queries_per_env=args.queries, learned_time_limit=args.learned_time_limit, baseline_time_limit=args.baseline_time_limit,
         models=tuple(models), problems=args.problems, seed=args.seed, workers=args.workers, edge_check=args.edge_check,
     )
@@ -337,7 +414,7 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
 
 @command("multimodality", "the paper's multimodality study: MNP vs MPNet next-configuration samples and collision rates", _multimodality_args)
 def _multimodality(args: argparse.Namespace) -> int:
-    from mnp_drake.benchmark import multimodality_figure, next_configuration_collision_rates
+    from mnp_drake.multimodality import multimodality_figure, next_configuration_collision_rates
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
     from mnp_drake.scenes import get_family
 

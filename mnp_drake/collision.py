@@ -265,13 +265,30 @@ def world_from_diagram(
     return CollisionWorld(spec, scene, checker.model(), checker, robot_instances[0])
 
 
-def world_from_checker(spec: RobotSpec, checker: SceneGraphCollisionChecker) -> CollisionWorld:
-    """Wrap a caller's own ``SceneGraphCollisionChecker`` (its plant holding our robot model and any
-    obstacles). The robot's collision filters are applied to it."""
+def world_from_checker(spec: RobotSpec | None, checker: SceneGraphCollisionChecker) -> CollisionWorld:
+    """Wrap a caller's own ``SceneGraphCollisionChecker`` (its plant holding the robot and any obstacles). With
+    ``spec`` (our model of the robot) its collision filters are applied; with None the robot is read from the
+    checker's plant (its first robot model instance: joint names and limits, as
+    :func:`mnp_drake.robot.robot_from_plant`)."""
     plant = checker.plant()
+    instance = checker.robot_model_instances()[0]
+    if spec is None:
+        from mnp_drake.robot import robot_from_plant
+
+        spec = robot_from_plant(plant, checker.model().scene_graph().model_inspector(), instance,
+                                {"edge_step_size": checker.edge_step_size()})
     if plant.num_positions() != spec.dim:
         welded = f"; add the robot with RobotSpec.add_to_plant, which welds {', '.join(n for n, _ in spec.welded_joints)}" if spec.welded_joints else ""
         raise ValueError(f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}{welded}")
-    instance = checker.robot_model_instances()[0]
     apply_collision_filters(checker, spec, instance)
     return CollisionWorld(spec, None, checker.model(), checker, instance)
+
+
+def as_world(target: "CollisionWorld | SceneGraphCollisionChecker | None", spec: RobotSpec | None = None) -> "CollisionWorld | None":
+    """What a planner's ``world=`` accepts, as a CollisionWorld: a world as it is, a caller's Drake checker
+    wrapped (:func:`world_from_checker` with ``spec``), None as None; ValueError for anything else."""
+    if target is None or isinstance(target, CollisionWorld):
+        return target
+    if isinstance(target, SceneGraphCollisionChecker):
+        return world_from_checker(spec, target)
+    raise ValueError(f"world: expected a CollisionWorld or a SceneGraphCollisionChecker, got {type(target).__name__}")

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import enum
 import hashlib
-import importlib.resources
 import logging
 import time
 from dataclasses import dataclass, replace
@@ -26,16 +25,16 @@ from pathlib import Path
 
 import numpy as np
 import torch
-import yaml
 
-from mnp_drake.checkpoint import Checkpoint, load_checkpoint
-from mnp_drake.collision import CollisionWorld, world_from_checker
-from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, sample_mixture
+from mnp_drake.checkpoint import Checkpoint
+from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, shipped_model_name
+from mnp_drake.collision import CollisionWorld, as_world
+from mnp_drake.networks import mixture_log_likelihood, sample_mixture
 from mnp_drake.ompl_planners import RRT, OmplOptions, RRTConnect
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
-from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
+from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
 from mnp_drake.pointcloud import sample_surface_points
-from mnp_drake.robot import RobotSpec, available_robots, get_robot
+from mnp_drake.robot import RobotSpec, get_robot
 
 logger = logging.getLogger(__name__)
 
@@ -109,17 +108,21 @@ class _Budget:
         return self.limit - self.elapsed()
 
 
-class NeuralPlanner:
-    """The shared online planner; subclasses provide the encoder and the next-configuration sampler."""
+class NeuralPlanner(Planner):
+    """The shared online planner; subclasses provide the encoder and the next-configuration sampler.
+
+    ``world`` is a :class:`~mnp_drake.collision.CollisionWorld` or a caller's Drake ``SceneGraphCollisionChecker``
+    whose plant holds this robot (added with :meth:`RobotSpec.add_to_plant`) and the obstacles.
+    """
 
     name = "Neural"
 
-    def __init__(self, robot: RobotSpec, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+    def __init__(self, robot: RobotSpec, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
         self.robot = robot
         self.options = options
-        self.world = world
-        if world is not None:
-            self._check_world(world)
+        self.world = as_world(world, robot)
+        if self.world is not None:
+            self._check_world(self.world)
         self._generator = torch.Generator().manual_seed(options.seed)
         self._rng = np.random.default_rng(options.seed)
         self._encoding_cache: tuple[str, torch.Tensor] | None = None
@@ -219,12 +222,10 @@ class NeuralPlanner:
             stats.extra["encoder_time"] = stats.network_time
 
         ranked = self._ranks_candidates()
-        raw = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked)
-        if raw is None and ranked and budget.left() > 0:  # the likeliest steps led nowhere: explore as sampled
-            raw = self._bidirectional(world, z, problem.start, problem.goal, stats, budget)
-        stats.extra["connected"] = raw is not None
-        if raw is None:  # the two trees did not meet: join their ends and let Replan repair the link
-            raw = self._last_trees
+        raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked)
+        if not connected and ranked and budget.left() > 0:  # the likeliest steps led nowhere: explore as sampled
+            raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget)
+        stats.extra["connected"] = connected
         path = self._simplify(world, raw, stats)
         if self._feasible(world, path, stats):
             return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
@@ -242,21 +243,20 @@ class NeuralPlanner:
         t = time.perf_counter()
         out = world.edges_are_free(starts, ends)
         stats.collision_time += time.perf_counter() - t
-        stats.collision_checks += len(starts)
+        stats.edge_checks += len(starts)
         return out
 
     def _feasible(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats) -> bool:
         t = time.perf_counter()
         ok = is_feasible(world, path)
         stats.collision_time += time.perf_counter() - t
-        stats.collision_checks += max(len(path) - 1, 1)
+        stats.edge_checks += max(len(path) - 1, 1)
         return ok
 
     def _simplify(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats) -> np.ndarray:
         t = time.perf_counter()
-        out = simplify(world, remove_duplicates(path))
+        out = simplify(world, remove_duplicates(path), count_edges=lambda n: setattr(stats, "edge_checks", stats.edge_checks + n))
         stats.collision_time += time.perf_counter() - t
-        stats.collision_checks += len(path)
         return out
 
     def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
@@ -279,10 +279,10 @@ class NeuralPlanner:
                 return chunk[hits[0]]
         return candidates[0]
 
-    def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None, ranked: bool = False) -> np.ndarray | None:
+    def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None, ranked: bool = False) -> tuple[np.ndarray, bool]:
         """Algorithm 1 for a start and goal whose straight segment collides (every caller has checked it: ``plan``
-        before encoding, Replan by IsFeasible); returns start…goal waypoints when the two paths connect, else None
-        (``_last_trees`` then holds the two paths joined end to end)."""
+        before encoding, Replan by IsFeasible): start…goal waypoints, and whether the two paths connected (if
+        not, the waypoints are the two paths joined end to end, and Replan repairs the link)."""
         tau_a, tau_b = [start], [goal]
         forward = True  # tau_a grows from the start
         for _ in range(iterations or self.options.max_iterations):
@@ -292,16 +292,16 @@ class NeuralPlanner:
             tau_a.append(new)
             if self._edges_free(world, tau_a[-1][None], tau_b[-1][None], stats)[0]:
                 tau_a, tau_b = (tau_a, tau_b) if forward else (tau_b, tau_a)
-                return np.stack(tau_a + tau_b[::-1])
+                return np.stack(tau_a + tau_b[::-1]), True
             tau_a, tau_b = tau_b, tau_a
             forward = not forward
         tau_a, tau_b = (tau_a, tau_b) if forward else (tau_b, tau_a)
-        self._last_trees = np.stack(tau_a + tau_b[::-1])
-        return None
+        return np.stack(tau_a + tau_b[::-1]), False
 
     def _replan(self, world: CollisionWorld, z: torch.Tensor, path: np.ndarray, stats: PlanStats, budget: _Budget) -> np.ndarray | None:
         """Algorithm 3: drop colliding waypoints, reconnect every colliding segment, simplify again."""
         free = world.are_free(path)
+        stats.config_checks += len(path)
         free[0] = free[-1] = True
         path = path[free]
         mode = self.options.replanner
@@ -318,9 +318,9 @@ class NeuralPlanner:
                         pieces.append(path[i + 1 : i + 2])
                         continue
                     stats.replanned_segments += 1
-                    sub = self._bidirectional(world, z, path[i], path[i + 1], stats, budget)
-                    sub = self._last_trees if sub is None else sub
+                    sub, _ = self._bidirectional(world, z, path[i], path[i + 1], stats, budget)
                     keep = world.are_free(sub)
+                    stats.config_checks += len(sub)
                     keep[0] = keep[-1] = True
                     pieces.append(sub[keep][1:])
                 path = self._simplify(world, np.concatenate(pieces), stats)
@@ -336,7 +336,8 @@ class NeuralPlanner:
                 return None
             stats.replanned_segments += 1
             result = self._repair_planner.plan(PlanningProblem(world, path[i], path[i + 1]), time_limit=max(budget.left(), 1e-3))
-            stats.collision_checks += result.stats.collision_checks
+            stats.edge_checks += result.stats.edge_checks
+            stats.config_checks += result.stats.config_checks
             if not result:
                 return None
             pieces.append(result.path[1:])
@@ -348,7 +349,7 @@ class _CheckpointPlanner(NeuralPlanner):
 
     kind = ""
 
-    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
         if checkpoint.kind != self.kind:
             raise ValueError(f"checkpoint: {type(self).__name__} needs an {self.kind} checkpoint, got {checkpoint.kind}")
         self.checkpoint = checkpoint
@@ -369,7 +370,7 @@ class MnpPlanner(_CheckpointPlanner):
     name = "MNP(RRT)"
     kind = "mnp"
 
-    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
         super().__init__(checkpoint, options, world=world)
         labels = {Replanner.NONE: "MNP(Origin)", Replanner.RRT: "MNP(RRT)", Replanner.RRT_CONNECT: "MNP(RRTConnect)",
                   Replanner.NEURAL: "MNP(NR)", Replanner.HYBRID: "MNP(HR)"}
@@ -411,7 +412,7 @@ class MnpPlanner(_CheckpointPlanner):
         ``panda_shelves``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
         :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
         our robot model. Without ``options``, a shipped model's recommended ``sigma_scale`` is used."""
-        return cls(_load_pretrained(name, cls.kind), options or recommended_options(name, NeuralPlannerOptions()), world=_as_world(checker, name))
+        return cls(load_pretrained(name, cls.kind), options or recommended_options(name, NeuralPlannerOptions()), world=checker)
 
 
 class MPNetPlanner(_CheckpointPlanner):
@@ -421,7 +422,7 @@ class MPNetPlanner(_CheckpointPlanner):
     name = "MPNet(HR)"
     kind = "mpnet"
 
-    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID), *, world: CollisionWorld | None = None) -> None:
+    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID), *, world: "CollisionWorld | object | None" = None) -> None:
         super().__init__(checkpoint, options, world=world)
         labels = {Replanner.NONE: "MPNet", Replanner.NEURAL: "MPNet(NR)", Replanner.HYBRID: "MPNet(HR)", Replanner.RRT: "MPNet(RRT)",
                   Replanner.RRT_CONNECT: "MPNet(RRTConnect)"}
@@ -449,7 +450,7 @@ class MPNetPlanner(_CheckpointPlanner):
     @classmethod
     def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MPNetPlanner":
         """As :meth:`MnpPlanner.from_pretrained`, for the shipped MPNet models (default: MPNet(HR))."""
-        return cls(_load_pretrained(name, cls.kind), options or NeuralPlannerOptions(replanner=Replanner.HYBRID), world=_as_world(checker, name))
+        return cls(load_pretrained(name, cls.kind), options or NeuralPlannerOptions(replanner=Replanner.HYBRID), world=checker)
 
 
 @dataclass(frozen=True)
@@ -501,7 +502,7 @@ class UninformedPlanner(NeuralPlanner):
 
     name = "Uninformed(RRT)"
 
-    def __init__(self, robot: RobotSpec, sampler: UninformedSampler, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: CollisionWorld | None = None) -> None:
+    def __init__(self, robot: RobotSpec, sampler: UninformedSampler, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
         super().__init__(robot, options, world=world)
         self.sampler = sampler
         labels = {Replanner.NONE: "Uninformed(Origin)", Replanner.RRT: "Uninformed(RRT)", Replanner.RRT_CONNECT: "Uninformed(RRTConnect)",
@@ -541,70 +542,9 @@ class UninformedPlanner(NeuralPlanner):
             robot = get_robot(entry["robot"])
             base = options or NeuralPlannerOptions(sigma_scale=float(calib.get("sigma_scale", 1.0)))
         else:
-            ckpt = _load_pretrained(name, "mnp")
+            ckpt = load_pretrained(name, "mnp")
             if "uninformed" not in ckpt.data:
                 raise ValueError(f"name: checkpoint {name} records no uninformed calibration (train it with this version)")
             calib, robot, base = ckpt.data["uninformed"], get_robot(ckpt.robot), options or NeuralPlannerOptions()
         sampler = UninformedSampler(step=float(calib["step"]), sigma=float(calib["sigma"]))
-        return cls(robot, sampler, base, world=_as_world(checker, name))
-
-
-def shipped_model_name(name: str | Path) -> str | None:
-    """The shipped model a name means: a model name as it is, a robot name its model for the robot's default
-    family (``panda`` → ``panda_cubes``); None for a checkpoint path or an unknown name."""
-    models = pretrained_models()
-    key = str(name)
-    if isinstance(name, Path) or key.endswith(".pt"):
-        return None
-    if key in models:
-        return key
-    mine = [m for m, e in models.items() if e["robot"] == key]
-    if not mine:
-        return None
-    default_family = get_robot(key).default_family if key in available_robots() else None
-    return next((m for m in mine if models[m]["family"] == default_family), mine[0])
-
-
-def recommended_options(name: str | Path, options: NeuralPlannerOptions, kind: str = "mnp") -> NeuralPlannerOptions:
-    """``options`` with the shipped model's recommended sigma_scale for ``kind`` (``mnp`` or ``uninformed``;
-    unchanged for a checkpoint path or an MPNet)."""
-    model = shipped_model_name(name)
-    entry = pretrained_models()[model] if model else None
-    if entry is not None and kind == "uninformed":
-        entry = entry.get("uninformed")
-    if entry is None or kind == "mpnet" or "sigma_scale" not in entry:
-        return options
-    return replace(options, sigma_scale=float(entry["sigma_scale"]))
-
-
-def pretrained_models() -> dict[str, dict]:
-    """The shipped models, from ``robots/models.yaml``: name → {robot, family, mnp, mpnet} (files in robots/)."""
-    text = (importlib.resources.files("mnp_drake.robots") / "models.yaml").read_text()
-    return yaml.safe_load(text)["models"]
-
-
-def _load_pretrained(name: str | Path, kind: str) -> Checkpoint:
-    models = pretrained_models()
-    if isinstance(name, Path) or str(name).endswith(".pt"):
-        return load_checkpoint(name, kind=kind)
-    key = shipped_model_name(name)
-    if key is None:
-        raise ValueError(f"name: no shipped model {str(name)!r}; expected one of {', '.join(models)}, a robot with one, or a .pt path")
-    entry = models[key]
-    if kind not in entry:
-        raise ValueError(f"name: the shipped model {key!r} has no {kind} network")
-    resource = importlib.resources.files("mnp_drake.robots") / entry["robot"] / entry[kind]
-    with importlib.resources.as_file(resource) as path:
-        return load_checkpoint(path, robot=get_robot(entry["robot"]), kind=kind)
-
-
-def _as_world(checker: object | None, name: str | Path) -> CollisionWorld | None:
-    if checker is None or isinstance(checker, CollisionWorld):
-        return checker
-    from pydrake.planning import SceneGraphCollisionChecker
-
-    if not isinstance(checker, SceneGraphCollisionChecker):
-        raise ValueError(f"checker: expected a CollisionWorld or a SceneGraphCollisionChecker, got {type(checker).__name__}")
-    model = shipped_model_name(name)
-    robot = pretrained_models()[model]["robot"] if model else load_checkpoint(name).robot
-    return world_from_checker(get_robot(robot), checker)
+        return cls(robot, sampler, base, world=checker)

@@ -22,9 +22,9 @@ from ompl import base as ob
 from ompl import geometric as og
 from ompl import util as ou
 
-from mnp_drake.collision import CollisionWorld
+from mnp_drake.collision import CollisionWorld, as_world
 from mnp_drake.paths import path_length, remove_duplicates
-from mnp_drake.planning import PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
+from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
 
 logger = logging.getLogger(__name__)
 
@@ -113,7 +113,7 @@ class _DrakeMotionValidator(ob.MotionValidator):
     def checkMotion(self, s1: ob.State, s2: ob.State) -> bool:  # noqa: N802 (OMPL's name)
         t = time.perf_counter()
         free = self._world.edge_is_free(state_to_array(s1, self._dim), state_to_array(s2, self._dim))
-        self._counter.collision_checks += 1
+        self._counter.edge_checks += 1
         self._counter.collision_time += time.perf_counter() - t
         return bool(free)
 
@@ -127,19 +127,20 @@ def _fill_state(state: ob.State, q: np.ndarray) -> None:
         state[i] = float(v)
 
 
-class OmplPlanner:
+class OmplPlanner(Planner):
     """An OMPL geometric planner on a :class:`~mnp_drake.collision.CollisionWorld`.
 
-    Subclasses name the OMPL class (``ompl_class``) and whether it optimizes path length.
+    ``world`` may also be a caller's own Drake ``SceneGraphCollisionChecker``: the robot (joints and limits) is
+    then read from its plant. Subclasses name the OMPL class (``ompl_class``) and whether it optimizes path length.
     """
 
     name: ClassVar[str]
     ompl_class: ClassVar[type]
     optimizing: ClassVar[bool] = False
 
-    def __init__(self, options: OmplOptions = OmplOptions(), *, world: CollisionWorld | None = None) -> None:
+    def __init__(self, options: OmplOptions = OmplOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
         self.options = options
-        self.world = world
+        self.world = as_world(world)
 
     def with_options(self, **changes: object) -> "OmplPlanner":
         """A planner of the same kind with some options changed."""
@@ -151,18 +152,19 @@ class OmplPlanner:
         goal: np.ndarray | None = None,
         *,
         time_limit: float | None = None,
-        cost_threshold: float | None = None,
+        point_cloud: np.ndarray | None = None,
     ) -> PlanResult:
         """Plan ``problem`` (or ``start``, ``goal`` on the planner's world) for at most ``time_limit`` seconds.
 
-        ``cost_threshold`` (configuration units; default ``options.cost_threshold``) stops an optimizing planner
-        once its path is at most that long. The result's ``stats`` holds the time to the first solution and to
-        the threshold, and the number of edge checks.
+        OMPL's planners check collisions with Drake alone and read no ``point_cloud``. ``options.cost_threshold``
+        (configuration units) stops an optimizing planner once its path is at most that long (set it per query
+        with ``with_options(cost_threshold=...)``). The result's ``stats`` holds the time to the first solution
+        and to the threshold, and the edge and configuration checks.
         """
         t0 = time.perf_counter()
-        problem = as_problem(self.world, problem, goal)
+        problem = as_problem(self.world, problem, goal, point_cloud)
         limit = validate_time_limit(time_limit, self.options.time_limit)
-        threshold = self.options.cost_threshold if cost_threshold is None else cost_threshold
+        threshold = self.options.cost_threshold
         stats = PlanStats()
         failure = problem.endpoint_failure(self.name, stats, time.perf_counter() - t0)
         if failure is not None:
@@ -179,8 +181,11 @@ class OmplPlanner:
         si = ob.SpaceInformation(space)
 
         def state_free(state: ob.State) -> bool:
-            stats.collision_checks += 1
-            return bool(world.is_free(state_to_array(state, d)))
+            stats.config_checks += 1
+            t = time.perf_counter()
+            free = bool(world.is_free(state_to_array(state, d)))
+            stats.collision_time += time.perf_counter() - t
+            return free
 
         si.setStateValidityChecker(state_free)
         validator = _DrakeMotionValidator(si, world, d, stats)

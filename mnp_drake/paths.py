@@ -7,6 +7,8 @@ configurations.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from mnp_drake.collision import CollisionWorld
@@ -62,12 +64,13 @@ def is_feasible(world: CollisionWorld, path: np.ndarray) -> bool:
     return bool(segment_feasibility(world, path).all())
 
 
-def simplify(world: CollisionWorld, path: np.ndarray) -> np.ndarray:
+def simplify(world: CollisionWorld, path: np.ndarray, *, count_edges: Callable[[int], None] | None = None) -> np.ndarray:
     """The paper's PathSimplify (lazy vertex contraction): from each kept waypoint, jump to the farthest later
     waypoint it connects to by a free straight segment, dropping those in between.
 
     Never lengthens the path (triangle inequality) and keeps both ends. A colliding segment with no shortcut
-    around it is kept as it is, so that Replan can repair it. One batch edge check per kept waypoint.
+    around it is kept as it is, so that Replan can repair it. One batch edge check per kept waypoint;
+    ``count_edges`` is told how many edges each batch checks.
     """
     path = np.asarray(path, dtype=float)
     if len(path) <= 2:
@@ -77,6 +80,8 @@ def simplify(world: CollisionWorld, path: np.ndarray) -> np.ndarray:
     while a < len(path) - 1:
         candidates = path[a + 1 :]
         free = world.edges_are_free(np.repeat(path[a : a + 1], len(candidates), axis=0), candidates)
+        if count_edges is not None:
+            count_edges(len(candidates))
         hits = np.flatnonzero(free)
         a = a + 1 + int(hits[-1]) if hits.size else a + 1
         keep.append(a)

@@ -16,7 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from mnp_drake.planning import PlanResult, PlanStatus
-from mnp_drake.problems import Problem, ProblemSet, atomic_write_text, problems_from_dict, problems_to_dict
+from mnp_drake.problems import Problem, ProblemSet, problems_from_dict, problems_to_dict
+from mnp_drake.files import atomic_write_text
 from mnp_drake.robot import RobotSpec
 
 PLAN_FORMAT = "mnp_drake.plan"
@@ -37,7 +38,7 @@ class PlanRecord:
 
     @classmethod
     def from_result(cls, robot: RobotSpec, problem: Problem, result: PlanResult) -> "PlanRecord":
-        return cls(robot.name, problem, result.planner, result.status, result.planning_time, result.path, robot.welded_joints)
+        return cls(robot.reference, problem, result.planner, result.status, result.planning_time, result.path, robot.welded_joints)
 
     def robot_spec(self) -> RobotSpec:
         """The robot as it was planned for (welded joints included)."""
@@ -78,7 +79,8 @@ def load_plan(path: str | os.PathLike) -> PlanRecord:
         raise ValueError(f"{path}: expected keys {sorted(expected)} (and optionally welded_joints), got {sorted(raw)}")
     problems = problems_from_dict(
         {"format": "mnp_drake.problems", "version": 1, "robot": raw["robot"], "problems": [raw["problem"]],
-         **({"welded_joints": raw["welded_joints"]} if "welded_joints" in raw else {})}
+         **({"welded_joints": raw["welded_joints"]} if "welded_joints" in raw else {})},
+        path.resolve().parent,
     )
     try:
         status = PlanStatus(raw["status"])
@@ -90,5 +92,5 @@ def load_plan(path: str | os.PathLike) -> PlanRecord:
         d = len(problems.problems[0].queries[0].start)
         if plan_path.ndim != 2 or plan_path.shape[1] != d:
             raise ValueError(f"{path}: path: expected a list of {d}-number waypoints")
-    return PlanRecord(raw["robot"], problems.problems[0], str(raw["planner"]), status, float(raw["planning_time"]), plan_path,
+    return PlanRecord(problems.robot, problems.problems[0], str(raw["planner"]), status, float(raw["planning_time"]), plan_path,
                       problems.welded_joints)

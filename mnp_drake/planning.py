@@ -1,10 +1,10 @@
-"""Planning types shared by every planner: the problem, the result and its status, and the planner protocol."""
+"""Planning types shared by every planner: the problem, the result and its status, and the planner contract."""
 
 from __future__ import annotations
 
+import abc
 import enum
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -65,6 +65,7 @@ class PlanningProblem:
 
     def endpoint_failure(self, planner: str, stats: "PlanStats", elapsed: float) -> "PlanResult | None":
         """The result of a query whose start or goal collides, naming what collides; None when both are free."""
+        stats.config_checks += 2
         status = self.endpoint_status()
         if status is None:
             return None
@@ -80,10 +81,16 @@ class PlanningProblem:
 
 @dataclass
 class PlanStats:
-    """Counters a planner fills in; times in seconds."""
+    """Counters a planner fills in; times in seconds.
+
+    Collision checks are counted the same way by every planner: ``config_checks`` single configurations (the
+    query's ends, OMPL's state checks), ``edge_checks`` segments (each one call of the world's edge check, however
+    many configurations or distance queries it makes inside).
+    """
 
     network_calls: int = 0
-    collision_checks: int = 0
+    edge_checks: int = 0
+    config_checks: int = 0
     replanned_segments: int = 0
     network_time: float = 0.0
     collision_time: float = 0.0
@@ -92,6 +99,11 @@ class PlanStats:
     time_to_threshold: float | None = None
     iterations: int | None = None
     extra: dict = field(default_factory=dict)
+
+    @property
+    def collision_checks(self) -> int:
+        """Edges and configurations checked, together."""
+        return self.edge_checks + self.config_checks
 
 
 @dataclass
@@ -144,14 +156,37 @@ class PlanResult:
         return float(np.linalg.norm(np.diff(self.path, axis=0), axis=1).sum())
 
 
-@runtime_checkable
-class Planner(Protocol):
-    """The one call every planner offers: ``plan(problem, time_limit=...) -> PlanResult``, or, for a planner
-    made with a world, ``plan(q_start, q_goal, time_limit=...)``."""
+class Planner(abc.ABC):
+    """The contract every planner keeps (OMPL's, the learned ones, the network-free ablation).
+
+    A planner is made with its options and, optionally, ``world=``: a :class:`~mnp_drake.collision.CollisionWorld`
+    or a caller's own Drake ``SceneGraphCollisionChecker``; then ``plan(q_start, q_goal)`` plans there.
+    Without a world, ``plan`` takes a :class:`PlanningProblem`. :func:`mnp_drake.planners.make_planner` makes any
+    of them by its registry name.
+    """
 
     name: str
+    """The label results carry (``BIT*``, ``MNP(RRT)``, ...)."""
+    optimizing: bool = False
+    """Whether the planner keeps shortening its path until a time limit or cost threshold."""
+    world: CollisionWorld | None
 
-    def plan(self, problem: "PlanningProblem | np.ndarray", goal: np.ndarray | None = None, *, time_limit: float | None = None) -> PlanResult: ...
+    @abc.abstractmethod
+    def plan(
+        self,
+        problem: "PlanningProblem | np.ndarray",
+        goal: np.ndarray | None = None,
+        *,
+        time_limit: float | None = None,
+        point_cloud: np.ndarray | None = None,
+    ) -> PlanResult:
+        """Plan ``problem`` (or ``start, goal`` on the planner's world) within ``time_limit`` seconds (default:
+        the options'). ``point_cloud`` (N, 2|3), in metres, replaces the problem's cloud for planners that read
+        one; the others plan on the collision checker alone."""
+
+    @abc.abstractmethod
+    def with_options(self, **changes: object) -> "Planner":
+        """The same planner, on the same world, with some options changed."""
 
 
 def as_problem(

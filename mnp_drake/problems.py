@@ -5,7 +5,8 @@ Format (``"format": "mnp_drake.problems"``, ``"version": 1``)::
     {
       "format": "mnp_drake.problems",
       "version": 1,
-      "robot": "panda",                       # a shipped robot name
+      "robot": "panda",                       # a shipped robot name, or a model file / robot YAML (a relative
+                                              # path is relative to the problem file)
       "welded_joints": {"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065},  # optional: the robot's
                                               # welded joints (spec.yaml) at other positions, m or rad
       "problems": [
@@ -30,13 +31,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import yaml
 
+from mnp_drake.files import atomic_write_text
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.scenes import Obstacle, Scene, ShapeKind
 
@@ -67,7 +68,7 @@ class ProblemSet:
     """Problems for one robot: what a problem file holds.
 
     Attributes:
-        robot: a shipped robot's name.
+        robot: the robot's reference (a shipped robot's name, or a user's model; see mnp_drake.robot).
         problems: the scenes and their queries.
         welded_joints: (joint, position) pairs for the robot's welded joints where they differ from its spec
             (e.g. the Panda's fingers at MotionBenchMaker's 0.065 m); every world of the file is built so.
@@ -153,14 +154,27 @@ def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> Problem:
     return Problem(str(pr["name"]), scene, tuple(queries), cloud)
 
 
-def problems_from_dict(raw: object) -> ProblemSet:
-    """Validate and parse the JSON object of a problem file."""
+def _resolve_robot(reference: object, base_dir: Path | None) -> str:
+    """A problem file's robot as a reference that does not depend on the working directory."""
+    from mnp_drake.robot import available_robots
+
+    if not isinstance(reference, str) or not reference:
+        raise ValueError(f"robot: expected a shipped robot name or a model file, got {reference!r}")
+    if reference in available_robots() or reference.startswith("{") or base_dir is None:
+        return reference
+    path = Path(reference)
+    return str(path if path.is_absolute() else (base_dir / path).resolve())
+
+
+def problems_from_dict(raw: object, base_dir: Path | None = None) -> ProblemSet:
+    """Validate and parse the JSON object of a problem file (``base_dir``: the file's folder, against which a
+    relative model path is read)."""
     top = _expect_keys(raw, "problem file", {"format", "version", "robot", "problems"}, {"welded_joints"})
     if top["format"] != FORMAT_NAME:
         raise ValueError(f"format: expected {FORMAT_NAME!r}, got {top['format']!r}")
     if top["version"] != FORMAT_VERSION:
         raise ValueError(f"version: this mnp_drake reads version {FORMAT_VERSION}, got {top['version']!r}")
-    spec = get_robot(top["robot"])
+    spec = get_robot(_resolve_robot(top["robot"], base_dir))
     welded = top.get("welded_joints") or {}
     if not isinstance(welded, dict) or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in welded.values()):
         raise ValueError(f"welded_joints: expected an object of joint name to position, got {welded!r}")
@@ -172,7 +186,7 @@ def problems_from_dict(raw: object) -> ProblemSet:
     names = [p.name for p in problems]
     if len(set(names)) != len(names):
         raise ValueError(f"problems: names must be unique, got duplicates in {names}")
-    return ProblemSet(spec.name, problems, welded)
+    return ProblemSet(spec.reference, problems, welded)
 
 
 def problems_to_dict(problem_set: ProblemSet) -> dict:
@@ -201,26 +215,9 @@ def load_problems(path: str | os.PathLike) -> ProblemSet:
     except json.JSONDecodeError as exc:
         raise ValueError(f"{path}: not valid JSON (line {exc.lineno}, column {exc.colno}): {exc.msg}") from None
     try:
-        return problems_from_dict(raw)
+        return problems_from_dict(raw, path.resolve().parent)
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from None
-
-
-def atomic_write_text(path: str | os.PathLike, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file and a rename, so a reader never sees half a file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def save_problems(problem_set: ProblemSet, path: str | os.PathLike) -> None:

@@ -1,6 +1,11 @@
-"""Robot specs: joint names and limits, edge step and padding, read from `robots/<name>/spec.yaml` and the URDF.
+"""Robot specs: joint names and limits, edge step and padding, from a robot's model file (URDF or SDF) and an
+optional YAML of the facts a model file does not hold.
 
-Every planner, trajectory and training job reads the robot from a :class:`RobotSpec`; nothing hard-codes a robot.
+Every planner, trajectory and training job reads the robot from a :class:`RobotSpec`. A robot is named by a
+*reference* string that :func:`get_robot` resolves: a shipped robot's name (``panda``, a folder of ``robots/``
+with a ``spec.yaml``), the path of a model file (``arm.urdf``, ``arm.sdf``), the path of a robot YAML (the keys
+of ``spec.yaml``, only ``model`` required), or an inline YAML mapping of those keys
+(``{model: /abs/arm.urdf, srdf: /abs/arm.srdf, base_frame: base_link}``, what :func:`robot_reference` writes).
 """
 
 from __future__ import annotations
@@ -9,6 +14,7 @@ import dataclasses
 import functools
 import importlib.resources
 import logging
+import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,7 +40,17 @@ _SPEC_KEYS = {
     "default_family",
     "collision_filters",
     "welded_joints",
+    "srdf",
+    "base_frame",
+    "velocity_limits",
 }
+
+DEFAULT_ACCELERATION_LIMIT = 10.0
+"""Acceleration limit (m/s² or rad/s²) of every joint of a model file whose robot YAML gives none."""
+DEFAULT_PADDING = 0.005
+"""Collision padding (m) of a model file whose robot YAML gives none; its edge step is then chosen so that no
+point of the robot moves more than twice the padding between two checked configurations."""
+MODEL_SUFFIXES = (".urdf", ".sdf", ".xml")
 
 
 @dataclass(frozen=True)
@@ -43,7 +59,7 @@ class RobotSpec:
 
     Attributes:
         name: registry name (``panda``, ``point2d``, ...).
-        model_path: the URDF file.
+        model_path: the URDF or SDF file; None for a robot read from a caller's plant.
         joint_names: the planned joints, in configuration order.
         lower, upper: position limits (m or rad), shape (d,).
         velocity_limits: (m/s or rad/s), shape (d,).
@@ -52,15 +68,19 @@ class RobotSpec:
         edge_step_size: interpolation step for edge collision checks, in configuration units (m or rad).
         env_collision_padding, self_collision_padding: padding added to collision geometry (m).
         workspace_dim: 2 for planar robots (obstacle clouds are 2-D), 3 otherwise.
-        default_family: the scene family this robot is meant for.
+        default_family: the scene family this robot is meant for ("" for a user's robot without one).
         collision_filters: body-name pairs never checked against each other.
         welded_joints: (joint name, position) pairs: joints of the model that are not planned but welded at that
             position (m or rad) when the robot is added to a plant, such as the Panda's fingers at their opening.
             :meth:`with_welded_joints` gives the same robot welded elsewhere.
+        base_frame: a frame of the model welded to the world when the robot is added to a plant (for a model
+            whose base is not welded in the file); None: the file welds it.
+        reference: the string :func:`get_robot` resolves to this robot (its name for a shipped robot), what
+            checkpoints, datasets and problem files record.
     """
 
     name: str
-    model_path: Path
+    model_path: Path | None
     joint_names: tuple[str, ...]
     lower: tuple[float, ...]
     upper: tuple[float, ...]
@@ -74,6 +94,17 @@ class RobotSpec:
     default_family: str
     collision_filters: tuple[tuple[str, str], ...] = ()
     welded_joints: tuple[tuple[str, float], ...] = ()
+    base_frame: str | None = None
+    reference: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.reference:
+            object.__setattr__(self, "reference", self.name)
+
+    @property
+    def is_shipped(self) -> bool:
+        """Whether this is one of the robots in ``robots/`` (its reference is its name)."""
+        return self.reference == self.name and self.name in available_robots()
 
     @property
     def dim(self) -> int:
@@ -91,7 +122,11 @@ class RobotSpec:
     def add_to_plant(self, plant: MultibodyPlant) -> ModelInstanceIndex:
         """Parse the robot's URDF into ``plant`` (not finalized), weld its ``welded_joints`` at their positions,
         and return its model instance."""
+        if self.model_path is None:
+            raise ValueError(f"robot: {self.name} was read from a caller's plant and has no model file to add to another")
         (instance,) = Parser(plant).AddModels(str(self.model_path))
+        if self.base_frame is not None:
+            plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(self.base_frame, instance))
         for name, position in self.welded_joints:
             _weld_joint(plant, plant.GetJointByName(name, instance), position)
         return instance
@@ -183,66 +218,240 @@ def _as_float_tuple(values: object, n: int, field: str) -> tuple[float, ...]:
     return tuple(float(v) for v in arr)
 
 
-def load_spec_file(path: Path) -> RobotSpec:
-    """Read a ``spec.yaml`` (and the URDF it names, for joint names and limits)."""
-    raw = yaml.safe_load(Path(path).read_text())
-    if not isinstance(raw, dict):
-        raise ValueError(f"{path}: expected a mapping of spec keys")
-    unknown = set(raw) - _SPEC_KEYS
-    if unknown:
-        raise ValueError(f"{path}: unknown keys {sorted(unknown)}; expected a subset of {sorted(_SPEC_KEYS)}")
-    model_path = Path(path).parent / raw["model"]
-    welded_raw = raw.get("welded_joints") or {}
-    if not isinstance(welded_raw, dict):
-        raise ValueError(f"{path}: welded_joints: expected a mapping of joint name to position")
-    welded = tuple((str(k), float(v)) for k, v in welded_raw.items())
-    plant = MultibodyPlant(0.0)
-    instance = Parser(plant).AddModels(str(model_path))[0]
-    for name, position in welded:
-        if not plant.HasJointNamed(name, instance):
-            raise ValueError(f"{path}: welded_joints: {model_path.name} has no joint {name!r}")
-        _weld_joint(plant, plant.GetJointByName(name, instance), position)
-    plant.Finalize()
-    names, lower, upper, vel, effort = [], [], [], [], []
+def _read_srdf(path: Path) -> tuple[tuple[str, str], ...]:
+    """The ``disable_collisions`` link pairs of an SRDF file."""
+    try:
+        root = ET.parse(path).getroot()
+    except (ET.ParseError, OSError) as exc:
+        raise ValueError(f"srdf: cannot read {path}: {exc}") from exc
+    pairs = []
+    for element in root.iter("disable_collisions"):
+        a, b = element.get("link1"), element.get("link2")
+        if not a or not b:
+            raise ValueError(f"srdf: {path}: a disable_collisions element needs link1 and link2")
+        pairs.append((a, b))
+    return tuple(pairs)
+
+
+def _urdf_joints(model_path: Path) -> tuple[list[str], dict[str, float]]:
+    """A URDF's joints that mimic another (planning them independently would be wrong), and each joint's
+    ``<limit effort>`` (Drake keeps effort limits only for joints with a transmission)."""
+    if model_path.suffix.lower() != ".urdf":
+        return [], {}
+    try:
+        root = ET.parse(model_path).getroot()
+    except ET.ParseError as exc:
+        raise ValueError(f"model: {model_path} is not valid XML: {exc}") from exc
+    mimic = [j.get("name", "?") for j in root.iter("joint") if j.find("mimic") is not None]
+    effort = {j.get("name", "?"): float(j.find("limit").get("effort", "inf")) for j in root.iter("joint") if j.find("limit") is not None}
+    return mimic, effort
+
+
+def _edge_step_for(plant: MultibodyPlant, instance: ModelInstanceIndex, inspector, lower: np.ndarray, upper: np.ndarray, motion: float) -> float:
+    """The edge step (configuration units) at which no point of the robot's collision geometry moves farther than
+    ``motion`` (m) between two checked configurations, from the plant's motion bounds."""
+    from mnp_drake.certified import motion_bounds
+
+    bounds = motion_bounds(plant, inspector, instance, lower, upper)
+    worst = float(np.max(np.linalg.norm(bounds.rates, axis=1)))
+    return motion / worst if worst > 0 else 0.05
+
+
+def _planned_joints(plant: MultibodyPlant, instance: ModelInstanceIndex, model_path: Path) -> tuple[list[str], list[float], list[float], list[float], list[float]]:
+    """Names, position limits, velocity and effort limits of the robot's one-dof joints, in configuration order;
+    ValueError naming the joint or body for a model that cannot be planned."""
+    floating = [plant.get_body(b).name() for b in plant.GetFloatingBaseBodies() if plant.get_body(b).model_instance() == instance]
+    if floating:
+        raise ValueError(f"model: {model_path.name}: body {floating[0]!r} has a floating base; weld it (base_frame, "
+                         f"--base-frame NAME) or add a fixed joint to the world in the file")
+    names, lower, upper, vel = [], [], [], []
     for idx in plant.GetJointIndices(instance):
         joint = plant.get_joint(idx)
         if joint.num_positions() == 0:
             continue
         if joint.num_positions() != 1:
-            raise ValueError(f"{model_path}: joint {joint.name()} has {joint.num_positions()} positions; expected 1")
+            raise ValueError(f"model: {model_path.name}: joint {joint.name()!r} is a {type(joint).__name__} with {joint.num_positions()} positions; expected one-dof joints")
+        lo, hi = float(joint.position_lower_limits()[0]), float(joint.position_upper_limits()[0])
+        if not (np.isfinite(lo) and np.isfinite(hi)):
+            raise ValueError(f"model: {model_path.name}: joint {joint.name()!r} has no position limits (a continuous joint?); "
+                             f"give it <limit lower=... upper=...> or weld it (welded_joints)")
         names.append(joint.name())
-        lower.append(float(joint.position_lower_limits()[0]))
-        upper.append(float(joint.position_upper_limits()[0]))
+        lower.append(lo)
+        upper.append(hi)
         vel.append(float(joint.velocity_upper_limits()[0]))
-    for idx in plant.GetJointActuatorIndices(instance):
-        effort.append(float(plant.get_joint_actuator(idx).effort_limit()))
+    if plant.num_positions() != len(names):
+        raise ValueError(f"model: {model_path.name}: the plant has {plant.num_positions()} positions, {len(names)} of them the robot's")
+    if not names:
+        raise ValueError(f"model: {model_path.name} has no joint to plan")
+    effort_by_joint = {plant.get_joint_actuator(a).joint().name(): float(plant.get_joint_actuator(a).effort_limit())
+                       for a in plant.GetJointActuatorIndices(instance)}
+    effort = [effort_by_joint.get(n, np.inf) for n in names]
+    if not any(plant.GetCollisionGeometriesForBody(plant.get_body(b)) for b in plant.GetBodyIndices(instance)):
+        raise ValueError(f"model: {model_path.name} has no collision geometry; nothing could be checked")
+    return names, lower, upper, vel, effort
+
+
+def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = None, *, reference: str | None = None) -> RobotSpec:
+    """A robot from its model file (URDF or SDF, meshes as OBJ or any format Drake reads) and ``facts``: the keys
+    of a ``spec.yaml``, each optional (``srdf``: a file whose ``disable_collisions`` pairs are filtered;
+    ``base_frame``: a frame welded to the world; ``acceleration_limits``: one per joint, default
+    :data:`DEFAULT_ACCELERATION_LIMIT`; ``velocity_limits``: where the file has none; ``edge_step_size`` and the
+    paddings: default :data:`DEFAULT_PADDING` and an edge step from the plant's motion bounds).
+
+    Joint names, position, velocity and effort limits come from the model. Raises ValueError naming the joint or
+    body for what cannot be planned: a floating base, a continuous joint, a mimic joint, no collision geometry.
+    """
+    facts = dict(facts or {})
+    unknown = set(facts) - _SPEC_KEYS
+    if unknown:
+        raise ValueError(f"robot: unknown keys {sorted(unknown)}; expected a subset of {sorted(_SPEC_KEYS)}")
+    model_path = Path(model)
+    if not model_path.is_file():
+        raise ValueError(f"model: no such file {model_path}")
+    if model_path.suffix.lower() not in MODEL_SUFFIXES:
+        raise ValueError(f"model: {model_path.name}: expected a URDF or SDF file ({', '.join(MODEL_SUFFIXES)})")
+    mimic, file_efforts = _urdf_joints(model_path)
+    if mimic:
+        raise ValueError(f"model: {model_path.name}: joint {mimic[0]!r} mimics another joint; weld it (welded_joints) or remove the mimic tag")
+    welded_raw = facts.get("welded_joints") or {}
+    if not isinstance(welded_raw, Mapping):
+        raise ValueError("welded_joints: expected a mapping of joint name to position")
+    welded = tuple((str(k), float(v)) for k, v in welded_raw.items())
+    base_frame = facts.get("base_frame")
+    from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+    from pydrake.systems.framework import DiagramBuilder
+
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+    try:
+        (instance,) = Parser(plant).AddModels(str(model_path))
+    except (RuntimeError, ValueError) as exc:
+        raise ValueError(f"model: Drake cannot parse {model_path.name}: {str(exc).splitlines()[0]}") from exc
+    if base_frame is not None:
+        if not plant.HasFrameNamed(str(base_frame), instance):
+            raise ValueError(f"base_frame: {model_path.name} has no frame {base_frame!r}")
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(str(base_frame), instance))
+    for name, position in welded:
+        if not plant.HasJointNamed(name, instance):
+            raise ValueError(f"welded_joints: {model_path.name} has no joint {name!r}")
+        _weld_joint(plant, plant.GetJointByName(name, instance), position)
+    plant.Finalize()
+    return _spec_from_plant(plant, scene_graph.model_inspector(), instance, facts, model_path=model_path,
+                            name=str(facts.get("name") or model_path.stem), reference=reference or str(model_path),
+                            file_efforts=file_efforts)
+
+
+def robot_from_plant(plant: MultibodyPlant, scene_graph_inspector, instance: ModelInstanceIndex, facts: Mapping[str, object] | None = None, *, name: str | None = None) -> RobotSpec:
+    """A robot from a caller's finalized plant (for example a ``SceneGraphCollisionChecker`` 's), whose
+    positions are exactly the robot's one-dof joints; ``facts`` as in :func:`robot_from_model`. The spec has no
+    model file: it plans on that plant, but cannot be added to another (:meth:`RobotSpec.add_to_plant`)."""
+    facts = dict(facts or {})
+    label = name or plant.GetModelInstanceName(instance)
+    return _spec_from_plant(plant, scene_graph_inspector, instance, facts, model_path=None, name=label, reference=label)
+
+
+def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIndex, facts: dict, *, model_path: Path | None, name: str, reference: str,
+                     file_efforts: Mapping[str, float] | None = None) -> RobotSpec:
+    label = Path(model_path.name) if model_path is not None else Path(name)
+    names, lower, upper, vel, effort = _planned_joints(plant, instance, label)
+    effort = [e if np.isfinite(e) else (file_efforts or {}).get(n, np.inf) for n, e in zip(names, effort)]
     d = len(names)
-    if not np.all(np.isfinite(lower + upper)):
-        raise ValueError(f"{model_path}: every planned joint needs finite position limits")
-    filters = tuple((str(a), str(b)) for a, b in raw.get("collision_filters", []) or [])
+    if "velocity_limits" in facts:
+        vel = list(_as_float_tuple(facts["velocity_limits"], d, "velocity_limits"))
+    bad = [n for n, v in zip(names, vel) if not (np.isfinite(v) and v > 0)]
+    if bad:
+        raise ValueError(f"velocity_limits: {label} gives no velocity limit for joint {bad[0]!r}; give velocity_limits")
+    accel = facts.get("acceleration_limits", [DEFAULT_ACCELERATION_LIMIT] * d)
+    filters = [tuple(map(str, pair)) for pair in facts.get("collision_filters", []) or []]
+    if facts.get("srdf"):
+        filters += _read_srdf(Path(str(facts["srdf"])))
+    bodies = {plant.get_body(b).name() for b in plant.GetBodyIndices(instance)}
+    for a, b in filters:
+        for body in (a, b):
+            if body not in bodies:
+                raise ValueError(f"collision_filters: {label} has no body {body!r} (pair {a}-{b})")
+    env_pad = float(facts.get("env_collision_padding", DEFAULT_PADDING))
+    self_pad = float(facts.get("self_collision_padding", facts.get("env_collision_padding", DEFAULT_PADDING)))
+    if "edge_step_size" in facts:
+        step = float(facts["edge_step_size"])
+    else:
+        step = _edge_step_for(plant, instance, inspector, np.asarray(lower), np.asarray(upper), 2.0 * max(env_pad, 1e-3))
+    if not (np.isfinite(step) and step > 0):
+        raise ValueError(f"edge_step_size: expected a positive step, got {step!r}")
+    base_frame = facts.get("base_frame")
     return RobotSpec(
-        name=str(raw["name"]),
+        name=name,
         model_path=model_path,
         joint_names=tuple(names),
         lower=tuple(lower),
         upper=tuple(upper),
         velocity_limits=tuple(vel),
-        acceleration_limits=_as_float_tuple(raw["acceleration_limits"], d, f"{path}: acceleration_limits"),
-        effort_limits=tuple(effort) if len(effort) == d else tuple([np.inf] * d),
-        edge_step_size=float(raw["edge_step_size"]),
-        env_collision_padding=float(raw.get("env_collision_padding", 0.0)),
-        self_collision_padding=float(raw.get("self_collision_padding", 0.0)),
-        workspace_dim=int(raw["workspace_dim"]),
-        default_family=str(raw["default_family"]),
-        collision_filters=filters,
-        welded_joints=welded,
+        acceleration_limits=_as_float_tuple(accel, d, "acceleration_limits"),
+        effort_limits=tuple(effort),
+        edge_step_size=step,
+        env_collision_padding=env_pad,
+        self_collision_padding=self_pad,
+        workspace_dim=int(facts.get("workspace_dim", 3)),
+        default_family=str(facts.get("default_family", "")),
+        collision_filters=tuple(dict.fromkeys(filters)),
+        welded_joints=tuple((str(k), float(v)) for k, v in (facts.get("welded_joints") or {}).items()),
+        base_frame=None if base_frame is None else str(base_frame),
+        reference=reference,
     )
 
 
+def load_spec_file(path: Path, *, reference: str | None = None) -> RobotSpec:
+    """Read a robot YAML (``spec.yaml``): ``model`` (and ``srdf``) relative to the YAML, the other keys as in
+    :func:`robot_from_model`."""
+    path = Path(path)
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ValueError(f"{path}: not valid YAML: {exc}") from exc
+    if not isinstance(raw, dict) or "model" not in raw:
+        raise ValueError(f"{path}: expected a mapping with at least a 'model' key")
+    facts = dict(raw)
+    model = path.parent / str(facts.pop("model"))
+    if facts.get("srdf"):
+        facts["srdf"] = str(path.parent / str(facts["srdf"]))
+    return robot_from_model(model, facts, reference=reference or str(path))
+
+
+def robot_reference(model: str | Path, *, srdf: str | Path | None = None, base_frame: str | None = None) -> str:
+    """The reference string of a user's robot (see the module docstring): the model file's absolute path, or an
+    inline mapping when an SRDF or base frame goes with it. A robot YAML's path is a reference as it is."""
+    model = Path(model).resolve()
+    if srdf is None and base_frame is None:
+        return str(model)
+    facts: dict[str, str] = {"model": str(model)}
+    if srdf is not None:
+        facts["srdf"] = str(Path(srdf).resolve())
+    if base_frame is not None:
+        facts["base_frame"] = base_frame
+    return yaml.safe_dump(facts, default_flow_style=True, width=10**6).strip()
+
+
 @functools.cache
-def get_robot(name: str) -> RobotSpec:
-    """The shipped robot ``name``; raises ValueError listing the known robots otherwise."""
-    if name not in available_robots():
-        raise ValueError(f"robot: unknown robot {name!r}; expected one of {', '.join(available_robots())}")
-    with importlib.resources.as_file(_robots_root() / name / "spec.yaml") as spec_path:
-        return load_spec_file(spec_path)
+def get_robot(reference: str) -> RobotSpec:
+    """The robot a reference names (a shipped robot, a model file, a robot YAML or an inline mapping; see the
+    module docstring); ValueError listing the shipped robots for anything else."""
+    reference = str(reference)
+    if reference in available_robots():
+        with importlib.resources.as_file(_robots_root() / reference / "spec.yaml") as spec_path:
+            return load_spec_file(spec_path, reference=reference)
+    if reference.startswith("{"):
+        try:
+            facts = yaml.safe_load(reference)
+        except yaml.YAMLError as exc:
+            raise ValueError(f"robot: {reference!r} is not a valid inline mapping: {exc}") from exc
+        if not isinstance(facts, dict) or "model" not in facts:
+            raise ValueError(f"robot: an inline robot needs a 'model' key, got {reference!r}")
+        facts = dict(facts)
+        return robot_from_model(str(facts.pop("model")), facts, reference=reference)
+    path = Path(reference)
+    if path.suffix.lower() in (".yaml", ".yml") and path.is_file():
+        return load_spec_file(path, reference=reference)
+    if path.suffix.lower() in MODEL_SUFFIXES:
+        return robot_from_model(path, reference=reference)
+    raise ValueError(f"robot: unknown robot {reference!r}; expected one of {', '.join(available_robots())}, "
+                     f"or a model file ({', '.join(MODEL_SUFFIXES)}) or robot YAML")

@@ -12,8 +12,12 @@ import math
 import zlib
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from mnp_drake.robot import RobotSpec
 
 
 class ShapeKind(str, enum.Enum):
@@ -112,8 +116,24 @@ class SceneFamily(ABC):
 
     name: str
     robots: tuple[str, ...]
+    """The shipped robots it is meant for; empty: any robot whose workspace has ``workspace_dim``."""
+    workspace_dim: int = 3
     num_seen: int = 900
     num_unseen: int = 100
+
+    def check_robot(self, robot: "RobotSpec") -> None:
+        """ValueError unless ``robot`` may plan in this family: a shipped robot must be one the family names (a
+        family of any robot takes every one), a user's robot must share its workspace dimension."""
+        if robot.is_shipped and self.robots and robot.name not in self.robots:
+            raise ValueError(f"robot: family {self.name} is meant for {', '.join(self.robots)}, not {robot.name}")
+        if robot.workspace_dim != self.workspace_dim:
+            raise ValueError(f"robot: family {self.name} is {self.workspace_dim}-D, robot {robot.name} plans in {robot.workspace_dim}-D")
+
+    def default_robot(self) -> str:
+        """The robot a command uses when none is named: the family's first; ValueError for a family of any robot."""
+        if not self.robots:
+            raise ValueError(f"robot: family {self.name} names no robot; give --robot or --robot-model")
+        return self.robots[0]
 
     def seed_for(self, index: int) -> int:
         """The seed of environment ``index``: CRC32 of the family name, then the index."""
@@ -152,6 +172,7 @@ class Simple2D(SceneFamily):
 
     name = "simple2d"
     robots = ("point2d", "rigid2d", "link2", "link3")
+    workspace_dim = 2
     num_blocks = 7
     block_size = 5.0
     centre_range = 15.0
@@ -399,11 +420,15 @@ FAMILIES: dict[str, SceneFamily] = {f.name: f for f in (Simple2D(), Complex3D(),
 
 
 def get_family(name: str) -> SceneFamily:
-    """The scene family ``name``; raises ValueError listing the known families otherwise."""
-    try:
+    """The scene family ``name``, or the family file (YAML, :mod:`mnp_drake.family_files`) at that path; raises
+    ValueError listing the built-in families otherwise."""
+    if name in FAMILIES:
         return FAMILIES[name]
-    except KeyError:
-        raise ValueError(f"family: unknown scene family {name!r}; expected one of {', '.join(FAMILIES)}") from None
+    if str(name).endswith((".yaml", ".yml")):
+        from mnp_drake.family_files import load_family
+
+        return load_family(name)
+    raise ValueError(f"family: unknown scene family {name!r}; expected one of {', '.join(FAMILIES)} or a family file (.yaml)")
 
 
 def make_scene(family: str, index: int) -> Scene:

@@ -20,7 +20,7 @@ from pydrake.systems.primitives import Demultiplexer, LogVectorOutput, Trajector
 from pydrake.trajectories import Trajectory
 
 from mnp_drake.collision import CollisionWorld, recheck_world
-from mnp_drake.problems import atomic_write_text
+from mnp_drake.files import atomic_write_text
 from mnp_drake.visualization import add_point_cloud, add_polyline, body_positions, build_visual_diagram, camera_view, end_effector_positions, static_html
 
 

@@ -15,7 +15,7 @@ from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from mnp_drake.collision import CollisionWorld, add_obstacles
-from mnp_drake.problems import atomic_write_text
+from mnp_drake.files import atomic_write_text
 from mnp_drake.robot import RobotSpec
 from mnp_drake.scenes import Scene, ShapeKind
 

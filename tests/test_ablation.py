@@ -68,7 +68,7 @@ def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkp
     best = tiny_checkpoint("point2d")
     world = make_world("point2d", make_scene("simple2d", 950))
     fine = recheck_world(world)
-    planner = make_planner("uninformed", model=str(best), robot="point2d", world=world, time_limit=10.0, seed=3)
+    planner = make_planner("uninformed", world, model=str(best), time_limit=10.0, seed=3)
     assert isinstance(planner, UninformedPlanner) and planner.name == "Uninformed(RRT)"
     calib = load_checkpoint(best).data["uninformed"]
     assert planner.sampler == UninformedSampler(step=calib["step"], sigma=calib["sigma"])
@@ -79,7 +79,7 @@ def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkp
         np.testing.assert_array_equal(result.path[-1], q.goal)
         assert is_feasible(fine, result.path)
         assert result.stats.network_calls == 0 and result.stats.collision_checks >= 1
-    origin = make_planner("uninformed_origin", model=str(best), robot="point2d", world=world, seed=3)
+    origin = make_planner("uninformed_origin", world, model=str(best), seed=3)
     assert origin.name == "Uninformed(Origin)"
 
 

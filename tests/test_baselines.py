@@ -59,7 +59,7 @@ def test_cost_threshold_stops_optimizing_planners_early(cls):
     problem = PlanningProblem(world, q.start, q.goal)
     full = cls(OmplOptions(time_limit=1.0)).plan(problem)
     assert full
-    stopped = cls(OmplOptions(time_limit=1.0)).plan(problem, cost_threshold=1.1 * full.stats.extra["raw_length"])
+    stopped = cls(OmplOptions(time_limit=1.0, cost_threshold=1.1 * full.stats.extra["raw_length"])).plan(problem)
     assert stopped and stopped.stats.time_to_threshold is not None
     assert stopped.stats.iterations < full.stats.iterations
     assert stopped.planning_time < full.planning_time

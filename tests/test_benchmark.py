@@ -3,7 +3,8 @@ import json
 import numpy as np
 import pytest
 
-from mnp_drake.benchmark import BenchmarkConfig, load_records, markdown_tables, run_benchmark, write_report
+from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
+from mnp_drake.reports import markdown_tables, write_report
 from mnp_drake.problems import load_problems
 
 
@@ -67,7 +68,7 @@ def _check_ompl_logs(folder, records):
 
 
 def test_invalid_queries_are_counted_apart():
-    from mnp_drake.benchmark import summarize
+    from mnp_drake.reports import summarize
 
     base = {"robot": "panda", "split": "file", "planner": "mnp", "env": 0, "length": 1.0, "time": 0.1}
     records = [{**base, "query": 0, "status": "solved", "solved": True},

@@ -137,7 +137,7 @@ def test_bad_inputs_raise(tiny_checkpoint):
 
 
 def test_every_shipped_model_loads():
-    from mnp_drake.learned_planners import pretrained_models
+    from mnp_drake.models import pretrained_models
 
     models = pretrained_models()
     assert models, "robots/models.yaml lists no shipped model"

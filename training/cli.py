@@ -4,25 +4,25 @@ from __future__ import annotations
 
 import argparse
 
-from mnp_drake.cli import command
+from mnp_drake.cli import add_robot_arguments, command, family_argument, robot_from_arguments
 
 
 def _generate_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--config", help="a GenerateConfig YAML (training/configs/*_data.yaml); flags below override it")
     p.add_argument("--out", required=True, help="dataset folder (created; an existing one is resumed)")
-    p.add_argument("--robot")
-    p.add_argument("--family")
-    p.add_argument("--env-start", type=int)
-    p.add_argument("--env-stop", type=int)
-    p.add_argument("--paths-per-env", type=int)
-    p.add_argument("--planner", choices=["bitstar", "rrtstar"])
-    p.add_argument("--time-limit", type=float, help="seconds per planner run")
-    p.add_argument("--seed", type=int)
-    p.add_argument("--workers", type=int)
+    add_robot_arguments(p, default="the config's")
+    p.add_argument("--family", help="scene family: a built-in name or a family file (.yaml)")
+    p.add_argument("--env-start", type=int, help="first environment index")
+    p.add_argument("--env-stop", type=int, help="environment index to stop before")
+    p.add_argument("--paths-per-env", type=int, help="expert paths per environment")
+    p.add_argument("--planner", choices=["bitstar", "rrtstar"], help="the expert (OMPL)")
+    p.add_argument("--time-limit", type=float, help="seconds per planner run at most")
+    p.add_argument("--seed", type=int, help="seeds queries, clouds and OMPL")
+    p.add_argument("--workers", type=int, help="parallel processes")
     p.add_argument("--ray-address", help="run the shards on a Ray cluster (e.g. 'auto' or 'ray://host:10001')")
 
 
-_FLAG_FIELDS = ("robot", "family", "env_start", "env_stop", "paths_per_env", "planner", "time_limit", "seed", "workers")
+_FLAG_FIELDS = ("env_start", "env_stop", "paths_per_env", "planner", "time_limit", "seed", "workers")
 
 
 @command("generate", "make (or resume) an expert-path dataset with OMPL", _generate_args)
@@ -32,6 +32,11 @@ def _generate(args: argparse.Namespace) -> int:
 
     base = to_dict(load_yaml(GenerateConfig, args.config)) if args.config else {}
     base.update({k: getattr(args, k) for k in _FLAG_FIELDS if getattr(args, k) is not None})
+    robot = robot_from_arguments(args)
+    if robot is not None:
+        base["robot"] = robot
+    if args.family is not None:
+        base["family"] = family_argument(args.family)
     config = from_dict(GenerateConfig, base, "generate config")
     out = generate(config, args.out, ray_address=args.ray_address)
     print(f"dataset in {out}")
@@ -57,10 +62,10 @@ def _train_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--data", required=True, help="dataset folder made by `mnp-drake generate`")
     p.add_argument("--config", help="a TrainConfig YAML (training/configs/*_train.yaml); flags below override it")
     p.add_argument("--out", required=True, help="run folder (an existing one is resumed)")
-    p.add_argument("--kind", choices=["mnp", "mpnet"])
-    p.add_argument("--preset", choices=["paper", "small", "tiny"])
-    p.add_argument("--epochs", type=int)
-    p.add_argument("--seed", type=int)
+    p.add_argument("--kind", choices=["mnp", "mpnet"], help="MNP (mixture density, NLL) or MPNet (MSE)")
+    p.add_argument("--preset", choices=["paper", "small", "tiny"], help="network size")
+    p.add_argument("--epochs", type=int, help="training epochs")
+    p.add_argument("--seed", type=int, help="seeds initialisation and batches")
 
 
 @command("train", "train an MNP (NLL) or MPNet (MSE) model on an expert dataset", _train_args)

@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import json
 import logging
-import os
-import tempfile
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
@@ -28,7 +26,7 @@ import numpy as np
 from tqdm import tqdm
 
 from mnp_drake.ompl_planners import ConvergenceStop
-from mnp_drake.problems import atomic_write_text
+from mnp_drake.files import atomic_write, atomic_write_text
 from mnp_drake.options import dump_yaml, from_dict, to_dict
 
 import yaml
@@ -43,8 +41,9 @@ class GenerateConfig:
     """An expert-data job.
 
     Attributes:
-        robot: robot name.
-        family: scene family (must be meant for the robot).
+        robot: the robot's reference: a shipped robot's name, or a user's model file, robot YAML or inline
+            mapping (see :mod:`mnp_drake.robot`).
+        family: scene family (must be meant for the robot): a built-in family's name or a family file's path.
         env_start, env_stop: environment index range [start, stop) of the family.
         paths_per_env: expert paths per environment.
         planner: ``bitstar`` or ``rrtstar`` (OMPL).
@@ -80,11 +79,11 @@ class GenerateConfig:
     workers: int = 2
 
     def __post_init__(self) -> None:
+        from mnp_drake.robot import get_robot
         from mnp_drake.scenes import get_family
 
         family = get_family(self.family)
-        if self.robot not in family.robots:
-            raise ValueError(f"family: {self.family} is meant for {', '.join(family.robots)}, not {self.robot}")
+        family.check_robot(get_robot(self.robot))
         total = family.num_seen + family.num_unseen
         if not (0 <= self.env_start < self.env_stop <= total):
             raise ValueError(f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, {self.env_stop}")
@@ -200,19 +199,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
 
 def write_shard(path: Path, arrays: dict) -> None:
     """Write a shard atomically."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        with open(tmp, "wb") as f:
-            np.savez_compressed(f, **arrays)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda f: np.savez_compressed(f, **arrays))
 
 
 def _check_or_write_header(config: GenerateConfig, out_dir: Path) -> None:

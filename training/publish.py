@@ -17,7 +17,7 @@ import numpy as np
 import yaml
 
 from mnp_drake.checkpoint import load_checkpoint
-from mnp_drake.problems import atomic_write_text
+from mnp_drake.files import atomic_write_text
 
 logger = logging.getLogger(__name__)
 
@@ -83,7 +83,8 @@ class PublishOptions:
 
 def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions()) -> Path:
     """Ship the best checkpoint of ``run`` (and of ``mpnet_run``) as model ``name``; returns the card's path."""
-    from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark, summarize
+    from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
+    from mnp_drake.reports import summarize
     from mnp_drake.scenes import get_family
 
     run = Path(run)
@@ -140,11 +141,11 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         "| planner | success | median time (s) | mean time (s) |",
         "|---|---|---|---|",
     ]
-    from mnp_drake.benchmark import LABELS
+    from mnp_drake.planners import PLANNERS
 
     for p in planners:
         entry = summary[(robot, "unseen", p)]
-        lines.append(f"| {LABELS[p]} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |")
+        lines.append(f"| {PLANNERS[p].label} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |")
     from mnp_drake.audit import AuditConfig, audit
 
     report = audit(str(best), AuditConfig(envs=options.eval_envs, queries=options.queries), progress=False)
@@ -174,7 +175,8 @@ def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: i
     existed: make a small expert dataset of its family's seen environments (the converged expert), fit the
     sampler to its tuples, tune its spread by the rule ``sigma_scale`` is tuned by, and record it in
     ``models.yaml``. Returns the entry."""
-    from mnp_drake.learned_planners import UninformedSampler, pretrained_models
+    from mnp_drake.learned_planners import UninformedSampler
+    from mnp_drake.models import pretrained_models
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
     from mnp_drake.training.dataset import load_dataset, make_tuples

@@ -23,7 +23,7 @@ from tqdm import tqdm
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.learned_planners import UninformedSampler
 from mnp_drake.networks import MNPModel, MPNetModel, mnp_config, mpnet_config
-from mnp_drake.problems import atomic_write_text
+from mnp_drake.files import atomic_write_text
 from mnp_drake.robot import get_robot
 from mnp_drake.options import dump_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, add_occupancy, dataset_summary, make_tuples

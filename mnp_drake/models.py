@@ -1,0 +1,67 @@
+"""The shipped models: ``robots/models.yaml`` names each trained model (robot, scene family, network files, the
+recommended ``sigma_scale`` and the network-free ablation's calibration); this module reads it."""
+
+from __future__ import annotations
+
+import importlib.resources
+from dataclasses import replace
+from pathlib import Path
+from typing import TypeVar
+
+import yaml
+
+from mnp_drake.checkpoint import Checkpoint, load_checkpoint
+from mnp_drake.robot import available_robots, get_robot
+
+OptionsT = TypeVar("OptionsT")
+
+
+def shipped_model_name(name: str | Path) -> str | None:
+    """The shipped model a name means: a model name as it is, a robot name its model for the robot's default
+    family (``panda`` → ``panda_cubes``); None for a checkpoint path or an unknown name."""
+    models = pretrained_models()
+    key = str(name)
+    if isinstance(name, Path) or key.endswith(".pt"):
+        return None
+    if key in models:
+        return key
+    mine = [m for m, e in models.items() if e["robot"] == key]
+    if not mine:
+        return None
+    default_family = get_robot(key).default_family if key in available_robots() else None
+    return next((m for m in mine if models[m]["family"] == default_family), mine[0])
+
+
+def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") -> OptionsT:
+    """``options`` with the shipped model's recommended sigma_scale for ``kind`` (``mnp`` or ``uninformed``;
+    unchanged for a checkpoint path or an MPNet)."""
+    model = shipped_model_name(name)
+    entry = pretrained_models()[model] if model else None
+    if entry is not None and kind == "uninformed":
+        entry = entry.get("uninformed")
+    if entry is None or kind == "mpnet" or "sigma_scale" not in entry:
+        return options
+    return replace(options, sigma_scale=float(entry["sigma_scale"]))
+
+
+def pretrained_models() -> dict[str, dict]:
+    """The shipped models, from ``robots/models.yaml``: name → {robot, family, mnp, mpnet} (files in robots/)."""
+    text = (importlib.resources.files("mnp_drake.robots") / "models.yaml").read_text()
+    return yaml.safe_load(text)["models"]
+
+
+def load_pretrained(name: str | Path, kind: str) -> Checkpoint:
+    """The ``kind`` network (``mnp`` or ``mpnet``) of a shipped model (as :func:`shipped_model_name` reads
+    ``name``) or of a checkpoint path; ValueError for an unknown name or a model without that network."""
+    models = pretrained_models()
+    if isinstance(name, Path) or str(name).endswith(".pt"):
+        return load_checkpoint(name, kind=kind)
+    key = shipped_model_name(name)
+    if key is None:
+        raise ValueError(f"name: no shipped model {str(name)!r}; expected one of {', '.join(models)}, a robot with one, or a .pt path")
+    entry = models[key]
+    if kind not in entry:
+        raise ValueError(f"name: the shipped model {key!r} has no {kind} network")
+    resource = importlib.resources.files("mnp_drake.robots") / entry["robot"] / entry[kind]
+    with importlib.resources.as_file(resource) as path:
+        return load_checkpoint(path, robot=get_robot(entry["robot"]), kind=kind)

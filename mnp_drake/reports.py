@@ -1,0 +1,187 @@
+"""What a benchmark folder's records become: the paper's tables (Markdown), plots (PNG) and OMPL-format logs."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from mnp_drake import __version__
+from mnp_drake.benchmark import INVALID_QUERY, load_records
+from mnp_drake.planners import PLANNERS
+from mnp_drake.files import atomic_write_text
+
+
+def _label(name: str) -> str:
+    return PLANNERS[name].label if name in PLANNERS else name
+
+
+def summarize(records: list[dict]) -> dict:
+    """(robot, split, planner) → success rate, mean and median time, mean length relative to BIT* (on the
+    queries both solved; BIT*(10%) where the run has no plain BIT*). Queries whose start or goal is in
+    collision (possible in problem files) are counted apart as ``invalid``, not as failures."""
+    table: dict = {}
+    names = {r["planner"] for r in records}
+    reference = next((n for n in ("bitstar", "bitstar_10", "bitstar_40") if n in names), "bitstar")
+    bit = {(r["robot"], r["split"], r["env"], r["query"]): r["length"] for r in records if r["planner"] == reference and r["solved"]}
+    for key in sorted({(r["robot"], r["split"], r["planner"]) for r in records}):
+        every = [r for r in records if (r["robot"], r["split"], r["planner"]) == key]
+        rs = [r for r in every if r.get("status") not in INVALID_QUERY]
+        solved = [r for r in rs if r["solved"]]
+        times = [r["time"] for r in solved]
+        rel = [r["length"] / bit[(r["robot"], r["split"], r["env"], r["query"])] for r in solved
+               if (r["robot"], r["split"], r["env"], r["query"]) in bit]
+        table[key] = {
+            "runs": len(rs),
+            "invalid": len(every) - len(rs),
+            "success": len(solved) / len(rs) if rs else float("nan"),
+            "mean_time": float(np.mean(times)) if times else float("nan"),
+            "median_time": float(np.median(times)) if times else float("nan"),
+            "relative_length": float(np.mean(rel)) if rel else float("nan"),
+        }
+    return table
+
+
+def markdown_tables(records: list[dict]) -> str:
+    """The paper's three tables (success rate, mean time, relative length) per split, planners as columns."""
+    summary = summarize(records)
+    planners = [p for p in PLANNERS if any(k[2] == p for k in summary)]
+    robots = sorted({k[0] for k in summary})
+    out = []
+    for split in sorted({k[1] for k in summary}):
+        for metric, title, fmt in (
+            ("success", "Success rate", "{:.3f}"),
+            ("mean_time", "Mean planning time (s) of solved queries", "{:.4f}"),
+            ("median_time", "Median planning time (s) of solved queries", "{:.4f}"),
+            ("relative_length", "Mean path length relative to BIT*", "{:.3f}"),
+        ):
+            out.append(f"### {title}: {split} environments\n")
+            out.append("| robot | " + " | ".join(_label(p) for p in planners) + " |")
+            out.append("|---" * (len(planners) + 1) + "|")
+            for robot in robots:
+                cells = []
+                for p in planners:
+                    entry = summary.get((robot, split, p))
+                    cells.append("-" if entry is None or np.isnan(entry[metric]) else fmt.format(entry[metric]))
+                out.append(f"| {robot} | " + " | ".join(cells) + " |")
+            out.append("")
+        invalid = {k[0]: v["invalid"] for k, v in summary.items() if k[1] == split and v["invalid"]}
+        if invalid:
+            out.append(f"Queries left out above because their start or goal is in collision for our robot ({split}): "
+                       + ", ".join(f"{robot}: {n}" for robot, n in sorted(invalid.items())) + "\n")
+    return "\n".join(out)
+
+
+def plot_results(records: list[dict], out_dir: str | Path) -> list[Path]:
+    """time_<robot>.png (planning-time distributions per planner, log scale) and success.png."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir = Path(out_dir)
+    written = []
+    summary = summarize(records)
+    robots = sorted({r["robot"] for r in records})
+    planners = [p for p in PLANNERS if any(r["planner"] == p for r in records)]
+    for robot in robots:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        data = [[r["time"] for r in records if r["robot"] == robot and r["planner"] == p and r["solved"]] or [np.nan] for p in planners]
+        ax.boxplot(data, showfliers=True)
+        ax.set_xticks(range(1, len(planners) + 1), [_label(p) for p in planners], rotation=20)
+        ax.set_yscale("log")
+        ax.set_ylabel("planning time of solved queries (s)")
+        ax.set_title(f"{robot}: planning time")
+        path = out_dir / f"time_{robot}.png"
+        fig.savefig(path, dpi=110, bbox_inches="tight")
+        plt.close(fig)
+        written.append(path)
+    fig, ax = plt.subplots(figsize=(8, 4))
+    width = 0.8 / max(len(planners), 1)
+    for i, p in enumerate(planners):
+        vals = [np.nanmean([summary[(robot, s, p)]["success"] for s in ("seen", "unseen") if (robot, s, p) in summary] or [np.nan]) for robot in robots]
+        ax.bar(np.arange(len(robots)) + i * width, vals, width, label=_label(p))
+    ax.set_xticks(np.arange(len(robots)) + 0.4 - width / 2, robots)
+    ax.set_ylim(0, 1.05)
+    ax.set_ylabel("success rate")
+    ax.legend(fontsize=7, ncols=3)
+    path = out_dir / "success.png"
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    written.append(path)
+    return written
+
+
+_STATUS_ORDER = ("solved", "start_in_collision", "goal_in_collision", "timeout", "infeasible_path", "failed")
+_LOG_PROPERTIES = (
+    ("time REAL", lambda r: r["time"]),
+    ("solved BOOLEAN", lambda r: int(r["solved"])),
+    ("status ENUM", lambda r: _STATUS_ORDER.index(r["status"])),
+    ("solution length REAL", lambda r: r["length"]),
+    ("solution segments INTEGER", lambda r: None if r["waypoints"] is None else r["waypoints"] - 1),
+    ("time to first solution REAL", lambda r: r["time_to_first_solution"]),
+    ("network calls INTEGER", lambda r: r["network_calls"]),
+    ("collision checks INTEGER", lambda r: r["collision_checks"]),
+    ("edge checks INTEGER", lambda r: r.get("edge_checks")),
+    ("configuration checks INTEGER", lambda r: r.get("config_checks")),
+    ("collision time REAL", lambda r: r["collision_time"]),
+    ("replanned segments INTEGER", lambda r: r["replanned_segments"]),
+)
+
+
+def write_ompl_logs(records: list[dict], config: dict, out_dir: str | Path) -> list[Path]:
+    """One OMPL benchmark log per (robot, split) experiment, in the format of OMPL's Benchmark class
+    (``ompl_benchmark_statistics <robot>_<split>.log -d benchmark.db`` turns them into a Planner Arena
+    database). Each query of each environment is one run of every planner."""
+    out_dir = Path(out_dir)
+    written = []
+    learned_limit, baseline_limit = config.get("learned_time_limit", 0.0), config.get("baseline_time_limit", 0.0)
+    for robot, split in sorted({(r["robot"], r["split"]) for r in records}):
+        rs = [r for r in records if (r["robot"], r["split"]) == (robot, split)]
+        planners = list(dict.fromkeys(r["planner"] for r in rs))
+        runs = len(rs) // max(len(planners), 1)
+        lines = [
+            f"mnp_drake version {__version__}",
+            f"Experiment {robot}_{split}",
+            "Running on localhost",
+            f"Starting at {time.strftime('%Y-%m-%d %H:%M:%S')}",
+            "<<<|", json.dumps(config), "|>>>",
+            f"{config.get('seed', 0)} is the random seed",
+            f"{max(learned_limit, baseline_limit):g} seconds per run",
+            "0 MB per run",
+            f"{runs} runs per planner",
+            f"{sum(r['time'] for r in rs):.6f} seconds spent to collect the data",
+            "1 enum type",
+            "status|" + "|".join(_STATUS_ORDER),
+            f"{len(planners)} planners",
+        ]
+        for planner in planners:
+            mine = sorted((r for r in rs if r["planner"] == planner), key=lambda r: (r["env"], r["query"]))
+            limit = learned_limit if planner in PLANNERS and PLANNERS[planner].learned else baseline_limit
+            lines += [_label(planner), "1 common properties", f"time_limit REAL = {limit:g}", f"{len(_LOG_PROPERTIES)} properties for each run"]
+            lines += [name for name, _ in _LOG_PROPERTIES]
+            lines.append(f"{len(mine)} runs")
+            for r in mine:
+                values = [value(r) for _, value in _LOG_PROPERTIES]
+                lines.append("".join(("" if v is None else f"{v:.9g}" if isinstance(v, float) else str(v)) + "; " for v in values))
+            lines.append(".")
+        path = out_dir / f"{robot}_{split}.log"
+        atomic_write_text(path, "\n".join(lines) + "\n")
+        written.append(path)
+    return written
+
+
+def write_report(out_dir: str | Path) -> Path:
+    """tables.md, the PNG plots and the OMPL-format .log files of a benchmark folder, from its records."""
+    out_dir = Path(out_dir)
+    records = load_records(out_dir / "records.jsonl")
+    if not records:
+        raise ValueError(f"{out_dir}: no benchmark records yet")
+    tables = out_dir / "tables.md"
+    atomic_write_text(tables, markdown_tables(records))
+    plot_results(records, out_dir)
+    header = out_dir / "benchmark.json"
+    write_ompl_logs(records, json.loads(header.read_text()) if header.exists() else {}, out_dir)
+    return tables
