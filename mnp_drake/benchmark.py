@@ -185,8 +185,16 @@ def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
 
 def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: bool = True) -> Path:
     """Run (or resume) a benchmark into ``out_dir``; returns the records file."""
+    from mnp_drake.models import check_model_robot
     from mnp_drake.options import to_dict
+    from mnp_drake.robot import get_robot
 
+    if config.problems is None and any(PLANNERS[p].learned for p in config.planners):
+        models = dict(config.models)
+        for robot in config.robots:
+            spec = get_robot(robot)
+            if spec.name in models:
+                check_model_robot(models[spec.name], spec, "models")
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     records_path = out_dir / "records.jsonl"

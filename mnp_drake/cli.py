@@ -267,7 +267,7 @@ def _simulate(args: argparse.Namespace) -> int:
     world = make_world(record.robot_spec(), record.problem.scene)
     trajectory = timed_trajectory(record.path, world.robot, TrajectoryOptions(args.velocity_scale, args.acceleration_scale))
     report = simulate(world, trajectory, html=args.html, path=record.path, point_cloud=record.problem.point_cloud)
-    print(f"{record.problem.name} {record.robot} ({record.planner}): trajectory {trajectory.end_time():.2f} s, simulated in {report.wall_time:.2f} s")
+    print(f"{record.problem.name} {world.robot.name} ({record.planner}): trajectory {trajectory.end_time():.2f} s, simulated in {report.wall_time:.2f} s")
     print(f"  max tracking error {report.max_tracking_error:.2e}, final error {report.final_error:.2e}")
     print(f"  max torque {100 * report.max_torque_ratio:.1f}% of the limit ({np.round(report.max_torques, 2).tolist()})")
     print(f"  collision-free: {report.collision_free}" + ("" if report.collision_free else f" (first collision at t = {report.colliding_times[0]:.3f} s)"))

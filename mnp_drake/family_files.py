@@ -78,7 +78,7 @@ def _check_value(value: object, field: str, n: int | None) -> None:
 def _draw(value: object, rng: np.random.Generator) -> float | np.ndarray:
     if isinstance(value, dict):
         lo, hi = np.asarray(value["low"], dtype=float), np.asarray(value["high"], dtype=float)
-        out = rng.uniform(lo, hi)
+        out = np.asarray(rng.uniform(lo, hi))
         return float(out) if out.ndim == 0 else out
     return float(value) if not isinstance(value, list) else np.asarray(value, dtype=float)
 

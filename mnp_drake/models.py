@@ -11,7 +11,7 @@ from typing import TypeVar
 import yaml
 
 from mnp_drake.checkpoint import Checkpoint, load_checkpoint
-from mnp_drake.robot import available_robots, get_robot
+from mnp_drake.robot import RobotSpec, available_robots, get_robot
 
 OptionsT = TypeVar("OptionsT")
 
@@ -65,3 +65,20 @@ def load_pretrained(name: str | Path, kind: str) -> Checkpoint:
     resource = importlib.resources.files("mnp_drake.robots") / entry["robot"] / entry[kind]
     with importlib.resources.as_file(resource) as path:
         return load_checkpoint(path, robot=get_robot(entry["robot"]), kind=kind)
+
+
+def check_model_robot(model: str | Path, robot: RobotSpec, field: str = "model") -> None:
+    """ValueError naming ``field`` unless ``model`` (a shipped model name or a checkpoint path) was trained for
+    ``robot``: its name, joints and joint limits."""
+    if isinstance(model, Path) or str(model).endswith(".pt"):
+        try:
+            load_checkpoint(model, robot=robot)
+        except ValueError as exc:
+            raise ValueError(f"{field}: {exc}") from None
+        return
+    key = shipped_model_name(model)
+    if key is None:
+        raise ValueError(f"{field}: no shipped model {str(model)!r}; expected one of {', '.join(pretrained_models())}, a robot with one, or a .pt path")
+    trained = pretrained_models()[key]["robot"]
+    if trained != robot.name:
+        raise ValueError(f"{field}: the shipped model {key!r} was trained for robot {trained!r}, not {robot.name!r}")

@@ -254,7 +254,7 @@ class OmplPlanner(Planner):
 class BITStar(OmplPlanner):
     """Batch Informed Trees (Gammell et al.), OMPL's ``BITstar``."""
 
-    name = "BITStar"
+    name = "BIT*"
     ompl_class = og.BITstar
     optimizing = True
 
@@ -262,7 +262,7 @@ class BITStar(OmplPlanner):
 class InformedRRTStar(OmplPlanner):
     """Informed RRT* (Gammell et al.), OMPL's ``InformedRRTstar``."""
 
-    name = "InformedRRTStar"
+    name = "IRRT*"
     ompl_class = og.InformedRRTstar
     optimizing = True
 
@@ -270,7 +270,7 @@ class InformedRRTStar(OmplPlanner):
 class RRTStar(OmplPlanner):
     """RRT* (Karaman and Frazzoli), OMPL's ``RRTstar``."""
 
-    name = "RRTStar"
+    name = "RRT*"
     ompl_class = og.RRTstar
     optimizing = True
 
@@ -278,7 +278,7 @@ class RRTStar(OmplPlanner):
 class RRTConnect(OmplPlanner):
     """Bidirectional RRT (Kuffner and LaValle), OMPL's ``RRTConnect``."""
 
-    name = "RRTConnect"
+    name = "RRT-Connect"
     ompl_class = og.RRTConnect
 
 

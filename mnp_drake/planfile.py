@@ -2,7 +2,7 @@
 
     {"format": "mnp_drake.plan", "version": 1, "robot": "panda", "welded_joints": {...},   # optional
      "problem": {...one problem of the problem-file format, with its single query...},
-     "planner": "BITStar", "status": "solved", "planning_time": 0.41, "length": 3.2,
+     "planner": "BIT*", "status": "solved", "planning_time": 0.41, "length": 3.2,
      "path": [[...], ...]}
 """
 

@@ -16,15 +16,9 @@ from pydrake.math import RigidTransform
 
 from mnp_drake.collision import CollisionWorld
 
-DEFAULT_NUM_POINTS = {2: 1400, 3: 1000}
-"""The paper's cloud sizes by workspace dimension; the Panda scenes use 500 (see :func:`default_num_points`)."""
-
-
 def default_num_points(world: CollisionWorld) -> int:
-    """1400 for planar scenes, 1000 for complex3d, 500 for the Panda."""
-    if world.robot.name == "panda":
-        return 500
-    return DEFAULT_NUM_POINTS[world.robot.workspace_dim]
+    """The robot's ``cloud_points`` (the paper's sizes: 1400 planar, 1000 in 3-D, 500 for the Panda)."""
+    return world.robot.cloud_points
 
 
 def obstacle_geometries(world: CollisionWorld) -> list[tuple[Shape, RigidTransform]]:

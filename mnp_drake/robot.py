@@ -25,7 +25,7 @@ from pydrake.common.eigen_geometry import AngleAxis
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.multibody.tree import Joint, ModelInstanceIndex, PrismaticJoint, RevoluteJoint
+from pydrake.multibody.tree import Joint, JointActuatorIndex, ModelInstanceIndex, PrismaticJoint, RevoluteJoint
 
 logger = logging.getLogger(__name__)
 
@@ -43,7 +43,11 @@ _SPEC_KEYS = {
     "srdf",
     "base_frame",
     "velocity_limits",
+    "cloud_points",
+    "workspace_extent",
 }
+DEFAULT_CLOUD_POINTS = {2: 1400, 3: 1000}
+"""The paper's obstacle-cloud sizes by workspace dimension (a robot YAML's ``cloud_points`` overrides them)."""
 
 DEFAULT_ACCELERATION_LIMIT = 10.0
 """Acceleration limit (m/s² or rad/s²) of every joint of a model file whose robot YAML gives none."""
@@ -59,7 +63,8 @@ class RobotSpec:
 
     Attributes:
         name: registry name (``panda``, ``point2d``, ...).
-        model_path: the URDF or SDF file; None for a robot read from a caller's plant.
+        model_path: the URDF or SDF file Drake parses (for a model with STL or DAE meshes, its converted copy);
+            None for a robot read from a caller's plant.
         joint_names: the planned joints, in configuration order.
         lower, upper: position limits (m or rad), shape (d,).
         velocity_limits: (m/s or rad/s), shape (d,).
@@ -77,6 +82,10 @@ class RobotSpec:
             whose base is not welded in the file); None: the file welds it.
         reference: the string :func:`get_robot` resolves to this robot (its name for a shipped robot), what
             checkpoints, datasets and problem files record.
+        cloud_points: how many points an obstacle cloud of this robot's scenes has (the paper: 1400 planar,
+            1000 in 3-D, 500 for the Panda).
+        workspace_extent: half-width (m) of the region the robot works in: networks divide clouds by it. A
+            model file's default is the robot's reach from its first joint.
     """
 
     name: str
@@ -96,10 +105,16 @@ class RobotSpec:
     welded_joints: tuple[tuple[str, float], ...] = ()
     base_frame: str | None = None
     reference: str = ""
+    cloud_points: int = 0
+    workspace_extent: float = 1.0
 
     def __post_init__(self) -> None:
         if not self.reference:
             object.__setattr__(self, "reference", self.name)
+        if self.cloud_points <= 0:
+            object.__setattr__(self, "cloud_points", DEFAULT_CLOUD_POINTS[self.workspace_dim])
+        if not (np.isfinite(self.workspace_extent) and self.workspace_extent > 0):
+            raise ValueError(f"workspace_extent: expected a positive half-width in metres, got {self.workspace_extent!r}")
 
     @property
     def is_shipped(self) -> bool:
@@ -119,9 +134,11 @@ class RobotSpec:
     def upper_array(self) -> np.ndarray:
         return np.asarray(self.upper, dtype=float)
 
-    def add_to_plant(self, plant: MultibodyPlant) -> ModelInstanceIndex:
-        """Parse the robot's URDF into ``plant`` (not finalized), weld its ``welded_joints`` at their positions,
-        and return its model instance."""
+    def add_to_plant(self, plant: MultibodyPlant, *, actuated: bool = False) -> ModelInstanceIndex:
+        """Parse the robot's model file into ``plant`` (not finalized), weld its ``base_frame`` and
+        ``welded_joints``, and return its model instance. ``actuated``: give every planned joint that the file
+        leaves without an actuator (a URDF joint without a transmission) one with the joint's effort limit, as
+        a simulated controller needs."""
         if self.model_path is None:
             raise ValueError(f"robot: {self.name} was read from a caller's plant and has no model file to add to another")
         (instance,) = Parser(plant).AddModels(str(self.model_path))
@@ -129,6 +146,12 @@ class RobotSpec:
             plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(self.base_frame, instance))
         for name, position in self.welded_joints:
             _weld_joint(plant, plant.GetJointByName(name, instance), position)
+        if actuated:
+            actuators = [plant.get_joint_actuator(JointActuatorIndex(a)) for a in range(plant.num_actuators())]
+            driven = {a.joint().name() for a in actuators if a.model_instance() == instance}
+            for name, effort in zip(self.joint_names, self.effort_limits):
+                if name not in driven:
+                    plant.AddJointActuator(f"{name}_actuator", plant.GetJointByName(name, instance), float(effort))
         return instance
 
     def with_welded_joints(self, positions: Mapping[str, float]) -> "RobotSpec":
@@ -247,14 +270,16 @@ def _urdf_joints(model_path: Path) -> tuple[list[str], dict[str, float]]:
     return mimic, effort
 
 
-def _edge_step_for(plant: MultibodyPlant, instance: ModelInstanceIndex, inspector, lower: np.ndarray, upper: np.ndarray, motion: float) -> float:
-    """The edge step (configuration units) at which no point of the robot's collision geometry moves farther than
-    ``motion`` (m) between two checked configurations, from the plant's motion bounds."""
-    from mnp_drake.certified import motion_bounds
+def _step_and_reach(plant: MultibodyPlant, instance: ModelInstanceIndex, inspector, lower: np.ndarray, upper: np.ndarray, motion: float) -> tuple[float, float]:
+    """From the plant's motion bounds: the edge step (configuration units) at which no point of the robot's
+    collision geometry moves farther than ``motion`` (m) between two checked configurations, and the reach (m):
+    the largest distance of a robot point from a joint axis."""
+    from mnp_drake.kinematics import motion_bounds
 
     bounds = motion_bounds(plant, inspector, instance, lower, upper)
     worst = float(np.max(np.linalg.norm(bounds.rates, axis=1)))
-    return motion / worst if worst > 0 else 0.05
+    reach = float(np.max(bounds.rates)) if bounds.rates.size else 1.0
+    return (motion / worst if worst > 0 else 0.05), (reach if reach > 0 else 1.0)
 
 
 def _planned_joints(plant: MultibodyPlant, instance: ModelInstanceIndex, model_path: Path) -> tuple[list[str], list[float], list[float], list[float], list[float]]:
@@ -292,7 +317,8 @@ def _planned_joints(plant: MultibodyPlant, instance: ModelInstanceIndex, model_p
 
 
 def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = None, *, reference: str | None = None) -> RobotSpec:
-    """A robot from its model file (URDF or SDF, meshes as OBJ or any format Drake reads) and ``facts``: the keys
+    """A robot from its model file (URDF or SDF; meshes in OBJ, glTF or VTK, or STL and DAE, which are converted
+    once to OBJ: :mod:`mnp_drake.meshes`) and ``facts``: the keys
     of a ``spec.yaml``, each optional (``srdf``: a file whose ``disable_collisions`` pairs are filtered;
     ``base_frame``: a frame welded to the world; ``acceleration_limits``: one per joint, default
     :data:`DEFAULT_ACCELERATION_LIMIT`; ``velocity_limits``: where the file has none; ``edge_step_size`` and the
@@ -321,10 +347,13 @@ def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = Non
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.systems.framework import DiagramBuilder
 
+    from mnp_drake.meshes import drake_readable_model
+
+    parsed = drake_readable_model(model_path)
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     try:
-        (instance,) = Parser(plant).AddModels(str(model_path))
+        (instance,) = Parser(plant).AddModels(str(parsed))
     except (RuntimeError, ValueError) as exc:
         raise ValueError(f"model: Drake cannot parse {model_path.name}: {str(exc).splitlines()[0]}") from exc
     if base_frame is not None:
@@ -336,7 +365,7 @@ def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = Non
             raise ValueError(f"welded_joints: {model_path.name} has no joint {name!r}")
         _weld_joint(plant, plant.GetJointByName(name, instance), position)
     plant.Finalize()
-    return _spec_from_plant(plant, scene_graph.model_inspector(), instance, facts, model_path=model_path,
+    return _spec_from_plant(plant, scene_graph.model_inspector(), instance, facts, model_path=parsed,
                             name=str(facts.get("name") or model_path.stem), reference=reference or str(model_path),
                             file_efforts=file_efforts)
 
@@ -372,10 +401,8 @@ def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIn
                 raise ValueError(f"collision_filters: {label} has no body {body!r} (pair {a}-{b})")
     env_pad = float(facts.get("env_collision_padding", DEFAULT_PADDING))
     self_pad = float(facts.get("self_collision_padding", facts.get("env_collision_padding", DEFAULT_PADDING)))
-    if "edge_step_size" in facts:
-        step = float(facts["edge_step_size"])
-    else:
-        step = _edge_step_for(plant, instance, inspector, np.asarray(lower), np.asarray(upper), 2.0 * max(env_pad, 1e-3))
+    step, reach = _step_and_reach(plant, instance, inspector, np.asarray(lower), np.asarray(upper), 2.0 * max(env_pad, 1e-3))
+    step = float(facts.get("edge_step_size", step))
     if not (np.isfinite(step) and step > 0):
         raise ValueError(f"edge_step_size: expected a positive step, got {step!r}")
     base_frame = facts.get("base_frame")
@@ -397,6 +424,8 @@ def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIn
         welded_joints=tuple((str(k), float(v)) for k, v in (facts.get("welded_joints") or {}).items()),
         base_frame=None if base_frame is None else str(base_frame),
         reference=reference,
+        cloud_points=int(facts.get("cloud_points", 0)),
+        workspace_extent=float(facts.get("workspace_extent", reach)),
     )
 
 

@@ -73,7 +73,7 @@ class SimulationReport:
 
 def _robot_only_plant(world: CollisionWorld) -> MultibodyPlant:
     plant = MultibodyPlant(0.0)
-    world.robot.add_to_plant(plant)
+    world.robot.add_to_plant(plant, actuated=True)
     plant.Finalize()
     return plant
 
@@ -112,7 +112,7 @@ def simulate(
 
         builder = DiagramBuilder()
         plant, _ = AddMultibodyPlantSceneGraph(builder, options.time_step)
-        instance = spec.add_to_plant(plant)
+        instance = spec.add_to_plant(plant, actuated=True)
         if world.scene is not None:
             add_obstacles(plant, world.scene)
         plant.Finalize()

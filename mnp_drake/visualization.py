@@ -104,7 +104,7 @@ def build_visual_diagram(
     """A builder with the robot, the obstacles and a MeshcatVisualizer (illustration role); plant finalized."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step)
-    instance = spec.add_to_plant(plant)
+    instance = spec.add_to_plant(plant, actuated=True)
     if scene is not None:
         add_obstacles(plant, scene)
     plant.Finalize()
@@ -208,7 +208,7 @@ def write_scene_html(
     diagram.ForcedPublish(context)
     if point_cloud is not None and len(point_cloud):
         add_point_cloud(meshcat, point_cloud)
-    marker = 0.02 if world.robot.name == "panda" else 0.3
+    marker = 0.015 * world.robot.workspace_extent
     for i, q in enumerate(queries):
         ends = end_effector_positions(plant, instance, np.stack([q.start, q.goal]))
         for name, p, rgba in (("start", ends[0], Rgba(0.1, 0.8, 0.1, 1)), ("goal", ends[1], Rgba(0.9, 0.6, 0.0, 1))):

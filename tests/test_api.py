@@ -24,6 +24,49 @@ def test_inference_code_never_imports_training():
             assert not any(n.startswith("mnp_drake.training") for n in names), f"{path.name} imports {names}"
 
 
+# The data flows one way: robots/scenes -> collision checker -> point cloud -> expert paths -> dataset -> model ->
+# planner -> trajectory -> simulation/benchmark. A module may import only modules of its own stage or before.
+# (Trajectories share the planning types' stage: a PlanResult hands its path out as a PiecewisePolynomial.)
+STAGES = {
+    "__init__": 0, "files": 0, "options": 0,
+    "robot": 1, "scenes": 1, "family_files": 1, "kinematics": 1, "meshes": 1,
+    "collision": 2, "certified": 2, "paths": 2,
+    "pointcloud": 3, "queries": 3, "problems": 3,
+    "planning": 4, "trajectory": 4, "ompl_planners": 4,
+    "networks": 5, "checkpoint": 5, "models": 5,
+    "learned_planners": 6, "planners": 6, "planfile": 6,
+    "simulation": 7, "visualization": 7, "benchmark": 7, "reports": 7, "multimodality": 7, "audit": 7,
+    "cli": 8,
+}
+
+
+def test_no_module_imports_a_later_stage():
+    modules = {p.stem for p in PACKAGE.glob("*.py")}
+    assert modules == set(STAGES), f"give every module a stage: {sorted(modules ^ set(STAGES))}"
+    for path in PACKAGE.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            for name in names:
+                other = name.split(".")[1] if name.startswith("mnp_drake.") else None
+                if other in STAGES:
+                    assert STAGES[other] <= STAGES[path.stem], f"{path.stem} (stage {STAGES[path.stem]}) imports {other} (stage {STAGES[other]}), line {node.lineno}"
+
+
+def test_training_and_robots_are_installed_where_their_import_names_say():
+    """training/ and robots/ sit beside mnp_drake/ on disk but are installed as mnp_drake.training and
+    mnp_drake.robots (pyproject's package-dir); the remap must hold in an installed package too."""
+    import mnp_drake.robots
+    import mnp_drake.training
+
+    root = PACKAGE.parent
+    assert Path(mnp_drake.training.__file__).resolve().parent in (root / "training", PACKAGE / "training")
+    assert Path(mnp_drake.robots.__file__).resolve().parent in (root / "robots", PACKAGE / "robots")
+    for path in Path(mnp_drake.training.__file__).parent.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                assert not node.module.startswith(("training", "robots")), f"{path.name}: import {node.module} (use mnp_drake.{node.module})"
+
+
 def test_cli_takes_negative_configurations_and_reports_its_version(capsys):
     import pytest
 
@@ -32,7 +75,7 @@ def test_cli_takes_negative_configurations_and_reports_its_version(capsys):
     code = main(["plan", "--family", "simple2d", "--index", "3", "--robot", "point2d", "--planner", "rrtconnect",
                  "--start", "-19.5,-19.5", "--goal", "19.5,-19.5", "--time-limit", "5"])
     out = capsys.readouterr().out
-    assert code in (0, 1) and "point2d RRTConnect" in out  # parsed and planned (or the query is in collision)
+    assert code in (0, 1) and "point2d RRT-Connect" in out  # parsed and planned (or the query is in collision)
     with pytest.raises(SystemExit):
         main(["--version"])
     assert mnp_drake.__version__ in capsys.readouterr().out

@@ -241,13 +241,15 @@ def missing_shards(config: GenerateConfig, out_dir: Path) -> list[int]:
 
 def generate(config: GenerateConfig, out_dir: str | Path, *, ray_address: str | None = None, progress: bool = True) -> Path:
     """Run (or resume) an expert-data job into ``out_dir``; returns the folder."""
+    from mnp_drake.robot import get_robot
+
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     for stale in out_dir.glob(".shard_*.tmp"):
         stale.unlink()
     _check_or_write_header(config, out_dir)
     todo = missing_shards(config, out_dir)
-    bar = tqdm(total=len(config.shard_ranges()), initial=len(config.shard_ranges()) - len(todo), desc=f"{config.robot} shards", disable=not progress)
+    bar = tqdm(total=len(config.shard_ranges()), initial=len(config.shard_ranges()) - len(todo), desc=f"{get_robot(config.robot).name} shards", disable=not progress)
     if ray_address is not None:
         _generate_ray(config, out_dir, todo, ray_address, bar)
     else:

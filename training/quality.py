@@ -47,6 +47,7 @@ def expert_quality(config: GenerateConfig, queries: int, reference_time: float, 
     from mnp_drake.ompl_planners import OMPL_PLANNERS, BITStar, OmplOptions, seed_ompl
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.queries import sample_queries
+    from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
     seed_ompl(seed)
@@ -56,7 +57,7 @@ def expert_quality(config: GenerateConfig, queries: int, reference_time: float, 
     rng = np.random.default_rng(seed)
     envs = list(range(config.env_start, config.env_stop))
     ratios, t_expert, t_ref, unsolved = [], [], [], 0
-    for k in tqdm(range(queries), desc=f"{config.robot} expert quality", disable=not progress):
+    for k in tqdm(range(queries), desc=f"{get_robot(config.robot).name} expert quality", disable=not progress):
         world = make_world(config.robot, family.make(envs[k % len(envs)]))
         q = sample_queries(world, 1, rng)[0]
         problem = PlanningProblem(world, q.start, q.goal)

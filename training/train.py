@@ -24,7 +24,7 @@ from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.learned_planners import UninformedSampler
 from mnp_drake.networks import MNPModel, MPNetModel, mnp_config, mpnet_config
 from mnp_drake.files import atomic_write_text
-from mnp_drake.robot import get_robot
+from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.options import dump_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, add_occupancy, dataset_summary, make_tuples
 from mnp_drake.training.generate import versions
@@ -93,13 +93,9 @@ class TrainConfig:
             raise ValueError(f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}")
 
 
-def cloud_scale_for(robot_name: str) -> float:
-    """Clouds are divided by the workspace's half-width: 20 m for the planar and 3-D point scenes, 1 m for the Panda."""
-    return 1.0 if robot_name == "panda" else 20.0
-
-
-def build_model(config: TrainConfig, robot_name: str, dim: int, workspace_dim: int, num_points: int) -> torch.nn.Module:
-    scale = cloud_scale_for(robot_name)
+def build_model(config: TrainConfig, robot: RobotSpec, num_points: int) -> torch.nn.Module:
+    """An untrained network for ``robot``: clouds divided by its ``workspace_extent`` (m)."""
+    scale, dim, workspace_dim = robot.workspace_extent, robot.dim, robot.workspace_dim
     if config.kind == "mnp":
         extra = {} if config.num_components is None else {"num_components": config.num_components}
         if config.occupancy_weight > 0:
@@ -203,7 +199,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     uninformed = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in train_envs]) for k in ("current", "goal", "target")))
     num_points = train_envs[0].cloud.shape[0]
     torch.manual_seed(config.seed)
-    model = build_model(config, robot.name, robot.dim, robot.workspace_dim, num_points)
+    model = build_model(config, robot, num_points)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
     n_tuples = sum(len(t.current) for t in train_envs)
     batch = config.envs_per_batch * config.tuples_per_env

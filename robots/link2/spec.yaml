@@ -8,3 +8,5 @@ env_collision_padding: 0.12
 self_collision_padding: 0.02
 acceleration_limits: [20.0, 20.0, 6.0, 6.0]
 default_family: simple2d
+# Half-width of the square (cube) the robot works in (m): the networks divide obstacle clouds by it.
+workspace_extent: 20.0

@@ -12,6 +12,10 @@ self_collision_padding: 0.0
 # Franka's published joint acceleration limits (rad/s^2).
 acceleration_limits: [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0]
 default_family: panda_cubes
+# The Panda's scenes are sampled with 500 obstacle points (the paper's), and the networks divide clouds by the
+# half-width of its workspace (m).
+cloud_points: 500
+workspace_extent: 1.0
 # Body pairs never checked against each other: the Panda's MoveIt allowed-collision matrix (as shipped with
 # the MotionBenchMaker scenes). Bodies next to each other in the kinematic tree are filtered by Drake already.
 collision_filters:
