@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import logging
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,6 +19,7 @@ from tqdm import tqdm
 
 from mnp_drake.planners import PLANNERS, planner_record
 from mnp_drake.files import atomic_write_text
+from mnp_drake.processes import run_in_processes
 
 logger = logging.getLogger(__name__)
 
@@ -207,17 +207,15 @@ def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: boo
     done = {(r["robot"], r["split"], r["env"]) for r in load_records(records_path)}  # whole environments only
     todo = [t for t in _tasks(config) if t not in done]
     bar = tqdm(total=len(_tasks(config)), initial=len(_tasks(config)) - len(todo), desc="benchmark environments", disable=not progress)
-    with ProcessPoolExecutor(config.workers, max_tasks_per_child=1) as pool, records_path.open("a") as out:
-        pending = {pool.submit(run_environment, cfg, *t): t for t in todo}
-        while pending:
-            finished, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in finished:
-                robot, split, env = pending.pop(fut)
+    with records_path.open("a") as out:
+        try:  # Ctrl-C stops the workers at once; the environments written are kept, and the same call resumes
+            for (_, robot, split, env), records in run_in_processes(run_environment, [(cfg, *t) for t in todo], config.workers):
                 # one line per environment: a line torn by a kill is ignored on resume and the environment redone
-                out.write(json.dumps({"robot": robot, "split": split, "env": env, "records": fut.result()}) + "\n")
+                out.write(json.dumps({"robot": robot, "split": split, "env": env, "records": records}) + "\n")
                 out.flush()
                 bar.update(1)
-    bar.close()
+        finally:
+            bar.close()
     return records_path
 
 

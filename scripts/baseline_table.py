@@ -10,10 +10,11 @@ from __future__ import annotations
 import argparse
 import json
 import logging
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 from tqdm import tqdm
+
+from mnp_drake.processes import run_in_processes
 
 
 def run_one(task: tuple[str, int, int, str, float]) -> dict:
@@ -53,8 +54,8 @@ def main() -> None:
     parser.add_argument("--out", help="write the per-run records (JSON)")
     args = parser.parse_args()
     tasks = [(r, e, 0, p, args.time_limit) for r in args.robots for e in range(args.queries) for p in ("bitstar", "informed_rrtstar")]
-    with ProcessPoolExecutor(args.workers, max_tasks_per_child=1) as pool:
-        records = list(tqdm(pool.map(run_one, tasks), total=len(tasks), desc="baseline runs"))
+    done = dict(tqdm(run_in_processes(run_one, [(t,) for t in tasks], args.workers), total=len(tasks), desc="baseline runs"))
+    records = [done[(t,)] for t in tasks]
     if args.out:
         with open(args.out, "w") as f:
             json.dump(records, f)

@@ -28,7 +28,7 @@ def test_inference_code_never_imports_training():
 # planner -> trajectory -> simulation/benchmark. A module may import only modules of its own stage or before.
 # (Trajectories share the planning types' stage: a PlanResult hands its path out as a PiecewisePolynomial.)
 STAGES = {
-    "__init__": 0, "files": 0, "options": 0,
+    "__init__": 0, "files": 0, "options": 0, "processes": 0,
     "robot": 1, "scenes": 1, "family_files": 1, "kinematics": 1, "meshes": 1,
     "collision": 2, "certified": 2, "paths": 2,
     "pointcloud": 3, "queries": 3, "problems": 3,

@@ -259,3 +259,38 @@ def test_ctrl_c_stops_generate_within_seconds_keeping_whole_shards(tmp_path):
     assert "interrupted" in log.read_text()
     done = sorted(out.glob("shard_*.npz"))
     assert 1 <= len(done) < 20 and all(shard_is_whole(p) for p in done)
+
+
+def _interrupt_when(proc: subprocess.Popen, ready, log) -> float:
+    """Send Ctrl-C once ``ready()`` holds; return the seconds the process took to exit after it."""
+    deadline = time.time() + 120
+    while not ready() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    assert proc.poll() is None, log.read_text()[-2000:]
+    proc.send_signal(signal.SIGINT)
+    t0 = time.time()
+    assert proc.wait(timeout=30) == 130, log.read_text()[-2000:]
+    return time.time() - t0
+
+
+def test_ctrl_c_stops_benchmark_and_train_within_seconds_keeping_what_is_done(tmp_path, tiny_data):
+    from mnp_drake.benchmark import load_records
+
+    out, log = tmp_path / "bench", tmp_path / "stderr.txt"
+    with open(log, "w") as err:
+        proc = subprocess.Popen([sys.executable, "-m", "mnp_drake.cli", "benchmark", "--robots", "point2d", "--planners", "rrtconnect",
+                                 "--envs", "30", "--queries", "3", "--splits", "seen", "--workers", "1", "--baseline-time-limit", "2",
+                                 "--out", str(out)], stdout=subprocess.DEVNULL, stderr=err)
+    records = out / "records.jsonl"
+    took = _interrupt_when(proc, lambda: records.exists() and records.read_text().count("\n") >= 1, log)
+    assert took < 5 and "interrupted" in log.read_text()
+    kept = load_records(records)
+    assert 3 <= len(kept) < 90 and len(kept) % 3 == 0  # whole environments only
+
+    run = tmp_path / "run"
+    with open(log, "w") as err:
+        proc = subprocess.Popen([sys.executable, "-m", "mnp_drake.cli", "train", "--data", str(tiny_data("point2d")), "--kind", "mnp",
+                                 "--preset", "tiny", "--epochs", "100000", "--out", str(run)], stdout=subprocess.DEVNULL, stderr=err)
+    took = _interrupt_when(proc, lambda: (run / "last.pt").exists(), log)
+    assert took < 5
+    assert load_checkpoint(run / "last.pt").data["epoch"] >= 0  # a whole checkpoint of a finished epoch

@@ -18,7 +18,6 @@ from __future__ import annotations
 import json
 import logging
 import time
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,6 +26,7 @@ from tqdm import tqdm
 
 from mnp_drake.ompl_planners import ConvergenceStop
 from mnp_drake.files import atomic_write, atomic_write_text
+from mnp_drake.processes import run_in_processes
 from mnp_drake.options import dump_yaml, from_dict, to_dict
 
 import yaml
@@ -250,34 +250,16 @@ def generate(config: GenerateConfig, out_dir: str | Path, *, ray_address: str | 
     _check_or_write_header(config, out_dir)
     todo = missing_shards(config, out_dir)
     bar = tqdm(total=len(config.shard_ranges()), initial=len(config.shard_ranges()) - len(todo), desc=f"{get_robot(config.robot).name} shards", disable=not progress)
-    if ray_address is not None:
-        _generate_ray(config, out_dir, todo, ray_address, bar)
-    else:
-        pool = ProcessPoolExecutor(config.workers, max_tasks_per_child=1, initializer=_ignore_interrupts)
-        try:
-            pending = {pool.submit(generate_shard, to_dict(config), k): k for k in todo}
-            while pending:
-                done, _ = wait(pending, return_when=FIRST_COMPLETED)
-                for fut in done:
-                    write_shard(shard_path(out_dir, pending.pop(fut)), fut.result())
-                    bar.update(1)
-        except KeyboardInterrupt:
-            # Ctrl-C: stop the workers now (their shards are lost, the written ones are whole) and tell the caller
-            for process in list(getattr(pool, "_processes", {}).values()):
-                process.terminate()
-            pool.shutdown(wait=False, cancel_futures=True)
-            bar.close()
-            raise
-        pool.shutdown()
-    bar.close()
+    try:
+        if ray_address is not None:
+            _generate_ray(config, out_dir, todo, ray_address, bar)
+        else:  # Ctrl-C stops the workers at once: their shards are lost, the written ones are whole
+            for (_, k), arrays in run_in_processes(generate_shard, [(to_dict(config), k) for k in todo], config.workers):
+                write_shard(shard_path(out_dir, k), arrays)
+                bar.update(1)
+    finally:
+        bar.close()
     return out_dir
-
-
-def _ignore_interrupts() -> None:
-    """Workers leave Ctrl-C to the driver, which stops them."""
-    import signal
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _generate_ray(config: GenerateConfig, out_dir: Path, todo: list[int], address: str, bar: tqdm) -> None:
