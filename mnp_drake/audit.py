@@ -138,3 +138,50 @@ def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: i
         strong = w >= 0.1
         two_sided.append(bool((side[strong] > 0).any() and (side[strong] < 0).any()))
     return float(np.mean(heavy)), float(np.mean(two_sided))
+
+
+@dataclass
+class PlanningFuzzResult:
+    """Seeded queries planned with certified edge checks, every solved path re-checked at a tenth of the edge
+    step with no padding. Attributes: per planner name, queries planned, solved, and solved-but-colliding."""
+
+    queries: dict[str, int] = field(default_factory=dict)
+    solved: dict[str, int] = field(default_factory=dict)
+    false_solved: dict[str, int] = field(default_factory=dict)
+
+
+def certified_planning_fuzz(robot: str, planners: list[str], envs: int, queries_per_env: int, *, time_limit: float = 0.5,
+                            seed: int = 0, progress: bool = True) -> PlanningFuzzResult:
+    """Plan ``queries_per_env`` seeded queries in each of the first ``envs`` unseen environments of the robot's
+    family with every planner (registry names; the learned ones use the robot's shipped model) on a world whose
+    edges are certified, and re-check each solved path against the reference: the same scene, no padding, a
+    tenth of the robot's edge step."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.ompl_planners import seed_ompl
+    from mnp_drake.paths import is_feasible
+    from mnp_drake.planners import make_planner
+    from mnp_drake.queries import family_queries
+    from mnp_drake.robot import get_robot
+    from mnp_drake.scenes import get_family
+
+    spec = get_robot(robot)
+    family = get_family(spec.default_family)
+    seed_ompl(seed)
+    out = PlanningFuzzResult()
+    made = {}
+    for env in tqdm(list(family.indices("unseen"))[:envs], desc=f"{robot} certified planning", disable=not progress):
+        scene = family.make(env)
+        world = make_world(spec, scene, edge_check="certified")
+        reference = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0, self_collision_padding=0.0)
+        for name in planners:
+            made[name] = make_planner(name, world, seed=seed + env, time_limit=time_limit)
+        for q in family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2])):
+            for name, planner in made.items():
+                result = planner.plan(q.start, q.goal)
+                out.queries[name] = out.queries.get(name, 0) + 1
+                if result:
+                    out.solved[name] = out.solved.get(name, 0) + 1
+                    if not is_feasible(reference, result.path):
+                        out.false_solved[name] = out.false_solved.get(name, 0) + 1
+                        logger.warning("%s on %s env %d: a solved path collides in the reference", name, robot, env)
+    return out

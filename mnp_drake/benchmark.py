@@ -153,7 +153,7 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
             result = planner.plan(problem)
             if name == "mnp" and result:
                 mnp_length = result.length
-            records.append(_record(robot, split, env, qi, name, result))
+            records.append(_record(spec.name, split, env, qi, name, result))
     return records
 
 
@@ -204,7 +204,7 @@ def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: boo
         raise ValueError(f"{header}: the folder holds a benchmark with another config; use a new folder")
     header.write_text(json.dumps(cfg, indent=1))
     _drop_torn_line(records_path)
-    done = {(r["robot"], r["split"], r["env"]) for r in load_records(records_path)}  # whole environments only
+    done = _done_environments(records_path)
     todo = [t for t in _tasks(config) if t not in done]
     bar = tqdm(total=len(_tasks(config)), initial=len(_tasks(config)) - len(todo), desc="benchmark environments", disable=not progress)
     with records_path.open("a") as out:
@@ -232,6 +232,20 @@ def _drop_torn_line(path: Path) -> None:
         except json.JSONDecodeError:
             complete = lines[:-1]
         atomic_write_text(path, "".join(line + "\n" for line in complete))
+
+
+def _done_environments(path: Path) -> set[tuple[str, str, int]]:
+    """(robot reference, split, environment) of every whole environment line of a records file."""
+    if not path.exists():
+        return set()
+    done = set()
+    for line in path.read_text().splitlines():
+        try:
+            entry = json.loads(line)
+            done.add((entry["robot"], entry["split"], entry["env"]))
+        except (json.JSONDecodeError, KeyError, TypeError):
+            continue  # a torn last line: that environment is redone
+    return done
 
 
 def load_records(path: str | Path) -> list[dict]:

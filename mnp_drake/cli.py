@@ -182,7 +182,7 @@ def load_query_problem(args: argparse.Namespace):
         robot, problem = ps.robot_spec(), ps.problems[args.problem]
         if args.start is None and not 0 <= args.query < len(problem.queries):
             raise ValueError(f"--query: problem {problem.name} has queries 0..{len(problem.queries) - 1}, got {args.query}")
-        scene = problem.scene
+        scene, name = problem.scene, problem.name
         query = problem.queries[args.query] if args.start is None else None
         cloud = problem.point_cloud
     else:
@@ -192,7 +192,7 @@ def load_query_problem(args: argparse.Namespace):
         robot = get_robot(robot_ref or family.default_robot())
         family.check_robot(robot)
         scene = family.make(args.index)
-        query, cloud = None, None
+        name, query, cloud = scene.name, None, None
     world = make_world(robot, scene, edge_check=args.edge_check)
     if args.start is not None or args.goal is not None:
         if args.start is None or args.goal is None:
@@ -200,7 +200,7 @@ def load_query_problem(args: argparse.Namespace):
         query = Query(world.robot.validate_configuration(args.start, "--start"), world.robot.validate_configuration(args.goal, "--goal"))
     if query is None:
         query = sample_queries(world, args.query + 1, args.seed)[args.query]
-    return world, Problem(scene.name, scene, (query,), cloud)
+    return world, Problem(name, scene, (query,), cloud)
 
 
 @command("plan", "plan one query with a planner and print status, times and length", _plan_args)
@@ -299,30 +299,48 @@ def _demo(args: argparse.Namespace) -> int:
     models = pretrained_models()
     if args.model not in models or models[args.model]["robot"] != "panda":
         raise ValueError(f"--model: expected a shipped Panda model, one of {[m for m, e in models.items() if e['robot'] == 'panda']}")
+    from tqdm import tqdm
+
+    steps = tqdm(total=5, desc="building the scene", bar_format="{desc:<24} {n_fmt}/{total_fmt} [{elapsed}]", leave=False)
+    lines: list[str] = []
+    say = lines.append  # the results are printed once the progress line is gone
     family = get_family(models[args.model]["family"])
     scene = family.make(args.index)
     world = make_world("panda", scene)
     cloud = sample_surface_points(world, seed=args.seed)
     query = sample_queries(world, 1, args.seed)[0]
     problem = PlanningProblem(world, query.start, query.goal, cloud)
+    steps.update()
+    steps.set_description_str("loading the model")
     mnp = MnpPlanner.from_pretrained(args.model, world, NeuralPlannerOptions(time_limit=args.time_limit, seed=args.seed))
     mnp.encode(cloud)  # the first encoding builds torch's kernels; time the planner as it runs in a loop
+    steps.update()
+    steps.set_description_str("planning with MNP")
     result = mnp.plan(problem)
-    print(f"scene {scene.name} ({family.split(args.index)}), {len(cloud)} cloud points")
-    print(f"start {np.round(query.start, 3).tolist()}")
-    print(f"goal  {np.round(query.goal, 3).tolist()}")
-    print(f"{result.planner}: {result.status.value}, {1e3 * result.planning_time:.1f} ms, length {result.length:.3f} rad, "
+    steps.update()
+    steps.set_description_str("planning with BIT*")
+    say(f"scene {scene.name} ({family.split(args.index)}), {len(cloud)} cloud points")
+    say(f"start {np.round(query.start, 3).tolist()}")
+    say(f"goal  {np.round(query.goal, 3).tolist()}")
+    say(f"{result.planner}: {result.status.value}, {1e3 * result.planning_time:.1f} ms, length {result.length:.3f} rad, "
           f"{result.stats.network_calls} network calls, {result.stats.replanned_segments} replanned segments")
     bit = BITStar(OmplOptions(time_limit=args.time_limit, seed=args.seed, cost_threshold=1.1 * result.length if result else None)).plan(problem)
-    print(f"BITStar (stops within 110% of MNP's length): {bit.status.value}, {1e3 * bit.planning_time:.1f} ms, length {bit.length:.3f} rad, "
+    steps.update()
+    steps.set_description_str("simulating")
+    say(f"BIT* (stops within 110% of MNP's length): {bit.status.value}, {1e3 * bit.planning_time:.1f} ms, length {bit.length:.3f} rad, "
           f"first solution after {1e3 * (bit.stats.time_to_first_solution or float('nan')):.1f} ms")
     if not result:
+        steps.close()
+        print("\n".join(lines))
         return 1
     trajectory = result.timed_trajectory(world.robot)
     report = simulate(world, trajectory, html=args.html, path=result.path, point_cloud=cloud)
-    print(f"trajectory {trajectory.end_time():.2f} s; simulated: max tracking error {report.max_tracking_error:.1e} rad, "
+    steps.update()
+    steps.close()
+    say(f"trajectory {trajectory.end_time():.2f} s; simulated: max tracking error {report.max_tracking_error:.1e} rad, "
           f"max torque {100 * report.max_torque_ratio:.0f}% of the limit, collision-free {report.collision_free}")
-    print(f"wrote {args.html}")
+    say(f"wrote {args.html}")
+    print("\n".join(lines))
     return 0 if report.collision_free else 1
 
 

@@ -189,10 +189,16 @@ class NeuralPlanner(Planner):
         """Plan a query: a PlanningProblem, or ``start, goal`` on the planner's world.
 
         The cloud is the problem's, else ``point_cloud``, else sampled from the world's obstacles. The result's
-        stats hold network calls and time, collision checks (edges) and time, replanned segments and time.
+        stats hold network calls and time, edge and configuration checks and their time, replanned segments and
+        time; the time to the first solution is the planning time (the planner stops at its first solution).
         """
         budget = _Budget(validate_time_limit(time_limit, self.options.time_limit))
-        problem = as_problem(self.world, problem, goal, point_cloud)
+        result = self._plan(as_problem(self.world, problem, goal, point_cloud), budget)
+        if result:
+            result.stats.time_to_first_solution = result.planning_time
+        return result
+
+    def _plan(self, problem: PlanningProblem, budget: _Budget) -> PlanResult:
         self._check_world(problem.world)
         stats = PlanStats()
         world = problem.world

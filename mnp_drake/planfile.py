@@ -18,6 +18,7 @@ import numpy as np
 from mnp_drake.planning import PlanResult, PlanStatus
 from mnp_drake.problems import Problem, ProblemSet, problems_from_dict, problems_to_dict
 from mnp_drake.files import atomic_write_text
+from mnp_drake.paths import path_length
 from mnp_drake.robot import RobotSpec
 
 PLAN_FORMAT = "mnp_drake.plan"
@@ -57,7 +58,7 @@ def save_plan(record: PlanRecord, path: str | os.PathLike) -> None:
         "planner": record.planner,
         "status": record.status.value,
         "planning_time": record.planning_time,
-        "length": None if record.path is None else float(np.linalg.norm(np.diff(record.path, axis=0), axis=1).sum()),
+        "length": None if record.path is None else path_length(record.path),
         "path": None if record.path is None else np.asarray(record.path).tolist(),
     }
     atomic_write_text(path, json.dumps(out, indent=1))

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from mnp_drake.collision import CollisionWorld, describe_pairs
+from mnp_drake.paths import path_length
 
 
 class PlanStatus(enum.Enum):
@@ -151,9 +152,7 @@ class PlanResult:
     @property
     def length(self) -> float:
         """Path length in the configuration metric (Euclidean), NaN without a path."""
-        if self.path is None or len(self.path) < 2:
-            return float("nan") if self.path is None else 0.0
-        return float(np.linalg.norm(np.diff(self.path, axis=0), axis=1).sum())
+        return float("nan") if self.path is None else path_length(self.path)
 
 
 class Planner(abc.ABC):

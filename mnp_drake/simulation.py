@@ -102,20 +102,7 @@ def simulate(
     spec = world.robot
     d = spec.dim
     meshcat = Meshcat() if html is not None else None
-    if meshcat is not None:
-        builder, plant, instance = build_visual_diagram(spec, world.scene, meshcat, time_step=options.time_step)
-    else:
-        from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
-        from pydrake.systems.framework import DiagramBuilder
-
-        from mnp_drake.collision import add_obstacles
-
-        builder = DiagramBuilder()
-        plant, _ = AddMultibodyPlantSceneGraph(builder, options.time_step)
-        instance = spec.add_to_plant(plant, actuated=True)
-        if world.scene is not None:
-            add_obstacles(plant, world.scene)
-        plant.Finalize()
+    builder, plant, instance = build_visual_diagram(spec, world.scene, meshcat, time_step=options.time_step)
     control_plant = _robot_only_plant(world)
     controller = builder.AddSystem(
         InverseDynamicsController(control_plant, np.full(d, options.kp), np.full(d, options.ki), np.full(d, options.kd), True)

@@ -99,16 +99,18 @@ def plot_scene_2d(
 
 
 def build_visual_diagram(
-    spec: RobotSpec, scene: Scene | None, meshcat: Meshcat, *, time_step: float = 0.0
+    spec: RobotSpec, scene: Scene | None, meshcat: Meshcat | None, *, time_step: float = 0.0
 ) -> tuple[DiagramBuilder, MultibodyPlant, ModelInstanceIndex]:
-    """A builder with the robot, the obstacles and a MeshcatVisualizer (illustration role); plant finalized."""
+    """A builder with the robot (every planned joint actuated), the obstacles and, given ``meshcat``, a
+    MeshcatVisualizer (illustration role); plant finalized."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step)
     instance = spec.add_to_plant(plant, actuated=True)
     if scene is not None:
         add_obstacles(plant, scene)
     plant.Finalize()
-    MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration))
+    if meshcat is not None:
+        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration))
     return builder, plant, instance
 
 

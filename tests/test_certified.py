@@ -96,3 +96,14 @@ def test_planning_on_a_certified_world_rechecks_free():
         assert result, result.status
         assert is_feasible(fine, result.path)
     assert world.certified_checker().stats.queries > world.certified_checker().stats.edges > 0
+
+
+def test_planners_on_certified_edges_report_no_path_solved_that_collides_when_rechecked_finely():
+    """The small seeded version of scripts/fuzz_planning.py: OMPL, MNP and its ablation on certified edges."""
+    from mnp_drake.audit import certified_planning_fuzz
+
+    planners = ["rrtconnect", "mnp", "uninformed_origin"]
+    result = certified_planning_fuzz("link2", planners, envs=1, queries_per_env=3, time_limit=2.0, seed=1, progress=False)
+    assert result.queries == {name: 3 for name in planners}
+    assert result.solved["rrtconnect"] == 3 and result.solved.get("mnp", 0) == 3
+    assert sum(result.false_solved.values()) == 0

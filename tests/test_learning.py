@@ -14,7 +14,7 @@ from mnp_drake.robot import get_robot
 from mnp_drake.options import from_dict, load_yaml
 from mnp_drake.training.dataset import load_dataset, make_tuples, validate_dataset
 from mnp_drake.training.generate import GenerateConfig, generate, shard_is_whole, shard_path
-from mnp_drake.training.train import TrainConfig, evaluate, export_torchscript, train
+from mnp_drake.training.train import TrainConfig, evaluate, export_program, train
 
 
 def test_generated_dataset_passes_the_validator(tiny_data):
@@ -179,10 +179,10 @@ def test_checkpoints_round_trip_and_reject_misuse(tiny_checkpoint, tmp_path):
 
 
 @pytest.mark.parametrize("kind", ["mnp", "mpnet"])
-def test_torchscript_matches_eager(tiny_checkpoint, tmp_path, kind):
+def test_exported_program_matches_eager(tiny_checkpoint, tmp_path, kind):
     best = tiny_checkpoint("point2d", kind)
     model = load_checkpoint(best).model.eval()
-    ts = torch.jit.load(str(export_torchscript(best, tmp_path / "model.ts")))
+    ts = torch.export.load(str(export_program(best, tmp_path / "model.pt2"))).module()
     rng = np.random.default_rng(0)
     n = getattr(model.config, "num_points", 300)
     args = (torch.from_numpy(rng.normal(size=(2, n, 2)).astype(np.float32)) * 10, torch.tensor([0, 1, 1, 0]),

@@ -179,5 +179,10 @@ def test_the_readme_worked_example_runs_end_to_end(tmp_path, capsys):
     html = tmp_path / "replay.html"
     assert main(["simulate", str(plan), "--html", str(html)]) == 0
     assert "collision-free: True" in capsys.readouterr().out and html.stat().st_size > 10_000
+    bench = tmp_path / "bench"
+    assert main(["benchmark", *robot, "--family", str(ARM4 / "workcell.yaml"), "--planners", "mnp", "uninformed", "rrtconnect",
+                 "--model", f"arm4={run / 'best.pt'}", "--envs", "1", "--queries", "2", "--splits", "unseen", "--workers", "1",
+                 "--baseline-time-limit", "2", "--out", str(bench)]) == 0
+    assert "| arm4 |" in (bench / "tables.md").read_text() and (bench / "time_arm4.png").is_file()
     # a checkpoint for the user's robot is refused for another robot
     assert main(["plan", "--family", "panda_cubes", "--planner", "mnp", "--model", str(run / "best.pt")]) == 2

@@ -84,14 +84,14 @@ def _train(args: argparse.Namespace) -> int:
 
 def _export_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("checkpoint", help="a .pt checkpoint")
-    p.add_argument("--out", required=True, help="TorchScript file to write")
+    p.add_argument("--out", required=True, help="the .pt2 file to write (torch.export.load(path).module() runs it)")
 
 
-@command("export", "export a checkpoint's model to TorchScript", _export_args)
+@command("export", "export a checkpoint's model with torch.export (a .pt2 program that runs without mnp_drake)", _export_args)
 def _export(args: argparse.Namespace) -> int:
-    from mnp_drake.training.train import export_torchscript
+    from mnp_drake.training.train import export_program
 
-    print(f"wrote {export_torchscript(args.checkpoint, args.out)}")
+    print(f"wrote {export_program(args.checkpoint, args.out)}")
     return 0
 
 

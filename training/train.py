@@ -5,7 +5,7 @@ tuples from each, so the encoder runs once per environment per step, not once pe
 over a 1400-point cloud for every tuple of a 512 batch would be hundreds of GFLOP a step).
 
 The output folder holds ``last.pt`` (with the optimizer state, to resume), ``best.pt`` (lowest validation
-loss), ``train.yaml`` (the config), ``loss.png`` and, after export, ``model.ts`` (TorchScript).
+loss), ``train.yaml`` (the config), ``loss.png`` and, after export, ``model.pt2`` (a torch.export program).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from tqdm import tqdm
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.learned_planners import UninformedSampler
 from mnp_drake.networks import MNPModel, MPNetModel, mnp_config, mpnet_config
-from mnp_drake.files import atomic_write_text
+from mnp_drake.files import atomic_write, atomic_write_text
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.options import dump_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, add_occupancy, dataset_summary, make_tuples
@@ -270,18 +270,18 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     return best_path
 
 
-def export_torchscript(checkpoint_path: str | Path, out_path: str | Path) -> Path:
-    """Trace the checkpoint's model (eval mode) to TorchScript; the traced module takes the same arguments
-    as the model's ``forward`` (clouds, env_index, current, goal) and accepts any cloud size for MNP."""
-    ckpt = load_checkpoint(checkpoint_path)
-    model = ckpt.model.eval()
+def export_program(checkpoint_path: str | Path, out_path: str | Path) -> Path:
+    """Export the checkpoint's model (eval mode) with ``torch.export`` to a ``.pt2`` file
+    (``torch.export.load(path).module()`` runs it, with no mnp_drake needed). It takes the model's ``forward``
+    arguments: clouds (E, N, wd), env_index (B,), current (B, d), goal (B, d), for any number of clouds E and
+    queries B, and (MNP) any cloud size N."""
+    model = load_checkpoint(checkpoint_path).model.eval()
     cfg = model.config
     n = getattr(cfg, "num_points", 64)
-    example = (torch.zeros(1, n, cfg.workspace_dim), torch.zeros(3, dtype=torch.long), torch.zeros(3, cfg.dim), torch.zeros(3, cfg.dim))
+    example = (torch.zeros(2, n, cfg.workspace_dim), torch.zeros(3, dtype=torch.long), torch.zeros(3, cfg.dim), torch.zeros(3, cfg.dim))
+    envs, queries = torch.export.Dim("clouds", min=1, max=1 << 16), torch.export.Dim("queries", min=1, max=1 << 24)
+    cloud_dims = {0: envs} if hasattr(cfg, "num_points") else {0: envs, 1: torch.export.Dim("points", min=2, max=1 << 24)}
     with torch.no_grad():
-        traced = torch.jit.trace(model, example, check_trace=False)
-    out_path = Path(out_path)
-    buffer_path = out_path.with_name(f".{out_path.name}.tmp")
-    traced.save(str(buffer_path))
-    buffer_path.replace(out_path)
-    return out_path
+        program = torch.export.export(model, example, dynamic_shapes=(cloud_dims, {0: queries}, {0: queries}, {0: queries}))
+    atomic_write(out_path, lambda f: torch.export.save(program, f))
+    return Path(out_path)
