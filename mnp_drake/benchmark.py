@@ -112,7 +112,7 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
-    from mnp_drake.options import from_dict
+    from mnp_drake.serialization import from_dict
 
     config = from_dict(BenchmarkConfig, config_dict)
     seed_ompl(int(np.random.SeedSequence([config.seed, env]).generate_state(1)[0]))
@@ -186,7 +186,7 @@ def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
 def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: bool = True) -> Path:
     """Run (or resume) a benchmark into ``out_dir``; returns the records file."""
     from mnp_drake.models import check_model_robot
-    from mnp_drake.options import to_dict
+    from mnp_drake.serialization import to_dict
     from mnp_drake.robot import get_robot
 
     if config.problems is None and any(PLANNERS[p].learned for p in config.planners):

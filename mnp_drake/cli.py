@@ -100,7 +100,7 @@ def _scene_args(p: argparse.ArgumentParser) -> None:
 def _scene(args: argparse.Namespace) -> int:
     from mnp_drake.collision import make_world
     from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.problems import Problem, ProblemSet, save_problems
+    from mnp_drake.problems import SceneProblem, ProblemSet, save_problems
     from mnp_drake.queries import sample_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
@@ -129,7 +129,7 @@ def _scene(args: argparse.Namespace) -> int:
         write_scene_html(world, args.html, point_cloud=cloud, queries=queries)
         print(f"wrote {args.html}")
     if args.problems:
-        save_problems(ProblemSet(robot.reference, (Problem(scene.name, scene, tuple(queries), None),)), args.problems)
+        save_problems(ProblemSet(robot.reference, (SceneProblem(scene.name, scene, tuple(queries), None),)), args.problems)
         print(f"wrote {args.problems}")
     return 0
 
@@ -154,7 +154,7 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
     from mnp_drake.planners import PLANNERS
 
     p.add_argument("--planner", default="bitstar", choices=list(PLANNERS), metavar="PLANNER",
-                   help="one of: " + "; ".join(f"{r.name} ({r.description})" for r in PLANNERS.values()))
+                   help="one of: " + "; ".join(f"{r.name} ({r.description})" for r in PLANNERS.values()).replace("%", "%%"))
     p.add_argument("--model", help="learned planners: a shipped model name (see robots/models.yaml) or a .pt checkpoint; "
                    "default: the robot's shipped model")
     p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
@@ -165,9 +165,9 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
 
 
 def load_query_problem(args: argparse.Namespace):
-    """The (robot, Problem) that --family/--index, --problems/--problem/--query and --start/--goal describe."""
+    """The (world, SceneProblem) that --family/--index, --problems/--problem/--query and --start/--goal describe."""
     from mnp_drake.collision import make_world
-    from mnp_drake.problems import Problem, Query, load_problems
+    from mnp_drake.problems import SceneProblem, Query, load_problems
     from mnp_drake.queries import sample_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
@@ -200,7 +200,7 @@ def load_query_problem(args: argparse.Namespace):
         query = Query(world.robot.validate_configuration(args.start, "--start"), world.robot.validate_configuration(args.goal, "--goal"))
     if query is None:
         query = sample_queries(world, args.query + 1, args.seed)[args.query]
-    return world, Problem(name, scene, (query,), cloud)
+    return world, SceneProblem(name, scene, (query,), cloud)
 
 
 @command("plan", "plan one query with a planner and print status, times and length", _plan_args)
@@ -359,14 +359,14 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
                    help="registry names (" + ", ".join(PLANNERS) + "); uninformed and uninformed_origin are the network-free "
                    "ablation of each MNP model")
     p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how every planner checks edges")
-    p.add_argument("--splits", nargs="+", default=["seen", "unseen"], choices=["seen", "unseen"])
+    p.add_argument("--splits", nargs="+", default=["seen", "unseen"], choices=["seen", "unseen"], help="which environments of each family")
     p.add_argument("--envs", type=int, default=10, help="environments per split")
     p.add_argument("--queries", type=int, default=10, help="queries per environment")
     p.add_argument("--learned-time-limit", type=float, default=1.0, help="budget of a learned planner per query (s)")
     p.add_argument("--baseline-time-limit", type=float, default=10.0, help="budget of an OMPL planner per query (s)")
     p.add_argument("--model", action="append", default=[], metavar="ROBOT=MODEL", help="use MODEL (shipped name or .pt) for ROBOT")
     p.add_argument("--problems", help="a problem file (JSON) to plan instead of the families")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0, help="seeds the queries, clouds and planners")
     p.add_argument("--workers", type=int, default=2, help="parallel processes")
     p.add_argument("--out", required=True, help="results folder (an existing one is resumed)")
 
@@ -427,7 +427,7 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--states", type=int, default=50, help="states per environment")
     p.add_argument("--sigma-scale", type=float, default=1.0,
                    help="MNP's sampling spread (1: the mixture as trained; the shipped planners use models.yaml's)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0, help="seeds the states and the samplers")
 
 
 @command("multimodality", "the paper's multimodality study: MNP vs MPNet next-configuration samples and collision rates", _multimodality_args)

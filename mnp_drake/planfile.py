@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from mnp_drake.planning import PlanResult, PlanStatus
-from mnp_drake.problems import Problem, ProblemSet, problems_from_dict, problems_to_dict
+from mnp_drake.problems import SceneProblem, ProblemSet, problems_from_dict, problems_to_dict
 from mnp_drake.files import atomic_write_text
 from mnp_drake.paths import path_length
 from mnp_drake.robot import RobotSpec
@@ -30,7 +30,7 @@ class PlanRecord:
     """A problem with one query and the plan made for it."""
 
     robot: str
-    problem: Problem
+    problem: SceneProblem
     planner: str
     status: PlanStatus
     planning_time: float
@@ -38,7 +38,7 @@ class PlanRecord:
     welded_joints: tuple[tuple[str, float], ...] = ()
 
     @classmethod
-    def from_result(cls, robot: RobotSpec, problem: Problem, result: PlanResult) -> "PlanRecord":
+    def from_result(cls, robot: RobotSpec, problem: SceneProblem, result: PlanResult) -> "PlanRecord":
         return cls(robot.reference, problem, result.planner, result.status, result.planning_time, result.path, robot.welded_joints)
 
     def robot_spec(self) -> RobotSpec:

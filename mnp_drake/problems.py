@@ -54,8 +54,11 @@ class Query:
 
 
 @dataclass(frozen=True)
-class Problem:
-    """One scene with its queries and, optionally, a given point cloud (N, 2|3)."""
+class SceneProblem:
+    """One scene with its queries and, optionally, a given point cloud (N, 2|3): what a problem file holds per
+    problem. (The problem types: a :class:`Query` is a start and a goal; a SceneProblem a scene and its queries; a
+    :class:`ProblemSet` a file's scene problems for one robot; a :class:`~mnp_drake.planning.PlanningProblem` one
+    query in a built world, what a planner plans.)"""
 
     name: str
     scene: Scene
@@ -75,7 +78,7 @@ class ProblemSet:
     """
 
     robot: str
-    problems: tuple[Problem, ...] = field(default_factory=tuple)
+    problems: tuple[SceneProblem, ...] = field(default_factory=tuple)
     welded_joints: tuple[tuple[str, float], ...] = ()
 
     def robot_spec(self) -> RobotSpec:
@@ -122,7 +125,7 @@ def _parse_obstacle(raw: object, field_name: str) -> Obstacle:
         raise ValueError(f"{field_name}: {exc}") from None
 
 
-def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> Problem:
+def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> SceneProblem:
     pr = _expect_keys(raw, field_name, {"name", "obstacles", "queries"}, {"family", "index", "seed", "point_cloud"})
     if not isinstance(pr["obstacles"], list):
         raise ValueError(f"{field_name}.obstacles: expected a list")
@@ -151,7 +154,7 @@ def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> Problem:
                 spec.validate_configuration(_numbers(q["goal"], f"{qf}.goal"), f"{qf}.goal"),
             )
         )
-    return Problem(str(pr["name"]), scene, tuple(queries), cloud)
+    return SceneProblem(str(pr["name"]), scene, tuple(queries), cloud)
 
 
 def _resolve_robot(reference: object, base_dir: Path | None) -> str:
@@ -287,5 +290,5 @@ def load_motionbenchmaker(set_dir: str | os.PathLike, *, limit: int | None = Non
         if welded is not None and opening != welded:
             raise ValueError(f"{request_path}: start_state: finger positions {dict(opening)} differ from the set's {dict(welded)}")
         welded = opening
-        problems.append(Problem(f"{set_dir.name}/{number}", _mbm_scene(scene_path), (_mbm_query(request_path, spec),)))
+        problems.append(SceneProblem(f"{set_dir.name}/{number}", _mbm_scene(scene_path), (_mbm_query(request_path, spec),)))
     return ProblemSet("panda", tuple(problems), welded or ())

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import argparse
 
-from mnp_drake.options import load_yaml
+from mnp_drake.serialization import load_yaml
 from mnp_drake.training.generate import GenerateConfig
 from mnp_drake.training.quality import expert_quality
 

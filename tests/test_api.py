@@ -28,7 +28,7 @@ def test_inference_code_never_imports_training():
 # planner -> trajectory -> simulation/benchmark. A module may import only modules of its own stage or before.
 # (Trajectories share the planning types' stage: a PlanResult hands its path out as a PiecewisePolynomial.)
 STAGES = {
-    "__init__": 0, "files": 0, "options": 0, "processes": 0,
+    "__init__": 0, "files": 0, "serialization": 0, "processes": 0,
     "robot": 1, "scenes": 1, "family_files": 1, "kinematics": 1, "meshes": 1,
     "collision": 2, "certified": 2, "paths": 2,
     "pointcloud": 3, "queries": 3, "problems": 3,
@@ -100,3 +100,22 @@ def test_learned_planner_in_an_obstacle_free_world_plans_the_straight_line(tiny_
     planner = MnpPlanner(load_checkpoint(tiny_checkpoint("point2d")), world=world)
     result = planner.plan(np.array([-5.0, -5.0]), np.array([5.0, 5.0]))
     assert result and len(result.path) == 2 and result.stats.network_calls == 0
+
+
+def test_every_command_has_a_description_and_every_option_a_help_text_with_its_default():
+    import argparse
+
+    from mnp_drake.cli import build_parser
+
+    parser = build_parser()
+    commands = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    assert {"plan", "simulate", "benchmark", "generate", "train", "publish", "scene", "export", "demo"} <= set(commands.choices)
+    for name, sub in commands.choices.items():
+        assert sub.description and "\n" not in sub.description, name
+        for action in sub._actions:
+            if isinstance(action, argparse._HelpAction):
+                continue
+            assert action.help, f"{name} {action.option_strings or action.dest}: no help text"
+        text = " ".join(sub.format_help().split())
+        assert all(f"(default: {a.default})" in text for a in sub._actions if a.default not in (None, argparse.SUPPRESS, False, [])
+                   and a.help and "%(default)" not in a.help), name

@@ -7,7 +7,7 @@ from mnp_drake.ompl_planners import OMPL_PLANNERS, BITStar, InformedRRTStar, Omp
 from mnp_drake.paths import interpolate, is_feasible, path_length, segment_feasibility, simplify
 from mnp_drake.planfile import PlanRecord, load_plan, save_plan
 from mnp_drake.planning import PlanningProblem, PlanStatus
-from mnp_drake.problems import Problem
+from mnp_drake.problems import SceneProblem
 from mnp_drake.queries import sample_queries
 from mnp_drake.robot import available_robots, get_robot
 from mnp_drake.scenes import make_scene
@@ -156,7 +156,7 @@ def test_simulated_panda_tracks_plan_collision_free(tmp_path):
 
 def test_plan_file_round_trips(tmp_path):
     world, result = _panda_plan()
-    problem = Problem("panda_cubes/3", world.scene, (sample_queries(world, 1, 0)[0],))
+    problem = SceneProblem("panda_cubes/3", world.scene, (sample_queries(world, 1, 0)[0],))
     save_plan(PlanRecord.from_result(world.robot, problem, result), tmp_path / "p.json")
     back = load_plan(tmp_path / "p.json")
     np.testing.assert_array_equal(back.path, result.path)

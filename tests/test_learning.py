@@ -11,7 +11,7 @@ import torch
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture
 from mnp_drake.robot import get_robot
-from mnp_drake.options import from_dict, load_yaml
+from mnp_drake.serialization import from_dict, load_yaml
 from mnp_drake.training.dataset import load_dataset, make_tuples, validate_dataset
 from mnp_drake.training.generate import GenerateConfig, generate, shard_is_whole, shard_path
 from mnp_drake.training.train import TrainConfig, evaluate, export_program, train

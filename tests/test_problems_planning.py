@@ -8,7 +8,7 @@ from mnp_drake.ompl_planners import OmplOptions, RRTConnect
 from mnp_drake.paths import is_feasible
 from mnp_drake.planning import PlanResult, PlanStatus, PlanningProblem
 from mnp_drake.problems import (
-    Problem,
+    SceneProblem,
     ProblemSet,
     Query,
     load_motionbenchmaker,
@@ -26,7 +26,7 @@ def test_problem_file_round_trips(tmp_path):
     extra = Scene(scene.obstacles + (Obstacle(ShapeKind.CAPSULE, (0.03, 0.1), (0.2, 0.2, 0.9), (0.9, 0.1, 0.0, 0.0), "pill"),), "panda_shelves", 4)
     cloud = np.random.default_rng(0).normal(size=(20, 3))
     q = Query(np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]), np.array([0.5, 0.2, 0.0, -2.0, 0.0, 2.0, 0.0]))
-    ps = ProblemSet("panda", (Problem("a", extra, (q, q), cloud), Problem("b", Scene(()), (q,))))
+    ps = ProblemSet("panda", (SceneProblem("a", extra, (q, q), cloud), SceneProblem("b", Scene(()), (q,))))
     path = tmp_path / "problems.json"
     save_problems(ps, path)
     back = load_problems(path)

@@ -27,7 +27,7 @@ _FLAG_FIELDS = ("env_start", "env_stop", "paths_per_env", "planner", "time_limit
 
 @command("generate", "make (or resume) an expert-path dataset with OMPL", _generate_args)
 def _generate(args: argparse.Namespace) -> int:
-    from mnp_drake.options import from_dict, load_yaml, to_dict
+    from mnp_drake.serialization import from_dict, load_yaml, to_dict
     from mnp_drake.training.generate import GenerateConfig, generate
 
     base = to_dict(load_yaml(GenerateConfig, args.config)) if args.config else {}
@@ -70,7 +70,7 @@ def _train_args(p: argparse.ArgumentParser) -> None:
 
 @command("train", "train an MNP (NLL) or MPNet (MSE) model on an expert dataset", _train_args)
 def _train(args: argparse.Namespace) -> int:
-    from mnp_drake.options import from_dict, load_yaml, to_dict
+    from mnp_drake.serialization import from_dict, load_yaml, to_dict
     from mnp_drake.training.dataset import load_dataset
     from mnp_drake.training.train import TrainConfig, train
 

@@ -27,7 +27,7 @@ from tqdm import tqdm
 from mnp_drake.ompl_planners import ConvergenceStop
 from mnp_drake.files import atomic_write, atomic_write_text
 from mnp_drake.processes import run_in_processes
-from mnp_drake.options import dump_yaml, from_dict, to_dict
+from mnp_drake.serialization import dump_yaml, from_dict, to_dict
 
 import yaml
 

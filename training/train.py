@@ -25,7 +25,7 @@ from mnp_drake.learned_planners import UninformedSampler
 from mnp_drake.networks import MNPModel, MPNetModel, mnp_config, mpnet_config
 from mnp_drake.files import atomic_write, atomic_write_text
 from mnp_drake.robot import RobotSpec, get_robot
-from mnp_drake.options import dump_yaml, to_dict
+from mnp_drake.serialization import dump_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, add_occupancy, dataset_summary, make_tuples
 from mnp_drake.training.generate import versions
 
