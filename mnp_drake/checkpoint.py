@@ -65,6 +65,19 @@ def save_checkpoint(path: str | os.PathLike, model: torch.nn.Module, robot: Robo
     atomic_write(path, lambda f: torch.save(data, f))
 
 
+def update_checkpoint(path: str | os.PathLike, **metadata: Any) -> None:
+    """Add or replace metadata entries of a checkpoint file in place (atomically), such as the sampling spreads
+    ``publish`` tunes (``recommended``); the model and the format keys are left as they are."""
+    path = Path(path)
+    load_checkpoint(path)  # a readable checkpoint of this format, or ValueError
+    data = torch.load(path, map_location="cpu", weights_only=True)
+    reserved = {"format", "version", "kind", "robot", "robot_reference", "joint_names", "lower", "upper", "model_config", "state_dict"}
+    if reserved & set(metadata):
+        raise ValueError(f"metadata: {sorted(reserved & set(metadata))} describe the model and cannot be replaced")
+    data.update(metadata)
+    atomic_write(path, lambda f: torch.save(data, f))
+
+
 def _plain(d: dict) -> dict:
     return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 

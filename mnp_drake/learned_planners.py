@@ -126,7 +126,7 @@ class NeuralPlanner(Planner):
         self._generator = torch.Generator().manual_seed(options.seed)
         self._rng = np.random.default_rng(options.seed)
         self._encoding_cache: tuple[str, torch.Tensor] | None = None
-        self._cloud_cache: dict[int, np.ndarray] = {}
+        self._cloud_cache: tuple[CollisionWorld, np.ndarray] | None = None
         repair = RRTConnect if options.replanner is Replanner.RRT_CONNECT else RRT
         self._repair_planner = repair(OmplOptions(seed=options.seed, simplify_time=0.0))
 
@@ -172,11 +172,10 @@ class NeuralPlanner(Planner):
             return self._sample(self.encode(cloud), np.asarray(current, dtype=float), np.asarray(goal, dtype=float), n)
 
     def obstacle_cloud(self, world: CollisionWorld) -> np.ndarray:
-        """A cloud sampled from the world's obstacle geometry (cached per world)."""
-        key = id(world)
-        if key not in self._cloud_cache:
-            self._cloud_cache[key] = sample_surface_points(world, self.options.num_points, seed=self.options.seed)
-        return self._cloud_cache[key]
+        """A cloud sampled from the world's obstacle geometry (kept while the planner plans in the same world)."""
+        if self._cloud_cache is None or self._cloud_cache[0] is not world:
+            self._cloud_cache = (world, sample_surface_points(world, self.options.num_points, seed=self.options.seed))
+        return self._cloud_cache[1]
 
     def plan(
         self,

@@ -33,8 +33,13 @@ def shipped_model_name(name: str | Path) -> str | None:
 
 
 def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") -> OptionsT:
-    """``options`` with the shipped model's recommended sigma_scale for ``kind`` (``mnp`` or ``uninformed``;
-    unchanged for a checkpoint path or an MPNet)."""
+    """``options`` with the model's recommended sigma_scale for ``kind`` (``mnp`` or ``uninformed``): a shipped
+    model's from ``models.yaml``, a checkpoint's from what ``publish`` recorded in it; unchanged for an MPNet
+    or a checkpoint never published."""
+    if kind != "mpnet" and (isinstance(name, Path) or str(name).endswith(".pt")):
+        recommended = load_checkpoint(name).data.get("recommended") or {}
+        key = "sigma_scale" if kind == "mnp" else "uninformed_sigma_scale"
+        return replace(options, sigma_scale=float(recommended[key])) if key in recommended else options
     model = shipped_model_name(name)
     entry = pretrained_models()[model] if model else None
     if entry is not None and kind == "uninformed":

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from mnp_drake.checkpoint import load_checkpoint
 from mnp_drake.collision import make_world
 from mnp_drake.robot import get_robot, robot_from_model, robot_reference
 
@@ -184,5 +185,13 @@ def test_the_readme_worked_example_runs_end_to_end(tmp_path, capsys):
                  "--model", f"arm4={run / 'best.pt'}", "--envs", "1", "--queries", "2", "--splits", "unseen", "--workers", "1",
                  "--baseline-time-limit", "2", "--out", str(bench)]) == 0
     assert "| arm4 |" in (bench / "tables.md").read_text() and (bench / "time_arm4.png").is_file()
+    # publish on a user's robot: tunes both spreads, records them in the checkpoint, writes the card in the run
+    assert main(["publish", "--run", str(run), "--name", "arm4_workcell", "--tune-envs", "1", "--eval-envs", "1", "--queries", "2"]) == 0
+    from mnp_drake.learned_planners import NeuralPlannerOptions
+    from mnp_drake.models import recommended_options
+
+    recommended = load_checkpoint(run / "best.pt").data["recommended"]
+    assert recommended_options(str(run / "best.pt"), NeuralPlannerOptions()).sigma_scale == recommended["sigma_scale"]
+    assert "Uninformed(RRT)" in (run / "arm4_workcell.md").read_text()
     # a checkpoint for the user's robot is refused for another robot
     assert main(["plan", "--family", "panda_cubes", "--planner", "mnp", "--model", str(run / "best.pt")]) == 2

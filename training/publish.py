@@ -16,8 +16,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from mnp_drake.checkpoint import load_checkpoint
+from mnp_drake.checkpoint import load_checkpoint, update_checkpoint
 from mnp_drake.files import atomic_write_text
+from mnp_drake.robot import get_robot
 
 logger = logging.getLogger(__name__)
 
@@ -102,23 +103,32 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     from mnp_drake.learned_planners import UninformedSampler
 
     u_sigma, u_scores = tune_sigma_scale(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]))
-    target_dir = Path(robots_dir) / robot
+    spec = get_robot(robot)
     files = {"mnp": f"mnp_{family}.pt"}
-    shutil.copyfile(best, target_dir / files["mnp"])
-    if mpnet_run is not None:
-        files["mpnet"] = f"mpnet_{family}.pt"
-        shutil.copyfile(Path(mpnet_run) / "best.pt", target_dir / files["mpnet"])
-    registry_path = Path(robots_dir) / "models.yaml"
-    registry = yaml.safe_load(registry_path.read_text()) or {}
-    models = registry.get("models") or {}
-    models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md",
-                    "uninformed": {**ckpt.data["uninformed"], "sigma_scale": u_sigma}}
-    registry["models"] = dict(sorted(models.items()))
-    write_registry(registry_path, registry["models"])
+    if spec.is_shipped:  # into robots/ and its registry, loadable by name
+        target_dir = Path(robots_dir) / robot
+        shutil.copyfile(best, target_dir / files["mnp"])
+        if mpnet_run is not None:
+            files["mpnet"] = f"mpnet_{family}.pt"
+            shutil.copyfile(Path(mpnet_run) / "best.pt", target_dir / files["mpnet"])
+        registry_path = Path(robots_dir) / "models.yaml"
+        registry = yaml.safe_load(registry_path.read_text()) or {}
+        models = registry.get("models") or {}
+        models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md",
+                        "uninformed": {**ckpt.data["uninformed"], "sigma_scale": u_sigma}}
+        registry["models"] = dict(sorted(models.items()))
+        write_registry(registry_path, registry["models"])
+        model_ref, mpnet_ref = name, name
+    else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
+        target_dir = run
+        update_checkpoint(best, recommended={"sigma_scale": sigma, "uninformed_sigma_scale": u_sigma})
+        model_ref, mpnet_ref = str(best), str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None
     planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
     bench_dir = run / "card_benchmark"
-    config = BenchmarkConfig(robots=(robot,), planners=planners, splits=("unseen",), envs_per_split=options.eval_envs,
-                             queries_per_env=options.queries, learned_time_limit=options.time_limit, models=((robot, name),), workers=1)
+    if mpnet_ref is not None and mpnet_ref != model_ref:  # the benchmark takes one model per robot: MPNet's separately
+        planners = planners[:4]
+    config = BenchmarkConfig(robots=(robot,), family=family, planners=planners, splits=("unseen",), envs_per_split=options.eval_envs,
+                             queries_per_env=options.queries, learned_time_limit=options.time_limit, models=((spec.name, model_ref),), workers=1)
     if bench_dir.exists():
         shutil.rmtree(bench_dir)
     run_benchmark(config, bench_dir, progress=False)
@@ -144,12 +154,13 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     from mnp_drake.planners import PLANNERS
 
     for p in planners:
-        entry = summary[(robot, "unseen", p)]
+        entry = summary[(spec.name, "unseen", p)]
         lines.append(f"| {PLANNERS[p].label} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |")
     from mnp_drake.audit import AuditConfig, audit
 
     report = audit(str(best), AuditConfig(envs=options.eval_envs, queries=options.queries), progress=False)
-    shutil.copyfile(run / "loss.png", target_dir / f"{name}_loss.png")
+    if target_dir != run:
+        shutil.copyfile(run / "loss.png", target_dir / f"{name}_loss.png")
     lines += [
         "",
         f"Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the target, "
@@ -158,11 +169,11 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         + ", ".join(f"{k:g}: {v:.2f}" for k, v in u_scores.items()) + "). The rows above use each at its tuned scale.",
         "",
         f"Does the model use the scene? Unseen environments, both samplers at `sigma_scale` 1 "
-        f"(`python scripts/ablation.py robots/{robot}/{files['mnp']}`):",
+        f"(`python scripts/ablation.py {f'robots/{robot}/' + files['mnp'] if spec.is_shipped else best}`):",
         "",
         *[f"- {line}" for line in report.lines()],
         "",
-        f"NLL curve: ![loss]({name}_loss.png)",
+        f"NLL curve: ![loss]({name + '_loss.png' if target_dir != run else 'loss.png'})",
     ]
     lines += ["", f"Made by `mnp-drake publish` in {time.perf_counter() - t0:.0f} s; see training/configs for the data and training configs."]
     card = target_dir / f"{name}.md"
