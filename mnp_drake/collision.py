@@ -54,6 +54,17 @@ def add_obstacles(plant: MultibodyPlant, scene: Scene) -> None:
         plant.RegisterVisualGeometry(world, X, shape, f"obstacle::{ob.name}", np.array([0.55, 0.45, 0.35, 1.0]))
 
 
+def add_robot_and_scene(plant: MultibodyPlant, spec: RobotSpec, scene: Scene | None, *, actuated: bool = False) -> ModelInstanceIndex:
+    """Add the robot (:meth:`RobotSpec.add_to_plant`) and the scene's obstacles to ``plant`` and finalize it;
+    every diagram of a robot among obstacles (the checker's, the camera's, the simulator's, the replay's) is
+    built by this. Returns the robot's model instance."""
+    instance = spec.add_to_plant(plant, actuated=actuated)
+    if scene is not None:
+        add_obstacles(plant, scene)
+    plant.Finalize()
+    return instance
+
+
 def apply_collision_filters(checker: SceneGraphCollisionChecker, spec: RobotSpec, instance: ModelInstanceIndex) -> None:
     """Filter the body pairs that ``spec.collision_filters`` names."""
     plant = checker.plant()
@@ -197,10 +208,7 @@ def make_world(
     """
     spec = get_robot(robot) if isinstance(robot, str) else robot
     builder = RobotDiagramBuilder(time_step=0.0)
-    instance = spec.add_to_plant(builder.plant())
-    if scene is not None:
-        add_obstacles(builder.plant(), scene)
-    builder.plant().Finalize()
+    instance = add_robot_and_scene(builder.plant(), spec, scene)
     diagram = builder.Build()
     edge_check = EdgeCheck(edge_check)
     if edge_check is EdgeCheck.CERTIFIED:

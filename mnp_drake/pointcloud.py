@@ -235,7 +235,7 @@ def depth_camera_points(
     from pydrake.systems.sensors import CameraInfo, RgbdSensor
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
 
-    from mnp_drake.collision import add_obstacles
+    from mnp_drake.collision import add_robot_and_scene
 
     if world.robot.workspace_dim != 3:
         raise ValueError(f"robot: a depth camera needs a 3-D scene; {world.robot.name} is planar")
@@ -244,9 +244,7 @@ def depth_camera_points(
     q = world.robot.validate_configuration(q, "q")
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
-    instance = world.robot.add_to_plant(plant)
-    add_obstacles(plant, world.scene)
-    plant.Finalize()
+    instance = add_robot_and_scene(plant, world.robot, world.scene)
     scene_graph.AddRenderer("vtk", MakeRenderEngineVtk(RenderEngineVtkParams()))
     info = CameraInfo(options.width, options.height, options.fov_y)
     core = RenderCameraCore("vtk", info, ClippingRange(0.01, 10.0), RigidTransform())

@@ -194,8 +194,7 @@ class RobotSpec:
 
     def normalize(self, q: np.ndarray) -> np.ndarray:
         """Map configurations (..., d) from the joint limits to [-1, 1]."""
-        lo, hi = self.lower_array, self.upper_array
-        return 2.0 * (np.asarray(q) - lo) / (hi - lo) - 1.0
+        return normalize_configurations(q, self.lower_array, self.upper_array)
 
     def denormalize(self, x: np.ndarray) -> np.ndarray:
         """Inverse of :meth:`normalize`."""
@@ -205,6 +204,11 @@ class RobotSpec:
     def sample_uniform(self, rng: np.random.Generator, n: int) -> np.ndarray:
         """``n`` configurations uniform in the joint limits, shape (n, d)."""
         return rng.uniform(self.lower_array, self.upper_array, size=(n, self.dim))
+
+
+def normalize_configurations(q: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """Configurations (..., d) mapped from the limits [lower, upper] (d,) to [-1, 1]: the networks' units."""
+    return 2.0 * (np.asarray(q) - lower) / (upper - lower) - 1.0
 
 
 def _weld_joint(plant: MultibodyPlant, joint: Joint, position: float) -> None:

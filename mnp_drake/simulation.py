@@ -19,7 +19,7 @@ from pydrake.systems.controllers import InverseDynamicsController
 from pydrake.systems.primitives import Demultiplexer, LogVectorOutput, TrajectorySource
 from pydrake.trajectories import Trajectory
 
-from mnp_drake.collision import CollisionWorld, recheck_world
+from mnp_drake.collision import CollisionWorld, add_robot_and_scene, recheck_world
 from mnp_drake.files import atomic_write_text
 from mnp_drake.visualization import add_point_cloud, add_polyline, body_positions, build_visual_diagram, camera_view, end_effector_positions, static_html
 
@@ -73,8 +73,7 @@ class SimulationReport:
 
 def _robot_only_plant(world: CollisionWorld) -> MultibodyPlant:
     plant = MultibodyPlant(0.0)
-    world.robot.add_to_plant(plant, actuated=True)
-    plant.Finalize()
+    add_robot_and_scene(plant, world.robot, None, actuated=True)
     return plant
 
 

@@ -14,7 +14,7 @@ from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
-from mnp_drake.collision import CollisionWorld, add_obstacles
+from mnp_drake.collision import CollisionWorld, add_robot_and_scene
 from mnp_drake.files import atomic_write_text
 from mnp_drake.robot import RobotSpec
 from mnp_drake.scenes import Scene, ShapeKind
@@ -105,10 +105,7 @@ def build_visual_diagram(
     MeshcatVisualizer (illustration role); plant finalized."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step)
-    instance = spec.add_to_plant(plant, actuated=True)
-    if scene is not None:
-        add_obstacles(plant, scene)
-    plant.Finalize()
+    instance = add_robot_and_scene(plant, spec, scene, actuated=True)
     if meshcat is not None:
         MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration))
     return builder, plant, instance

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from mnp_drake.paths import interpolate
+from mnp_drake.robot import normalize_configurations
 from mnp_drake.training.generate import environment_cloud, load_config, shard_path
 
 
@@ -142,7 +143,7 @@ def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *,
         max_step: when given, paths are first resampled so that no step is longer than this (configuration
             units), so the network learns steps of a bounded size.
     """
-    scale = lambda q: (2.0 * (q - lower) / (upper - lower) - 1.0).astype(np.float32)
+    scale = lambda q: normalize_configurations(q, lower, upper).astype(np.float32)
     out = []
     for env in dataset.environments:
         cur, goal, nxt = [], [], []
