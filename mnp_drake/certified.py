@@ -7,7 +7,8 @@ of B per unit of joint i (:func:`mnp_drake.kinematics.motion_bounds`, from the p
 zero for joints that do not move B). So the walk along the segment may jump by the largest step that keeps every
 body's (and every self-collision pair's) motion below its clearance; it stops with "in collision" when a
 clearance falls to zero (the checker's padding, the safety margin, is taken off every distance). It walks from both ends in turn, so a collision near either end is
-found as early as by a fixed-step check.
+found as early as by a fixed-step check. Where Drake cannot measure a distance (its box-box query asserts when two
+boxes touch exactly), the rest of that edge is checked at the fixed step instead.
 """
 
 from __future__ import annotations
@@ -30,6 +31,8 @@ class CertifiedStats:
 
     edges: int = 0
     queries: int = 0
+    fallbacks: int = 0
+    """Edges (rest of) checked at the fixed step because Drake could not measure a distance on them."""
 
 
 class CertifiedEdgeChecker:
@@ -64,19 +67,18 @@ class CertifiedEdgeChecker:
         d = self.bounds.rates.shape[1]
         self._pair_rates = np.stack([self.bounds.pair_rates(i, j) for i, j in self._pairs]) if self._pairs else np.zeros((0, d))
 
-    def clearances(self, q: np.ndarray, influence: float) -> tuple[np.ndarray, np.ndarray]:
+    def clearances(self, q: np.ndarray, influence: float) -> tuple[np.ndarray, np.ndarray] | None:
         """(clearance of each robot body to the environment (B,), of each checked self pair (P,)), in metres,
         each capped at ``influence``, at configuration ``q``: Drake's ``CalcRobotClearance`` (it leaves out the
-        filtered pairs and takes the checker's padding, the safety margin, off every distance)."""
+        filtered pairs and takes the checker's padding, the safety margin, off every distance). None where Drake
+        cannot measure a distance there (its box-box query asserts when two boxes touch exactly, for one)."""
         self.stats.queries += 1
         env = np.full(len(self.bounds.bodies), influence)
         pairs = np.full(len(self._pairs), influence)
         try:
             clearance = self._checker.CalcRobotClearance(q, influence)
         except (SystemExit, RuntimeError):
-            # Drake's box-box distance asserts when two boxes touch exactly (it cannot find a normal): touching
-            # is not free, so report no clearance
-            return np.zeros_like(env), np.zeros_like(pairs)
+            return None
         distances = clearance.distances()
         for k, (ra, rb, kind) in enumerate(zip(clearance.robot_indices(), clearance.other_indices(), clearance.collision_types())):
             row = self._row_of_body.get(int(ra))
@@ -102,8 +104,11 @@ class CertifiedEdgeChecker:
         lo, hi, from_start = 0.0, 1.0, True
         probe_step = self._checker.edge_step_size() / max(float(np.linalg.norm(b - a)), 1e-12)  # one fixed step
         for _ in range(self.max_queries):
-            env, pairs = self.clearances(a + (lo if from_start else hi) * (b - a), influence)
-            clearance = np.concatenate([env, pairs])
+            measured = self.clearances(a + (lo if from_start else hi) * (b - a), influence)
+            if measured is None:  # no distance here: the rest of the edge at the fixed step, as without certification
+                self.stats.fallbacks += 1
+                return bool(self._checker.CheckEdgeCollisionFree(a + lo * (b - a), a + hi * (b - a)))
+            clearance = np.concatenate(measured)
             if clearance.min(initial=np.inf) <= 0.0:
                 return False
             step = float(np.min(clearance[moving] / rates[moving], initial=np.inf))

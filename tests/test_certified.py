@@ -107,3 +107,16 @@ def test_planners_on_certified_edges_report_no_path_solved_that_collides_when_re
     assert result.queries == {name: 3 for name in planners}
     assert result.solved["rrtconnect"] == 3 and result.solved.get("mnp", 0) == 3
     assert sum(result.false_solved.values()) == 0
+
+
+def test_where_drake_cannot_measure_a_distance_the_edge_falls_back_to_the_fixed_step(monkeypatch):
+    from mnp_drake.collision import make_world
+    from mnp_drake.queries import sample_queries
+    from mnp_drake.scenes import make_scene
+
+    world = make_world("link2", make_scene("simple2d", 2), edge_check="certified")
+    certified = world.certified_checker()
+    monkeypatch.setattr(certified, "clearances", lambda q, influence: None)
+    for q in sample_queries(world, 6, seed=3):
+        assert world.edge_is_free(q.start, q.goal) == bool(world.checker.CheckEdgeCollisionFree(q.start, q.goal))
+    assert certified.stats.fallbacks == certified.stats.edges >= 6
