@@ -460,6 +460,15 @@ def _load_plugins() -> None:
         ep.load()
 
 
+class _DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows each option's default, except where there is none to show (None or off)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        if action.default is None or action.default is False or action.default is argparse.SUPPRESS:
+            return action.help or ""
+        return super()._get_help_string(action)
+
+
 def build_parser() -> argparse.ArgumentParser:
     _load_plugins()
     from mnp_drake import __version__
@@ -470,7 +479,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"mnp-drake {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     for name, (add_arguments, fn, help_text) in _COMMANDS.items():
-        p = sub.add_parser(name, help=help_text, description=help_text, formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+        p = sub.add_parser(name, help=help_text, description=help_text, formatter_class=_DefaultsHelpFormatter)
         add_arguments(p)
         p.set_defaults(func=fn)
     return parser

@@ -117,5 +117,7 @@ def test_every_command_has_a_description_and_every_option_a_help_text_with_its_d
                 continue
             assert action.help, f"{name} {action.option_strings or action.dest}: no help text"
         text = " ".join(sub.format_help().split())
-        assert all(f"(default: {a.default})" in text for a in sub._actions if a.default not in (None, argparse.SUPPRESS, False, [])
-                   and a.help and "%(default)" not in a.help), name
+        shown = [a for a in sub._actions if a.default is not None and a.default is not False and a.default is not argparse.SUPPRESS
+                 and a.default != [] and "%(default)" not in (a.help or "")]
+        for a in shown:
+            assert f"(default: {a.default})" in text, f"{name} {a.option_strings}: default {a.default!r} not shown"
