@@ -7,8 +7,9 @@ of B per unit of joint i (:func:`mnp_drake.kinematics.motion_bounds`, from the p
 zero for joints that do not move B). So the walk along the segment may jump by the largest step that keeps every
 body's (and every self-collision pair's) motion below its clearance; it stops with "in collision" when a
 clearance falls to zero (the checker's padding, the safety margin, is taken off every distance). It walks from both ends in turn, so a collision near either end is
-found as early as by a fixed-step check. Where Drake cannot measure a distance (its box-box query asserts when two
-boxes touch exactly), the rest of that edge is checked at the fixed step instead.
+found as early as by a fixed-step check. Each step stops :data:`MIN_GAP` (10 µm) short of touching, since Drake's
+box-box distance aborts on boxes that touch exactly, and an edge that comes within twice that of anything counts
+as colliding. Where Drake cannot measure a distance, the rest of that edge is checked at the fixed step instead.
 """
 
 from __future__ import annotations
@@ -23,6 +24,11 @@ from pydrake.planning import RobotCollisionType, SceneGraphCollisionChecker
 from mnp_drake.kinematics import motion_bounds
 
 logger = logging.getLogger(__name__)
+
+MIN_GAP = 1e-5
+"""Clearance (m) a walk keeps from touching: Drake's box-box distance aborts the process for boxes that touch
+exactly, which a step of the full certified motion reaches where the bound is tight (a box translating straight at
+a box). An edge that comes closer than twice this to anything counts as colliding (the conservative side)."""
 
 
 @dataclass
@@ -111,7 +117,9 @@ class CertifiedEdgeChecker:
             clearance = np.concatenate(measured)
             if clearance.min(initial=np.inf) <= 0.0:
                 return False
-            step = float(np.min(clearance[moving] / rates[moving], initial=np.inf))
+            if clearance[moving].min(initial=np.inf) < 2 * MIN_GAP:  # about to touch: no distance query there
+                return False
+            step = float(np.min((clearance[moving] - MIN_GAP) / rates[moving], initial=np.inf))
             if step < probe_step:  # slowing down near an obstacle: look one fixed step ahead for a collision
                 probe = lo + probe_step if from_start else hi - probe_step
                 if 0.0 < probe < 1.0 and not self._checker.CheckConfigCollisionFree(a + probe * (b - a)):

@@ -7,6 +7,7 @@ import logging
 import os
 import re
 import sys
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Callable
 
@@ -516,6 +517,10 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, OSError) as exc:  # misuse and missing or unreadable files: one line, no traceback
         print(f"mnp-drake {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenProcessPool:
+        print(f"mnp-drake {args.command}: error: a worker process died (its message is above); what was finished is kept, "
+              "and the same command resumes", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print(f"mnp-drake {args.command}: interrupted; what was finished is kept, and the same command resumes", file=sys.stderr)
         sys.stdout.flush()

@@ -29,17 +29,15 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    rows, total, solved, false = [], 0, 0, 0
-    for robot in args.robots:
+    total, solved, false = 0, 0, 0
+    print("| robot | planner | queries | solved | solved but colliding |")
+    print("|---|---|---|---|---|", flush=True)
+    for robot in args.robots:  # each robot's rows as soon as it is done
         result = certified_planning_fuzz(robot, args.planners, args.envs, args.queries, time_limit=args.time_limit, seed=args.seed)
         for name in args.planners:
             n, s, f = result.queries.get(name, 0), result.solved.get(name, 0), result.false_solved.get(name, 0)
-            rows.append(f"| {robot} | {name} | {n} | {s} | {f} |")
+            print(f"| {robot} | {name} | {n} | {s} | {f} |", flush=True)
             total, solved, false = total + n, solved + s, false + f
-        print(f"{robot}: done", flush=True)
-    print("| robot | planner | queries | solved | solved but colliding |")
-    print("|---|---|---|---|---|")
-    print("\n".join(rows))
     print(f"| all | all | {total} | {solved} | {false} |")
 
 
