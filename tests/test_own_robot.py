@@ -57,18 +57,14 @@ def test_an_srdfs_disabled_pairs_are_filtered():
         assert not without.checker.IsCollisionFilteredBetween(body(without, a), body(without, b))
 
 
-def _cube_vertices(side: float) -> np.ndarray:
-    return np.array([[x, y, z] for x in (0, side) for y in (0, side) for z in (0, side)]) - side / 2
-
-
-def test_a_mesh_only_robot_loads_obj_as_it_is_and_stl_converted_once(tmp_path, monkeypatch):
+def test_a_mesh_only_robot_loads_obj_as_it_is_and_stl_and_dae_converted_once(tmp_path, monkeypatch):
     import trimesh
 
     monkeypatch.setenv("MNP_DRAKE_CACHE", str(tmp_path / "cache"))
-    cube = trimesh.convex.convex_hull(_cube_vertices(0.2))
-    cube.export(tmp_path / "link.obj")
-    cube.export(tmp_path / "link.stl")
-    for suffix in ("obj", "stl"):
+    cube = trimesh.creation.box(extents=(0.2, 0.2, 0.2))
+    for suffix in ("obj", "stl", "dae"):
+        cube.export(tmp_path / f"link.{suffix}")
+    for suffix in ("obj", "stl", "dae"):
         body = ('<link name="world"/>' + _link("a", f'<mesh filename="link.{suffix}"/>')
                 + _revolute("j", "world", "a").replace('<origin xyz="0 0 0.3"/>', ""))
         path = _urdf(tmp_path, body, f"mesh_{suffix}.urdf")
@@ -80,10 +76,10 @@ def test_a_mesh_only_robot_loads_obj_as_it_is_and_stl_converted_once(tmp_path, m
         assert world.is_free(np.zeros(1))
         touching = make_world(spec, Scene((Obstacle(ShapeKind.SPHERE, (0.05,), (0.0, 0.0, 0.2)),)))
         assert not touching.is_free(np.zeros(1))
-    converted = list((tmp_path / "cache").rglob("*.obj"))
-    assert len(converted) == 1
+    converted = sorted((tmp_path / "cache").rglob("*.obj"))
+    assert len(converted) == 2
     robot_from_model(tmp_path / "mesh_stl.urdf")
-    assert list((tmp_path / "cache").rglob("*.obj")) == converted  # converted once
+    assert sorted((tmp_path / "cache").rglob("*.obj")) == converted  # converted once
 
 
 @pytest.mark.parametrize("case, body, match", [
