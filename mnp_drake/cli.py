@@ -514,6 +514,9 @@ def main(argv: list[str] | None = None) -> int:
     logging.getLogger("drake").setLevel(logging.INFO if args.verbose else logging.WARNING)
     try:
         return int(args.func(args))
+    except BrokenPipeError:  # the reader stopped reading (`| head`): not an error of ours
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except (ValueError, OSError) as exc:  # misuse and missing or unreadable files: one line, no traceback
         print(f"mnp-drake {args.command}: error: {exc}", file=sys.stderr)
         return 2
