@@ -4,7 +4,8 @@ A family file (every length in metres, every angle in radians)::
 
     name: workcell            # the family's name; environment seeds derive from it and the index
     workspace_dim: 3          # 2 for planar robots (their obstacles are read in the z = 0 plane)
-    robots: []                # robot names or references it is meant for; empty: any robot of workspace_dim
+    robots: []                # shipped robots it is meant for (names); empty: any. Your own robot may plan in any
+                              # family of its workspace dimension
     seen: 200                 # environments [0, seen) are the seen split (training) ...
     unseen: 50                # ... the next `unseen` the unseen split (evaluation)
     objects:
@@ -117,7 +118,7 @@ def _shelf(name: str, p: np.ndarray, size: np.ndarray, levels: int, t: float, ya
     return [_place(f"{name}_{part}", p, np.array(local), np.array(extent), yaw) for part, local, extent in parts]
 
 
-def _check_object(obj: object, field: str, dim: int) -> dict:
+def _check_object(obj: object, field: str) -> dict:
     if not isinstance(obj, dict) or "kind" not in obj:
         raise ValueError(f"{field}: expected a mapping with a 'kind' ({', '.join(_KEYS)})")
     kind = obj["kind"]
@@ -161,7 +162,7 @@ class DataFamily(SceneFamily):
             raise ValueError(f"{source}: seen >= 1 and unseen >= 0 environments expected, got {self.num_seen}, {self.num_unseen}")
         if not isinstance(raw["objects"], list) or not raw["objects"]:
             raise ValueError(f"{source}: objects: expected a non-empty list")
-        self.objects = [_check_object(o, f"{source}: objects[{i}]", self.workspace_dim) for i, o in enumerate(raw["objects"])]
+        self.objects = [_check_object(o, f"{source}: objects[{i}]") for i, o in enumerate(raw["objects"])]
 
     def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
         out: list[Obstacle] = []
