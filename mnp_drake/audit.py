@@ -143,11 +143,14 @@ def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: i
 @dataclass
 class PlanningFuzzResult:
     """Seeded queries planned with certified edge checks, every solved path re-checked at a tenth of the edge
-    step with no padding. Attributes: per planner name, queries planned, solved, and solved-but-colliding."""
+    step with no padding. Attributes: per planner name, queries planned, solved, and solved-but-colliding; and
+    each solved-but-colliding path with where it came from (robot, planner, environment, query index, its
+    first colliding segment, the path), to replay."""
 
     queries: dict[str, int] = field(default_factory=dict)
     solved: dict[str, int] = field(default_factory=dict)
     false_solved: dict[str, int] = field(default_factory=dict)
+    failures: list[dict] = field(default_factory=list)
 
 
 def certified_planning_fuzz(robot: str, planners: list[str], envs: int, queries_per_env: int, *, time_limit: float = 0.5,
@@ -158,7 +161,7 @@ def certified_planning_fuzz(robot: str, planners: list[str], envs: int, queries_
     tenth of the robot's edge step."""
     from mnp_drake.collision import make_world
     from mnp_drake.ompl_planners import seed_ompl
-    from mnp_drake.paths import is_feasible
+    from mnp_drake.paths import is_feasible, segment_feasibility
     from mnp_drake.planners import make_planner
     from mnp_drake.queries import family_queries
     from mnp_drake.robot import get_robot
@@ -175,7 +178,7 @@ def certified_planning_fuzz(robot: str, planners: list[str], envs: int, queries_
         reference = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0, self_collision_padding=0.0)
         for name in planners:
             made[name] = make_planner(name, world, seed=seed + env, time_limit=time_limit)
-        for q in family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2])):
+        for k, q in enumerate(family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2]))):
             for name, planner in made.items():
                 result = planner.plan(q.start, q.goal)
                 out.queries[name] = out.queries.get(name, 0) + 1
@@ -183,5 +186,9 @@ def certified_planning_fuzz(robot: str, planners: list[str], envs: int, queries_
                     out.solved[name] = out.solved.get(name, 0) + 1
                     if not is_feasible(reference, result.path):
                         out.false_solved[name] = out.false_solved.get(name, 0) + 1
-                        logger.warning("%s on %s env %d: a solved path collides in the reference", name, robot, env)
+                        ok = segment_feasibility(reference, result.path)
+                        segment = int(np.flatnonzero(~ok)[0]) if not ok.all() else -1
+                        out.failures.append({"robot": robot, "planner": name, "env": int(env), "query": k, "segment": segment,
+                                             "path": result.path.tolist()})
+                        logger.warning("%s on %s env %d query %d: segment %d of a solved path collides in the reference", name, robot, env, k, segment)
     return out

@@ -8,7 +8,9 @@ Prints a Markdown table; a non-zero "solved but colliding" is a bug.
 from __future__ import annotations
 
 import argparse
+import json
 import logging
+from pathlib import Path
 
 import pydrake  # noqa: F401  (pydrake sets the "drake" logger's level on import; quiet it after)
 
@@ -27,9 +29,10 @@ def main() -> None:
     parser.add_argument("--planners", nargs="+", default=PLANNERS, help="registry names (default: every distinct planner)")
     parser.add_argument("--time-limit", type=float, default=0.5, help="budget per query (s; default 0.5)")
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    parser.add_argument("--failures", type=Path, help="write every solved-but-colliding path here (JSON), to replay")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    total, solved, false = 0, 0, 0
+    total, solved, false, failures = 0, 0, 0, []
     print("| robot | planner | queries | solved | solved but colliding |")
     print("|---|---|---|---|---|", flush=True)
     for robot in args.robots:  # each robot's rows as soon as it is done
@@ -38,6 +41,9 @@ def main() -> None:
             n, s, f = result.queries.get(name, 0), result.solved.get(name, 0), result.false_solved.get(name, 0)
             print(f"| {robot} | {name} | {n} | {s} | {f} |", flush=True)
             total, solved, false = total + n, solved + s, false + f
+        failures += result.failures
+        if args.failures is not None:
+            args.failures.write_text(json.dumps(failures))
     print(f"| all | all | {total} | {solved} | {false} |")
 
 
