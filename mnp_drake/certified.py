@@ -9,7 +9,9 @@ body's (and every self-collision pair's) motion below its clearance; it stops wi
 clearance falls to zero (the checker's padding, the safety margin, is taken off every distance). It walks from both ends in turn, so a collision near either end is
 found as early as by a fixed-step check. Each step stops :data:`MIN_GAP` (10 µm) short of touching, since Drake's
 box-box distance aborts on boxes that touch exactly, and an edge that comes within twice that of anything counts
-as colliding. Where Drake cannot measure a distance, the rest of that edge is checked at the fixed step instead.
+as colliding. Where Drake cannot measure a distance, the walk measures a hair along the segment and takes the
+motion in between off the clearances (:data:`NUDGE`); where it cannot there either, the edge is not certified and
+counts as colliding. (The first version checked the rest of such an edge at the fixed step, which is not a proof.)
 """
 
 from __future__ import annotations
@@ -25,6 +27,10 @@ from mnp_drake.kinematics import motion_bounds
 
 logger = logging.getLogger(__name__)
 
+NUDGE = 1e-6
+"""Where Drake cannot measure a distance at a configuration, the walk measures this far along the segment (a
+fraction of it) and takes the motion over that distance off every clearance."""
+
 MIN_GAP = 1e-5
 """Clearance (m) a walk keeps from touching: Drake's box-box distance aborts the process for boxes that touch
 exactly, which a step of the full certified motion reaches where the bound is tight (a box translating straight at
@@ -38,7 +44,7 @@ class CertifiedStats:
     edges: int = 0
     queries: int = 0
     fallbacks: int = 0
-    """Edges (rest of) checked at the fixed step because Drake could not measure a distance on them."""
+    """Configurations where Drake could not measure a distance, measured a hair along the segment instead."""
 
 
 class CertifiedEdgeChecker:
@@ -110,10 +116,15 @@ class CertifiedEdgeChecker:
         lo, hi, from_start = 0.0, 1.0, True
         probe_step = self._checker.edge_step_size() / max(float(np.linalg.norm(b - a)), 1e-12)  # one fixed step
         for _ in range(self.max_queries):
-            measured = self.clearances(a + (lo if from_start else hi) * (b - a), influence)
-            if measured is None:  # no distance here: the rest of the edge at the fixed step, as without certification
+            t = lo if from_start else hi
+            measured = self.clearances(a + t * (b - a), influence)
+            if measured is None:  # Drake measured nothing here: measure a hair along the segment and take the motion off
                 self.stats.fallbacks += 1
-                return bool(self._checker.CheckEdgeCollisionFree(a + lo * (b - a), a + hi * (b - a)))
+                nudge = NUDGE if from_start else -NUDGE
+                measured = self.clearances(a + float(np.clip(t + nudge, 0.0, 1.0)) * (b - a), influence)
+                if measured is None:
+                    return False  # unmeasurable twice: not certified, so not free
+                measured = tuple(m - r * NUDGE for m, r in zip(measured, (rates[: len(measured[0])], rates[len(measured[0]):])))
             clearance = np.concatenate(measured)
             if clearance.min(initial=np.inf) <= 0.0:
                 return False

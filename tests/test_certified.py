@@ -109,14 +109,24 @@ def test_planners_on_certified_edges_report_no_path_solved_that_collides_when_re
     assert sum(result.false_solved.values()) == 0
 
 
-def test_where_drake_cannot_measure_a_distance_the_edge_falls_back_to_the_fixed_step(monkeypatch):
+def test_where_drake_cannot_measure_a_distance_the_walk_measures_beside_it_or_calls_the_edge_colliding(monkeypatch):
     from mnp_drake.collision import make_world
     from mnp_drake.queries import sample_queries
     from mnp_drake.scenes import make_scene
 
     world = make_world("link2", make_scene("simple2d", 2), edge_check="certified")
     certified = world.certified_checker()
+    queries = sample_queries(world, 6, seed=3)
+    expected = [world.edge_is_free(q.start, q.goal) for q in queries]
+    real = certified.clearances
+    calls = []
+
+    def every_other(q, influence):  # Drake fails at every second configuration
+        calls.append(1)
+        return None if len(calls) % 2 else real(q, influence)
+
+    monkeypatch.setattr(certified, "clearances", every_other)
+    assert [world.edge_is_free(q.start, q.goal) for q in queries] == expected
+    assert certified.stats.fallbacks >= 6
     monkeypatch.setattr(certified, "clearances", lambda q, influence: None)
-    for q in sample_queries(world, 6, seed=3):
-        assert world.edge_is_free(q.start, q.goal) == bool(world.checker.CheckEdgeCollisionFree(q.start, q.goal))
-    assert certified.stats.fallbacks == certified.stats.edges >= 6
+    assert not any(world.edge_is_free(q.start, q.goal) for q in queries)
