@@ -7,6 +7,9 @@
   components carry weight and whether two of them go round the block on different sides.
 
     python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10
+
+It also holds the certified planning fuzz (:func:`certified_planning_fuzz`, ``scripts/fuzz_planning.py``): do
+the planners' solved paths hold when re-checked finely?
 """
 
 from __future__ import annotations
