@@ -68,9 +68,7 @@ def save_checkpoint(path: str | os.PathLike, model: torch.nn.Module, robot: Robo
 def update_checkpoint(path: str | os.PathLike, **metadata: Any) -> None:
     """Add or replace metadata entries of a checkpoint file in place (atomically), such as the sampling spreads
     ``publish`` tunes (``recommended``); the model and the format keys are left as they are."""
-    path = Path(path)
-    load_checkpoint(path)  # a readable checkpoint of this format, or ValueError
-    data = torch.load(path, map_location="cpu", weights_only=True)
+    data = load_checkpoint(path).data  # the whole file as read (a readable checkpoint of this format, or ValueError)
     reserved = {"format", "version", "kind", "robot", "robot_reference", "joint_names", "lower", "upper", "model_config", "state_dict"}
     if reserved & set(metadata):
         raise ValueError(f"metadata: {sorted(reserved & set(metadata))} describe the model and cannot be replaced")

@@ -343,10 +343,7 @@ def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = Non
     mimic, file_efforts = _urdf_joints(model_path)
     if mimic:
         raise ValueError(f"model: {model_path.name}: joint {mimic[0]!r} mimics another joint; weld it (welded_joints) or remove the mimic tag")
-    welded_raw = facts.get("welded_joints") or {}
-    if not isinstance(welded_raw, Mapping):
-        raise ValueError("welded_joints: expected a mapping of joint name to position")
-    welded = tuple((str(k), float(v)) for k, v in welded_raw.items())
+    welded = _welded_joints(facts)
     base_frame = facts.get("base_frame")
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.systems.framework import DiagramBuilder
@@ -381,6 +378,14 @@ def robot_from_plant(plant: MultibodyPlant, scene_graph_inspector, instance: Mod
     facts = dict(facts or {})
     label = name or plant.GetModelInstanceName(instance)
     return _spec_from_plant(plant, scene_graph_inspector, instance, facts, model_path=None, name=label, reference=label)
+
+
+def _welded_joints(facts: Mapping[str, object]) -> tuple[tuple[str, float], ...]:
+    """The robot YAML's ``welded_joints`` mapping as (joint name, position) pairs."""
+    raw = facts.get("welded_joints") or {}
+    if not isinstance(raw, Mapping):
+        raise ValueError("welded_joints: expected a mapping of joint name to position")
+    return tuple((str(k), float(v)) for k, v in raw.items())
 
 
 def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIndex, facts: dict, *, model_path: Path | None, name: str, reference: str,
@@ -425,7 +430,7 @@ def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIn
         workspace_dim=int(facts.get("workspace_dim", 3)),
         default_family=str(facts.get("default_family", "")),
         collision_filters=tuple(dict.fromkeys(filters)),
-        welded_joints=tuple((str(k), float(v)) for k, v in (facts.get("welded_joints") or {}).items()),
+        welded_joints=_welded_joints(facts),
         base_frame=None if base_frame is None else str(base_frame),
         reference=reference,
         cloud_points=int(facts.get("cloud_points", 0)),
