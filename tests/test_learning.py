@@ -12,7 +12,7 @@ from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture
 from mnp_drake.robot import get_robot
 from mnp_drake.serialization import from_dict, load_yaml
-from mnp_drake.training.dataset import load_dataset, make_tuples, validate_dataset
+from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset, make_tuples, validate_dataset
 from mnp_drake.training.generate import GenerateConfig, generate, shard_is_whole, shard_path
 from mnp_drake.training.train import TrainConfig, evaluate, export_program, train
 
@@ -98,6 +98,24 @@ def test_tuples_cover_both_directions(tiny_data):
     assert sum(len(t.current) for t in envs) == 2 * steps
     assert all(np.abs(t.current).max() <= 1 for t in envs)
 
+
+
+@pytest.mark.parametrize("max_step", [None, 2.0])
+def test_blocked_only_drops_each_paths_last_straight_segment(max_step):
+    corner = np.array([[-10.0, -10.0], [0.0, -10.0], [0.0, 0.0], [10.0, 0.0]])
+    ds = ExpertDataset("point2d", "simple2d", [EnvironmentData(0, np.zeros((4, 2)), [corner])], "test")
+    spec = get_robot("point2d")
+    every = make_tuples(ds, spec.lower_array, spec.upper_array, max_step=max_step)[0]
+    blocked = make_tuples(ds, spec.lower_array, spec.upper_array, max_step=max_step, blocked_only=True)[0]
+    metres = lambda q: spec.lower_array + (q + 1) / 2 * (spec.upper_array - spec.lower_array)
+    # forward, the last segment starts at (0, 0); backward (goal (-10, -10)) it starts at (0, -10)
+    on_last = lambda c, g: np.where(g[:, 0] > 0, (c[:, 1] > -1e-4) & (c[:, 0] > -1e-4), (c[:, 1] < -10 + 1e-4) & (c[:, 0] < 1e-4))
+    cur, goal = metres(every.current), metres(every.goal)
+    keep = ~on_last(cur, goal)
+    assert 0 < keep.sum() < len(cur)
+    np.testing.assert_allclose(metres(blocked.current), cur[keep], atol=1e-4)
+    np.testing.assert_allclose(blocked.target, every.target[keep])
+    assert not np.any(np.all(np.isclose(blocked.target, blocked.goal), axis=1))  # no target is the goal itself
 
 def _two_mode_data(n=2048, seed=0):
     """c_t = (-0.5, 0), goal = (0.5, 0); the expert goes round the obstacle at the origin above or below."""

@@ -135,24 +135,30 @@ class EnvironmentTuples:
     occupancy_labels: np.ndarray | None = None
 
 
-def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *, max_step: float | None = None) -> list[EnvironmentTuples]:
+def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *, max_step: float | None = None,
+                blocked_only: bool = False) -> list[EnvironmentTuples]:
     """Tuples of every path step in both directions, per environment.
 
     Args:
         lower, upper: joint limits (d,) used to normalize configurations to [-1, 1].
         max_step: when given, paths are first resampled so that no step is longer than this (configuration
             units), so the network learns steps of a bounded size.
+        blocked_only: drop the tuples on each path's last straight segment (in each direction), where the goal
+            is in straight sight of c_t. The online planner never asks the network there (it tries the direct
+            connection first), and those tuples, whose target is the goal itself, dominate the NLL.
     """
     scale = lambda q: normalize_configurations(q, lower, upper).astype(np.float32)
     out = []
     for env in dataset.environments:
         cur, goal, nxt = [], [], []
         for path in env.paths:
-            p = interpolate(path, max_step) if max_step else path
-            for seq in (p, p[::-1]):
-                cur.append(seq[:-1])
-                nxt.append(seq[1:])
-                goal.append(np.repeat(seq[-1:], len(seq) - 1, axis=0))
+            for way in (path, path[::-1]):
+                seq = interpolate(way, max_step) if max_step else way
+                # seq[:keep] are the configurations before the last waypoint's corner (interpolation is per segment)
+                keep = (len(interpolate(way[:-1], max_step)) if max_step else len(way) - 1) - 1 if blocked_only else len(seq) - 1
+                cur.append(seq[:keep])
+                nxt.append(seq[1 : keep + 1])
+                goal.append(np.repeat(seq[-1:], keep, axis=0))
         if cur:
             out.append(EnvironmentTuples(env.env, env.cloud.astype(np.float32), scale(np.concatenate(cur)), scale(np.concatenate(goal)), scale(np.concatenate(nxt))))
     return out

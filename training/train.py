@@ -48,6 +48,8 @@ class TrainConfig:
         patience: stop after this many epochs without a better validation loss.
         max_step: resample expert paths so that no step is longer than this (configuration units); None keeps
             the planner's waypoints (the paper's tuples).
+        blocked_only: train only on tuples whose goal is not in straight sight along the expert path (drop each
+            path's last straight segment; see training.dataset.make_tuples): the states the planner asks about.
         point_frequencies: MNP: Fourier features per point coordinate in the encoder (see MNPConfig); None: the
             preset's.
         latent_norm: MNP: layer-normalize Z (see MNPConfig); None: the preset's.
@@ -72,6 +74,7 @@ class TrainConfig:
     validation_fraction: float = 0.1
     patience: int = 10
     max_step: float | None = None
+    blocked_only: bool = False
     point_frequencies: int | None = None
     latent_norm: bool | None = None
     occupancy_weight: float = 0.0
@@ -189,8 +192,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     robot = get_robot(dataset.robot)
     train_set, val_set = dataset.split(config.validation_fraction, config.seed)
     lower, upper = robot.lower_array, robot.upper_array
-    train_envs = make_tuples(train_set, lower, upper, max_step=config.max_step)
-    val_envs = make_tuples(val_set, lower, upper, max_step=config.max_step)
+    train_envs = make_tuples(train_set, lower, upper, max_step=config.max_step, blocked_only=config.blocked_only)
+    val_envs = make_tuples(val_set, lower, upper, max_step=config.max_step, blocked_only=config.blocked_only)
     if not train_envs:
         raise ValueError("dataset: no training tuples (is the dataset empty?)")
     occupancy = config.kind == "mnp" and config.occupancy_weight > 0
