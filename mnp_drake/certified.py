@@ -20,10 +20,11 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
+from pydrake.geometry import Box, Capsule, Convex, Cylinder, Ellipsoid, HalfSpace, Mesh, Role, Sphere
 from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex
-from pydrake.planning import RobotCollisionType, SceneGraphCollisionChecker
+from pydrake.planning import SceneGraphCollisionChecker
 
-from mnp_drake.kinematics import motion_bounds
+from mnp_drake.kinematics import motion_bounds, shape_radius
 
 logger = logging.getLogger(__name__)
 
@@ -45,6 +46,157 @@ class CertifiedStats:
     queries: int = 0
     fallbacks: int = 0
     """Configurations where Drake could not measure a distance, measured a hair along the segment instead."""
+
+
+CYLINDER_SIDES = 16
+"""A cylinder's support is taken from the prism of this many sides around it (a superset, so gaps stay lower
+bounds)."""
+
+
+def _support_points(shape) -> tuple[np.ndarray, float] | None:
+    """A shape as a superset of it: (vertices (k, 3) in the shape's frame, radius r), the set of points within r
+    of their convex hull; None for a half space (Drake's distances to it are analytic)."""
+    if isinstance(shape, Box):
+        half = 0.5 * np.array([shape.width(), shape.depth(), shape.height()])
+        return np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * half, 0.0
+    if isinstance(shape, Sphere):
+        return np.zeros((1, 3)), shape.radius()
+    if isinstance(shape, Capsule):
+        return np.array([[0.0, 0.0, -0.5 * shape.length()], [0.0, 0.0, 0.5 * shape.length()]]), shape.radius()
+    if isinstance(shape, Cylinder):
+        angles = 2 * np.pi * np.arange(CYLINDER_SIDES) / CYLINDER_SIDES
+        ring = shape.radius() / np.cos(np.pi / CYLINDER_SIDES) * np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        half = 0.5 * shape.length()
+        return np.concatenate([np.c_[ring, np.full(CYLINDER_SIDES, z)] for z in (-half, half)]), 0.0
+    if isinstance(shape, Ellipsoid):
+        half = np.array([shape.a(), shape.b(), shape.c()])
+        return np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * half, 0.0
+    if isinstance(shape, (Convex, Mesh)):
+        hull = shape.GetConvexHull()
+        return np.array([hull.vertex(i) for i in range(hull.num_vertices())]), 0.0
+    if isinstance(shape, HalfSpace):
+        return None
+    raise ValueError(f"shape: no support function for a {type(shape).__name__}")
+
+
+class _PairCertifier:
+    """Proven lower bounds of the distances between the robot's geometries and everything they are checked
+    against, from Drake's signed-distance queries.
+
+    Drake's distance between two boxes (and other convex pairs it hands to FCL's GJK) can come out too large: a
+    link2 box sliding along a block was reported 1.08 m away where it was 0.27 m, one 5 mm step after a correct
+    0.27 m (DESIGN.md). A walk that trusted it jumped over a collision. For any unit vector n, the gap
+    min over A of n·x − max over B of n·x is at most the distance between A and B, and it is exact along the true
+    closest points' normal; so each of Drake's distances is replaced by the smaller of it and the largest gap
+    along a few directions (Drake's normal, its witness points' difference, the centres' difference, the axes
+    of the two shapes), from the support functions of the shapes (or of supersets of them: a cylinder's prism,
+    an ellipsoid's box). A pair that Drake leaves out of a thresholded query (its distance, possibly too large, above
+    the threshold) but whose bounding spheres come within the threshold is queried alone and bounded the same way.
+
+    Each pair's bound goes to ``targets[k]``: a robot body's row (environment pairs) or ``len(rows)`` plus the
+    index of a self-collision pair in ``self_pairs``.
+    """
+
+    def __init__(self, checker: SceneGraphCollisionChecker, inspector, query, row_of_body: dict[int, int],
+                 self_pairs: dict[tuple[int, int], int]) -> None:
+        plant = checker.plant()
+        geometry_ids = list(inspector.GetAllGeometryIds(Role.kProximity))
+        body_of = {g: plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for g in geometry_ids}
+        robot = [g for g in geometry_ids if int(body_of[g].index()) in row_of_body]
+        others = [g for g in geometry_ids if int(body_of[g].index()) not in row_of_body]
+        self._geometries = robot + others
+        self._slot = {g: k for k, g in enumerate(self._geometries)}
+        supports = [_support_points(inspector.GetShape(g)) for g in self._geometries]
+        self._certifiable = np.array([sp is not None for sp in supports])
+        most = max((len(sp[0]) for sp in supports if sp is not None), default=1)
+        # vertices padded to a common count by repeating the first, which leaves every max unchanged
+        self._vertices = np.stack([np.zeros((most, 3)) if sp is None else sp[0][np.minimum(np.arange(most), len(sp[0]) - 1)] for sp in supports])
+        self._inflation = np.array([0.0 if sp is None else sp[1] for sp in supports])
+        self._radius = np.array([shape_radius(inspector.GetShape(g)) for g in self._geometries])
+        poses = [query.GetPoseInWorld(g) for g in self._geometries]
+        self._rotations = np.stack([X.rotation().matrix() for X in poses]).reshape(-1, 3, 3)
+        self._positions = np.stack([X.translation() for X in poses]).reshape(-1, 3)
+        self._moving = [(self._slot[g], g) for g in robot + [g for g in others if not plant.IsAnchored(body_of[g])]]
+        a, b, targets, padding = [], [], [], []
+        for i, ga in enumerate(robot):
+            row_a = row_of_body[int(body_of[ga].index())]
+            for gb in robot[i + 1 :] + others:
+                body_b = body_of[gb]
+                row_b = row_of_body.get(int(body_b.index()))
+                if row_b == row_a or checker.IsCollisionFilteredBetween(body_of[ga], body_b) or inspector.CollisionFiltered(ga, gb):
+                    continue
+                if row_b is None:
+                    target = row_a
+                elif (min(row_a, row_b), max(row_a, row_b)) in self_pairs:
+                    target = len(row_of_body) + self_pairs[(min(row_a, row_b), max(row_a, row_b))]
+                else:
+                    continue
+                a.append(self._slot[ga])
+                b.append(self._slot[gb])
+                targets.append(target)
+                padding.append(checker.GetPaddingBetween(body_of[ga], body_b))
+        self._a, self._b = np.array(a, dtype=int), np.array(b, dtype=int)
+        self.targets, self._padding = np.array(targets, dtype=int), np.array(padding, dtype=float)
+        self._pair_of = {}
+        for k, (i, j) in enumerate(zip(a, b)):
+            self._pair_of[(self._geometries[i], self._geometries[j])] = k
+            self._pair_of[(self._geometries[j], self._geometries[i])] = k
+
+    def _support(self, slots: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """max over the points x of each geometry ``slots[n]`` of u[n]·x (world frame): (n,)."""
+        local = np.einsum("nji,nj->ni", self._rotations[slots], u)  # Rᵀu
+        return (np.einsum("nj,nj->n", u, self._positions[slots]) + np.einsum("nkd,nd->nk", self._vertices[slots], local).max(axis=1)
+                + self._inflation[slots] * np.linalg.norm(u, axis=1))
+
+    def lower_bounds(self, query, influence: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """(pair indices (n,), proven lower bounds of their distances, padding taken off (n,), m) for every pair
+        that may be within ``influence`` at the query's configuration; None where a bound cannot be had."""
+        for slot, g in self._moving:
+            X = query.GetPoseInWorld(g)
+            self._rotations[slot], self._positions[slot] = X.rotation().matrix(), X.translation()
+        results = list(query.ComputeSignedDistancePairwiseClosestPoints(influence + float(self._padding.max(initial=0.0))))
+        kept = [(k, r) for r in results if (k := self._pair_of.get((r.id_A, r.id_B))) is not None]
+        seen = {k for k, _ in kept}
+        spheres = (np.linalg.norm(self._positions[self._a] - self._positions[self._b], axis=1) - self._radius[self._a] - self._radius[self._b]
+                   - self._padding)
+        for k in np.flatnonzero(spheres < influence):
+            if int(k) not in seen:
+                kept.append((int(k), query.ComputeSignedDistancePairClosestPoints(self._geometries[self._a[k]], self._geometries[self._b[k]])))
+        if not kept:
+            return np.zeros(0, dtype=int), np.zeros(0)
+        pairs = np.array([k for k, _ in kept], dtype=int)
+        distance = np.array([r.distance for _, r in kept], dtype=float)
+        normal = np.array([r.nhat_BA_W for _, r in kept], dtype=float).reshape(-1, 3)
+        slot_a = np.array([self._slot[r.id_A] for _, r in kept], dtype=int)
+        slot_b = np.array([self._slot[r.id_B] for _, r in kept], dtype=int)
+        certifiable = self._certifiable[slot_a] & self._certifiable[slot_b]
+        gap = -self._support(slot_a, -normal) - self._support(slot_b, normal)
+        weak = np.flatnonzero(certifiable & ~(gap >= distance - 1e-9))  # Drake's normal does not prove its distance
+        if weak.size:
+            kept_weak = [kept[i][1] for i in weak]
+            sa, sb = slot_a[weak], slot_b[weak]
+            witness_a = np.einsum("nij,nj->ni", self._rotations[sa], np.array([r.p_ACa for r in kept_weak]).reshape(-1, 3)) + self._positions[sa]
+            witness_b = np.einsum("nij,nj->ni", self._rotations[sb], np.array([r.p_BCb for r in kept_weak]).reshape(-1, 3)) + self._positions[sb]
+            gap[weak] = np.maximum(gap[weak], self._best_gap(sa, sb, normal[weak], witness_a - witness_b))
+        if not np.all(np.isfinite(gap[certifiable])):
+            return None
+        bound = np.where(certifiable, np.minimum(distance, gap), distance) - self._padding[pairs]
+        return pairs, bound
+
+    def _best_gap(self, slot_a: np.ndarray, slot_b: np.ndarray, normal: np.ndarray, witness: np.ndarray) -> np.ndarray:
+        """The largest gap between A and B (n,) along a few directions, each a lower bound of their distance:
+        Drake's normal, its witness points' difference, the centres' difference and the six axes of the two
+        shapes' frames (which find the distance of boxes facing each other where Drake's normal is wrong)."""
+        centres = self._positions[slot_a] - self._positions[slot_b]
+        axes = np.concatenate([self._rotations[slot_a], self._rotations[slot_b]], axis=2).transpose(0, 2, 1)  # (n, 6, 3)
+        axes = axes * np.where(np.einsum("nkd,nd->nk", axes, centres) < 0, -1.0, 1.0)[..., None]  # each pointing from B to A
+        directions = np.concatenate([normal[:, None], witness[:, None], centres[:, None], axes], axis=1)  # (n, 9, 3)
+        length = np.linalg.norm(directions, axis=2, keepdims=True)
+        directions = np.where(length > 1e-12, directions / np.maximum(length, 1e-12), normal[:, None])
+        m = directions.shape[1]
+        u = directions.reshape(-1, 3)
+        gaps = -self._support(np.repeat(slot_a, m), -u) - self._support(np.repeat(slot_b, m), u)
+        return gaps.reshape(-1, m).max(axis=1)
 
 
 class CertifiedEdgeChecker:
@@ -78,32 +230,29 @@ class CertifiedEdgeChecker:
         self._pair_index = {p: k for k, p in enumerate(self._pairs)}
         d = self.bounds.rates.shape[1]
         self._pair_rates = np.stack([self.bounds.pair_rates(i, j) for i, j in self._pairs]) if self._pairs else np.zeros((0, d))
+        self._context = checker.MakeStandaloneModelContext()
+        self._pair_certifier = _PairCertifier(checker, inspector, self._context.GetQueryObject(), row, self._pair_index)
 
     def clearances(self, q: np.ndarray, influence: float) -> tuple[np.ndarray, np.ndarray] | None:
         """(clearance of each robot body to the environment (B,), of each checked self pair (P,)), in metres,
-        each capped at ``influence``, at configuration ``q``: Drake's ``CalcRobotClearance`` (it leaves out the
-        filtered pairs and takes the checker's padding, the safety margin, off every distance). None where Drake
-        cannot measure a distance there (its box-box query asserts when two boxes touch exactly, for one)."""
+        each capped at ``influence``, at configuration ``q``, the checker's padding (the safety margin) taken off.
+        Each is a proven lower bound: Drake's distance, or less where the gap along Drake's own normal is
+        smaller (see :class:`_PairCertifier`). None where Drake cannot measure a distance there (its box-box
+        query asserts when two boxes touch exactly, for one)."""
         self.stats.queries += 1
         env = np.full(len(self.bounds.bodies), influence)
         pairs = np.full(len(self._pairs), influence)
+        self._checker.UpdateContextPositions(self._context, q)
+        query = self._context.GetQueryObject()
         try:
-            clearance = self._checker.CalcRobotClearance(q, influence)
+            measured = self._pair_certifier.lower_bounds(query, influence)
         except (SystemExit, RuntimeError):
             return None
-        distances = clearance.distances()
-        for k, (ra, rb, kind) in enumerate(zip(clearance.robot_indices(), clearance.other_indices(), clearance.collision_types())):
-            row = self._row_of_body.get(int(ra))
-            if row is None:
-                continue
-            if kind == RobotCollisionType.kSelfCollision:
-                other = self._row_of_body.get(int(rb))
-                index = None if other is None else self._pair_index.get((min(row, other), max(row, other)))
-                if index is not None:
-                    pairs[index] = min(pairs[index], distances[k])
-            else:
-                env[row] = min(env[row], distances[k])
-        return env, pairs
+        if measured is None:
+            return None
+        clearance = np.concatenate([env, pairs])
+        np.minimum.at(clearance, self._pair_certifier.targets[measured[0]], measured[1])
+        return clearance[: len(env)], clearance[len(env) :]
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the segment a → b (d,) is certified free (both ends included)."""

@@ -12,7 +12,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex, PrismaticJoint, RevoluteJoint, WeldJoint
 
 
-def _shape_radius(shape) -> float:
+def shape_radius(shape) -> float:
     """Largest distance from the shape's own frame origin to a point of the shape (m)."""
     if isinstance(shape, Sphere):
         return shape.radius()
@@ -83,7 +83,7 @@ def motion_bounds(plant: MultibodyPlant, scene_graph_inspector, instance: ModelI
         radius = 0.0
         for gid in geometries:
             X_BG = scene_graph_inspector.GetPoseInFrame(gid)
-            radius = max(radius, float(np.linalg.norm(X_BG.translation())) + _shape_radius(scene_graph_inspector.GetShape(gid)))
+            radius = max(radius, float(np.linalg.norm(X_BG.translation())) + shape_radius(scene_graph_inspector.GetShape(gid)))
         L, anc = np.zeros(d), np.zeros(d, dtype=bool)
         # walk up from the body: reach = the longest distance from the current joint's axis point to b's points
         reach = radius
