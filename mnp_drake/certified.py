@@ -85,7 +85,7 @@ class _PairCertifier:
 
     Drake's distance between two boxes (and other convex pairs it hands to FCL's GJK) can come out too large: a
     link2 box sliding along a block was reported 1.08 m away where it was 0.27 m, one 5 mm step after a correct
-    0.27 m (DESIGN.md). A walk that trusted it jumped over a collision. For any unit vector n, the gap
+    0.27 m (tests/test_certified.py keeps that edge). A walk that trusted it jumped over a collision. For any unit vector n, the gap
     min over A of n·x − max over B of n·x is at most the distance between A and B, and it is exact along the true
     closest points' normal; so each of Drake's distances is replaced by the smaller of it and the largest gap
     along a few directions (Drake's normal, its witness points' difference, the centres' difference, the axes

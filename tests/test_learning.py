@@ -62,6 +62,10 @@ def test_killed_generation_resumes_to_the_same_shards(tmp_path):
     straight = generate(cfg, tmp_path / "straight", progress=False)
     assert _shard_keys(killed, 4) == _shard_keys(straight, 4)
     assert validate_dataset(killed).ok
+    # the number of workers is not part of what a job makes: a job may resume with more
+    shard_path(killed, 3).unlink()
+    generate(from_dict(GenerateConfig, {**config, "workers": 2}), killed, progress=False)
+    assert _shard_keys(killed, 4) == _shard_keys(straight, 4)
     # resuming into a folder made with another config is refused
     with pytest.raises(ValueError, match="another config"):
         generate(from_dict(GenerateConfig, {**config, "seed": 6}), killed, progress=False)

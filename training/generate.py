@@ -34,6 +34,8 @@ import yaml
 logger = logging.getLogger(__name__)
 
 DATASET_FILE = "dataset.yaml"
+RUN_ONLY_FIELDS = ("workers",)
+"""GenerateConfig fields that change how a job runs, not what it makes: a job may resume with others."""
 
 
 @dataclass(frozen=True)
@@ -206,7 +208,8 @@ def _check_or_write_header(config: GenerateConfig, out_dir: Path) -> None:
     header = out_dir / DATASET_FILE
     if header.exists():
         existing = yaml.safe_load(header.read_text())
-        if existing.get("config") != to_dict(config):
+        made = {k: v for k, v in (existing.get("config") or {}).items() if k not in RUN_ONLY_FIELDS}
+        if made != {k: v for k, v in to_dict(config).items() if k not in RUN_ONLY_FIELDS}:
             raise ValueError(
                 f"{header}: the folder holds a dataset made with another config; use a new folder or the same config"
             )
