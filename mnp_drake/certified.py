@@ -12,6 +12,11 @@ box-box distance aborts on boxes that touch exactly, and an edge that comes with
 as colliding. Where Drake cannot measure a distance, the walk measures a hair along the segment and takes the
 motion in between off the clearances (:data:`NUDGE`); where it cannot there either, the edge is not certified and
 counts as colliding. (The first version checked the rest of such an edge at the fixed step, which is not a proof.)
+
+The clearances are proven lower bounds, not Drake's distances as they come: Drake's distance between two boxes
+(FCL's GJK) is sometimes too large, by up to a metre in the planning fuzz, and each distance is therefore capped by
+the gap between the two shapes along Drake's own normal (and, where that does not confirm it, along a few other
+directions), which no pair of shapes can undercut (:class:`_PairCertifier`).
 """
 
 from __future__ import annotations
@@ -85,9 +90,9 @@ class _PairCertifier:
 
     Drake's distance between two boxes (and other convex pairs it hands to FCL's GJK) can come out too large: a
     link2 box sliding along a block was reported 1.08 m away where it was 0.27 m, one 5 mm step after a correct
-    0.27 m (tests/test_certified.py keeps that edge). A walk that trusted it jumped over a collision. For any unit vector n, the gap
-    min over A of n·x − max over B of n·x is at most the distance between A and B, and it is exact along the true
-    closest points' normal; so each of Drake's distances is replaced by the smaller of it and the largest gap
+    0.27 m (tests/test_certified.py keeps that edge). A walk that trusted it jumped over a collision. For any
+    unit vector n, the gap min over A of n·x − max over B of n·x is at most the distance between A and B, and it
+    is exact along the true closest points' normal; so each of Drake's distances is replaced by the smaller of it and the largest gap
     along a few directions (Drake's normal, its witness points' difference, the centres' difference, the axes
     of the two shapes), from the support functions of the shapes (or of supersets of them: a cylinder's prism,
     an ellipsoid's box). A pair that Drake leaves out of a thresholded query (its distance, possibly too large, above

@@ -1,7 +1,10 @@
 """Does an MNP model use the scene? Latent spread, cloud swap and the network-free ablation on unseen
 environments, in one run (not a test):
 
-    python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10 [--sigma-scale 1]
+    python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10 [--sigma-scale 1] [--data data/point2d]
+
+With ``--data`` (the dataset the model was trained on) it also measures the held-out NLL with each environment's
+own cloud and with another's.
 """
 
 from __future__ import annotations
@@ -23,11 +26,19 @@ def main() -> None:
     parser.add_argument("--iterations", type=int, default=20, help="N_iter of the online planner (default 20, the paper's)")
     parser.add_argument("--blocked-states", type=int, default=100, help="blocked states for the 2-D point's mixture study (default 100)")
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    parser.add_argument("--data", help="the model's dataset folder: also the held-out NLL with own and swapped clouds")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
     config = AuditConfig(envs=args.envs, queries=args.queries, sigma_scale=args.sigma_scale, max_iterations=args.iterations,
                          blocked_states=args.blocked_states, seed=args.seed)
     print("\n".join(audit(args.checkpoint, config).lines()))
+    if args.data:
+        from mnp_drake.training.dataset import load_dataset
+        from mnp_drake.training.train import cloud_swap_nll
+
+        swap = cloud_swap_nll(args.checkpoint, load_dataset(args.data))
+        print(f"held-out NLL over {swap.tuples} blocked-state tuples of {swap.environments} environments: {swap.own:.3f} with their own "
+              f"clouds, {swap.swapped:.3f} with another environment's (gap {swap.gap:.3f} nats)")
 
 
 if __name__ == "__main__":

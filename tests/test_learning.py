@@ -14,7 +14,7 @@ from mnp_drake.robot import get_robot
 from mnp_drake.serialization import from_dict, load_yaml
 from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset, make_tuples, validate_dataset
 from mnp_drake.training.generate import GenerateConfig, generate, shard_is_whole, shard_path
-from mnp_drake.training.train import TrainConfig, evaluate, export_program, train
+from mnp_drake.training.train import TrainConfig, cloud_swap_nll, evaluate, export_program, train
 
 
 def test_generated_dataset_passes_the_validator(tiny_data):
@@ -80,6 +80,15 @@ def test_tiny_model_trains_and_validation_loss_goes_down(tiny_data, tmp_path):
     assert history[-1]["validation"] < history[0]["validation"]
     assert ckpt.data["dataset"]["digest"] == ds.digest and ckpt.data["seed"] == 0
     assert (tmp_path / "loss.png").stat().st_size > 1000 and (tmp_path / "last.pt").exists()
+    # the cloud-swap NLL: with their own clouds it is the held-out NLL of the blocked-state tuples
+    swap = cloud_swap_nll(best, ds)
+    spec = get_robot("point2d")
+    _, held_out = ds.split(config.validation_fraction, config.seed)
+    blocked = make_tuples(held_out, spec.lower_array, spec.upper_array, blocked_only=True)
+    assert swap.environments == len(blocked) >= 1 and swap.tuples == sum(len(t.current) for t in blocked)
+    assert swap.own == pytest.approx(evaluate(ckpt.model, blocked), rel=1e-5) and np.isfinite(swap.swapped)
+    with pytest.raises(ValueError, match="another dataset"):
+        cloud_swap_nll(best, ExpertDataset(ds.robot, ds.family, ds.environments, "other"))
 
 
 def test_training_resumes_from_last_checkpoint(tiny_data, tmp_path):

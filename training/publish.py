@@ -23,6 +23,9 @@ from mnp_drake.robot import get_robot
 logger = logging.getLogger(__name__)
 
 PAPER_DATA = "900 environments x 400 paths (Panda: 10 x 1000)"
+SIGMA_SCALES = (1.0, 1.5, 2.0)
+"""The sampling spreads tried when a model is published. A mixture that needs its sigmas widened more than
+twice to plan has not learned where to go (the first shipped models needed up to 16, a near-uniform sampler)."""
 
 
 def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
@@ -52,7 +55,7 @@ def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[
     return float(np.mean(ok))
 
 
-def tune_sigma_scale(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = (1.0, 2.0, 4.0, 8.0, 16.0),
+def tune_sigma_scale(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
                      *, uninformed=None) -> tuple[float, dict[float, float]]:
     """The scale with the best MNP(Origin) success on ``envs`` (seen environments; ties go to the smaller); with
     ``uninformed`` (an UninformedSampler), the network-free ablation's, by the same rule."""

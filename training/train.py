@@ -22,7 +22,7 @@ from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.learned_planners import UninformedSampler
-from mnp_drake.networks import MNPModel, MPNetModel, mnp_config, mpnet_config
+from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config
 from mnp_drake.files import atomic_write, atomic_write_text
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.serialization import dump_yaml, to_dict
@@ -151,6 +151,53 @@ def evaluate(model: torch.nn.Module, envs: list[EnvironmentTuples], chunk: int =
             total += float(loss) * len(cur)
             count += len(cur)
     return total / max(count, 1)
+
+
+@dataclass(frozen=True)
+class CloudSwapNLL:
+    """Held-out NLL per tuple (nats; normalized configuration units) of an MNP model with each environment's own
+    cloud and with another environment's: the gap is how much the planning net uses the scene.
+
+    Attributes:
+        environments, tuples: held-out environments and tuples measured (blocked states only).
+        own, swapped: mean NLL with the tuple's cloud and with the next environment's (of the whole dataset).
+    """
+
+    environments: int
+    tuples: int
+    own: float
+    swapped: float
+
+    @property
+    def gap(self) -> float:
+        return self.swapped - self.own
+
+
+@torch.no_grad()
+def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: int = 80) -> CloudSwapNLL:
+    """The NLL with own and swapped clouds on the checkpoint's held-out environments of ``dataset`` (the split it
+    was trained with), over the tuples of blocked states (the states the planner asks about, whatever tuples the
+    model was trained on)."""
+    ckpt = load_checkpoint(checkpoint, kind="mnp")
+    model, config = ckpt.model.eval(), ckpt.data["train_config"]
+    if ckpt.data["dataset"]["digest"] != dataset.digest:
+        raise ValueError(f"dataset: {checkpoint} was trained on another dataset (digest {ckpt.data['dataset']['digest'][:12]})")
+    robot = get_robot(dataset.robot)
+    _, held_out = dataset.split(config["validation_fraction"], config["seed"])
+    envs = make_tuples(held_out, robot.lower_array, robot.upper_array, max_step=config.get("max_step"), blocked_only=True)[:max_envs]
+    order = [e.env for e in dataset.environments]
+    if not envs or len(order) < 2:
+        raise ValueError(f"dataset: needs a held-out environment with blocked states and another environment, has {len(envs)} of {len(order)}")
+    encode = lambda cloud: model.enet(torch.from_numpy(np.asarray(cloud, dtype=np.float32)[None]))[0]
+    own, swapped, count = 0.0, 0.0, 0
+    for t in envs:
+        other = dataset.environments[(order.index(t.env) + 1) % len(order)]  # the next environment of the dataset
+        cur, goal, tgt = (torch.from_numpy(a) for a in (t.current, t.goal, t.target))
+        nll = lambda latent: -mixture_log_likelihood(*model.pnet(latent[None].expand(len(cur), -1), cur, goal), tgt).sum().item()
+        own += nll(encode(t.cloud))
+        swapped += nll(encode(other.cloud))
+        count += len(cur)
+    return CloudSwapNLL(len(envs), count, own / count, swapped / count)
 
 
 @torch.no_grad()
