@@ -50,12 +50,12 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 16.0
+    sigma_scale: 2.0
     card: point2d/point2d.md
     uninformed:
-      step: 0.29128328893124933
-      sigma: 0.24991089135737993
-      sigma_scale: 4.0
+      step: 0.33906702517939036
+      sigma: 0.2692984917819191
+      sigma_scale: 2.0
   point3d:
     robot: point3d
     family: complex3d

@@ -1,4 +1,5 @@
-# Training of the point2d MPNet model on data/point2d (the same 900 x 40 expert paths and tuples as MNP). Rebuild with:
+# Training of the shipped point2d MPNet model on data/point2d (the same 900 x 40 expert paths and the same
+# blocked-state tuples as MNP). Rebuild with:
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mpnet_train.yaml --out runs/point2d_mpnet
 kind: mpnet
 preset: small
@@ -8,5 +9,6 @@ tuples_per_env: 64
 learning_rate: 0.001
 validation_fraction: 0.1
 patience: 6
+blocked_only: true
 seed: 0
 threads: 1

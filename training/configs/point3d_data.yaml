@@ -1,14 +1,21 @@
-# Expert data for the shipped point3d model: 100 environments x 12 paths (the paper: 900 x 400), BIT* at 0.1 s a run,
-# best of two runs. Rebuild with: mnp-drake generate --config training/configs/point3d_data.yaml --out data/point3d
+# Expert data for the point3d model: the whole seen split, 900 environments x 40 paths (a tenth of the paper's
+# 900 x 400). BIT* stops each run once its length has improved by less than 0.5 % over the last half of its
+# elapsed time (at most 2 s). Clouds are remade from the seeds when the data is read, so the shards are small
+# enough to commit (data/point3d). Rebuild or resume with:
+#   mnp-drake generate --config training/configs/point3d_data.yaml --out data/point3d
 robot: point3d
 family: complex3d
 env_start: 0
-env_stop: 100
-paths_per_env: 12
+env_stop: 900
+paths_per_env: 40
 planner: bitstar
-time_limit: 0.1
-runs: 2
-max_ratio: 1.3
-envs_per_shard: 10
+time_limit: 2.0
+convergence:
+  rel_improvement: 0.005
+  window: 0.5
+  min_time: 0.02
+runs: 1
+envs_per_shard: 25
+store_clouds: false
 seed: 0
-workers: 2
+workers: 1
