@@ -265,12 +265,14 @@ class CertifiedEdgeChecker:
         self.stats.edges += 1
         delta = np.abs(b - a)
         rates = np.concatenate([self.bounds.rates @ delta, self._pair_rates @ delta])  # m per unit of the segment
-        influence = min(max(float(rates.max(initial=0.0)), 1e-3), self.max_influence)
+        fastest = float(rates.max(initial=0.0))
         moving = rates > 0
         lo, hi, from_start = 0.0, 1.0, True
         probe_step = self._checker.edge_step_size() / max(float(np.linalg.norm(b - a)), 1e-12)  # one fixed step
         for _ in range(self.max_queries):
             t = lo if from_start else hi
+            # clearances beyond the motion left to certify cannot lengthen a step: measuring no farther is cheaper
+            influence = min(max(fastest * (hi - lo) + 2 * MIN_GAP, 1e-3), self.max_influence)
             measured = self.clearances(a + t * (b - a), influence)
             if measured is None:  # Drake measured nothing here: measure a hair along the segment and take the motion off
                 self.stats.fallbacks += 1
