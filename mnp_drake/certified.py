@@ -114,7 +114,7 @@ class _PairCertifier:
         supports = [_support_points(inspector.GetShape(g)) for g in self._geometries]
         self._certifiable = np.array([sp is not None for sp in supports])
         most = max((len(sp[0]) for sp in supports if sp is not None), default=1)
-        # vertices padded to a common count by repeating the first, which leaves every max unchanged
+        # vertices padded to a common count by repeating the last, which leaves every max unchanged
         self._vertices = np.stack([np.zeros((most, 3)) if sp is None else sp[0][np.minimum(np.arange(most), len(sp[0]) - 1)] for sp in supports])
         self._inflation = np.array([0.0 if sp is None else sp[1] for sp in supports])
         self._radius = np.array([shape_radius(inspector.GetShape(g)) for g in self._geometries])
@@ -142,6 +142,7 @@ class _PairCertifier:
                 padding.append(checker.GetPaddingBetween(body_of[ga], body_b))
         self._a, self._b = np.array(a, dtype=int), np.array(b, dtype=int)
         self.targets, self._padding = np.array(targets, dtype=int), np.array(padding, dtype=float)
+        self._pair_certifiable = self._certifiable[self._a] & self._certifiable[self._b]
         self._pair_of = {}
         for k, (i, j) in enumerate(zip(a, b)):
             self._pair_of[(self._geometries[i], self._geometries[j])] = k
@@ -164,7 +165,7 @@ class _PairCertifier:
         seen = {k for k, _ in kept}
         spheres = (np.linalg.norm(self._positions[self._a] - self._positions[self._b], axis=1) - self._radius[self._a] - self._radius[self._b]
                    - self._padding)
-        for k in np.flatnonzero(spheres < influence):
+        for k in np.flatnonzero((spheres < influence) & self._pair_certifiable):  # a half space's distance is analytic
             if int(k) not in seen:
                 kept.append((int(k), query.ComputeSignedDistancePairClosestPoints(self._geometries[self._a[k]], self._geometries[self._b[k]])))
         if not kept:
@@ -241,8 +242,8 @@ class CertifiedEdgeChecker:
     def clearances(self, q: np.ndarray, influence: float) -> tuple[np.ndarray, np.ndarray] | None:
         """(clearance of each robot body to the environment (B,), of each checked self pair (P,)), in metres,
         each capped at ``influence``, at configuration ``q``, the checker's padding (the safety margin) taken off.
-        Each is a proven lower bound: Drake's distance, or less where the gap along Drake's own normal is
-        smaller (see :class:`_PairCertifier`). None where Drake cannot measure a distance there (its box-box
+        Each is a proven lower bound: Drake's distance, or less where the gap between the shapes is smaller
+        (see :class:`_PairCertifier`). None where Drake cannot measure a distance there (its box-box
         query asserts when two boxes touch exactly, for one)."""
         self.stats.queries += 1
         env = np.full(len(self.bounds.bodies), influence)
