@@ -154,8 +154,9 @@ def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *,
         for path in env.paths:
             for way in (path, path[::-1]):
                 seq = interpolate(way, max_step) if max_step else way
-                # seq[:keep] are the configurations before the last waypoint's corner (interpolation is per segment)
-                keep = (len(interpolate(way[:-1], max_step)) if max_step else len(way) - 1) - 1 if blocked_only else len(seq) - 1
+                keep = len(seq) - 1  # tuples: seq[i] -> seq[i + 1] for i < keep
+                if blocked_only:  # stop at the corner where the last straight segment starts (interpolation is per segment)
+                    keep = len(interpolate(way[:-1], max_step)) - 1 if max_step else len(way) - 2
                 cur.append(seq[:keep])
                 nxt.append(seq[1 : keep + 1])
                 goal.append(np.repeat(seq[-1:], keep, axis=0))
