@@ -230,7 +230,6 @@ class CertifiedEdgeChecker:
         self.stats = CertifiedStats()
         row = {b: k for k, b in enumerate(self.bounds.bodies)}
         bodies = [self._plant.get_body(BodyIndex(int(b))) for b in self.bounds.bodies]
-        self._row_of_body = row
         self._pairs = [(i, j) for i in range(len(bodies)) for j in range(i + 1, len(bodies))
                        if not checker.IsCollisionFilteredBetween(bodies[i], bodies[j])]
         self._pair_index = {p: k for k, p in enumerate(self._pairs)}
@@ -246,8 +245,6 @@ class CertifiedEdgeChecker:
         (see :class:`_PairCertifier`). None where Drake cannot measure a distance there (its box-box
         query asserts when two boxes touch exactly, for one)."""
         self.stats.queries += 1
-        env = np.full(len(self.bounds.bodies), influence)
-        pairs = np.full(len(self._pairs), influence)
         self._checker.UpdateContextPositions(self._context, q)
         query = self._context.GetQueryObject()
         try:
@@ -256,9 +253,10 @@ class CertifiedEdgeChecker:
             return None
         if measured is None:
             return None
-        clearance = np.concatenate([env, pairs])
+        bodies = len(self.bounds.bodies)
+        clearance = np.full(bodies + len(self._pairs), influence)
         np.minimum.at(clearance, self._pair_certifier.targets[measured[0]], measured[1])
-        return clearance[: len(env)], clearance[len(env) :]
+        return clearance[:bodies], clearance[bodies:]
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the segment a → b (d,) is certified free (both ends included)."""

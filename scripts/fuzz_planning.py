@@ -15,6 +15,7 @@ from pathlib import Path
 import pydrake  # noqa: F401  (pydrake sets the "drake" logger's level on import; quiet it after)
 
 from mnp_drake.audit import certified_planning_fuzz
+from mnp_drake.files import atomic_write_text
 from mnp_drake.robot import available_robots
 
 PLANNERS = ["rrtconnect", "rrt", "bitstar", "informed_rrtstar", "rrtstar", "mnp", "mnp_origin", "mnp_rrtconnect",
@@ -43,7 +44,7 @@ def main() -> None:
             total, solved, false = total + n, solved + s, false + f
         failures += result.failures
         if args.failures is not None:
-            args.failures.write_text(json.dumps(failures))
+            atomic_write_text(args.failures, json.dumps(failures))
     print(f"| all | all | {total} | {solved} | {false} |")
 
 
