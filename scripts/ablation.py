@@ -26,17 +26,17 @@ def main() -> None:
     parser.add_argument("--iterations", type=int, default=20, help="N_iter of the online planner (default 20, the paper's)")
     parser.add_argument("--blocked-states", type=int, default=100, help="blocked states for the 2-D point's mixture study (default 100)")
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
-    parser.add_argument("--data", help="the model's dataset folder: also the held-out NLL with own and swapped clouds")
+    parser.add_argument("--data", nargs="+", help="the model's dataset folder(s): also the held-out NLL with own and swapped clouds")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
     config = AuditConfig(envs=args.envs, queries=args.queries, sigma_scale=args.sigma_scale, max_iterations=args.iterations,
                          blocked_states=args.blocked_states, seed=args.seed)
     print("\n".join(audit(args.checkpoint, config).lines()))
     if args.data:
-        from mnp_drake.training.dataset import load_dataset
+        from mnp_drake.training.dataset import load_datasets
         from mnp_drake.training.train import cloud_swap_nll
 
-        swap = cloud_swap_nll(args.checkpoint, load_dataset(args.data))
+        swap = cloud_swap_nll(args.checkpoint, load_datasets(args.data))
         print(f"held-out NLL over {swap.tuples} blocked-state tuples of {swap.environments} environments: {swap.own:.3f} with their own "
               f"clouds, {swap.swapped:.3f} with another environment's (gap {swap.gap:.3f} nats)")
 

@@ -12,7 +12,7 @@ from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture
 from mnp_drake.robot import get_robot
 from mnp_drake.serialization import from_dict, load_yaml
-from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset, make_tuples, validate_dataset
+from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset, make_tuples, merge_datasets, validate_dataset
 from mnp_drake.training.generate import GenerateConfig, generate, shard_is_whole, shard_path
 from mnp_drake.training.train import TrainConfig, cloud_swap_nll, evaluate, export_program, train
 
@@ -101,6 +101,24 @@ def test_training_resumes_from_last_checkpoint(tiny_data, tmp_path):
         train(TrainConfig(preset="tiny", epochs=5, envs_per_batch=2, tuples_per_env=16, validation_fraction=0.34, seed=1), ds, tmp_path, progress=False)
     train(short, ds, tmp_path, progress=False)  # nothing left to do: the history is kept, not redone
     assert load_checkpoint(tmp_path / "last.pt").data["history"] == first["history"]
+
+
+def test_two_jobs_in_one_family_merge_by_environment():
+    rng = np.random.default_rng(0)
+    cloud = lambda: rng.normal(size=(5, 2)).astype(np.float32)
+    path = lambda: rng.normal(size=(3, 2))
+    a = ExpertDataset("point2d", "simple2d", [EnvironmentData(0, cloud(), [path()]), EnvironmentData(1, cloud(), [path()])], "a")
+    b = ExpertDataset("point2d", "simple2d", [EnvironmentData(1, cloud(), [path(), path()]), EnvironmentData(2, cloud(), [path()])], "b")
+    merged = merge_datasets([a, b])
+    assert [e.env for e in merged.environments] == [0, 1, 2] and merged.num_paths == a.num_paths + b.num_paths
+    one = merged.environments[1]
+    assert one.cloud is a.environments[1].cloud  # the first job's cloud
+    assert all(np.array_equal(p, q) for p, q in zip(one.paths, a.environments[1].paths + b.environments[0].paths))
+    assert merged.digest not in ("a", "b") and merged.digest != merge_datasets([b, a]).digest
+    with pytest.raises(ValueError, match="one robot and family"):
+        merge_datasets([a, ExpertDataset("rigid2d", "simple2d", [], "c")])
+    with pytest.raises(ValueError, match="at least one"):
+        merge_datasets([])
 
 
 def test_tuples_cover_both_directions(tiny_data):

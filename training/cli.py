@@ -59,7 +59,7 @@ def _validate(args: argparse.Namespace) -> int:
 
 
 def _train_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--data", required=True, help="dataset folder made by `mnp-drake generate`")
+    p.add_argument("--data", required=True, nargs="+", help="dataset folder made by `mnp-drake generate` (several: their paths merged)")
     p.add_argument("--config", help="a TrainConfig YAML (training/configs/*_train.yaml); flags below override it")
     p.add_argument("--out", required=True, help="run folder (an existing one is resumed)")
     p.add_argument("--kind", choices=["mnp", "mpnet"], help="MNP (mixture density, NLL) or MPNet (MSE)")
@@ -71,13 +71,13 @@ def _train_args(p: argparse.ArgumentParser) -> None:
 @command("train", "train an MNP (NLL) or MPNet (MSE) model on an expert dataset", _train_args)
 def _train(args: argparse.Namespace) -> int:
     from mnp_drake.serialization import from_dict, load_yaml, to_dict
-    from mnp_drake.training.dataset import load_dataset
+    from mnp_drake.training.dataset import load_datasets
     from mnp_drake.training.train import TrainConfig, train
 
     base = to_dict(load_yaml(TrainConfig, args.config)) if args.config else {}
     base.update({k: getattr(args, k) for k in ("kind", "preset", "epochs", "seed") if getattr(args, k) is not None})
     config = from_dict(TrainConfig, base, "train config")
-    best = train(config, load_dataset(args.data), args.out)
+    best = train(config, load_datasets(args.data), args.out)
     print(f"best checkpoint: {best}")
     return 0
 

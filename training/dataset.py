@@ -86,6 +86,32 @@ def load_dataset(folder: str | Path) -> ExpertDataset:
     return ExpertDataset(config.robot, config.family, envs, digest.hexdigest())
 
 
+def merge_datasets(datasets: list[ExpertDataset]) -> ExpertDataset:
+    """One dataset of several jobs' paths in the same family (for example a second ``generate`` job with another
+    seed, which adds paths to the same environments): each environment's paths in the given order, and its cloud
+    from the first dataset that has it. The digest is that of the parts' digests, in order."""
+    if not datasets:
+        raise ValueError("datasets: expected at least one dataset")
+    first = datasets[0]
+    for d in datasets[1:]:
+        if (d.robot, d.family) != (first.robot, first.family):
+            raise ValueError(f"datasets: expected one robot and family, got {first.robot}/{first.family} and {d.robot}/{d.family}")
+    if len(datasets) == 1:
+        return first
+    by_env: dict[int, EnvironmentData] = {}
+    for d in datasets:
+        for env in d.environments:
+            merged = by_env.setdefault(env.env, EnvironmentData(env.env, env.cloud, []))
+            merged.paths.extend(env.paths)
+    digest = hashlib.sha256("".join(d.digest for d in datasets).encode()).hexdigest()
+    return ExpertDataset(first.robot, first.family, [by_env[e] for e in sorted(by_env)], digest)
+
+
+def load_datasets(folders: list[str | Path]) -> ExpertDataset:
+    """:func:`load_dataset` of each folder, merged (:func:`merge_datasets`)."""
+    return merge_datasets([load_dataset(f) for f in folders])
+
+
 @dataclass
 class ValidationReport:
     paths: int
