@@ -1,13 +1,14 @@
-# Training of the shipped rigid2d mpnet model. Rebuild with:
+# Training of the shipped rigid2d MPNet model on data/rigid2d (the same 900 x 40 expert paths and the same
+# blocked-state tuples as MNP). Rebuild with:
 #   mnp-drake train --data data/rigid2d --config training/configs/rigid2d_mpnet_train.yaml --out runs/rigid2d_mpnet
 kind: mpnet
 preset: small
-epochs: 60
-envs_per_batch: 4
-tuples_per_env: 128
+epochs: 20
+envs_per_batch: 8
+tuples_per_env: 64
 learning_rate: 0.001
 validation_fraction: 0.1
-patience: 12
-max_step: 5.0
+patience: 6
+blocked_only: true
 seed: 0
 threads: 1
