@@ -1,13 +1,14 @@
-# Expert data for the link2 model: the whole seen split, 900 environments x 40 paths (a tenth of the paper's
-# 900 x 400). BIT* stops each run once its length has improved by less than 0.5 % over the last half of its
-# elapsed time (at most 2 s). Clouds are remade from the seeds when the data is read, so the shards are small
-# enough to commit (data/link2). Rebuild or resume with:
+# Expert data for the link2 model: the whole seen split, 900 environments x 20 paths (the converged expert costs
+# about 0.6 s a path here, so 900 x 40 would be about 6 core-hours: the issue's allowance of 900 x 20 where 40
+# would take more than three hours). BIT* stops each run once its length has improved by less than 0.5 % over the
+# last half of its elapsed time (at most 2 s). Clouds are remade from the seeds when the data is read, so the
+# shards are small enough to commit (data/link2). Rebuild or resume with:
 #   mnp-drake generate --config training/configs/link2_data.yaml --out data/link2
 robot: link2
 family: simple2d
 env_start: 0
 env_stop: 900
-paths_per_env: 40
+paths_per_env: 20
 planner: bitstar
 time_limit: 2.0
 convergence:

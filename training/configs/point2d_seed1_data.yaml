@@ -2,7 +2,7 @@
 # queries). `mnp-drake train --data data/point2d data/point2d_seed1` trains on both (900 x 80). BIT* stops each
 # run once its length has improved by less than 0.5 % over the last half of its elapsed time (at most 1 s). Clouds are remade from the seeds when the data is read, so the shards are small
 # enough to commit (data/point2d_seed1). Rebuild or resume with:
-#   mnp-drake generate --config training/configs/point2d_data_seed1.yaml --out data/point2d_seed1
+#   mnp-drake generate --config training/configs/point2d_seed1_data.yaml --out data/point2d_seed1
 robot: point2d
 family: simple2d
 env_start: 0
