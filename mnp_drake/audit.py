@@ -2,7 +2,8 @@
 
 - the spread of the latent Z across environments, relative to its magnitude;
 - MNP(Origin) success with the environment's own cloud, with another environment's cloud (the cloud-swap
-  drop), and of the network-free ablation (``UninformedPlanner``) in the same online planner;
+  drop), and of the network-free ablation (``UninformedPlanner``) in the same online planner, with each one's
+  edge checks, share of steps whose N_col candidates all collided, and path length on the queries all solved;
 - in blocked states of the 2-D point (the straight line to the goal runs through a block), how many mixture
   components carry weight and whether two of them go round the block on different sides.
 
@@ -54,13 +55,20 @@ class AuditReport:
     latent_spread: float
     success: dict[str, float] = field(default_factory=dict)
     edge_checks: dict[str, float] = field(default_factory=dict)
+    blocked_steps: dict[str, float] = field(default_factory=dict)
+    """Share of bidirectional steps whose N_col candidates all collided."""
+    relative_length: dict[str, float] = field(default_factory=dict)
+    """Mean path length over the queries every planner solved, relative to the network-free ablation's."""
+    common_solved: int = 0
     heavy_components: float | None = None
     two_sided_share: float | None = None
 
     def lines(self) -> list[str]:
         out = [f"latent Z: spread across environments {100 * self.latent_spread:.2f}% of its magnitude"]
         for name, rate in self.success.items():
-            out.append(f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks {self.edge_checks[name]:.1f}")
+            out.append(f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks {self.edge_checks[name]:.1f}, "
+                       f"steps whose candidates all collided {100 * self.blocked_steps[name]:.1f}%, path length "
+                       f"{self.relative_length[name]:.3f}x Uninformed(Origin)'s (the {self.common_solved} queries all solved)")
         if self.heavy_components is not None:
             out.append(f"blocked states: {self.heavy_components:.2f} components with weight > 0.1 on average; "
                        f"{100 * self.two_sided_share:.0f}% have two with weight >= 0.1 on different sides of the block")
@@ -104,6 +112,8 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
         latents = np.concatenate([mnp.encode(c).numpy() for c in clouds])
     ok: dict[str, list[bool]] = {"MNP(Origin)": [], "MNP(Origin), another environment's cloud": [], "Uninformed(Origin)": []}
     checks: dict[str, list[int]] = {k: [] for k in ok}
+    steps: dict[str, list[tuple[int, int]]] = {k: [] for k in ok}
+    lengths: dict[str, list[float]] = {k: [] for k in ok}
     for i in tqdm(range(len(envs)), desc="audit", disable=not progress):
         world, swapped = worlds[i], clouds[(i + 1) % len(clouds)]
         for q in family_queries(world, config.queries, seed=np.random.default_rng([config.seed, envs[i], 2])):
@@ -112,8 +122,14 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
                 result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
                 ok[name].append(bool(result))
                 checks[name].append(result.stats.collision_checks)
+                steps[name].append((result.stats.extra.get("steps", 0), result.stats.extra.get("blocked_steps", 0)))
+                lengths[name].append(result.length if result else np.nan)
+    solved_by_all = np.all(np.isfinite(np.array(list(lengths.values()))), axis=0)
+    mean_length = {k: float(np.mean(np.array(v)[solved_by_all])) if solved_by_all.any() else np.nan for k, v in lengths.items()}
     report = AuditReport(sum(1 for _ in ok["MNP(Origin)"]), latent_spread(latents),
-                         {k: float(np.mean(v)) for k, v in ok.items()}, {k: float(np.mean(v)) for k, v in checks.items()})
+                         {k: float(np.mean(v)) for k, v in ok.items()}, {k: float(np.mean(v)) for k, v in checks.items()},
+                         {k: sum(b for _, b in v) / max(sum(n for n, _ in v), 1) for k, v in steps.items()},
+                         {k: v / mean_length["Uninformed(Origin)"] for k, v in mean_length.items()}, int(solved_by_all.sum()))
     if robot.name == "point2d":
         report.heavy_components, report.two_sided_share = blocked_state_modes(mnp, worlds, clouds, config.blocked_states, config.seed)
     return report

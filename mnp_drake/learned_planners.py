@@ -266,7 +266,9 @@ class NeuralPlanner(Planner):
 
     def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
         """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is
-        free; if all collide, the first candidate (Replan repairs that edge later)."""
+        free; if all collide, the first candidate (Replan repairs that edge later). Counts the steps in
+        ``stats.extra["steps"]`` and those whose candidates all collided in ``stats.extra["blocked_steps"]``."""
+        stats.extra["steps"] = stats.extra.get("steps", 0) + 1
         t = time.perf_counter()
         with torch.inference_mode():
             candidates = self._sample(z, current, target, self.options.max_samples, ranked)
@@ -282,6 +284,7 @@ class NeuralPlanner(Planner):
             hits = np.flatnonzero(free)
             if hits.size:
                 return chunk[hits[0]]
+        stats.extra["blocked_steps"] = stats.extra.get("blocked_steps", 0) + 1
         return candidates[0]
 
     def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None, ranked: bool = False) -> tuple[np.ndarray, bool]:

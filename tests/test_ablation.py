@@ -83,6 +83,18 @@ def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkp
     assert origin.name == "Uninformed(Origin)"
 
 
+def test_steps_whose_candidates_all_collide_are_counted():
+    from mnp_drake.planning import PlanStats
+
+    world = make_world("point2d", Scene((box_obstacle("b", (0.0, 0.0, 0.0), (4.0, 4.0, 1.0)),)))
+    planner = UninformedPlanner(get_robot("point2d"), UninformedSampler(step=0.05, sigma=0.01), NeuralPlannerOptions(seed=0))
+    z, stats = torch.zeros(1, 0), PlanStats()
+    planner._steer(world, z, np.array([-10.0, -10.0]), np.array([-10.0, 10.0]), stats)  # open space
+    assert stats.extra["steps"] == 1 and "blocked_steps" not in stats.extra
+    inside = planner._steer(world, z, np.array([0.0, 0.0]), np.array([10.0, 0.0]), stats)  # from inside the block
+    assert (stats.extra["steps"], stats.extra["blocked_steps"]) == (2, 1) and inside.shape == (2,)
+
+
 def test_occupancy_labels_come_from_the_obstacles():
     scene = Scene((box_obstacle("b", (0.0, 0.0, 0.0), (2.0, 2.0, 1.0)),))
     world = make_world("point2d", scene)
