@@ -86,7 +86,8 @@ class OmplOptions:
     Attributes:
         time_limit: default planning time in seconds (``plan(time_limit=...)`` overrides it).
         seed: OMPL's process-wide seed, used if no planner has seeded OMPL yet in this process.
-        range: maximum extension of the tree in one step (configuration units); 0 keeps OMPL's default.
+        range: maximum extension of the tree in one step (configuration units); 0: the robot's
+            ``planner_range`` (see :class:`~mnp_drake.robot.RobotSpec`), or OMPL's default where that is 0 too.
         cost_threshold: stop an optimizing planner once its path is at most this long (configuration units);
             None runs to the time limit.
         simplify_time: seconds given to OMPL's PathSimplifier after solving (0 disables it); the result keeps the
@@ -201,8 +202,9 @@ class OmplPlanner(Planner):
             objective.setCostThreshold(ob.Cost(float(threshold)))
         pdef.setOptimizationObjective(objective)
         planner = self.ompl_class(si)
-        if self.options.range > 0 and hasattr(planner, "setRange"):
-            planner.setRange(self.options.range)
+        step = self.options.range or spec.planner_range
+        if step > 0 and hasattr(planner, "setRange"):
+            planner.setRange(step)
         planner.setProblemDefinition(pdef)
         planner.setup()
 

@@ -45,6 +45,7 @@ _SPEC_KEYS = {
     "velocity_limits",
     "cloud_points",
     "workspace_extent",
+    "planner_range",
 }
 DEFAULT_CLOUD_POINTS = {2: 1400, 3: 1000}
 """The paper's obstacle-cloud sizes by workspace dimension (a robot YAML's ``cloud_points`` overrides them)."""
@@ -86,6 +87,9 @@ class RobotSpec:
             1000 in 3-D, 500 for the Panda).
         workspace_extent: half-width (m) of the region the robot works in: networks divide clouds by it. A
             model file's default is the robot's reach from its first joint.
+        planner_range: the longest step (configuration units) OMPL's tree planners (RRT, RRT-Connect, RRT*,
+            Informed-RRT*) extend by, where their options give none; 0 keeps OMPL's default, a fifth of the
+            joint-limit box's diagonal (2.6 rad for the Panda).
     """
 
     name: str
@@ -107,6 +111,7 @@ class RobotSpec:
     reference: str = ""
     cloud_points: int = 0
     workspace_extent: float = 1.0
+    planner_range: float = 0.0
 
     def __post_init__(self) -> None:
         if not self.reference:
@@ -115,6 +120,8 @@ class RobotSpec:
             object.__setattr__(self, "cloud_points", DEFAULT_CLOUD_POINTS[self.workspace_dim])
         if not (np.isfinite(self.workspace_extent) and self.workspace_extent > 0):
             raise ValueError(f"workspace_extent: expected a positive half-width in metres, got {self.workspace_extent!r}")
+        if not (np.isfinite(self.planner_range) and self.planner_range >= 0):
+            raise ValueError(f"planner_range: expected a step >= 0 in configuration units (0: OMPL's default), got {self.planner_range!r}")
 
     @property
     def is_shipped(self) -> bool:
@@ -435,6 +442,7 @@ def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIn
         reference=reference,
         cloud_points=int(facts.get("cloud_points", 0)),
         workspace_extent=float(facts.get("workspace_extent", reach)),
+        planner_range=float(facts.get("planner_range", 0.0)),
     )
 
 

@@ -65,6 +65,22 @@ def test_cost_threshold_stops_optimizing_planners_early(cls):
     assert stopped.planning_time < full.planning_time
 
 
+def test_the_robots_planner_range_bounds_the_tree_steps():
+    from dataclasses import replace
+
+    spec = replace(get_robot("point2d"), planner_range=1.5)
+    world = make_world(spec, make_scene("simple2d", 1))
+    q = sample_queries(world, 1, seed=3)[0]
+    steps = {}
+    for name, options in (("robot's", OmplOptions(seed=1, simplify_time=0.0)), ("option's", OmplOptions(seed=1, simplify_time=0.0, range=4.0))):
+        result = RRTConnect(options, world=world).plan(PlanningProblem(world, q.start, q.goal))
+        assert result, result.status
+        steps[name] = np.linalg.norm(np.diff(result.raw_path, axis=0), axis=1)
+    assert steps["robot's"].max() <= 1.5 + 1e-9 < steps["option's"].max() <= 4.0 + 1e-9
+    with pytest.raises(ValueError, match="planner_range"):
+        replace(spec, planner_range=-1.0)
+
+
 def test_endpoints_in_collision_are_statuses():
     world = world_for("point2d")
     inside = np.array(world.scene.obstacles[0].position[:2])

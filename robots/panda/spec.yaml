@@ -8,6 +8,10 @@ edge_step_size: 0.01
 # motion between two checked configurations (a fingertip moves up to ~1.6 cm per 0.01 rad step); plans are
 # re-checked unpadded at a quarter step in the tests.
 env_collision_padding: 0.002
+# OMPL's tree planners extend by at most 0.5 rad (OMPL's default, a fifth of the joint-limit box's diagonal, is
+# 2.6 rad). On 20 MotionBenchMaker problems of each bookshelf set, RRT-Connect at 10 s solved 13, 18 and 19 of 20
+# (small, thin, tall) at the default and 20, 19 and 19 at 0.5 rad, in less time (0.25 rad: no better).
+planner_range: 0.5
 self_collision_padding: 0.0
 # Franka's published joint acceleration limits (rad/s^2).
 acceleration_limits: [15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0]
