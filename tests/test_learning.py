@@ -103,6 +103,28 @@ def test_training_resumes_from_last_checkpoint(tiny_data, tmp_path):
     assert load_checkpoint(tmp_path / "last.pt").data["history"] == first["history"]
 
 
+def test_an_expert_padding_keeps_the_paths_that_far_from_the_obstacles(tmp_path):
+    from dataclasses import replace
+
+    from mnp_drake.collision import make_world
+    from mnp_drake.paths import is_feasible
+    from mnp_drake.scenes import make_scene
+
+    common = dict(robot="point2d", family="simple2d", env_start=0, env_stop=2, paths_per_env=3, time_limit=0.1, workers=1, seed=4)
+    plain = load_dataset(generate(GenerateConfig(**common), tmp_path / "plain", progress=False))
+    padded = load_dataset(generate(GenerateConfig(**common, expert_padding=1.0), tmp_path / "padded", progress=False))
+    wide = replace(get_robot("point2d"), env_collision_padding=1.0)
+    near_misses = 0
+    for a, b in zip(plain.environments, padded.environments):
+        np.testing.assert_array_equal(a.cloud, b.cloud)  # the same clouds
+        world = make_world(wide, make_scene("simple2d", b.env))
+        assert all(is_feasible(world, p) for p in b.paths)
+        near_misses += sum(not is_feasible(world, p) for p in a.paths)
+    assert near_misses > 0  # the robot's own padding lets paths come closer
+    with pytest.raises(ValueError, match="expert_padding"):
+        GenerateConfig(**common, expert_padding=-0.1)
+
+
 def test_two_jobs_in_one_family_merge_by_environment():
     rng = np.random.default_rng(0)
     cloud = lambda: rng.normal(size=(5, 2)).astype(np.float32)

@@ -15,6 +15,7 @@ on the machine's speed.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import time
@@ -62,6 +63,10 @@ class GenerateConfig:
             paths, small enough to commit) and :func:`environment_cloud` remakes it from the seed when read.
         seed: seeds the queries, the clouds and OMPL.
         workers: parallel processes.
+        expert_padding: collision padding (m) the expert plans with, in place of the robot's
+            ``env_collision_padding``: a larger one keeps its paths (and the queries' ends) that far from the
+            obstacles, so the next configurations a network learns do not graze them. None: the robot's. The clouds
+            are the same either way.
     """
 
     robot: str
@@ -79,6 +84,7 @@ class GenerateConfig:
     store_clouds: bool = True
     seed: int = 0
     workers: int = 2
+    expert_padding: float | None = None
 
     def __post_init__(self) -> None:
         from mnp_drake.robot import get_robot
@@ -96,6 +102,15 @@ class GenerateConfig:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if self.time_limit <= 0 or self.max_ratio < 1:
             raise ValueError("time_limit must be positive and max_ratio at least 1")
+        if self.expert_padding is not None and not (np.isfinite(self.expert_padding) and self.expert_padding >= 0):
+            raise ValueError(f"expert_padding: expected a padding >= 0 in metres (or none), got {self.expert_padding!r}")
+
+    def expert_robot(self):
+        """The robot the expert plans with: the job's robot, at ``expert_padding`` if one is given."""
+        from mnp_drake.robot import get_robot
+
+        spec = get_robot(self.robot)
+        return spec if self.expert_padding is None else dataclasses.replace(spec, env_collision_padding=float(self.expert_padding))
 
     def shard_ranges(self) -> list[tuple[int, int]]:
         """[start, stop) environment ranges of the shards."""
@@ -156,8 +171,9 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
     envs, clouds, path_env, offsets, waypoints, lengths, all_runs, dropped = [], [], [], [0], [], [], [], 0
     run_seconds: list[float] = []
     t0 = time.perf_counter()
+    robot = config.expert_robot()
     for env in range(start, stop):
-        world = make_world(config.robot, family.make(env))
+        world = make_world(robot, family.make(env))
         cloud, rng = environment_cloud(config, env, world)
         clouds.append(cloud)
         envs.append(env)
