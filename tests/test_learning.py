@@ -11,7 +11,7 @@ import torch
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture
 from mnp_drake.robot import get_robot
-from mnp_drake.serialization import from_dict, load_yaml
+from mnp_drake.serialization import from_dict, load_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset, make_tuples, merge_datasets, validate_dataset
 from mnp_drake.training.generate import GenerateConfig, generate, shard_is_whole, shard_path
 from mnp_drake.training.train import TrainConfig, cloud_swap_nll, evaluate, export_program, train
@@ -123,6 +123,23 @@ def test_an_expert_padding_keeps_the_paths_that_far_from_the_obstacles(tmp_path)
     assert near_misses > 0  # the robot's own padding lets paths come closer
     with pytest.raises(ValueError, match="expert_padding"):
         GenerateConfig(**common, expert_padding=-0.1)
+
+
+def test_a_dataset_made_before_a_config_field_existed_resumes(tmp_path):
+    import yaml
+
+    config = GenerateConfig(robot="point2d", family="simple2d", env_start=0, env_stop=2, paths_per_env=1, time_limit=0.05, workers=1,
+                            envs_per_shard=1, seed=2)
+    out = generate(config, tmp_path / "old", progress=False)
+    header = out / "dataset.yaml"
+    raw = yaml.safe_load(header.read_text())
+    del raw["config"]["expert_padding"]  # as written before the field was added
+    header.write_text(yaml.safe_dump(raw))
+    shard_path(out, 1).unlink()
+    generate(config, out, progress=False)
+    assert len(load_dataset(out).environments) == 2
+    with pytest.raises(ValueError, match="another config"):
+        generate(GenerateConfig(**{**to_dict(config), "expert_padding": 0.5}), out, progress=False)
 
 
 def test_two_jobs_in_one_family_merge_by_environment():

@@ -21,6 +21,7 @@ import logging
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from tqdm import tqdm
@@ -31,6 +32,9 @@ from mnp_drake.processes import run_in_processes
 from mnp_drake.serialization import dump_yaml, from_dict, to_dict
 
 import yaml
+
+if TYPE_CHECKING:
+    from mnp_drake.robot import RobotSpec
 
 logger = logging.getLogger(__name__)
 
@@ -105,7 +109,7 @@ class GenerateConfig:
         if self.expert_padding is not None and not (np.isfinite(self.expert_padding) and self.expert_padding >= 0):
             raise ValueError(f"expert_padding: expected a padding >= 0 in metres (or none), got {self.expert_padding!r}")
 
-    def expert_robot(self):
+    def expert_robot(self) -> RobotSpec:
         """The robot the expert plans with: the job's robot, at ``expert_padding`` if one is given."""
         from mnp_drake.robot import get_robot
 
@@ -224,7 +228,7 @@ def _check_or_write_header(config: GenerateConfig, out_dir: Path) -> None:
     header = out_dir / DATASET_FILE
     if header.exists():
         existing = yaml.safe_load(header.read_text())
-        made = {k: v for k, v in (existing.get("config") or {}).items() if k not in RUN_ONLY_FIELDS}
+        made = {k: v for k, v in to_dict(from_dict(GenerateConfig, existing.get("config") or {})).items() if k not in RUN_ONLY_FIELDS}
         if made != {k: v for k, v in to_dict(config).items() if k not in RUN_ONLY_FIELDS}:
             raise ValueError(
                 f"{header}: the folder holds a dataset made with another config; use a new folder or the same config"
