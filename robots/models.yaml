@@ -72,9 +72,9 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 8.0
+    sigma_scale: 2.0
     card: rigid2d/rigid2d.md
     uninformed:
-      step: 0.277502982332019
-      sigma: 0.23850572092120526
-      sigma_scale: 2.0
+      step: 0.22118094089704032
+      sigma: 0.24668171406854028
+      sigma_scale: 1.5
