@@ -4,8 +4,9 @@
 - MNP(Origin) success with the environment's own cloud, with another environment's cloud (the cloud-swap
   drop), and of the network-free ablation (``UninformedPlanner``) in the same online planner, with each one's
   edge checks, share of steps whose N_col candidates all collided, and path length on the queries all solved;
-- in blocked states of the 2-D point (the straight line to the goal runs through a block), how many mixture
-  components carry weight and whether two of them go round the block on different sides.
+- how many mixture components carry weight at the queries' starts (blocked states: their straight line to the
+  goal collides), and in blocked states of the 2-D point (the straight line to the goal runs through a block)
+  whether two of them go round the block on different sides.
 
     python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10
 
@@ -60,6 +61,9 @@ class AuditReport:
     relative_length: dict[str, float] = field(default_factory=dict)
     """Mean path length over the queries every planner solved, relative to the network-free ablation's."""
     common_solved: int = 0
+    query_heavy_components: float | None = None
+    """Mean number of mixture components with weight > 0.1 at the queries' starts, toward their goals (blocked
+    states: every query's straight line collides)."""
     heavy_components: float | None = None
     two_sided_share: float | None = None
 
@@ -69,6 +73,9 @@ class AuditReport:
             out.append(f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks {self.edge_checks[name]:.1f}, "
                        f"steps whose candidates all collided {100 * self.blocked_steps[name]:.1f}%, path length "
                        f"{self.relative_length[name]:.3f}x Uninformed(Origin)'s (the {self.common_solved} queries all solved)")
+        if self.query_heavy_components is not None:
+            out.append(f"query starts (blocked: the straight line to the goal collides): {self.query_heavy_components:.2f} mixture "
+                       "components with weight > 0.1 on average")
         if self.heavy_components is not None:
             out.append(f"blocked states: {self.heavy_components:.2f} components with weight > 0.1 on average; "
                        f"{100 * self.two_sided_share:.0f}% have two with weight >= 0.1 on different sides of the block")
@@ -114,9 +121,11 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     checks: dict[str, list[int]] = {k: [] for k in ok}
     steps: dict[str, list[tuple[int, int]]] = {k: [] for k in ok}
     lengths: dict[str, list[float]] = {k: [] for k in ok}
+    heavy: list[int] = []
     for i in tqdm(range(len(envs)), desc="audit", disable=not progress):
         world, swapped = worlds[i], clouds[(i + 1) % len(clouds)]
         for q in family_queries(world, config.queries, seed=np.random.default_rng([config.seed, envs[i], 2])):
+            heavy.append(int((mnp.mixture(clouds[i], q.start, q.goal)[0] > 0.1).sum()))
             for name, planner, cloud in (("MNP(Origin)", mnp, clouds[i]), ("MNP(Origin), another environment's cloud", mnp, swapped),
                                          ("Uninformed(Origin)", ablation, None)):
                 result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
@@ -129,7 +138,8 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     report = AuditReport(sum(1 for _ in ok["MNP(Origin)"]), latent_spread(latents),
                          {k: float(np.mean(v)) for k, v in ok.items()}, {k: float(np.mean(v)) for k, v in checks.items()},
                          {k: sum(b for _, b in v) / max(sum(n for n, _ in v), 1) for k, v in steps.items()},
-                         {k: v / mean_length["Uninformed(Origin)"] for k, v in mean_length.items()}, int(solved_by_all.sum()))
+                         {k: v / mean_length["Uninformed(Origin)"] for k, v in mean_length.items()}, int(solved_by_all.sum()),
+                         float(np.mean(heavy)))
     if robot.name == "point2d":
         report.heavy_components, report.two_sided_share = blocked_state_modes(mnp, worlds, clouds, config.blocked_states, config.seed)
     return report

@@ -188,6 +188,7 @@ def test_the_readme_worked_example_runs_end_to_end(tmp_path, capsys):
 
     recommended = load_checkpoint(run / "best.pt").data["recommended"]
     assert recommended_options(str(run / "best.pt"), NeuralPlannerOptions()).sigma_scale == recommended["sigma_scale"]
-    assert "Uninformed(RRT)" in (run / "arm4_workcell.md").read_text()
+    card = (run / "arm4_workcell.md").read_text()
+    assert "Uninformed(RRT)" in card and "another environment's cloud" in card and "components with weight > 0.1" in card
     # a checkpoint for the user's robot is refused for another robot
     assert main(["plan", "--family", "panda_cubes", "--planner", "mnp", "--model", str(run / "best.pt")]) == 2
