@@ -1,4 +1,5 @@
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -40,7 +41,7 @@ def test_tiny_benchmark_records_tables_plots_and_resume(tiny_checkpoint, tmp_pat
     lines = path.read_text().splitlines()
     path.write_text(lines[0] + "\n" + lines[1][: len(lines[1]) // 2])
     first_env = json.loads(lines[0])
-    run_benchmark(config, tmp_path, progress=False)
+    run_benchmark(replace(config, workers=config.workers + 1), tmp_path, progress=False)  # another number of workers may resume it
     again = path.read_text().splitlines()
     assert len(again) == 2 and json.loads(again[0]) == first_env and len(load_records(path)) == 8
     with pytest.raises(ValueError, match="another config"):
