@@ -357,7 +357,7 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
     from mnp_drake.planners import PLANNERS
 
     p.add_argument("--planners", nargs="+", default=list(BenchmarkConfig.planners), choices=list(PLANNERS), metavar="PLANNER",
-                   help="registry names (" + ", ".join(PLANNERS) + "); uninformed and uninformed_origin are the network-free "
+                   help="registry names (" + ", ".join(PLANNERS) + "); uninformed, uninformed_origin and uninformed_rrtconnect are the network-free "
                    "ablation of each MNP model")
     p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how every planner checks edges")
     p.add_argument("--splits", nargs="+", default=["seen", "unseen"], choices=["seen", "unseen"], help="which environments of each family")

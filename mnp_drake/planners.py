@@ -76,6 +76,8 @@ PLANNERS: dict[str, PlannerRecord] = {
         PlannerRecord("mnp_rrtconnect", "MNP(RRTConnect)", "MNP, colliding segments replanned by RRT-Connect", False, True, _learned("MnpPlanner", "rrtconnect")),
         PlannerRecord("uninformed_origin", "Uninformed(Origin)", "the network-free ablation of MNP(Origin)", False, True, _learned("UninformedPlanner", "none")),
         PlannerRecord("uninformed", "Uninformed(RRT)", "the network-free ablation of MNP(RRT)", False, True, _learned("UninformedPlanner", "rrt")),
+        PlannerRecord("uninformed_rrtconnect", "Uninformed(RRTConnect)", "the network-free ablation of MNP(RRTConnect)", False, True,
+                      _learned("UninformedPlanner", "rrtconnect")),
         PlannerRecord("mpnet_nr", "MPNet(NR)", "MPNet (re-implemented), neural replanning", False, True, _learned("MPNetPlanner", "neural")),
         PlannerRecord("mpnet_hr", "MPNet(HR)", "MPNet (re-implemented), neural then RRT replanning", False, True, _learned("MPNetPlanner", "hybrid")),
         PlannerRecord("informed_rrtstar", "IRRT*", "OMPL's Informed RRT*", True, False, _ompl("InformedRRTStar")),

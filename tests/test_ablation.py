@@ -81,6 +81,7 @@ def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkp
         assert result.stats.network_calls == 0 and result.stats.collision_checks >= 1
     origin = make_planner("uninformed_origin", world, model=str(best), seed=3)
     assert origin.name == "Uninformed(Origin)"
+    assert make_planner("uninformed_rrtconnect", world, model=str(best), seed=3).name == "Uninformed(RRTConnect)"
 
 
 def test_steps_whose_candidates_all_collide_are_counted():
