@@ -16,6 +16,7 @@ _PUBLIC = {
     "UninformedPlanner": "mnp_drake.learned_planners",
     "UninformedSampler": "mnp_drake.learned_planners",
     "NeuralPlannerOptions": "mnp_drake.learned_planners",
+    "pretrained_options": "mnp_drake.learned_planners",
     "Replanner": "mnp_drake.learned_planners",
     "BITStar": "mnp_drake.ompl_planners",
     "InformedRRTStar": "mnp_drake.ompl_planners",

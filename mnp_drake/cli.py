@@ -288,7 +288,7 @@ def _demo_args(p: argparse.ArgumentParser) -> None:
 @command("demo", "plan a Panda query with the pretrained MNP, time it, simulate it headless, compare with BIT*", _demo_args)
 def _demo(args: argparse.Namespace) -> int:
     from mnp_drake.collision import make_world
-    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions
+    from mnp_drake.learned_planners import MnpPlanner, pretrained_options
     from mnp_drake.models import pretrained_models
     from mnp_drake.ompl_planners import BITStar, OmplOptions
     from mnp_drake.planning import PlanningProblem
@@ -313,7 +313,7 @@ def _demo(args: argparse.Namespace) -> int:
     problem = PlanningProblem(world, query.start, query.goal, cloud)
     steps.update()
     steps.set_description_str("loading the model")
-    mnp = MnpPlanner.from_pretrained(args.model, world, NeuralPlannerOptions(time_limit=args.time_limit, seed=args.seed))
+    mnp = MnpPlanner.from_pretrained(args.model, world, pretrained_options(args.model, time_limit=args.time_limit, seed=args.seed))
     mnp.encode(cloud)  # the first encoding builds torch's kernels; time the planner as it runs in a loop
     steps.update()
     steps.set_description_str("planning with MNP")

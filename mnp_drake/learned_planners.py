@@ -27,7 +27,7 @@ import numpy as np
 import torch
 
 from mnp_drake.checkpoint import Checkpoint
-from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, shipped_model_name
+from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, recommended_replanner, shipped_model_name
 from mnp_drake.collision import CollisionWorld, as_world
 from mnp_drake.networks import mixture_log_likelihood, sample_mixture
 from mnp_drake.ompl_planners import RRT, OmplOptions, RRTConnect
@@ -95,6 +95,14 @@ class NeuralPlannerOptions:
         for name in ("max_iterations", "max_samples", "check_batch", "torch_threads"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+
+
+def pretrained_options(name: str | Path, **changes: object) -> NeuralPlannerOptions:
+    """The options :meth:`MnpPlanner.from_pretrained` plans with for a shipped model or a published checkpoint
+    (its tuned ``sigma_scale``, and the repair ``robots/models.yaml`` recommends), with ``changes`` (fields of
+    :class:`NeuralPlannerOptions`, e.g. ``time_limit=5.0``) on top."""
+    base = NeuralPlannerOptions(replanner=recommended_replanner(name) or Replanner.RRT)
+    return replace(recommended_options(name, base), **changes)
 
 
 class _Budget:
@@ -419,8 +427,9 @@ class MnpPlanner(_CheckpointPlanner):
         """A shipped model (a robot name such as ``panda`` or ``point2d``, or a model name such as
         ``panda_shelves``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
         :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
-        our robot model. Without ``options``, a shipped model's recommended ``sigma_scale`` is used."""
-        return cls(load_pretrained(name, cls.kind), options or recommended_options(name, NeuralPlannerOptions()), world=checker)
+        our robot model. Without ``options``, a shipped model's recommended ``sigma_scale`` and repair
+        (``replanner``, where ``robots/models.yaml`` names one) are used."""
+        return cls(load_pretrained(name, cls.kind), options or pretrained_options(name), world=checker)
 
 
 class MPNetPlanner(_CheckpointPlanner):
@@ -548,7 +557,7 @@ class UninformedPlanner(NeuralPlanner):
                 raise ValueError(f"name: the shipped model {model!r} has no uninformed calibration in robots/models.yaml")
             calib = entry["uninformed"]
             robot = get_robot(entry["robot"])
-            base = options or NeuralPlannerOptions(sigma_scale=float(calib.get("sigma_scale", 1.0)))
+            base = options or NeuralPlannerOptions(sigma_scale=float(calib.get("sigma_scale", 1.0)), replanner=recommended_replanner(model) or Replanner.RRT)
         else:
             ckpt = load_pretrained(name, "mnp")
             if "uninformed" not in ckpt.data:

@@ -49,6 +49,13 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
     return replace(options, sigma_scale=float(entry["sigma_scale"]))
 
 
+def recommended_replanner(name: str | Path) -> str | None:
+    """The repair a shipped model's entry in ``models.yaml`` recommends (``replanner``: the one that solved the
+    most in its benchmark, e.g. ``rrtconnect`` for the Panda); None for a checkpoint path or an entry without one."""
+    model = shipped_model_name(name)
+    return pretrained_models()[model].get("replanner") if model else None
+
+
 def pretrained_models() -> dict[str, dict]:
     """The shipped models, from ``robots/models.yaml``: name → {robot, family, mnp, mpnet} (files in robots/)."""
     text = (importlib.resources.files("mnp_drake.robots") / "models.yaml").read_text()

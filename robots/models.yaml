@@ -30,6 +30,8 @@ models:
     mpnet: mpnet_panda_cubes.pt
     sigma_scale: 2.0
     card: panda/panda_cubes.md
+    # the repair that solved the most MotionBenchMaker problems (README: the real Panda)
+    replanner: rrtconnect
     uninformed:
       step: 0.7421183941110214
       sigma: 0.268510151575412
@@ -41,6 +43,8 @@ models:
     mpnet: mpnet_panda_shelves.pt
     sigma_scale: 4.0
     card: panda/panda_shelves.md
+    # the repair that solved the most MotionBenchMaker problems (README: the real Panda)
+    replanner: rrtconnect
     uninformed:
       step: 0.9878432393595317
       sigma: 0.26581178218323753

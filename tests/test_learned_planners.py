@@ -1,3 +1,5 @@
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
@@ -5,7 +7,7 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from mnp_drake.checkpoint import load_checkpoint
 from mnp_drake.collision import add_obstacles, make_world, recheck_world
-from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
+from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner, pretrained_options
 from mnp_drake.networks import MNPModel, mnp_config
 from mnp_drake.checkpoint import Checkpoint
 from mnp_drake.paths import is_feasible
@@ -145,6 +147,8 @@ def test_every_shipped_model_loads():
         world = make_world(entry["robot"])
         planner = MnpPlanner.from_pretrained(name, world)
         assert planner.robot.name == entry["robot"] and planner.options.sigma_scale == entry["sigma_scale"]
+        assert planner.options.replanner.value == entry.get("replanner", "rrt")  # the repair models.yaml recommends
+        assert pretrained_options(name, time_limit=3.0) == replace(planner.options, time_limit=3.0)
         if "mpnet" in entry:
             assert MPNetPlanner.from_pretrained(name, world).name == "MPNet(HR)"
     panda = MnpPlanner.from_pretrained("panda", make_world("panda"))  # a robot name: its default family's model

@@ -117,8 +117,9 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         registry_path = Path(robots_dir) / "models.yaml"
         registry = yaml.safe_load(registry_path.read_text()) or {}
         models = registry.get("models") or {}
+        kept = {k: v for k, v in (models.get(name) or {}).items() if k == "replanner"}  # chosen by a benchmark, not here
         models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md",
-                        "uninformed": {**ckpt.data["uninformed"], "sigma_scale": u_sigma}}
+                        "uninformed": {**ckpt.data["uninformed"], "sigma_scale": u_sigma}, **kept}
         registry["models"] = dict(sorted(models.items()))
         write_registry(registry_path, registry["models"])
         model_ref, mpnet_ref = name, name
