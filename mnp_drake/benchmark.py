@@ -188,7 +188,7 @@ def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
 def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: bool = True) -> Path:
     """Run (or resume) a benchmark into ``out_dir``; returns the records file."""
     from mnp_drake.models import check_model_robot
-    from mnp_drake.serialization import from_dict, to_dict
+    from mnp_drake.serialization import same_config, to_dict
     from mnp_drake.robot import get_robot
 
     if config.problems is None and any(PLANNERS[p].learned for p in config.planners):
@@ -202,10 +202,8 @@ def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: boo
     records_path = out_dir / "records.jsonl"
     header = out_dir / "benchmark.json"
     cfg = to_dict(config)
-    if header.exists():
-        made = to_dict(from_dict(BenchmarkConfig, json.loads(header.read_text())))
-        if {k: v for k, v in made.items() if k not in RUN_ONLY_FIELDS} != {k: v for k, v in cfg.items() if k not in RUN_ONLY_FIELDS}:
-            raise ValueError(f"{header}: the folder holds a benchmark with another config; use a new folder")
+    if header.exists() and not same_config(json.loads(header.read_text()), config, RUN_ONLY_FIELDS):
+        raise ValueError(f"{header}: the folder holds a benchmark with another config; use a new folder")
     header.write_text(json.dumps(cfg, indent=1))
     _drop_torn_line(records_path)
     done = _done_environments(records_path)

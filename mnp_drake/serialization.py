@@ -83,6 +83,16 @@ def to_dict(obj: object) -> dict:
     return plain(obj)
 
 
+def same_config(stored: object, config: object, ignore: tuple[str, ...] = ()) -> bool:
+    """Whether ``stored`` (the serialised form of a job's config, as a job folder's header holds it, possibly
+    written before fields were added) describes the same job as the dataclass ``config``: it is read through
+    ``config``'s class, so fields it lacks take their defaults, and the fields in ``ignore`` (those that change how
+    a job runs, not what it makes) are left out."""
+    made = to_dict(from_dict(type(config), stored))
+    wanted = to_dict(config)
+    return {k: v for k, v in made.items() if k not in ignore} == {k: v for k, v in wanted.items() if k not in ignore}
+
+
 def load_yaml(cls: type[T], path: str | Path) -> T:
     """Read a YAML file into dataclass ``cls``."""
     path = Path(path)

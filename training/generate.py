@@ -29,7 +29,7 @@ from tqdm import tqdm
 from mnp_drake.ompl_planners import ConvergenceStop
 from mnp_drake.files import atomic_write, atomic_write_text
 from mnp_drake.processes import run_in_processes
-from mnp_drake.serialization import dump_yaml, from_dict, to_dict
+from mnp_drake.serialization import dump_yaml, from_dict, same_config, to_dict
 
 import yaml
 
@@ -228,8 +228,7 @@ def _check_or_write_header(config: GenerateConfig, out_dir: Path) -> None:
     header = out_dir / DATASET_FILE
     if header.exists():
         existing = yaml.safe_load(header.read_text())
-        made = {k: v for k, v in to_dict(from_dict(GenerateConfig, existing.get("config") or {})).items() if k not in RUN_ONLY_FIELDS}
-        if made != {k: v for k, v in to_dict(config).items() if k not in RUN_ONLY_FIELDS}:
+        if not same_config(existing.get("config") or {}, config, RUN_ONLY_FIELDS):
             raise ValueError(
                 f"{header}: the folder holds a dataset made with another config; use a new folder or the same config"
             )
