@@ -1,5 +1,7 @@
 # The shipped models: name -> robot folder, scene family trained on, and checkpoint files in that folder.
 # MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
+# `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name rrtconnect,
+# the repair that solved the most MotionBenchMaker problems (README, the real Panda). publish keeps it.
 models:
   link2:
     robot: link2
@@ -30,7 +32,6 @@ models:
     mpnet: mpnet_panda_cubes.pt
     sigma_scale: 2.0
     card: panda/panda_cubes.md
-    # the repair that solved the most MotionBenchMaker problems (README: the real Panda)
     replanner: rrtconnect
     uninformed:
       step: 0.7421183941110214
@@ -43,7 +44,6 @@ models:
     mpnet: mpnet_panda_shelves.pt
     sigma_scale: 4.0
     card: panda/panda_shelves.md
-    # the repair that solved the most MotionBenchMaker problems (README: the real Panda)
     replanner: rrtconnect
     uninformed:
       step: 0.9878432393595317
