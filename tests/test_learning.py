@@ -125,6 +125,25 @@ def test_an_expert_padding_keeps_the_paths_that_far_from_the_obstacles(tmp_path)
         GenerateConfig(**common, expert_padding=-0.1)
 
 
+def test_batched_query_draws_plan_the_samplers_queries_in_turn(tmp_path):
+    from mnp_drake.collision import make_world
+    from mnp_drake.queries import family_queries
+    from mnp_drake.scenes import make_scene
+    from mnp_drake.training.generate import environment_cloud
+
+    config = GenerateConfig(robot="point2d", family="simple2d", env_start=0, env_stop=1, paths_per_env=3, time_limit=0.1,
+                            max_ratio=100.0, workers=1, seed=5, query_batch=8)
+    env = load_dataset(generate(config, tmp_path / "batched", progress=False)).environments[0]
+    _, rng = environment_cloud(config, 0, make_world("point2d", make_scene("simple2d", 0)))
+    drawn = family_queries(make_world("point2d", make_scene("simple2d", 0)), 8, rng)
+    # each path solves one of the first queries of the single batch, in order (a dropped one is skipped)
+    ends = [(q.start, q.goal) for q in drawn]
+    used = [next(i for i, (s, g) in enumerate(ends) if np.allclose(p[0], s) and np.allclose(p[-1], g)) for p in env.paths]
+    assert len(env.paths) == 3 and used == sorted(used)
+    with pytest.raises(ValueError, match="query_batch"):
+        GenerateConfig(robot="point2d", family="simple2d", query_batch=0)
+
+
 def test_a_dataset_made_before_a_config_field_existed_resumes(tmp_path):
     import yaml
 

@@ -67,6 +67,9 @@ class GenerateConfig:
             paths, small enough to commit) and :func:`environment_cloud` remakes it from the seed when read.
         seed: seeds the queries, the clouds and OMPL.
         workers: parallel processes.
+        query_batch: queries drawn at a time from the family's sampler, used in turn (a dropped query is replaced
+            by the next one); one per draw (1) is how the first datasets were made, and a larger batch saves
+            most of the sampler's rejected work (uniform queries check their straight edges in a batch).
         expert_padding: collision padding (m) the expert plans with, in place of the robot's
             ``env_collision_padding``: a larger one keeps its paths (and the queries' ends) that far from the
             obstacles, so the next configurations a network learns do not graze them. None: the robot's. The clouds
@@ -88,6 +91,7 @@ class GenerateConfig:
     store_clouds: bool = True
     seed: int = 0
     workers: int = 2
+    query_batch: int = 1
     expert_padding: float | None = None
 
     def __post_init__(self) -> None:
@@ -101,7 +105,7 @@ class GenerateConfig:
             raise ValueError(f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, {self.env_stop}")
         if self.planner not in ("bitstar", "rrtstar"):
             raise ValueError(f"planner: expected 'bitstar' or 'rrtstar', got {self.planner!r}")
-        for name in ("paths_per_env", "runs", "envs_per_shard", "workers"):
+        for name in ("paths_per_env", "runs", "envs_per_shard", "workers", "query_batch"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if self.time_limit <= 0 or self.max_ratio < 1:
@@ -181,9 +185,11 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
         cloud, rng = environment_cloud(config, env, world)
         clouds.append(cloud)
         envs.append(env)
-        kept = 0
+        kept, pending = 0, []
         while kept < config.paths_per_env:
-            query = family_queries(world, 1, rng)[0]
+            if not pending:
+                pending = family_queries(world, config.query_batch, rng)[::-1]
+            query = pending.pop()
             problem = PlanningProblem(world, query.start, query.goal)
             results = [planner.plan(problem) for _ in range(config.runs)]
             run_seconds.extend(r.planning_time for r in results)
