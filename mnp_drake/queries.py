@@ -9,6 +9,7 @@ import numpy as np
 
 from mnp_drake.collision import CollisionWorld
 from mnp_drake.problems import Query
+from mnp_drake.scenes import ShapeKind
 
 logger = logging.getLogger(__name__)
 
@@ -79,22 +80,43 @@ TCP_OFFSET = 0.1034
 """Distance (m) from the Panda's hand frame to the point between its fingertips, along the hand's z axis."""
 
 
+GRASP_APPROACHES = ("side", "above", "diagonal")
+"""How a hand may approach a vertical object: horizontally along the line from the robot's base (``side``), from
+above (``above``), or halfway between (``diagonal``)."""
+
+
+def grasp_approach(name: str) -> tuple[str, ...]:
+    """The approaches :func:`grasp_queries` uses for the obstacle ``name``: from above for ``can_top*`` (a can in
+    an open box), else from the side, as MotionBenchMaker's Panda sets grasp (every box goal's hand points down,
+    every shelf and table goal's is horizontal)."""
+    return ("above",) if name.startswith("can_top") else ("side",)
+
+
 def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.random.Generator, *, attempts: int = 20,
-                        position_tolerance: float = 0.01, angle_tolerance: float = 0.15) -> np.ndarray | None:
-    """A collision-free Panda configuration with the hand around a vertical object at ``target`` (3,) (m): the
-    point between the fingertips there and the fingers closing horizontally, the hand approaching horizontally
-    from the robot's side or from above (in turn); by inverse kinematics (Drake, from random initial guesses), or
-    None."""
+                        position_tolerance: float = 0.01, angle_tolerance: float = 0.15,
+                        approaches: tuple[str, ...] = GRASP_APPROACHES, height: float = 0.0) -> np.ndarray | None:
+    """A collision-free Panda configuration with the hand around a vertical object of ``height`` (m) centred at
+    ``target`` (3,) (m): the fingers closing horizontally, the hand approaching as each of ``approaches`` (see
+    :data:`GRASP_APPROACHES`) in turn, the point between the fingertips at the object's centre from the side, at
+    its top from above (where the palm clears it, as MotionBenchMaker's box goals hold their cans) and halfway up
+    on the diagonal; by inverse kinematics (Drake, from random initial guesses), or None."""
     from pydrake.multibody.inverse_kinematics import InverseKinematics
     from pydrake.solvers import Solve
 
     plant = world.plant
     hand = plant.GetBodyByName("panda_hand", world.model_instance).body_frame()
+    unknown = set(approaches) - set(GRASP_APPROACHES)
+    if not approaches or unknown:
+        raise ValueError(f"approaches: expected some of {GRASP_APPROACHES}, got {approaches}")
     side = np.array([target[0], target[1], 0.0])
     side /= max(np.linalg.norm(side), 1e-9)
+    directions = {"side": side, "above": np.array([0.0, 0.0, -1.0]), "diagonal": (side - [0.0, 0.0, 1.0]) / np.sqrt(2.0)}
+    raise_by = {"side": 0.0, "above": height / 2, "diagonal": height / 4}
     spec = world.robot
+    centre = np.asarray(target, dtype=float)
     for attempt in range(attempts):
-        approach = (side, np.array([0.0, 0.0, -1.0]), (side - [0.0, 0.0, 1.0]) / np.sqrt(2.0))[attempt % 3]
+        name = approaches[attempt % len(approaches)]
+        approach, target = directions[name], centre + [0.0, 0.0, raise_by[name]]
         context = plant.CreateDefaultContext()
         ik = InverseKinematics(plant, context, with_joint_limits=True)
         tol = np.full(3, position_tolerance)
@@ -115,7 +137,8 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
 def grasp_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 50) -> list[Query]:
     """Seeded MotionBenchMaker-like queries for the Panda among scenes with cans (obstacles named ``can*``): the
     start is the ready configuration (a random free one where it collides), the goal a grasp of one of the cans
-    (:func:`grasp_configuration`); trivial pairs (straight segment free) are dropped. Raises ValueError when the
+    (:func:`grasp_configuration`, approaching as :func:`grasp_approach` says); trivial pairs (straight segment
+    free) are dropped. Raises ValueError when the
     scene has no can or ``max_attempts`` grasps fail (:func:`family_queries` then falls back to uniform goals)."""
     if world.robot.name != "panda":
         raise ValueError(f"world: grasp queries need the Panda, got {world.robot.name}")
@@ -128,7 +151,8 @@ def grasp_queries(world: CollisionWorld, num_queries: int, seed: int | np.random
         if len(queries) == num_queries:
             return queries
         can = cans[int(rng.integers(len(cans)))]
-        goal = grasp_configuration(world, np.asarray(can.position, dtype=float), rng)
+        height = float(can.size[1]) if can.kind is ShapeKind.CYLINDER else 0.0
+        goal = grasp_configuration(world, np.asarray(can.position, dtype=float), rng, approaches=grasp_approach(can.name), height=height)
         if goal is None:
             continue
         start = READY if world.is_free(READY) else sample_free_configurations(world, 1, rng)[0]

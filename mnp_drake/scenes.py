@@ -322,7 +322,8 @@ class PandaMBM(SceneFamily):
     of: a small bookshelf (two boards), a tall one (four or five boards 0.3 m apart), a thin one on legs (five
     boards 0.25 m apart), an open box with a tilted lid, or a table with objects; cans of 3 cm radius stand on the
     boards, in the box or on the table, and their names start with ``can`` (the grasp targets of
-    :func:`mnp_drake.queries.grasp_queries`). The furniture faces the robot from 0.45 to 0.7 m in front of it
+    :func:`mnp_drake.queries.grasp_queries`; a box's are ``can_top*``, grasped from above, the others from the
+    side, as MotionBenchMaker's goals are). The furniture faces the robot from 0.45 to 0.7 m in front of it
     (the box: 0.2 to 0.35 m, below the robot's base), at any heading up to 1.6 rad to either side."""
 
     name = "panda_mbm"
@@ -389,7 +390,7 @@ class PandaMBM(SceneFamily):
             qw, qy = math.cos(lid_pitch / 2), math.sin(lid_pitch / 2)
             cz, sz = math.cos(yaw / 2), math.sin(yaw / 2)
             quaternion = (cz * qw, -sz * qy, cz * qy, sz * qw)  # yaw about z, then pitch about the box's y
-            obstacles.append(Obstacle(ShapeKind.BOX, (depth, width, t), (x, y, base + height + 0.1), quaternion, "box_lid"))
+            obstacles.append(Obstacle(ShapeKind.BOX, (depth, width, t), (x, y, base + height + 0.2), quaternion, "box_lid"))
             surfaces.append(base + t / 2)
         else:  # table_pick
             top = float(rng.uniform(0.1, 0.25))
@@ -412,7 +413,8 @@ class PandaMBM(SceneFamily):
             # a hand's width (0.21 m) from the sides, so that it fits around the can
             x, y = local(float(rng.uniform(-depth / 2 + 0.08, min(-depth / 2 + 0.35, depth / 2 - 0.08))), float(rng.uniform(-width / 2 + 0.16, width / 2 - 0.16)))
             h = float(rng.uniform(0.12, 0.14))
-            obstacles.append(Obstacle(ShapeKind.CYLINDER, (0.03, h), (x, y, z + h / 2), name=f"can{i}"))
+            name = f"can_top{i}" if kind == "box" else f"can{i}"  # a box's cans are grasped from above
+            obstacles.append(Obstacle(ShapeKind.CYLINDER, (0.03, h), (x, y, z + h / 2), name=name))
         return obstacles
 
 

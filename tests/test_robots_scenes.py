@@ -130,7 +130,7 @@ def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
     family = FAMILIES["panda_mbm"]
     first = {make_scene("panda_mbm", i).obstacles[0].name for i in range(40)}
     assert {"shelf_0", "box_base", "table_top"} <= first
-    solved = 0
+    solved = boxes = 0
     for index in range(1, 8):
         scene = make_scene("panda_mbm", index)
         world = make_world("panda", scene)
@@ -143,8 +143,17 @@ def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
         plant = world.plant
         context = plant.CreateDefaultContext()
         plant.SetPositions(context, q.goal)
-        tcp = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName("panda_hand")).multiply([0.0, 0.0, TCP_OFFSET])
-        cans = [np.asarray(o.position) for o in scene.obstacles if o.name.startswith("can")]
-        assert min(np.linalg.norm(tcp - c) for c in cans) < 0.02  # the fingertips' midpoint at a can's centre
+        hand = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName("panda_hand"))
+        tcp = hand.multiply([0.0, 0.0, TCP_OFFSET])
+        # the fingertips' midpoint at a can's centre, or at its top where the hand comes from above
+        held = lambda c: np.asarray(c.position) + [0.0, 0.0, c.size[1] / 2 if c.name.startswith("can_top") else 0.0]
+        distance, can = min((np.linalg.norm(tcp - held(c)), c.name) for c in scene.obstacles if c.name.startswith("can"))
+        assert distance < 0.02
+        pointing = hand.rotation().matrix()[:, 2]  # the hand's approach axis
+        if can.startswith("can_top"):  # in a box: from above, as MotionBenchMaker's box goals
+            assert pointing[2] < -0.9
+            boxes += 1
+        else:  # on a shelf or a table: horizontal
+            assert abs(pointing[2]) < 0.2
         solved += 1
-    assert solved >= 3 and family.split(0) == "seen" and family.split(450) == "unseen"
+    assert solved >= 3 and boxes >= 1 and family.split(0) == "seen" and family.split(450) == "unseen"
