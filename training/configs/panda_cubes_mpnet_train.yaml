@@ -1,13 +1,13 @@
-# Training of the shipped panda_cubes mpnet model. Rebuild with:
-#   mnp-drake train --data data/panda_cubes --config training/configs/panda_cubes_mpnet_train.yaml --out runs/panda_cubes_mpnet
+# Training of the shipped panda_cubes MPNet model on the same data and blocked-state tuples as MNP. Rebuild with:
+#   mnp-drake train --data data/panda_cubes data/panda_cubes_seed1 --config training/configs/panda_cubes_mpnet_train.yaml --out runs/panda_cubes_mpnet
 kind: mpnet
 preset: small
-epochs: 60
+epochs: 30
 envs_per_batch: 4
 tuples_per_env: 128
 learning_rate: 0.001
 validation_fraction: 0.1
-patience: 12
-max_step: 1.0
+patience: 8
+blocked_only: true
 seed: 0
 threads: 1
