@@ -65,12 +65,12 @@ models:
     family: complex3d
     mnp: mnp_complex3d.pt
     mpnet: mpnet_complex3d.pt
-    sigma_scale: 8.0
+    sigma_scale: 2.0
     card: point3d/point3d.md
     uninformed:
-      step: 0.586722423593556
-      sigma: 0.2506730899282079
-      sigma_scale: 2.0
+      step: 0.5384860659906576
+      sigma: 0.2696386953879909
+      sigma_scale: 1.5
   rigid2d:
     robot: rigid2d
     family: simple2d

@@ -1,13 +1,14 @@
-# Training of the shipped point3d mpnet model. Rebuild with:
+# Training of the shipped point3d MPNet model on data/point3d (the same 900 x 40 expert paths and the same
+# blocked-state tuples as MNP). Rebuild with:
 #   mnp-drake train --data data/point3d --config training/configs/point3d_mpnet_train.yaml --out runs/point3d_mpnet
 kind: mpnet
 preset: small
-epochs: 60
-envs_per_batch: 4
-tuples_per_env: 128
+epochs: 20
+envs_per_batch: 8
+tuples_per_env: 64
 learning_rate: 0.001
 validation_fraction: 0.1
-patience: 12
-max_step: 6.0
+patience: 6
+blocked_only: true
 seed: 0
 threads: 1
