@@ -32,11 +32,11 @@ models:
     mpnet: mpnet_panda_cubes.pt
     sigma_scale: 2.0
     card: panda/panda_cubes.md
-    replanner: rrtconnect
     uninformed:
-      step: 0.7421183941110214
-      sigma: 0.268510151575412
+      step: 0.828979900518691
+      sigma: 0.28541658464546277
       sigma_scale: 2.0
+    replanner: rrtconnect
   panda_shelves:
     robot: panda
     family: panda_shelves
