@@ -139,7 +139,7 @@ def test_batched_query_draws_plan_the_samplers_queries_in_turn(tmp_path):
     # each path solves one of the first queries of the single batch, in order (a dropped one is skipped)
     ends = [(q.start, q.goal) for q in drawn]
     used = [next(i for i, (s, g) in enumerate(ends) if np.allclose(p[0], s) and np.allclose(p[-1], g)) for p in env.paths]
-    assert len(env.paths) == 3 and used == sorted(used)
+    assert len(env.paths) == 3 and used == sorted(set(used))
     with pytest.raises(ValueError, match="query_batch"):
         GenerateConfig(robot="point2d", family="simple2d", query_batch=0)
 
