@@ -116,11 +116,11 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
     centre = np.asarray(target, dtype=float)
     for attempt in range(attempts):
         name = approaches[attempt % len(approaches)]
-        approach, target = directions[name], centre + [0.0, 0.0, raise_by[name]]
+        approach, aim = directions[name], centre + [0.0, 0.0, raise_by[name]]
         context = plant.CreateDefaultContext()
         ik = InverseKinematics(plant, context, with_joint_limits=True)
         tol = np.full(3, position_tolerance)
-        ik.AddPositionConstraint(hand, [0.0, 0.0, TCP_OFFSET], plant.world_frame(), target - tol, target + tol)
+        ik.AddPositionConstraint(hand, [0.0, 0.0, TCP_OFFSET], plant.world_frame(), aim - tol, aim + tol)
         ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), approach, hand, [0.0, 0.0, 1.0], 0.0, angle_tolerance)
         ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), [0.0, 0.0, 1.0], hand, [0.0, 1.0, 0.0],
                                             np.pi / 2 - angle_tolerance, np.pi / 2 + angle_tolerance)
