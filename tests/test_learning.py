@@ -144,6 +144,30 @@ def test_batched_query_draws_plan_the_samplers_queries_in_turn(tmp_path):
         GenerateConfig(robot="point2d", family="simple2d", query_batch=0)
 
 
+def test_a_feasible_expert_with_simplification_gives_shorter_valid_paths(tmp_path):
+    from mnp_drake.collision import make_world
+    from mnp_drake.paths import is_feasible
+    from mnp_drake.scenes import make_scene
+
+    common = dict(robot="point2d", family="simple2d", env_start=0, env_stop=2, paths_per_env=3, planner="rrtconnect",
+                  time_limit=0.5, convergence=None, max_ratio=100.0, workers=1, seed=3)
+    raw = load_dataset(generate(GenerateConfig(**common, simplify_time=0.0), tmp_path / "raw", progress=False))
+    simplified = load_dataset(generate(GenerateConfig(**common, simplify_time=0.2), tmp_path / "simplified", progress=False))
+    raw_length = simplified_length = 0.0
+    for a, b in zip(raw.environments, simplified.environments):
+        world = make_world("point2d", make_scene("simple2d", b.env))
+        for p, q in zip(a.paths, b.paths):
+            np.testing.assert_allclose(p[[0, -1]], q[[0, -1]])  # the same queries
+            assert is_feasible(world, q)
+            raw_length += float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
+            simplified_length += float(np.linalg.norm(np.diff(q, axis=0), axis=1).sum())
+    assert simplified_length < 0.95 * raw_length
+    with pytest.raises(ValueError, match="planner"):
+        GenerateConfig(**{**common, "planner": "rrt_connect"})
+    with pytest.raises(ValueError, match="simplify_time"):
+        GenerateConfig(**common, simplify_time=-1.0)
+
+
 def test_a_dataset_made_before_a_config_field_existed_resumes(tmp_path):
     import yaml
 

@@ -34,6 +34,7 @@ from mnp_drake.serialization import dump_yaml, from_dict, same_config, to_dict
 import yaml
 
 if TYPE_CHECKING:
+    from mnp_drake.ompl_planners import OmplPlanner
     from mnp_drake.robot import RobotSpec
 
 logger = logging.getLogger(__name__)
@@ -53,8 +54,11 @@ class GenerateConfig:
         family: scene family (must be meant for the robot): a built-in family's name or a family file's path.
         env_start, env_stop: environment index range [start, stop) of the family.
         paths_per_env: expert paths per environment.
-        planner: ``bitstar`` or ``rrtstar`` (OMPL).
+        planner: the OMPL planner's name in :data:`~mnp_drake.ompl_planners.OMPL_PLANNERS` (``bitstar``,
+            ``rrtstar``, ...; a feasible planner such as ``rrtconnect`` gives near-optimal paths only with
+            ``simplify_time`` and ``runs``).
         time_limit: seconds per planner run at most.
+        simplify_time: seconds of OMPL's PathSimplifier after each run (0: the planner's raw path).
         convergence: each run stops as soon as its path cost has stopped improving (see
             :class:`~mnp_drake.ompl_planners.ConvergenceStop`; its ``min_time`` is the least a run plans); None
             runs every run for the whole ``time_limit``.
@@ -83,6 +87,7 @@ class GenerateConfig:
     paths_per_env: int = 10
     planner: str = "bitstar"
     time_limit: float = 1.0
+    simplify_time: float = 0.1
     convergence: ConvergenceStop | None = ConvergenceStop()
     runs: int = 1
     max_ratio: float = 1.3
@@ -103,13 +108,17 @@ class GenerateConfig:
         total = family.num_seen + family.num_unseen
         if not (0 <= self.env_start < self.env_stop <= total):
             raise ValueError(f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, {self.env_stop}")
-        if self.planner not in ("bitstar", "rrtstar"):
-            raise ValueError(f"planner: expected 'bitstar' or 'rrtstar', got {self.planner!r}")
+        from mnp_drake.ompl_planners import OMPL_PLANNERS
+
+        if self.planner not in OMPL_PLANNERS:
+            raise ValueError(f"planner: expected one of {sorted(OMPL_PLANNERS)}, got {self.planner!r}")
         for name in ("paths_per_env", "runs", "envs_per_shard", "workers", "query_batch"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if self.time_limit <= 0 or self.max_ratio < 1:
             raise ValueError("time_limit must be positive and max_ratio at least 1")
+        if not (np.isfinite(self.simplify_time) and self.simplify_time >= 0):
+            raise ValueError(f"simplify_time: expected seconds >= 0, got {self.simplify_time!r}")
         if self.expert_padding is not None and not (np.isfinite(self.expert_padding) and self.expert_padding >= 0):
             raise ValueError(f"expert_padding: expected a padding >= 0 in metres (or none), got {self.expert_padding!r}")
 
@@ -119,6 +128,13 @@ class GenerateConfig:
 
         spec = get_robot(self.robot)
         return spec if self.expert_padding is None else dataclasses.replace(spec, env_collision_padding=float(self.expert_padding))
+
+    def expert(self) -> OmplPlanner:
+        """The job's expert planner."""
+        from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
+
+        options = OmplOptions(time_limit=self.time_limit, simplify_time=self.simplify_time, convergence=self.convergence)
+        return OMPL_PLANNERS[self.planner](options)
 
     def shard_ranges(self) -> list[tuple[int, int]]:
         """[start, stop) environment ranges of the shards."""
@@ -166,7 +182,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
 
     logging.getLogger("drake").setLevel(logging.WARNING)
     from mnp_drake.collision import make_world
-    from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions, seed_ompl
+    from mnp_drake.ompl_planners import seed_ompl
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.queries import family_queries
     from mnp_drake.scenes import get_family
@@ -175,7 +191,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
     seed_ompl(_seed(config.seed, shard, 1))
     start, stop = config.shard_ranges()[shard]
     family = get_family(config.family)
-    planner = OMPL_PLANNERS[config.planner](OmplOptions(time_limit=config.time_limit, convergence=config.convergence))
+    planner = config.expert()
     envs, clouds, path_env, offsets, waypoints, lengths, all_runs, dropped = [], [], [], [0], [], [], [], 0
     run_seconds: list[float] = []
     t0 = time.perf_counter()

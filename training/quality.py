@@ -44,22 +44,22 @@ def expert_quality(config: GenerateConfig, queries: int, reference_time: float, 
     with BIT* for ``reference_time`` seconds (no convergence stop), and compare the lengths (the reference is
     the shorter of the two, so a ratio is at least 1)."""
     from mnp_drake.collision import make_world
-    from mnp_drake.ompl_planners import OMPL_PLANNERS, BITStar, OmplOptions, seed_ompl
+    from mnp_drake.ompl_planners import BITStar, OmplOptions, seed_ompl
     from mnp_drake.planning import PlanningProblem
-    from mnp_drake.queries import sample_queries
+    from mnp_drake.queries import family_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
     seed_ompl(seed)
     family = get_family(config.family)
-    expert = OMPL_PLANNERS[config.planner](OmplOptions(time_limit=config.time_limit, convergence=config.convergence))
+    expert = config.expert()
     reference = BITStar(OmplOptions(time_limit=reference_time))
     rng = np.random.default_rng(seed)
     envs = list(range(config.env_start, config.env_stop))
     ratios, t_expert, t_ref, unsolved = [], [], [], 0
     for k in tqdm(range(queries), desc=f"{get_robot(config.robot).name} expert quality", disable=not progress):
-        world = make_world(config.robot, family.make(envs[k % len(envs)]))
-        q = sample_queries(world, 1, rng)[0]
+        world = make_world(config.expert_robot(), family.make(envs[k % len(envs)]))
+        q = family_queries(world, 1, rng)[0]
         problem = PlanningProblem(world, q.start, q.goal)
         runs = [expert.plan(problem) for _ in range(config.runs)]
         solved = [r for r in runs if r]
