@@ -84,6 +84,22 @@ GRASP_APPROACHES = ("side", "above", "diagonal")
 """How a hand may approach a vertical object: horizontally along the line from the robot's base (``side``), from
 above (``above``), or halfway between (``diagonal``)."""
 
+SIDE_GRASP_BELOW_TOP = 0.02
+"""A side grasp holds the object this far (m) below its top (no lower than its centre), as MotionBenchMaker's shelf
+goals hold their 0.14 m cans: the point between the fingertips 0.045-0.056 m above the can's centre."""
+
+SIDE_GRASP_STANDOFF = 0.016
+"""A side grasp's point between the fingertips stops this far (m) short of the object's axis (MotionBenchMaker's
+shelf and table goals: a median 0.016-0.017 m)."""
+
+APPROACH_TOLERANCE = {"side": 0.35, "above": 0.15, "diagonal": 0.15}
+"""How far (rad) the hand's approach may turn from each approach's direction. MotionBenchMaker's side grasps are
+horizontal (see :data:`SIDE_GRASP_TILT`) and turn about the vertical from the radial line by a median 7-18 and at
+most about 26 degrees; its box goals point straight down."""
+
+SIDE_GRASP_TILT = 0.03
+"""How far (rad) a side grasp's approach may tilt from the horizontal (MotionBenchMaker's shelf goals: 0.013)."""
+
 
 def grasp_approach(name: str) -> tuple[str, ...]:
     """The approaches :func:`grasp_queries` uses for the obstacle ``name``: from above for ``can_top*`` (a can in
@@ -96,10 +112,12 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
                         position_tolerance: float = 0.01, angle_tolerance: float = 0.15,
                         approaches: tuple[str, ...] = GRASP_APPROACHES, height: float = 0.0) -> np.ndarray | None:
     """A collision-free Panda configuration with the hand around a vertical object of ``height`` (m) centred at
-    ``target`` (3,) (m): the fingers closing horizontally, the hand approaching as each of ``approaches`` (see
-    :data:`GRASP_APPROACHES`) in turn, the point between the fingertips at the object's centre from the side, at
-    its top from above (where the palm clears it, as MotionBenchMaker's box goals hold their cans) and halfway up
-    on the diagonal; by inverse kinematics (Drake, from random initial guesses), or None."""
+    ``target`` (3,) (m): the fingers closing horizontally (within ``angle_tolerance`` rad), the hand approaching
+    as each of ``approaches`` (see :data:`GRASP_APPROACHES`) in turn, within :data:`APPROACH_TOLERANCE` of its
+    direction. The point between the fingertips is near the object's top from the side (see
+    :data:`SIDE_GRASP_BELOW_TOP`, :data:`SIDE_GRASP_STANDOFF`), at its top from above (where the palm clears it,
+    as MotionBenchMaker's box goals hold their cans) and halfway up on the diagonal. By inverse kinematics (Drake,
+    from random initial guesses); None where no attempt gives a free configuration."""
     from pydrake.multibody.inverse_kinematics import InverseKinematics
     from pydrake.solvers import Solve
 
@@ -111,17 +129,22 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
     side = np.array([target[0], target[1], 0.0])
     side /= max(np.linalg.norm(side), 1e-9)
     directions = {"side": side, "above": np.array([0.0, 0.0, -1.0]), "diagonal": (side - [0.0, 0.0, 1.0]) / np.sqrt(2.0)}
-    raise_by = {"side": 0.0, "above": height / 2, "diagonal": height / 4}
-    spec = world.robot
     centre = np.asarray(target, dtype=float)
+    up = np.array([0.0, 0.0, 1.0])
+    aims = {"side": centre + max(height / 2 - SIDE_GRASP_BELOW_TOP, 0.0) * up - SIDE_GRASP_STANDOFF * side,
+            "above": centre + height / 2 * up, "diagonal": centre + height / 4 * up}
+    spec = world.robot
     for attempt in range(attempts):
         name = approaches[attempt % len(approaches)]
-        approach, aim = directions[name], centre + [0.0, 0.0, raise_by[name]]
+        approach, aim = directions[name], aims[name]
         context = plant.CreateDefaultContext()
         ik = InverseKinematics(plant, context, with_joint_limits=True)
         tol = np.full(3, position_tolerance)
         ik.AddPositionConstraint(hand, [0.0, 0.0, TCP_OFFSET], plant.world_frame(), aim - tol, aim + tol)
-        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), approach, hand, [0.0, 0.0, 1.0], 0.0, angle_tolerance)
+        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), approach, hand, [0.0, 0.0, 1.0], 0.0, APPROACH_TOLERANCE[name])
+        if name == "side":  # it may turn about the vertical, not tilt
+            ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), up, hand, [0.0, 0.0, 1.0],
+                                                np.pi / 2 - SIDE_GRASP_TILT, np.pi / 2 + SIDE_GRASP_TILT)
         ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), [0.0, 0.0, 1.0], hand, [0.0, 1.0, 0.0],
                                             np.pi / 2 - angle_tolerance, np.pi / 2 + angle_tolerance)
         guess = spec.sample_uniform(rng, 1)[0]

@@ -125,7 +125,7 @@ def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
     import numpy as np
 
     from mnp_drake.collision import make_world
-    from mnp_drake.queries import TCP_OFFSET, grasp_queries
+    from mnp_drake.queries import SIDE_GRASP_BELOW_TOP, SIDE_GRASP_STANDOFF, TCP_OFFSET, grasp_queries
 
     family = FAMILIES["panda_mbm"]
     first = {make_scene("panda_mbm", i).obstacles[0].name for i in range(40)}
@@ -145,8 +145,15 @@ def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
         plant.SetPositions(context, q.goal)
         hand = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName("panda_hand"))
         tcp = hand.multiply([0.0, 0.0, TCP_OFFSET])
-        # the fingertips' midpoint at a can's centre, or at its top where the hand comes from above
-        held = lambda c: np.asarray(c.position) + [0.0, 0.0, c.size[1] / 2 if c.name.startswith("can_top") else 0.0]
+        # the fingertips' midpoint at a can's top where the hand comes from above; from the side, near its top
+        # and just short of its axis, as MotionBenchMaker's goals hold their cans
+        def held(c):
+            centre = np.asarray(c.position, dtype=float)
+            if c.name.startswith("can_top"):
+                return centre + [0.0, 0.0, c.size[1] / 2]
+            radial = np.array([centre[0], centre[1], 0.0]) / np.linalg.norm(centre[:2])
+            return centre + [0.0, 0.0, c.size[1] / 2 - SIDE_GRASP_BELOW_TOP] - SIDE_GRASP_STANDOFF * radial
+
         distance, can = min((np.linalg.norm(tcp - held(c)), c.name) for c in scene.obstacles if c.name.startswith("can"))
         assert distance < 0.02
         pointing = hand.rotation().matrix()[:, 2]  # the hand's approach axis
@@ -154,6 +161,6 @@ def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
             assert pointing[2] < -0.9
             boxes += 1
         else:  # on a shelf or a table: horizontal
-            assert abs(pointing[2]) < 0.2
+            assert abs(pointing[2]) < 0.05
         solved += 1
     assert solved >= 3 and boxes >= 1 and family.split(0) == "seen" and family.split(450) == "unseen"
