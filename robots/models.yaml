@@ -30,11 +30,11 @@ models:
     family: panda_cubes
     mnp: mnp_panda_cubes.pt
     mpnet: mpnet_panda_cubes.pt
-    sigma_scale: 2.0
+    sigma_scale: 1.0
     card: panda/panda_cubes.md
     uninformed:
-      step: 0.828979900518691
-      sigma: 0.28541658464546277
+      step: 0.7996425001318332
+      sigma: 0.2831990916489263
       sigma_scale: 2.0
     replanner: rrtconnect
   panda_shelves:
