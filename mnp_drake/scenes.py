@@ -324,7 +324,9 @@ class PandaMBM(SceneFamily):
     boards, in the box or on the table, and their names start with ``can`` (the grasp targets of
     :func:`mnp_drake.queries.grasp_queries`; a box's are ``can_top*``, grasped from above, the others from the
     side, as MotionBenchMaker's goals are). The furniture faces the robot from 0.45 to 0.7 m in front of it
-    (the box: 0.2 to 0.35 m, below the robot's base), at any heading up to 1.6 rad to either side."""
+    (the box: 0.2 to 0.35 m, below the robot's base), at any heading up to 1.6 rad to either side. The cans stand
+    as deep as the sets' grasped cans: 0.07-0.32 m behind a bookshelf's front edge (a thin one's: 0.07-0.16 m),
+    and near a box's centre."""
 
     name = "panda_mbm"
     robots = ("panda",)
@@ -410,8 +412,13 @@ class PandaMBM(SceneFamily):
         cans = int(rng.integers(1, 4)) if kind in ("bookshelf_small", "box", "table_pick") else int(rng.integers(4, 10))
         for i in range(cans):
             z = surfaces[int(rng.integers(len(surfaces)))]
-            # a hand's width (0.21 m) from the sides, so that it fits around the can
-            x, y = local(float(rng.uniform(-depth / 2 + 0.08, min(-depth / 2 + 0.35, depth / 2 - 0.08))), float(rng.uniform(-width / 2 + 0.16, width / 2 - 0.16)))
+            # a hand's width (0.21 m) from the sides, so that it fits around the can; as deep as the sets' grasped
+            # cans stand: 0.07-0.32 m behind a shelf's front edge (a thin shelf's: 0.07-0.16 m), a box's at its centre
+            if kind == "box":
+                dx = float(rng.uniform(-0.05, 0.05))
+            else:
+                dx = -depth / 2 + float(rng.uniform(0.07, 0.16 if kind == "bookshelf_thin" else 0.32))
+            x, y = local(dx, float(rng.uniform(-width / 2 + 0.16, width / 2 - 0.16)))
             h = float(rng.uniform(0.12, 0.14))
             name = f"can_top{i}" if kind == "box" else f"can{i}"  # a box's cans are grasped from above
             obstacles.append(Obstacle(ShapeKind.CYLINDER, (0.03, h), (x, y, z + h / 2), name=name))
