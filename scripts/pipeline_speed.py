@@ -5,8 +5,9 @@ samples per second for every epoch, so the numbers are those of the jobs that ma
 
     python scripts/pipeline_speed.py --data data/link2 --runs runs/link2_mnp runs/link2_mpnet [--data ... --runs ...]
 
-Pass --data and --runs once per robot, in the same order. Paths per second are per worker process (one core);
-a job with W workers makes about W times as many.
+Pass --data and --runs once per robot, in the same order; a --data with several folders (the jobs a model trained
+on together, e.g. data/panda_cubes data/panda_cubes_seed1) counts them together. Paths per second are per worker
+process (one core); a job with W workers makes about W times as many.
 """
 
 from __future__ import annotations
@@ -52,7 +53,8 @@ def main() -> None:
     print("| robot / family | expert planner | paths | dropped queries | paths/s per worker | training | epochs | train minutes | samples/s |")
     print("|---|---|---|---|---|---|---|---|---|")
     for data, runs in zip(args.data, args.runs):
-        d = dataset_speed(Path(data[0]))
+        parts = [dataset_speed(Path(folder)) for folder in data]
+        d = {**parts[0], **{key: sum(part[key] for part in parts) for key in ("paths", "dropped", "seconds")}}
         for run in runs:
             r = run_speed(Path(run))
             print(f"| {d['robot']} / {d['family']} | {d['planner']} | {d['paths']} | {d['dropped']} | "
