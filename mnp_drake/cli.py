@@ -89,7 +89,7 @@ def _scene_args(p: argparse.ArgumentParser) -> None:
                    "panda_mbm) or a family file (.yaml)")
     p.add_argument("--index", type=int, required=True, help="environment index in the family")
     add_robot_arguments(p)
-    p.add_argument("--queries", type=int, default=3, help="number of sampled non-trivial queries to draw")
+    p.add_argument("--queries", type=int, default=3, help="number of the family's non-trivial queries to draw (grasp goals for panda_mbm)")
     p.add_argument("--seed", type=int, default=0, help="seed for the cloud and the queries")
     p.add_argument("--points", type=int, help="point-cloud size (default: the paper's for the robot)")
     p.add_argument("--png", help="write a matplotlib PNG (planar robots)")
@@ -102,7 +102,7 @@ def _scene(args: argparse.Namespace) -> int:
     from mnp_drake.collision import make_world
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.problems import SceneProblem, ProblemSet, save_problems
-    from mnp_drake.queries import sample_queries
+    from mnp_drake.queries import family_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
@@ -115,7 +115,7 @@ def _scene(args: argparse.Namespace) -> int:
     world = make_world(robot, scene)
     rng = np.random.default_rng(args.seed)
     cloud = sample_surface_points(world, args.points, seed=rng)
-    queries = sample_queries(world, args.queries, rng)
+    queries = family_queries(world, args.queries, rng)
     print(f"{scene.name} ({family.split(args.index)}): {len(scene.obstacles)} obstacles, {len(cloud)} cloud points, robot {robot.name}")
     for i, q in enumerate(queries):
         print(f"  query {i}: start {np.round(q.start, 3).tolist()} goal {np.round(q.goal, 3).tolist()}")
@@ -169,7 +169,7 @@ def load_query_problem(args: argparse.Namespace):
     """The (world, SceneProblem) that --family/--index, --problems/--problem/--query and --start/--goal describe."""
     from mnp_drake.collision import make_world
     from mnp_drake.problems import SceneProblem, Query, load_problems
-    from mnp_drake.queries import sample_queries
+    from mnp_drake.queries import family_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
@@ -200,7 +200,7 @@ def load_query_problem(args: argparse.Namespace):
             raise ValueError("--start and --goal: give both")
         query = Query(world.robot.validate_configuration(args.start, "--start"), world.robot.validate_configuration(args.goal, "--goal"))
     if query is None:
-        query = sample_queries(world, args.query + 1, args.seed)[args.query]
+        query = family_queries(world, args.query + 1, args.seed)[args.query]
     return world, SceneProblem(name, scene, (query,), cloud)
 
 
@@ -293,7 +293,7 @@ def _demo(args: argparse.Namespace) -> int:
     from mnp_drake.ompl_planners import BITStar, OmplOptions
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import sample_queries
+    from mnp_drake.queries import family_queries
     from mnp_drake.scenes import get_family
     from mnp_drake.simulation import simulate
 
@@ -309,7 +309,7 @@ def _demo(args: argparse.Namespace) -> int:
     scene = family.make(args.index)
     world = make_world("panda", scene)
     cloud = sample_surface_points(world, seed=args.seed)
-    query = sample_queries(world, 1, args.seed)[0]
+    query = family_queries(world, 1, args.seed)[0]
     problem = PlanningProblem(world, query.start, query.goal, cloud)
     steps.update()
     steps.set_description_str("loading the model")

@@ -91,7 +91,9 @@ class OmplOptions:
         cost_threshold: stop an optimizing planner once its path is at most this long (configuration units);
             None runs to the time limit.
         simplify_time: seconds given to OMPL's PathSimplifier after solving (0 disables it); the result keeps the
-            raw path in ``raw_path``.
+            raw path in ``raw_path``. OMPL makes at least one whole simplification pass (``atLeastOnce``), which
+            can take far longer: for a raw RRT-Connect path of the Panda among shelves, several seconds, most of
+            the planner's ``planning_time`` (``stats.time_to_first_solution`` is the search alone).
         convergence: stop an optimizing planner when its cost has stopped improving (see
             :class:`ConvergenceStop`); the time limit stays the maximum. None runs to the time limit (or threshold).
     """

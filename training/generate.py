@@ -58,7 +58,8 @@ class GenerateConfig:
             ``rrtstar``, ...; a feasible planner such as ``rrtconnect`` gives near-optimal paths only with
             ``simplify_time`` and ``runs``).
         time_limit: seconds per planner run at most.
-        simplify_time: seconds of OMPL's PathSimplifier after each run (0: the planner's raw path).
+        simplify_time: seconds of OMPL's PathSimplifier after each run (0: the planner's raw path); it makes at
+            least one whole pass (see :class:`~mnp_drake.ompl_planners.OmplOptions`).
         convergence: each run stops as soon as its path cost has stopped improving (see
             :class:`~mnp_drake.ompl_planners.ConvergenceStop`; its ``min_time`` is the least a run plans); None
             runs every run for the whole ``time_limit``.
