@@ -19,9 +19,11 @@ def _label(name: str) -> str:
 
 
 def summarize(records: list[dict]) -> dict:
-    """(robot, split, planner) → success rate, mean and median time, mean length relative to BIT* (on the
-    queries both solved; BIT*(10%) where the run has no plain BIT*). Queries whose start or goal is in
-    collision (possible in problem files) are counted apart as ``invalid``, not as failures."""
+    """(robot, split, planner) → success rate, mean and median time, median time to the first solution (the
+    OMPL planners' search before their simplification or further optimization; NaN where a planner does not
+    record it), mean length relative to BIT* (on the queries both solved; BIT*(10%) where the run has no plain
+    BIT*). Queries whose start or goal is in collision (possible in problem files) are counted apart as
+    ``invalid``, not as failures."""
     table: dict = {}
     names = {r["planner"] for r in records}
     reference = next((n for n in ("bitstar", "bitstar_10", "bitstar_40") if n in names), "bitstar")
@@ -31,6 +33,7 @@ def summarize(records: list[dict]) -> dict:
         rs = [r for r in every if r.get("status") not in INVALID_QUERY]
         solved = [r for r in rs if r["solved"]]
         times = [r["time"] for r in solved]
+        first = [r["time_to_first_solution"] for r in solved if r.get("time_to_first_solution") is not None]
         rel = [r["length"] / bit[(r["robot"], r["split"], r["env"], r["query"])] for r in solved
                if (r["robot"], r["split"], r["env"], r["query"]) in bit]
         table[key] = {
@@ -39,13 +42,15 @@ def summarize(records: list[dict]) -> dict:
             "success": len(solved) / len(rs) if rs else float("nan"),
             "mean_time": float(np.mean(times)) if times else float("nan"),
             "median_time": float(np.median(times)) if times else float("nan"),
+            "median_first_solution": float(np.median(first)) if first else float("nan"),
             "relative_length": float(np.mean(rel)) if rel else float("nan"),
         }
     return table
 
 
 def markdown_tables(records: list[dict]) -> str:
-    """The paper's three tables (success rate, mean time, relative length) per split, planners as columns."""
+    """The paper's three tables (success rate, mean time, relative length) per split, with the median time and
+    the median time to the first solution, planners as columns."""
     summary = summarize(records)
     planners = [p for p in PLANNERS if any(k[2] == p for k in summary)]
     robots = sorted({k[0] for k in summary})
@@ -55,6 +60,7 @@ def markdown_tables(records: list[dict]) -> str:
             ("success", "Success rate", "{:.3f}"),
             ("mean_time", "Mean planning time (s) of solved queries", "{:.4f}"),
             ("median_time", "Median planning time (s) of solved queries", "{:.4f}"),
+            ("median_first_solution", "Median time (s) to the first solution of solved queries (OMPL planners: the search alone)", "{:.4f}"),
             ("relative_length", "Mean path length relative to BIT*", "{:.3f}"),
         ):
             out.append(f"### {title}: {split} environments\n")

@@ -110,6 +110,10 @@ def test_markdown_tables_shape():
     assert "### Success rate: unseen environments" in text
     row = [l for l in text.splitlines() if l.startswith("| point2d")][0]
     assert row == "| point2d | 0.500 | 1.000 |"
+    # the first solution is a table of its own; a planner that does not record it shows "-"
+    recs[1]["time_to_first_solution"], recs[2]["time_to_first_solution"] = 0.1, 0.3  # the two BIT* runs
+    first = markdown_tables(recs).split("### Median time (s) to the first solution")[1]
+    assert first.splitlines()[4] == "| point2d | - | 0.2000 |"
 
 
 def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, capsys):
