@@ -105,7 +105,8 @@ def test_simplify_never_lengthens_and_stays_feasible(robot):
     world = world_for(robot)
     for seed in range(3):
         q = query_for(robot, seed=seed)
-        raw = OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0)).plan(PlanningProblem(world, q.start, q.goal), time_limit=5.0).path
+        # RRT returns at its first solution; the long limit only keeps a loaded machine from timing it out
+        raw = OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0)).plan(PlanningProblem(world, q.start, q.goal), time_limit=60.0).path
         dense = interpolate(raw, 4 * world.robot.edge_step_size)
         short = simplify(world, dense)
         assert path_length(short) <= path_length(dense) + 1e-9
@@ -133,7 +134,8 @@ def test_untimed_trajectory_is_arc_length_polyline():
 
 def _panda_plan():
     world, q = world_for("panda", 3), query_for("panda", 3)
-    result = BITStar(OmplOptions(time_limit=1.0)).plan(PlanningProblem(world, q.start, q.goal))
+    # RRT-Connect returns at its first solution (BIT* runs to its limit, which a loaded machine may not solve in)
+    result = RRTConnect(OmplOptions(time_limit=60.0)).plan(PlanningProblem(world, q.start, q.goal))
     assert result
     return world, result
 

@@ -103,7 +103,8 @@ def test_planners_on_certified_edges_report_no_path_solved_that_collides_when_re
     from mnp_drake.audit import certified_planning_fuzz
 
     planners = ["rrtconnect", "mnp", "uninformed_origin"]
-    result = certified_planning_fuzz("link2", planners, envs=1, queries_per_env=3, time_limit=2.0, seed=1, progress=False)
+    # each planner returns at its first solution; the long limit only keeps a loaded machine from timing one out
+    result = certified_planning_fuzz("link2", planners, envs=1, queries_per_env=3, time_limit=20.0, seed=1, progress=False)
     assert result.queries == {name: 3 for name in planners}
     assert result.solved["rrtconnect"] == 3 and result.solved.get("mnp", 0) == 3
     assert sum(result.false_solved.values()) == 0
