@@ -126,11 +126,11 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
     unknown = set(approaches) - set(GRASP_APPROACHES)
     if not approaches or unknown:
         raise ValueError(f"approaches: expected some of {GRASP_APPROACHES}, got {approaches}")
+    up = np.array([0.0, 0.0, 1.0])
     side = np.array([target[0], target[1], 0.0])
     side /= max(np.linalg.norm(side), 1e-9)
-    directions = {"side": side, "above": np.array([0.0, 0.0, -1.0]), "diagonal": (side - [0.0, 0.0, 1.0]) / np.sqrt(2.0)}
+    directions = {"side": side, "above": -up, "diagonal": (side - up) / np.sqrt(2.0)}
     centre = np.asarray(target, dtype=float)
-    up = np.array([0.0, 0.0, 1.0])
     aims = {"side": centre + max(height / 2 - SIDE_GRASP_BELOW_TOP, 0.0) * up - SIDE_GRASP_STANDOFF * side,
             "above": centre + height / 2 * up, "diagonal": centre + height / 4 * up}
     spec = world.robot
@@ -145,7 +145,7 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
         if name == "side":  # it may turn about the vertical, not tilt
             ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), up, hand, [0.0, 0.0, 1.0],
                                                 np.pi / 2 - SIDE_GRASP_TILT, np.pi / 2 + SIDE_GRASP_TILT)
-        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), [0.0, 0.0, 1.0], hand, [0.0, 1.0, 0.0],
+        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), up, hand, [0.0, 1.0, 0.0],
                                             np.pi / 2 - angle_tolerance, np.pi / 2 + angle_tolerance)
         guess = spec.sample_uniform(rng, 1)[0]
         result = Solve(ik.prog(), guess)

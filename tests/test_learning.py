@@ -146,7 +146,7 @@ def test_batched_query_draws_plan_the_samplers_queries_in_turn(tmp_path):
 
 def test_a_feasible_expert_with_simplification_gives_shorter_valid_paths(tmp_path):
     from mnp_drake.collision import make_world
-    from mnp_drake.paths import is_feasible
+    from mnp_drake.paths import is_feasible, path_length
     from mnp_drake.scenes import make_scene
 
     common = dict(robot="point2d", family="simple2d", env_start=0, env_stop=2, paths_per_env=3, planner="rrtconnect",
@@ -159,8 +159,8 @@ def test_a_feasible_expert_with_simplification_gives_shorter_valid_paths(tmp_pat
         for p, q in zip(a.paths, b.paths):
             np.testing.assert_allclose(p[[0, -1]], q[[0, -1]])  # the same queries
             assert is_feasible(world, q)
-            raw_length += float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
-            simplified_length += float(np.linalg.norm(np.diff(q, axis=0), axis=1).sum())
+            raw_length += path_length(p)
+            simplified_length += path_length(q)
     assert simplified_length < 0.95 * raw_length
     with pytest.raises(ValueError, match="planner"):
         GenerateConfig(**{**common, "planner": "rrt_connect"})
