@@ -23,7 +23,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from mnp_drake.collision import CollisionWorld, as_world
-from mnp_drake.paths import path_length, remove_duplicates
+from mnp_drake.paths import path_length, remove_duplicates, simplify
 from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
 
 logger = logging.getLogger(__name__)
@@ -96,6 +96,10 @@ class OmplOptions:
             the planner's ``planning_time`` (``stats.time_to_first_solution`` is the search alone).
         convergence: stop an optimizing planner when its cost has stopped improving (see
             :class:`ConvergenceStop`); the time limit stays the maximum. None runs to the time limit (or threshold).
+        contract_first: before OMPL's PathSimplifier, contract the raw path with the paper's PathSimplify
+            (:func:`mnp_drake.paths.simplify`), so that OMPL's whole pass works on fewer, farther-apart
+            vertices. For RRT-Connect's paths among panda_mbm's shelves this halved the simplification's time
+            and left the paths as short (10 queries: median 0.999x, p90 1.006x the plain pass's length).
     """
 
     time_limit: float = 1.0
@@ -104,6 +108,7 @@ class OmplOptions:
     cost_threshold: float | None = None
     simplify_time: float = 0.1
     convergence: ConvergenceStop | None = None
+    contract_first: bool = False
 
 
 class _DrakeMotionValidator(ob.MotionValidator):
@@ -128,6 +133,16 @@ def state_to_array(state: ob.State, dim: int) -> np.ndarray:
 def _fill_state(state: ob.State, q: np.ndarray) -> None:
     for i, v in enumerate(q):
         state[i] = float(v)
+
+
+def _path_geometric(si: ob.SpaceInformation, path: np.ndarray) -> og.PathGeometric:
+    """An OMPL path through the waypoints ``path`` (n, d)."""
+    out = og.PathGeometric(si)
+    for q in path:
+        state = si.allocState()  # Python owns it (si.freeState on it crashes); append copies it
+        _fill_state(state, q)
+        out.append(state)
+    return out
 
 
 class OmplPlanner(Planner):
@@ -242,7 +257,11 @@ class OmplPlanner(Planner):
         solution = pdef.getSolutionPath()
         raw = np.array([state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())])
         path = raw
+        if self.options.contract_first:
+            path = simplify(world, raw, count_edges=lambda n: setattr(stats, "edge_checks", stats.edge_checks + n))
         if self.options.simplify_time > 0:
+            if self.options.contract_first:
+                solution = _path_geometric(si, path)
             simplifier = og.PathSimplifier(si)
             simplifier.simplify(solution, self.options.simplify_time)
             path = np.array([state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())])

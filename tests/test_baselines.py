@@ -115,6 +115,26 @@ def test_simplify_never_lengthens_and_stays_feasible(robot):
         assert is_feasible(fine_world(robot), short)
 
 
+@pytest.mark.parametrize("robot", ["link3", "panda"])
+def test_contract_first_keeps_raw_waypoints_and_ompl_simplifies_after_it(robot):
+    world = world_for(robot)
+    for seed in range(2):
+        q = query_for(robot, seed=seed)
+        problem = PlanningProblem(world, q.start, q.goal)
+        planner = RRTConnect(OmplOptions(seed=seed, simplify_time=0.0, contract_first=True))
+        contracted = planner.plan(problem, time_limit=60.0)
+        assert contracted
+        raw = contracted.raw_path
+        # the contraction alone keeps a subsequence of the raw path's waypoints, ends included
+        kept = [int(np.flatnonzero((raw == p).all(axis=1))[0]) for p in contracted.path]
+        assert kept == sorted(kept) and kept[0] == 0 and kept[-1] == len(raw) - 1
+        assert contracted.length <= path_length(raw) + 1e-9
+        assert is_feasible(fine_world(robot), contracted.path)
+        both = planner.with_options(simplify_time=0.05).plan(problem, time_limit=60.0)
+        assert both and is_feasible(fine_world(robot), both.path)
+        np.testing.assert_array_equal(both.path[[0, -1]], np.stack([q.start, q.goal]))
+        assert both.length <= path_length(both.raw_path) + 1e-9
+
 def test_simplify_keeps_a_colliding_segment_for_replanning():
     world = world_for("point2d")
     q = query_for("point2d")

@@ -60,6 +60,8 @@ class GenerateConfig:
         time_limit: seconds per planner run at most.
         simplify_time: seconds of OMPL's PathSimplifier after each run (0: the planner's raw path); it makes at
             least one whole pass (see :class:`~mnp_drake.ompl_planners.OmplOptions`).
+        contract_first: contract each raw path with the paper's PathSimplify before OMPL's simplifier (see
+            :class:`~mnp_drake.ompl_planners.OmplOptions`); it makes the whole pass cheaper.
         convergence: each run stops as soon as its path cost has stopped improving (see
             :class:`~mnp_drake.ompl_planners.ConvergenceStop`; its ``min_time`` is the least a run plans); None
             runs every run for the whole ``time_limit``.
@@ -89,6 +91,7 @@ class GenerateConfig:
     planner: str = "bitstar"
     time_limit: float = 1.0
     simplify_time: float = 0.1
+    contract_first: bool = False
     convergence: ConvergenceStop | None = ConvergenceStop()
     runs: int = 1
     max_ratio: float = 1.3
@@ -134,7 +137,8 @@ class GenerateConfig:
         """The job's expert planner."""
         from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
 
-        options = OmplOptions(time_limit=self.time_limit, simplify_time=self.simplify_time, convergence=self.convergence)
+        options = OmplOptions(time_limit=self.time_limit, simplify_time=self.simplify_time, convergence=self.convergence,
+                              contract_first=self.contract_first)
         return OMPL_PLANNERS[self.planner](options)
 
     def shard_ranges(self) -> list[tuple[int, int]]:

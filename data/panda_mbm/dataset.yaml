@@ -2,7 +2,7 @@ config:
   robot: panda
   family: panda_mbm
   env_start: 0
-  env_stop: 200
+  env_stop: 20
   paths_per_env: 25
   planner: rrtconnect
   time_limit: 10.0

@@ -1,13 +1,14 @@
-# Training of the shipped link2 mpnet model. Rebuild with:
+# Training of the shipped link2 MPNet model on data/link2 (the same 900 x 20 expert paths and the same
+# blocked-state tuples as MNP). Rebuild with:
 #   mnp-drake train --data data/link2 --config training/configs/link2_mpnet_train.yaml --out runs/link2_mpnet
 kind: mpnet
 preset: small
-epochs: 60
-envs_per_batch: 4
-tuples_per_env: 128
+epochs: 20
+envs_per_batch: 8
+tuples_per_env: 64
 learning_rate: 0.001
 validation_fraction: 0.1
-patience: 12
-max_step: 4.0
+patience: 6
+blocked_only: true
 seed: 0
 threads: 1

@@ -1,13 +1,14 @@
-# Training of the shipped link3 mpnet model. Rebuild with:
+# Training of the shipped link3 MPNet model on data/link3 (the same 900 x 20 expert paths and the same
+# blocked-state tuples as MNP). Rebuild with:
 #   mnp-drake train --data data/link3 --config training/configs/link3_mpnet_train.yaml --out runs/link3_mpnet
 kind: mpnet
 preset: small
-epochs: 60
-envs_per_batch: 4
-tuples_per_env: 128
+epochs: 20
+envs_per_batch: 8
+tuples_per_env: 64
 learning_rate: 0.001
 validation_fraction: 0.1
-patience: 12
-max_step: 4.0
+patience: 6
+blocked_only: true
 seed: 0
 threads: 1

@@ -1,5 +1,5 @@
 # Training of the panda_mbm MPNet model on the same data and blocked-state tuples as MNP. Train with:
-#   mnp-drake train --data data/panda_mbm --config training/configs/panda_mbm_mpnet_train.yaml --out runs/panda_mbm_mpnet
+#   mnp-drake train --data data/panda_mbm data/panda_mbm_envs20_200 --config training/configs/panda_mbm_mpnet_train.yaml --out runs/panda_mbm_mpnet
 kind: mpnet
 preset: small
 epochs: 30
