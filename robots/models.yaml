@@ -8,12 +8,12 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 16.0
+    sigma_scale: 2.0
     card: link2/link2.md
     uninformed:
-      step: 0.5876185112104613
-      sigma: 0.28302770443053843
-      sigma_scale: 4.0
+      step: 0.4733950380518614
+      sigma: 0.3057740440974194
+      sigma_scale: 1.5
   link3:
     robot: link3
     family: simple2d
