@@ -135,6 +135,7 @@ def test_contract_first_keeps_raw_waypoints_and_ompl_simplifies_after_it(robot):
         np.testing.assert_array_equal(both.path[[0, -1]], np.stack([q.start, q.goal]))
         assert both.length <= path_length(both.raw_path) + 1e-9
 
+
 def test_simplify_keeps_a_colliding_segment_for_replanning():
     world = world_for("point2d")
     q = query_for("point2d")
