@@ -6,8 +6,8 @@
 # ), at a median 5 s a query beside three other jobs on the 2 cores. A query RRT-Connect does not solve within 10 s
 # is replaced by another. Queries are drawn 5 at a time (each goal is an inverse-kinematics grasp).
 # The job was started for environments 0-199 and stopped after these 20 (its first 4 shards), when contracting each
-# raw path before the simplification halved the expert's cost at the same lengths: environments 20-199 are
-# panda_mbm_envs20_200_data.yaml. Train on both folders. Rebuild with:
+# raw path before the simplification halved the simplification's time at the same lengths (1.6x the paths per
+# second): environments 20-199 are panda_mbm_envs20_200_data.yaml. Train on both folders. Rebuild with:
 #   mnp-drake generate --config training/configs/panda_mbm_data.yaml --out data/panda_mbm
 robot: panda
 family: panda_mbm
