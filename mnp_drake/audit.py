@@ -17,7 +17,7 @@ the planners' solved paths hold when re-checked finely?
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import torch
@@ -33,6 +33,8 @@ class AuditConfig:
         queries: non-trivial queries per environment.
         sigma_scale: the spread both samplers plan with (1: the learned mixture as it is, and the calibrated
             network-free spread).
+        weight_temperature: MNP's temperature on its mixture weights (1: as learned; see
+            :class:`~mnp_drake.learned_planners.NeuralPlannerOptions`).
         time_limit: budget per query (s).
         max_iterations: N_iter of the online planner (the paper: 20).
         blocked_states: blocked states for the mixture study (2-D point models only).
@@ -42,6 +44,7 @@ class AuditConfig:
     envs: int = 20
     queries: int = 10
     sigma_scale: float = 1.0
+    weight_temperature: float = 1.0
     time_limit: float = 1.0
     max_iterations: int = 20
     blocked_states: int = 100
@@ -111,7 +114,7 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     envs = list(family.indices("unseen"))[: config.envs]
     options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=config.sigma_scale, seed=config.seed, time_limit=config.time_limit,
                                    max_iterations=config.max_iterations)
-    mnp = MnpPlanner(ckpt, options)
+    mnp = MnpPlanner(ckpt, replace(options, weight_temperature=config.weight_temperature))
     ablation = UninformedPlanner(robot, UninformedSampler(**ckpt.data["uninformed"]), options)
     worlds = [make_world(robot, family.make(e)) for e in envs]
     clouds = [sample_surface_points(w, seed=np.random.default_rng([config.seed, e, 1])) for w, e in zip(worlds, envs)]

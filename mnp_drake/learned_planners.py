@@ -29,7 +29,7 @@ import torch
 from mnp_drake.checkpoint import Checkpoint
 from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, recommended_replanner, shipped_model_name
 from mnp_drake.collision import CollisionWorld, as_world
-from mnp_drake.networks import mixture_log_likelihood, sample_mixture
+from mnp_drake.networks import mixture_log_likelihood, sample_mixture, temper_weights
 from mnp_drake.ompl_planners import RRT, OmplOptions, RRTConnect
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
 from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
@@ -69,6 +69,10 @@ class NeuralPlannerOptions:
             learned mixture as it is; larger values explore more widely around its modes, which a model trained on
             little data needs: its sigmas come out too small). Shipped models carry a value tuned on seen
             environments (robots/models.yaml).
+        weight_temperature: MNP: candidates pick their component with probability proportional to
+            ``w_k ** (1 / weight_temperature)`` (the temperature of an MDN's weights, as sketch-rnn samples them):
+            1 samples the learned weights, larger values give the minor modes more of the N_col candidates,
+            ``math.inf`` gives every component the same share. The sigmas are left to ``sigma_scale``.
         rank_candidates: MNP with sigma_scale > 1: the first bidirectional pass tries each step's N_col candidates
             in order of the learned mixture's density (sigma_scale 1), most likely first, which gives shorter
             paths; if that pass does not connect, a second pass tries them in sampled order (the paper's rule),
@@ -85,6 +89,7 @@ class NeuralPlannerOptions:
     replanner: Replanner = Replanner.RRT
     neural_replan_attempts: int = 10
     sigma_scale: float = 1.0
+    weight_temperature: float = 1.0
     rank_candidates: bool = True
     num_points: int | None = None
     seed: int = 0
@@ -95,11 +100,14 @@ class NeuralPlannerOptions:
         for name in ("max_iterations", "max_samples", "check_batch", "torch_threads"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+        for name in ("sigma_scale", "weight_temperature"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"{name}: expected a positive number, got {getattr(self, name)}")
 
 
 def pretrained_options(name: str | Path, **changes: object) -> NeuralPlannerOptions:
     """The options :meth:`MnpPlanner.from_pretrained` plans with for a shipped model or a published checkpoint
-    (its tuned ``sigma_scale``, and the repair ``robots/models.yaml`` recommends), with ``changes`` (fields of
+    (its tuned ``sigma_scale`` and ``weight_temperature``, and the repair ``robots/models.yaml`` recommends), with ``changes`` (fields of
     :class:`NeuralPlannerOptions`, e.g. ``time_limit=5.0``) on top."""
     base = NeuralPlannerOptions(replanner=recommended_replanner(name) or Replanner.RRT)
     return replace(recommended_options(name, base), **changes)
@@ -404,7 +412,8 @@ class MnpPlanner(_CheckpointPlanner):
 
     def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
         log_w, means, sigmas = self._pnet(z, current, goal)
-        x = sample_mixture(log_w, means, sigmas * self.options.sigma_scale, n, generator=self._generator)[0]
+        x = sample_mixture(temper_weights(log_w, self.options.weight_temperature), means, sigmas * self.options.sigma_scale, n,
+                           generator=self._generator)[0]
         if ranked:  # most likely first under the learned (unwidened) mixture
             x_in = x.clamp(-1.0, 1.0)
             ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
@@ -427,8 +436,8 @@ class MnpPlanner(_CheckpointPlanner):
         """A shipped model (a robot name such as ``panda`` or ``point2d``, or a model name such as
         ``panda_shelves``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
         :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
-        our robot model. Without ``options``, a shipped model's recommended ``sigma_scale`` and repair
-        (``replanner``, where ``robots/models.yaml`` names one) are used."""
+        our robot model. Without ``options``, a shipped model's recommended sampling (``sigma_scale``,
+        ``weight_temperature``) and repair (``replanner``, where ``robots/models.yaml`` names one) are used."""
         return cls(load_pretrained(name, cls.kind), options or pretrained_options(name), world=checker)
 
 

@@ -32,21 +32,27 @@ def shipped_model_name(name: str | Path) -> str | None:
     return next((m for m in mine if models[m]["family"] == default_family), mine[0])
 
 
+SAMPLING_FIELDS = {"mnp": ("sigma_scale", "weight_temperature"), "uninformed": ("sigma_scale",)}
+"""The sampling options a published model recommends, by planner kind (tuned on seen environments)."""
+
+
 def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") -> OptionsT:
-    """``options`` with the model's recommended sigma_scale for ``kind`` (``mnp`` or ``uninformed``): a shipped
-    model's from ``models.yaml``, a checkpoint's from what ``publish`` recorded in it; unchanged for an MPNet
-    or a checkpoint never published."""
-    if kind != "mpnet" and (isinstance(name, Path) or str(name).endswith(".pt")):
-        recommended = load_checkpoint(name).data.get("recommended") or {}
-        key = "sigma_scale" if kind == "mnp" else "uninformed_sigma_scale"
-        return replace(options, sigma_scale=float(recommended[key])) if key in recommended else options
-    model = shipped_model_name(name)
-    entry = pretrained_models()[model] if model else None
-    if entry is not None and kind == "uninformed":
-        entry = entry.get("uninformed")
-    if entry is None or kind == "mpnet" or "sigma_scale" not in entry:
+    """``options`` with the model's recommended sampling for ``kind`` (``mnp``: ``sigma_scale`` and
+    ``weight_temperature``; ``uninformed``: its ``sigma_scale``): a shipped model's from ``models.yaml``, a
+    checkpoint's from what ``publish`` recorded in it; unchanged for an MPNet or a checkpoint never published."""
+    if kind not in SAMPLING_FIELDS:
         return options
-    return replace(options, sigma_scale=float(entry["sigma_scale"]))
+    if isinstance(name, Path) or str(name).endswith(".pt"):
+        recommended = load_checkpoint(name).data.get("recommended") or {}
+        prefix = "" if kind == "mnp" else f"{kind}_"
+        found = {f: recommended[prefix + f] for f in SAMPLING_FIELDS[kind] if prefix + f in recommended}
+    else:
+        model = shipped_model_name(name)
+        entry = pretrained_models()[model] if model else None
+        if entry is not None and kind == "uninformed":
+            entry = entry.get("uninformed")
+        found = {f: entry[f] for f in SAMPLING_FIELDS[kind] if f in entry} if entry else {}
+    return replace(options, **{k: float(v) for k, v in found.items()}) if found else options
 
 
 def recommended_replanner(name: str | Path) -> str | None:

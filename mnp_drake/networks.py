@@ -152,6 +152,14 @@ def mixture_log_likelihood(log_w: torch.Tensor, means: torch.Tensor, sigmas: tor
     return torch.logsumexp(log_w + log_n, dim=1)
 
 
+def temper_weights(log_w: torch.Tensor, temperature: float) -> torch.Tensor:
+    """Log weights (B, K) of the mixture whose weights are ``w ** (1 / temperature)``, renormalized: 1 leaves
+    them, ``math.inf`` makes them equal."""
+    if temperature == 1.0:
+        return log_w
+    return torch.log_softmax(log_w / temperature, dim=-1) if math.isfinite(temperature) else torch.full_like(log_w, -math.log(log_w.shape[-1]))
+
+
 def sample_mixture(log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tensor, num_samples: int, generator: torch.Generator | None = None) -> torch.Tensor:
     """Draw ``num_samples`` from each of B mixtures: (B, S, d)."""
     b, k, d = means.shape

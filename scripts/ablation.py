@@ -23,13 +23,15 @@ def main() -> None:
     parser.add_argument("--envs", type=int, default=20, help="unseen environments (default 20)")
     parser.add_argument("--queries", type=int, default=10, help="queries per environment (default 10)")
     parser.add_argument("--sigma-scale", type=float, default=1.0, help="spread of both samplers (default 1)")
+    parser.add_argument("--weight-temperature", type=float, default=1.0,
+                        help="MNP's temperature on its mixture weights (default 1: as learned; inf: equal weights)")
     parser.add_argument("--iterations", type=int, default=20, help="N_iter of the online planner (default 20, the paper's)")
     parser.add_argument("--blocked-states", type=int, default=100, help="blocked states for the 2-D point's mixture study (default 100)")
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
     parser.add_argument("--data", nargs="+", help="the model's dataset folder(s): also the held-out NLL with own and swapped clouds")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    config = AuditConfig(envs=args.envs, queries=args.queries, sigma_scale=args.sigma_scale, max_iterations=args.iterations,
+    config = AuditConfig(envs=args.envs, queries=args.queries, sigma_scale=args.sigma_scale, weight_temperature=args.weight_temperature, max_iterations=args.iterations,
                          blocked_states=args.blocked_states, seed=args.seed)
     print("\n".join(audit(args.checkpoint, config).lines()))
     if args.data:

@@ -134,6 +134,9 @@ def test_bad_inputs_raise(tiny_checkpoint):
         planner.plan(np.zeros(2), np.array([25.0, 0.0]))
     with pytest.raises(ValueError, match="needs an mpnet checkpoint"):
         MPNetPlanner(load_checkpoint(tiny_checkpoint("point2d")))
+    for field in ("sigma_scale", "weight_temperature"):
+        with pytest.raises(ValueError, match=f"{field}: expected a positive number"):
+            NeuralPlannerOptions(**{field: 0.0})
     inside = np.array(world.scene.obstacles[0].position[:2])
     assert planner.plan(inside, sample_queries(world, 1, 0)[0].goal).status is PlanStatus.START_IN_COLLISION
 
@@ -147,6 +150,7 @@ def test_every_shipped_model_loads():
         world = make_world(entry["robot"])
         planner = MnpPlanner.from_pretrained(name, world)
         assert planner.robot.name == entry["robot"] and planner.options.sigma_scale == entry["sigma_scale"]
+        assert planner.options.weight_temperature == entry.get("weight_temperature", 1.0)
         assert planner.options.replanner.value == entry.get("replanner", "rrt")  # the repair models.yaml recommends
         assert pretrained_options(name, time_limit=3.0) == replace(planner.options, time_limit=3.0)
         if "mpnet" in entry:

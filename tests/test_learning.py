@@ -1,3 +1,4 @@
+import math
 import os
 import signal
 import subprocess
@@ -9,7 +10,7 @@ import pytest
 import torch
 
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
-from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture
+from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture, temper_weights
 from mnp_drake.robot import get_robot
 from mnp_drake.serialization import from_dict, load_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset, make_tuples, merge_datasets, validate_dataset
@@ -269,6 +270,20 @@ def test_mdn_keeps_both_modes_mse_averages_them():
     mse = MPNetModel(mpnet_config("tiny", dim=2, workspace_dim=2, num_points=64, cloud_scale=1.0, dropout=0.0))
     pred = _fit(mse)[0].detach().numpy()
     np.testing.assert_allclose(pred, [0.0, 0.0], atol=0.08)  # the average: inside the obstacle
+
+
+def test_weight_temperature_gives_minor_modes_their_share():
+    log_w = torch.log(torch.tensor([[0.96, 0.04]]))
+    means = torch.tensor([[[-1.0, 0.0], [1.0, 0.0]]])
+    sigmas = torch.tensor([[0.05, 0.05]])
+    assert torch.equal(temper_weights(log_w, 1.0), log_w)
+    np.testing.assert_allclose(temper_weights(log_w, 2.0).exp()[0].numpy(), [0.96**0.5, 0.04**0.5] / np.sum([0.96**0.5, 0.04**0.5]), rtol=1e-5)
+    np.testing.assert_allclose(temper_weights(log_w, math.inf).exp()[0].numpy(), [0.5, 0.5], rtol=1e-6)
+    share = {}
+    for t in (1.0, math.inf):
+        samples = sample_mixture(temper_weights(log_w, t), means, sigmas, 4000, torch.Generator().manual_seed(0))[0].numpy()
+        share[t] = np.mean(samples[:, 0] > 0)  # drawn from the minor mode
+    assert share[1.0] == pytest.approx(0.04, abs=0.015) and share[math.inf] == pytest.approx(0.5, abs=0.03)
 
 
 def test_mixture_log_likelihood_matches_a_direct_computation():

@@ -187,7 +187,8 @@ def test_the_readme_worked_example_runs_end_to_end(tmp_path, capsys):
     from mnp_drake.models import recommended_options
 
     recommended = load_checkpoint(run / "best.pt").data["recommended"]
-    assert recommended_options(str(run / "best.pt"), NeuralPlannerOptions()).sigma_scale == recommended["sigma_scale"]
+    options = recommended_options(str(run / "best.pt"), NeuralPlannerOptions())
+    assert (options.sigma_scale, options.weight_temperature) == (recommended["sigma_scale"], recommended["weight_temperature"])
     card = (run / "arm4_workcell.md").read_text()
     assert "Uninformed(RRT)" in card and "another environment's cloud" in card and "components with weight > 0.1" in card
     # a checkpoint for the user's robot is refused for another robot

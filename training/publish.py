@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import shutil
 import time
 from dataclasses import dataclass
@@ -26,12 +27,16 @@ PAPER_DATA = "900 environments x 400 paths (Panda: 10 x 1000)"
 SIGMA_SCALES = (1.0, 1.5, 2.0)
 """The sampling spreads tried when a model is published. A mixture that needs its sigmas widened more than
 twice to plan has not learned where to go (the first shipped models needed up to 16, a near-uniform sampler)."""
+WEIGHT_TEMPERATURES = (1.0, math.inf)
+"""The temperatures on the mixture weights tried with each spread: the learned weights, and equal ones (a sharp
+mixture's minor modes are often the free way round an obstacle)."""
 
 
 def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
-                   *, uninformed=None) -> float:
-    """MNP(Origin) success rate with ``sigma_scale`` over ``queries`` queries in each of ``envs``; with
-    ``uninformed`` (an UninformedSampler), the network-free ablation's (Uninformed(Origin)) instead."""
+                   *, uninformed=None, weight_temperature: float = 1.0) -> float:
+    """MNP(Origin) success rate with ``sigma_scale`` (and ``weight_temperature``) over ``queries`` queries in
+    each of ``envs``; with ``uninformed`` (an UninformedSampler), the network-free ablation's (Uninformed(Origin))
+    instead."""
     from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
     from mnp_drake.planning import PlanningProblem
@@ -41,7 +46,7 @@ def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[
 
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
-    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, seed=seed)
+    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, weight_temperature=weight_temperature, seed=seed)
     ok = []
     for env in envs:
         world = make_world(robot, fam.make(env))
@@ -62,6 +67,15 @@ def tune_sigma_scale(checkpoint: Path | None, robot: str, family: str, envs: lis
     scores = {s: origin_success(checkpoint, robot, family, envs, queries, s, uninformed=uninformed) for s in scales}
     best = max(scales, key=lambda s: (scores[s], -s))
     return best, scores
+
+
+def tune_sampling(checkpoint: Path, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
+                  temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES) -> tuple[float, float, dict[tuple[float, float], float]]:
+    """MNP's ``sigma_scale`` and ``weight_temperature`` with the best MNP(Origin) success on ``envs`` (seen
+    environments; ties go to the smaller scale, then the smaller temperature), and the success of each pair."""
+    scores = {(s, t): origin_success(checkpoint, robot, family, envs, queries, s, weight_temperature=t) for s in scales for t in temperatures}
+    best = max(scores, key=lambda st: (scores[st], -st[0], -st[1]))
+    return best[0], best[1], scores
 
 
 def write_registry(path: Path, models: dict) -> None:
@@ -100,7 +114,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     fam = get_family(family)
     t0 = time.perf_counter()
     tune_envs = list(fam.indices("seen"))[: options.tune_envs]
-    sigma, scores = tune_sigma_scale(best, robot, family, tune_envs, options.queries)
+    sigma, temperature, scores = tune_sampling(best, robot, family, tune_envs, options.queries)
     if "uninformed" not in ckpt.data:
         raise ValueError(f"run: {best} records no uninformed calibration; retrain it with this version")
     from mnp_drake.learned_planners import UninformedSampler
@@ -118,14 +132,14 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         registry = yaml.safe_load(registry_path.read_text()) or {}
         models = registry.get("models") or {}
         kept = {k: v for k, v in (models.get(name) or {}).items() if k == "replanner"}  # chosen by a benchmark, not here
-        models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "card": f"{robot}/{name}.md",
+        models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "weight_temperature": temperature, "card": f"{robot}/{name}.md",
                         "uninformed": {**ckpt.data["uninformed"], "sigma_scale": u_sigma}, **kept}
         registry["models"] = dict(sorted(models.items()))
         write_registry(registry_path, registry["models"])
         model_ref, mpnet_ref = name, name
     else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
         target_dir = run
-        update_checkpoint(best, recommended={"sigma_scale": sigma, "uninformed_sigma_scale": u_sigma})
+        update_checkpoint(best, recommended={"sigma_scale": sigma, "weight_temperature": temperature, "uninformed_sigma_scale": u_sigma})
         model_ref, mpnet_ref = str(best), str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None
     planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
     bench_dir = run / "card_benchmark"
@@ -148,8 +162,8 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"expert paths ({digest_summary['paths']} paths; the paper used {PAPER_DATA}); dataset digest `{ckpt.data['dataset']['digest'][:12]}`.",
         f"- Training: {len(history)} epochs, {train_seconds / 60:.1f} min on this machine's CPU; best held-out NLL "
         f"{min(h['validation'] for h in history if h['validation'] is not None):.3f} per tuple (normalized configuration units).",
-        f"- Sampling spread `sigma_scale = {sigma:g}`, tuned on {options.tune_envs} seen environments (MNP(Origin) success by scale: "
-        + ", ".join(f"{k:g}: {v:.2f}" for k, v in scores.items()) + ").",
+        f"- Sampling `sigma_scale = {sigma:g}`, `weight_temperature = {temperature:g}`, tuned on {options.tune_envs} seen environments "
+        "(MNP(Origin) success by scale and temperature: " + ", ".join(f"{s:g}/{t:g}: {v:.2f}" for (s, t), v in scores.items()) + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
         "",
         "| planner | success | median time (s) | mean time (s) |",
