@@ -172,6 +172,66 @@ def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: i
     return float(np.mean(heavy)), float(np.mean(two_sided))
 
 
+@dataclass(frozen=True)
+class SamplingVariant:
+    """One way to sample a model's candidates, compared by :func:`compare_sampling`. Attributes: ``label``; the
+    :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` fields it sets (``sigma_scale``,
+    ``weight_temperature``, ``rank_candidates``, ``replanner``); ``uninformed``: plan with the model's network-free
+    ablation instead of its network."""
+
+    label: str
+    options: dict = field(default_factory=dict)
+    uninformed: bool = False
+
+
+@dataclass(frozen=True)
+class SamplingResult:
+    """Per variant, over the same queries: success rate, mean edge checks a query, median planning time (s), and
+    mean path length over the queries every variant solved (the robot's configuration units)."""
+
+    label: str
+    success: float
+    edge_checks: float
+    median_time: float
+    common_length: float
+
+    def line(self) -> str:
+        return (f"| {self.label} | {self.success:.3f} | {self.edge_checks:.1f} | {1e3 * self.median_time:.1f} ms | "
+                f"{self.common_length:.3f} |")
+
+
+def compare_sampling(model: str, variants: list[SamplingVariant], *, envs: int = 10, queries: int = 10, split: str = "unseen",
+                     seed: int = 0, progress: bool = True) -> list[SamplingResult]:
+    """Plan the same seeded queries (the first ``envs`` environments of ``split`` of the model's family,
+    ``queries`` each) with every sampling variant of one MNP model (a shipped name or a checkpoint path) and of
+    its network-free ablation."""
+    import json
+
+    from mnp_drake.collision import make_world
+    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, UninformedPlanner
+    from mnp_drake.planning import PlanningProblem
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import family_queries
+    from mnp_drake.scenes import get_family
+
+    planners = [(UninformedPlanner if v.uninformed else MnpPlanner).from_pretrained(model, None, NeuralPlannerOptions(seed=seed, **v.options))
+                for v in variants]
+    mnp = next((p for p in planners if isinstance(p, MnpPlanner)), None) or MnpPlanner.from_pretrained(model)
+    family = get_family(json.loads(mnp.checkpoint.data["dataset"]["summary"])["family"])
+    rows: list[list[tuple[bool, int, float, float]]] = [[] for _ in variants]
+    for env in tqdm(list(family.indices(split))[:envs], desc="sampling variants", disable=not progress):
+        world = make_world(mnp.robot, family.make(env))
+        cloud = sample_surface_points(world, seed=np.random.default_rng([seed, env, 1]))
+        for q in family_queries(world, queries, seed=np.random.default_rng([seed, env, 2])):
+            for planner, out in zip(planners, rows):
+                r = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
+                out.append((bool(r), r.stats.edge_checks, r.planning_time, r.length if r else np.nan))
+    arrays = [np.array(r, dtype=float) for r in rows]
+    common = np.all([np.isfinite(a[:, 3]) for a in arrays], axis=0)
+    return [SamplingResult(v.label, float(a[:, 0].mean()), float(a[:, 1].mean()), float(np.median(a[:, 2])),
+                           float(a[common, 3].mean()) if common.any() else float("nan")) for v, a in zip(variants, arrays)]
+
+
 @dataclass
 class PlanningFuzzResult:
     """Seeded queries planned with certified edge checks, every solved path re-checked at a tenth of the edge

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 import torch
 
+from mnp_drake.audit import SamplingVariant, compare_sampling
 from mnp_drake.checkpoint import load_checkpoint
 from mnp_drake.collision import make_world, recheck_world
 from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, UninformedPlanner, UninformedSampler
@@ -12,7 +13,7 @@ from mnp_drake.ompl_planners import BITStar, ConvergenceStop, OmplOptions
 from mnp_drake.paths import is_feasible
 from mnp_drake.planners import make_planner
 from mnp_drake.pointcloud import obstacle_occupancy
-from mnp_drake.queries import sample_queries
+from mnp_drake.queries import family_queries, sample_queries
 from mnp_drake.robot import get_robot
 from mnp_drake.scenes import Scene, box_obstacle, make_scene
 from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset
@@ -82,6 +83,19 @@ def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkp
     origin = make_planner("uninformed_origin", world, model=str(best), seed=3)
     assert origin.name == "Uninformed(Origin)"
     assert make_planner("uninformed_rrtconnect", world, model=str(best), seed=3).name == "Uninformed(RRTConnect)"
+
+
+def test_sampling_variants_plan_the_same_queries(tiny_checkpoint):
+    variants = [SamplingVariant("MNP, equal weights", {"weight_temperature": float("inf"), "time_limit": 10.0}),
+                SamplingVariant("MNP, sampled order", {"sigma_scale": 2.0, "rank_candidates": False, "time_limit": 10.0}),
+                SamplingVariant("Uninformed", {"time_limit": 10.0}, uninformed=True)]
+    results = compare_sampling(str(tiny_checkpoint("point2d")), variants, envs=1, queries=3, progress=False)
+    assert [r.label for r in results] == [v.label for v in variants]
+    for r in results:  # RRT repair is complete: every variant solves all three, at some edge checks
+        assert r.success == 1.0 and r.edge_checks >= 1 and r.median_time > 0
+    world = make_world("point2d", make_scene("simple2d", 900))
+    straight = np.mean([np.linalg.norm(q.goal - q.start) for q in family_queries(world, 3, seed=np.random.default_rng([0, 900, 2]))])
+    assert all(r.common_length >= straight - 1e-9 for r in results)  # no path shorter than its straight line
 
 
 def test_steps_whose_candidates_all_collide_are_counted():

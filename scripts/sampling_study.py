@@ -1,0 +1,51 @@
+"""How should an MNP model sample its candidates? Its shipped sampling, without the candidate ranking, with equal
+mixture weights, the learned mixture as it is, and its network-free ablation, on the same unseen queries with RRT
+repair (not a test):
+
+    python scripts/sampling_study.py point2d [--envs 10] [--queries 10]
+
+``MODEL`` is a shipped model name (its ``robots/models.yaml`` entry gives the tuned spreads) or a published
+checkpoint. Prints a Markdown table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import math
+
+import pydrake  # noqa: F401  (pydrake sets the "drake" logger's level on import; quiet it after)
+
+from mnp_drake.audit import SamplingVariant, compare_sampling
+from mnp_drake.learned_planners import NeuralPlannerOptions, Replanner
+from mnp_drake.models import recommended_options
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("model", help="a shipped model name or a published MNP checkpoint (.pt)")
+    parser.add_argument("--envs", type=int, default=10, help="unseen environments (default 10)")
+    parser.add_argument("--queries", type=int, default=10, help="queries per environment (default 10)")
+    parser.add_argument("--replanner", default="rrt", choices=[r.value for r in Replanner], help="repair (default rrt)")
+    parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    args = parser.parse_args()
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    tuned = recommended_options(args.model, NeuralPlannerOptions())
+    u_scale = recommended_options(args.model, NeuralPlannerOptions(), kind="uninformed").sigma_scale
+    base = {"replanner": args.replanner}
+    shipped = {**base, "sigma_scale": tuned.sigma_scale, "weight_temperature": tuned.weight_temperature}
+    variants = [
+        SamplingVariant(f"MNP, shipped (sigma_scale {tuned.sigma_scale:g}, weight_temperature {tuned.weight_temperature:g}, ranked)", shipped),
+        SamplingVariant("MNP, shipped, candidates in sampled order", {**shipped, "rank_candidates": False}),
+        SamplingVariant("MNP, shipped, equal weights (weight_temperature inf)", {**shipped, "weight_temperature": math.inf}),
+        SamplingVariant("MNP, the learned mixture as it is (sigma_scale 1)", {**base, "sigma_scale": 1.0}),
+        SamplingVariant(f"Uninformed (sigma_scale {u_scale:g})", {**base, "sigma_scale": u_scale}, uninformed=True),
+    ]
+    results = compare_sampling(args.model, variants, envs=args.envs, queries=args.queries, seed=args.seed)
+    print("| sampling | success | edge checks a query | median time | mean length (queries all solved) |")
+    print("|---|---|---|---|---|")
+    print("\n".join(r.line() for r in results))
+
+
+if __name__ == "__main__":
+    main()
