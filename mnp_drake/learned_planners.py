@@ -107,8 +107,8 @@ class NeuralPlannerOptions:
 
 def pretrained_options(name: str | Path, **changes: object) -> NeuralPlannerOptions:
     """The options :meth:`MnpPlanner.from_pretrained` plans with for a shipped model or a published checkpoint
-    (its tuned ``sigma_scale`` and ``weight_temperature``, and the repair ``robots/models.yaml`` recommends), with ``changes`` (fields of
-    :class:`NeuralPlannerOptions`, e.g. ``time_limit=5.0``) on top."""
+    (its tuned ``sigma_scale`` and ``weight_temperature``, and the repair ``robots/models.yaml`` recommends),
+    with ``changes`` (fields of :class:`NeuralPlannerOptions`, e.g. ``time_limit=5.0``) on top."""
     base = NeuralPlannerOptions(replanner=recommended_replanner(name) or Replanner.RRT)
     return replace(recommended_options(name, base), **changes)
 

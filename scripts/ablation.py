@@ -1,7 +1,8 @@
 """Does an MNP model use the scene? Latent spread, cloud swap and the network-free ablation on unseen
 environments, in one run (not a test):
 
-    python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10 [--sigma-scale 1] [--data data/point2d]
+    python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10 [--sigma-scale 1] [--weight-temperature inf]
+        [--data data/point2d]
 
 With ``--data`` (the dataset the model was trained on) it also measures the held-out NLL with each environment's
 own cloud and with another's.
@@ -31,8 +32,8 @@ def main() -> None:
     parser.add_argument("--data", nargs="+", help="the model's dataset folder(s): also the held-out NLL with own and swapped clouds")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    config = AuditConfig(envs=args.envs, queries=args.queries, sigma_scale=args.sigma_scale, weight_temperature=args.weight_temperature, max_iterations=args.iterations,
-                         blocked_states=args.blocked_states, seed=args.seed)
+    config = AuditConfig(envs=args.envs, queries=args.queries, sigma_scale=args.sigma_scale, weight_temperature=args.weight_temperature,
+                         max_iterations=args.iterations, blocked_states=args.blocked_states, seed=args.seed)
     print("\n".join(audit(args.checkpoint, config).lines()))
     if args.data:
         from mnp_drake.training.dataset import load_datasets
