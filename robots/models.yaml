@@ -2,6 +2,8 @@
 # MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
 # `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name rrtconnect,
 # the repair that solved the most MotionBenchMaker problems (README, the real Panda). publish keeps it.
+# `sigma_scale` and `weight_temperature` (optional, default 1): MNP's sampling, tuned by publish on seen
+# environments; `uninformed`: the network-free ablation's Gaussian (fitted to the training tuples) and its spread.
 models:
   link2:
     robot: link2
@@ -9,6 +11,7 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
+    weight_temperature: .inf
     card: link2/link2.md
     uninformed:
       step: 0.4733950380518614
