@@ -2,7 +2,7 @@
 mixture weights, the learned mixture as it is, and its network-free ablation, on the same unseen queries with RRT
 repair (not a test):
 
-    python scripts/sampling_study.py point2d [--envs 10] [--queries 10]
+    python scripts/sampling_study.py point2d [--envs 10] [--queries 10] [--replanner rrt] [--time-limit 1]
 
 ``MODEL`` is a shipped model name (its ``robots/models.yaml`` entry gives the tuned spreads) or a published
 checkpoint. Prints a Markdown table.
@@ -27,12 +27,13 @@ def main() -> None:
     parser.add_argument("--envs", type=int, default=10, help="unseen environments (default 10)")
     parser.add_argument("--queries", type=int, default=10, help="queries per environment (default 10)")
     parser.add_argument("--replanner", default="rrt", choices=[r.value for r in Replanner], help="repair (default rrt)")
+    parser.add_argument("--time-limit", type=float, default=1.0, help="budget per query in seconds (default 1)")
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
     tuned = recommended_options(args.model, NeuralPlannerOptions())
     u_scale = recommended_options(args.model, NeuralPlannerOptions(), kind="uninformed").sigma_scale
-    base = {"replanner": args.replanner}
+    base = {"replanner": args.replanner, "time_limit": args.time_limit}
     shipped = {**base, "sigma_scale": tuned.sigma_scale, "weight_temperature": tuned.weight_temperature}
     variants = [
         SamplingVariant(f"MNP, shipped (sigma_scale {tuned.sigma_scale:g}, weight_temperature {tuned.weight_temperature:g}, ranked)", shipped),
