@@ -247,11 +247,13 @@ class NeuralPlanner(Planner):
         if not connected and ranked and budget.left() > 0:  # the likeliest steps led nowhere: explore as sampled
             raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget)
         stats.extra["connected"] = connected
-        path = self._simplify(world, raw, stats)
+        path = self._simplify(world, raw, stats, budget)
         if self._feasible(world, path, stats):
             return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
         if self.options.replanner is Replanner.NONE:
             return PlanResult(PlanStatus.INFEASIBLE_PATH, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+        if budget.left() <= 0:
+            return PlanResult(PlanStatus.TIMEOUT, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
         t_replan = time.perf_counter()
         path = self._replan(world, z, path, stats, budget)
         stats.replan_time += time.perf_counter() - t_replan
@@ -274,9 +276,11 @@ class NeuralPlanner(Planner):
         stats.edge_checks += max(len(path) - 1, 1)
         return ok
 
-    def _simplify(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats) -> np.ndarray:
+    def _simplify(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: _Budget) -> np.ndarray:
+        """PathSimplify within the query's budget (the waypoints it has not reached when the budget runs out stay)."""
         t = time.perf_counter()
-        out = simplify(world, remove_duplicates(path), count_edges=lambda n: setattr(stats, "edge_checks", stats.edge_checks + n))
+        out = simplify(world, remove_duplicates(path), count_edges=lambda n: setattr(stats, "edge_checks", stats.edge_checks + n),
+                       out_of_time=lambda: budget.left() <= 0)
         stats.collision_time += time.perf_counter() - t
         return out
 
@@ -347,7 +351,7 @@ class NeuralPlanner(Planner):
                     stats.config_checks += len(sub)
                     keep[0] = keep[-1] = True
                     pieces.append(sub[keep][1:])
-                path = self._simplify(world, np.concatenate(pieces), stats)
+                path = self._simplify(world, np.concatenate(pieces), stats, budget)
             if mode is Replanner.NEURAL:
                 return path
         ok = segment_feasibility(world, path)
@@ -365,7 +369,7 @@ class NeuralPlanner(Planner):
             if not result:
                 return None
             pieces.append(result.path[1:])
-        return self._simplify(world, np.concatenate(pieces), stats)
+        return self._simplify(world, np.concatenate(pieces), stats, budget)
 
 
 class _CheckpointPlanner(NeuralPlanner):

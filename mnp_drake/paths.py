@@ -64,13 +64,15 @@ def is_feasible(world: CollisionWorld, path: np.ndarray) -> bool:
     return bool(segment_feasibility(world, path).all())
 
 
-def simplify(world: CollisionWorld, path: np.ndarray, *, count_edges: Callable[[int], None] | None = None) -> np.ndarray:
+def simplify(world: CollisionWorld, path: np.ndarray, *, count_edges: Callable[[int], None] | None = None,
+             out_of_time: Callable[[], bool] | None = None) -> np.ndarray:
     """The paper's PathSimplify (lazy vertex contraction): from each kept waypoint, jump to the farthest later
     waypoint it connects to by a free straight segment, dropping those in between.
 
     Never lengthens the path (triangle inequality) and keeps both ends. A colliding segment with no shortcut
     around it is kept as it is, so that Replan can repair it. One batch edge check per kept waypoint;
-    ``count_edges`` is told how many edges each batch checks.
+    ``count_edges`` is told how many edges each batch checks. ``out_of_time`` is asked before each batch: once
+    it answers True, the waypoints not yet passed are kept as they are (a planner's budget bounds the pass).
     """
     path = np.asarray(path, dtype=float)
     if len(path) <= 2:
@@ -78,6 +80,9 @@ def simplify(world: CollisionWorld, path: np.ndarray, *, count_edges: Callable[[
     keep = [0]
     a = 0
     while a < len(path) - 1:
+        if out_of_time is not None and out_of_time():
+            keep.extend(range(a + 1, len(path)))
+            break
         candidates = path[a + 1 :]
         free = world.edges_are_free(np.repeat(path[a : a + 1], len(candidates), axis=0), candidates)
         if count_edges is not None:

@@ -136,6 +136,26 @@ def test_contract_first_keeps_raw_waypoints_and_ompl_simplifies_after_it(robot):
         assert both.length <= path_length(both.raw_path) + 1e-9
 
 
+def test_simplify_stops_contracting_when_out_of_time():
+    world = world_for("point2d")
+    line = np.linspace([-15.0, -19.5], [15.0, -19.5], 7)  # along the free bottom edge: every shortcut is free
+    assert is_feasible(world, line[[0, -1]])
+    np.testing.assert_array_equal(simplify(world, line), line[[0, -1]])
+    np.testing.assert_array_equal(simplify(world, line, out_of_time=lambda: True), line)  # no time: nothing dropped
+    batches = []
+    one_batch = simplify(world, line, count_edges=batches.append, out_of_time=lambda: len(batches) >= 1)
+    np.testing.assert_array_equal(one_batch, line[[0, -1]])  # the first batch already reached the goal
+    q = query_for("point2d")  # non-trivial: the straight line collides, so the first jump stops short of the goal
+    raw = OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0)).plan(PlanningProblem(world, q.start, q.goal), time_limit=60.0).path
+    dense = interpolate(raw, 4 * world.robot.edge_step_size)
+    batches.clear()
+    out = simplify(world, dense, count_edges=batches.append, out_of_time=lambda: len(batches) >= 1)
+    assert len(batches) == 1 and len(out) >= 3
+    passed = int(np.flatnonzero((dense == out[1]).all(axis=1))[0])
+    np.testing.assert_array_equal(out, np.concatenate([dense[:1], dense[passed:]]))  # after one jump, every waypoint kept
+    assert is_feasible(fine_world("point2d"), out)
+
+
 def test_simplify_keeps_a_colliding_segment_for_replanning():
     world = world_for("point2d")
     q = query_for("point2d")
