@@ -1,5 +1,5 @@
-"""Shipping a trained model: tune its sampling spread on seen environments, copy it into ``robots/``, register
-it in ``robots/models.yaml``, evaluate it on unseen environments, and write its model card.
+"""Shipping a trained model: tune its sampling (spread and weight temperature) on seen environments, copy it into
+``robots/``, register it in ``robots/models.yaml``, evaluate it on unseen environments, and write its model card.
 
     mnp-drake publish --run runs/point2d_mnp --name point2d [--mpnet-run runs/point2d_mpnet]
 """
