@@ -68,7 +68,8 @@ models:
     family: complex3d
     mnp: mnp_complex3d.pt
     mpnet: mpnet_complex3d.pt
-    sigma_scale: 2.0
+    sigma_scale: 1.0
+    weight_temperature: .inf
     card: point3d/point3d.md
     uninformed:
       step: 0.5384860659906576
