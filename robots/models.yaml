@@ -40,6 +40,19 @@ models:
       sigma: 0.2831990916489263
       sigma_scale: 2.0
     replanner: rrtconnect
+  panda_mbm:
+    robot: panda
+    family: panda_mbm
+    mnp: mnp_panda_mbm.pt
+    mpnet: mpnet_panda_mbm.pt
+    sigma_scale: 1.5
+    weight_temperature: 1.0
+    card: panda/panda_mbm.md
+    uninformed:
+      step: 0.2843510333394375
+      sigma: 0.1814106733555858
+      sigma_scale: 1.5
+    replanner: rrtconnect
   panda_shelves:
     robot: panda
     family: panda_shelves
