@@ -278,7 +278,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _demo_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--model", default="panda_cubes", help="shipped Panda model (panda_cubes or panda_shelves)")
+    p.add_argument("--model", default="panda_cubes", help="shipped Panda model (panda_cubes, panda_mbm or panda_shelves)")
     p.add_argument("--index", type=int, default=15, help="environment of the model's family (default: an unseen one)")
     p.add_argument("--seed", type=int, default=0, help="seed of the sampled query and the planners")
     p.add_argument("--time-limit", type=float, default=5.0, help="planning budget of each planner (s)")

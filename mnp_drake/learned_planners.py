@@ -438,7 +438,7 @@ class MnpPlanner(_CheckpointPlanner):
     @classmethod
     def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MnpPlanner":
         """A shipped model (a robot name such as ``panda`` or ``point2d``, or a model name such as
-        ``panda_shelves``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
+        ``panda_mbm``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
         :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
         our robot model. Without ``options``, a shipped model's recommended sampling (``sigma_scale``,
         ``weight_temperature``) and repair (``replanner``, where ``robots/models.yaml`` names one) are used."""

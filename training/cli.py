@@ -98,7 +98,7 @@ def _export(args: argparse.Namespace) -> int:
 def _publish_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--run", required=True, help="MNP run folder (its best.pt is shipped)")
     p.add_argument("--mpnet-run", help="MPNet run folder to ship beside it")
-    p.add_argument("--name", required=True, help="model name in robots/models.yaml (e.g. point2d, panda_shelves); for your own robot, "
+    p.add_argument("--name", required=True, help="model name in robots/models.yaml (e.g. point2d, panda_mbm); for your own robot, "
                    "the card's name (the model stays in the run folder and records its tuned spreads)")
     p.add_argument("--robots-dir", help="shipped robots: the robots/ folder to write into (default: the installed package's)")
     p.add_argument("--eval-envs", type=int, default=10, help="unseen environments for the model card")
