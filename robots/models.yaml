@@ -22,12 +22,13 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 16.0
+    sigma_scale: 2.0
+    weight_temperature: 1.0
     card: link3/link3.md
     uninformed:
-      step: 0.6249211109540478
-      sigma: 0.3128277490692977
-      sigma_scale: 4.0
+      step: 0.5586673372080856
+      sigma: 0.3184172931405034
+      sigma_scale: 2.0
   panda_cubes:
     robot: panda
     family: panda_cubes
