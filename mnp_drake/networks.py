@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import NamedTuple
 
 import torch
 from torch import nn
@@ -39,6 +40,11 @@ class MNPConfig:
         occupancy_hidden: widths of the encoder's auxiliary occupancy head (an MLP from [Z, workspace point] to
             the logit that the point lies inside an obstacle); empty for none. Training only: planning never
             calls it. It makes Z carry the obstacles, which the NLL alone does not (see training.train).
+        probe_hidden: widths of the planning net's auxiliary collision-probe head (an MLP from [the planning
+            MLP's last hidden layer for (Z, c_t, c_goal), an offset δ (d, normalized)] to the logit that c_t + δ
+            is in collision); empty for none. Training only, like the occupancy head. It asks the planning net's
+            own features to say where the configuration-space obstacles around c_t are, which on the link arms
+            the NLL does not make them do even when Z carries the scene (see training.train).
     """
 
     dim: int
@@ -53,6 +59,7 @@ class MNPConfig:
     point_frequencies: int = 0
     latent_norm: bool = False
     occupancy_hidden: tuple[int, ...] = ()
+    probe_hidden: tuple[int, ...] = ()
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -136,8 +143,15 @@ class Pnet(nn.Module):
         self.means = nn.Linear(last, self.k * self.dim)
         self.sigmas = nn.Linear(last, self.k)
 
+    def features(self, z: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
+        """The planning MLP's last hidden layer (B, pnet_hidden[-1]), which the mixture's heads read."""
+        return self.body(torch.cat([z, current, goal], dim=1))
+
     def forward(self, z: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        h = self.body(torch.cat([z, current, goal], dim=1))
+        return self.mixture(self.features(z, current, goal))
+
+    def mixture(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The mixture (log_weights, means, sigmas) from the planning MLP's features h (B, pnet_hidden[-1])."""
         log_w = torch.log_softmax(self.logits(h), dim=1)
         means = self.means(h).view(-1, self.k, self.dim)
         sigmas = nn.functional.elu(self.sigmas(h)) + 1.0 + self.eps
@@ -184,8 +198,30 @@ class OccupancyHead(nn.Module):
         return self.mlp(torch.cat([zz, points / self.cloud_scale], dim=2))[..., 0]
 
 
+class ProbeHead(nn.Module):
+    """``forward(h, offsets)``: the planning MLP's features h (B, H), offsets δ (B, P, d) normalized → logits
+    (B, P) that c_t + δ is in collision."""
+
+    def __init__(self, config: MNPConfig) -> None:
+        super().__init__()
+        self.mlp = _mlp([config.pnet_hidden[-1] + config.dim, *config.probe_hidden, 1], final_activation=False)
+
+    def forward(self, h: torch.Tensor, offsets: torch.Tensor) -> torch.Tensor:
+        hh = h[:, None, :].expand(-1, offsets.shape[1], -1)
+        return self.mlp(torch.cat([hh, offsets], dim=2))[..., 0]
+
+
+class MNPLosses(NamedTuple):
+    """The training objectives of one batch: the mean NLL, and the auxiliary heads' mean binary cross-entropies
+    (None where the head or its labels are absent)."""
+
+    nll: torch.Tensor
+    occupancy: torch.Tensor | None = None
+    probe: torch.Tensor | None = None
+
+
 class MNPModel(nn.Module):
-    """Enet + Pnet (+ the optional training-only occupancy head). ``forward(clouds, env_index, current, goal)``
+    """Enet + Pnet (+ the optional training-only occupancy and collision-probe heads). ``forward(clouds, env_index, current, goal)``
     encodes each of E clouds once and returns the mixture for each of B tuples (``env_index`` (B,) picks its
     cloud)."""
 
@@ -195,17 +231,21 @@ class MNPModel(nn.Module):
         self.enet = Enet(config)
         self.pnet = Pnet(config)
         self.occupancy = OccupancyHead(config) if config.occupancy_hidden else None
+        self.probe = ProbeHead(config) if config.probe_hidden else None
 
     def losses(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor,
-               occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor | None]:
-        """(mean NLL of ``target`` (B, d), mean occupancy BCE or None), encoding each cloud once.
-        occupancy_points (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud."""
+               occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None,
+               probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None) -> MNPLosses:
+        """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
+        (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
+        and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple."""
         z_env = self.enet(clouds)
-        nll = -mixture_log_likelihood(*self.pnet(z_env[env_index], current, goal), target).mean()
-        if occupancy_points is None or self.occupancy is None:
-            return nll, None
-        logits = self.occupancy(z_env, occupancy_points)
-        return nll, nn.functional.binary_cross_entropy_with_logits(logits, occupancy_labels)
+        h = self.pnet.features(z_env[env_index], current, goal)
+        nll = -mixture_log_likelihood(*self.pnet.mixture(h), target).mean()
+        bce = nn.functional.binary_cross_entropy_with_logits
+        occupancy = None if occupancy_points is None or self.occupancy is None else bce(self.occupancy(z_env, occupancy_points), occupancy_labels)
+        probe = None if probe_offsets is None or self.probe is None else bce(self.probe(h, probe_offsets), probe_labels)
+        return MNPLosses(nll, occupancy, probe)
 
     def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         z = self.enet(clouds)[env_index]
@@ -213,7 +253,7 @@ class MNPModel(nn.Module):
 
     def loss(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
         """Mean negative log-likelihood of ``target`` (B, d)."""
-        return self.losses(clouds, env_index, current, goal, target)[0]
+        return self.losses(clouds, env_index, current, goal, target).nll
 
 
 @dataclass(frozen=True)

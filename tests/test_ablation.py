@@ -15,8 +15,8 @@ from mnp_drake.planners import make_planner
 from mnp_drake.pointcloud import obstacle_occupancy
 from mnp_drake.queries import family_queries, sample_queries
 from mnp_drake.robot import get_robot
-from mnp_drake.scenes import Scene, box_obstacle, make_scene
-from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset
+from mnp_drake.scenes import Scene, box_obstacle, get_family, make_scene
+from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, add_probes, load_dataset, make_tuples
 from mnp_drake.training.train import TrainConfig, train
 
 
@@ -167,3 +167,25 @@ def test_occupancy_objective_trains_and_is_recorded(tiny_data, tmp_path):
         MnpPlanner(ckpt, NeuralPlannerOptions()).mixture(ds.environments[0].cloud, np.zeros(2), np.ones(2))
     with pytest.raises(ValueError, match="occupancy_weight"):
         TrainConfig(kind="mpnet", occupancy_weight=1.0)
+
+
+def test_probe_labels_are_the_checkers_and_the_probe_objective_trains(tiny_data, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    spec = get_robot("point2d")
+    envs = make_tuples(ds, spec.lower_array, spec.upper_array)
+    add_probes(envs[:1], "point2d", ds.family, per_tuple=3, seed=0)
+    t = envs[0]
+    assert t.probe_offsets.shape == (len(t.current), 3, 2) and t.probe_labels.shape == (len(t.current), 3)
+    world = make_world("point2d", get_family(ds.family).make(t.env))
+    probes = spec.denormalize(t.current[:, None, :] + t.probe_offsets).reshape(-1, 2)
+    assert np.array_equal(t.probe_labels.reshape(-1) == 1, ~world.are_free(probes))  # 1 exactly where the checker says it collides
+    assert 0 < t.probe_labels.mean() < 1  # the probes fall on both sides of the obstacles
+    config = TrainConfig(kind="mnp", preset="tiny", epochs=3, envs_per_batch=2, tuples_per_env=32, learning_rate=3e-3,
+                         validation_fraction=0.34, probe_weight=1.0, probe_per_tuple=2, threads=1)
+    ckpt = load_checkpoint(train(config, ds, tmp_path, progress=False))
+    assert all(h["probe_bce"] is not None and h["validation_probe_bce"] is not None for h in ckpt.data["history"])
+    assert ckpt.model.probe is not None and ckpt.model.occupancy is None
+    with torch.inference_mode():
+        MnpPlanner(ckpt, NeuralPlannerOptions()).mixture(ds.environments[0].cloud, np.zeros(2), np.ones(2))
+    with pytest.raises(ValueError, match="probe_weight"):
+        TrainConfig(kind="mpnet", probe_weight=1.0)

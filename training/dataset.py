@@ -150,6 +150,9 @@ class EnvironmentTuples:
         current, goal, target: (T, d) float32 each: c_t, c_goal, c_{t+1}.
         occupancy_points: (M, wd) float32 workspace points (m) for the encoder's occupancy objective, or None.
         occupancy_labels: (M,) float32, 1 where the point lies inside an obstacle, or None.
+        probe_offsets: (T, P, d) float32 offsets δ (normalized units) around each c_t for the planning net's
+            collision-probe objective, or None.
+        probe_labels: (T, P) float32, 1 where c_t + δ collides, or None.
     """
 
     env: int
@@ -159,6 +162,8 @@ class EnvironmentTuples:
     target: np.ndarray
     occupancy_points: np.ndarray | None = None
     occupancy_labels: np.ndarray | None = None
+    probe_offsets: np.ndarray | None = None
+    probe_labels: np.ndarray | None = None
 
 
 def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *, max_step: float | None = None,
@@ -216,3 +221,31 @@ def add_occupancy(envs: list[EnvironmentTuples], robot: str, family: str, points
         world = make_world(robot, fam.make(t.env))
         t.occupancy_points = points.astype(np.float32)
         t.occupancy_labels = obstacle_occupancy(world, points).astype(np.float32)
+
+
+def add_probes(envs: list[EnvironmentTuples], robot: str, family: str, per_tuple: int, seed: int) -> None:
+    """Label ``per_tuple`` configurations around each tuple's c_t free or colliding (by the robot's collision
+    checker in that environment), in place. Each probe is c_t + δ, δ a step as long as the tuple's own
+    (|c_{t+1} − c_t|, times U(0.3, 1.2)) toward c_{t+1}, toward c_goal or in a random direction (a third each),
+    plus Gaussian noise of 15 % of the step per coordinate, clipped to the joint limits: the places the
+    planner's candidates fall, on both sides of the obstacle the expert went round."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.robot import get_robot
+    from mnp_drake.scenes import get_family
+
+    fam, spec = get_family(family), get_robot(robot)
+    for t in envs:
+        rng = np.random.default_rng([seed, t.env, 13])
+        n, d = t.current.shape
+        step = t.target - t.current  # (T, d)
+        length = np.linalg.norm(step, axis=1, keepdims=True)[:, None, :]  # (T, 1, 1)
+        unit = lambda v: v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-9)
+        directions = np.stack([unit(step), unit(t.goal - t.current)], axis=1)  # (T, 2, d)
+        kind = rng.integers(0, 3, size=(n, per_tuple))
+        random_dirs = unit(rng.normal(size=(n, per_tuple, d)))
+        chosen = np.where((kind < 2)[..., None], directions[np.arange(n)[:, None], np.minimum(kind, 1)], random_dirs)
+        offsets = chosen * length * rng.uniform(0.3, 1.2, size=(n, per_tuple, 1)) + rng.normal(size=(n, per_tuple, d)) * 0.15 * length
+        t.probe_offsets = (np.clip(t.current[:, None, :] + offsets, -1.0, 1.0) - t.current[:, None, :]).astype(np.float32)
+        world = make_world(robot, fam.make(t.env))
+        free = world.are_free(spec.denormalize(t.current[:, None, :] + t.probe_offsets).reshape(-1, d))
+        t.probe_labels = (~free).reshape(n, per_tuple).astype(np.float32)

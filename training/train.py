@@ -26,7 +26,7 @@ from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp
 from mnp_drake.files import atomic_write, atomic_write_text
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.serialization import dump_yaml, to_dict
-from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, add_occupancy, dataset_summary, make_tuples
+from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, add_occupancy, add_probes, dataset_summary, make_tuples
 from mnp_drake.training.generate import versions
 
 logger = logging.getLogger(__name__)
@@ -59,6 +59,11 @@ class TrainConfig:
         occupancy_hidden: widths of the occupancy head's MLP.
         occupancy_points: labelled points per environment (half uniform, half near the obstacles' surfaces).
         occupancy_batch: of those, points per environment in a training step.
+        probe_weight: MNP: weight of the planning net's auxiliary objective (binary cross-entropy of whether a
+            configuration c_t + δ near each tuple's c_t collides, predicted from the planning MLP's features and
+            δ; see training.dataset.add_probes); 0 for none.
+        probe_hidden: widths of the probe head's MLP.
+        probe_per_tuple: labelled configurations per tuple.
         seed: seeds the split, the batches and the initial weights.
         threads: torch CPU threads.
     """
@@ -81,6 +86,9 @@ class TrainConfig:
     occupancy_hidden: tuple[int, ...] = (128, 128)
     occupancy_points: int = 2048
     occupancy_batch: int = 256
+    probe_weight: float = 0.0
+    probe_hidden: tuple[int, ...] = (128,)
+    probe_per_tuple: int = 4
     seed: int = 0
     threads: int = 2
 
@@ -92,6 +100,10 @@ class TrainConfig:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if self.occupancy_weight < 0 or (self.occupancy_weight > 0 and self.kind != "mnp"):
             raise ValueError(f"occupancy_weight: expected a weight >= 0, and 0 for mpnet; got {self.occupancy_weight} for {self.kind}")
+        if self.probe_weight < 0 or (self.probe_weight > 0 and self.kind != "mnp"):
+            raise ValueError(f"probe_weight: expected a weight >= 0, and 0 for mpnet; got {self.probe_weight} for {self.kind}")
+        if self.probe_per_tuple < 1:
+            raise ValueError(f"probe_per_tuple: expected a positive integer, got {self.probe_per_tuple}")
         if not 0 <= self.validation_fraction < 1:
             raise ValueError(f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}")
 
@@ -103,6 +115,8 @@ def build_model(config: TrainConfig, robot: RobotSpec, num_points: int) -> torch
         extra = {} if config.num_components is None else {"num_components": config.num_components}
         if config.occupancy_weight > 0:
             extra["occupancy_hidden"] = tuple(config.occupancy_hidden)
+        if config.probe_weight > 0:
+            extra["probe_hidden"] = tuple(config.probe_hidden)
         if config.point_frequencies is not None:
             extra["point_frequencies"] = config.point_frequencies
         if config.latent_norm is not None:
@@ -111,8 +125,11 @@ def build_model(config: TrainConfig, robot: RobotSpec, num_points: int) -> torch
     return MPNetModel(mpnet_config(config.preset, dim=dim, workspace_dim=workspace_dim, num_points=num_points, cloud_scale=scale))
 
 
-def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator) -> tuple[torch.Tensor, ...]:
-    clouds, idx, cur, goal, tgt = [], [], [], [], []
+def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator,
+           probes: bool = False) -> tuple[tuple[torch.Tensor, ...], dict[str, torch.Tensor]]:
+    """((clouds, env_index, current, goal, target), and with ``probes`` {probe_offsets, probe_labels} of the
+    same tuples) for the chosen environments."""
+    clouds, idx, cur, goal, tgt, offsets, labels = [], [], [], [], [], [], []
     for slot, e in enumerate(chosen):
         t = envs[e]
         pick = rng.integers(0, len(t.current), size=per_env)
@@ -121,13 +138,12 @@ def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng:
         cur.append(t.current[pick])
         goal.append(t.goal[pick])
         tgt.append(t.target[pick])
-    return (
-        torch.from_numpy(np.stack(clouds)),
-        torch.from_numpy(np.concatenate(idx)),
-        torch.from_numpy(np.concatenate(cur)),
-        torch.from_numpy(np.concatenate(goal)),
-        torch.from_numpy(np.concatenate(tgt)),
-    )
+        if probes:
+            offsets.append(t.probe_offsets[pick])
+            labels.append(t.probe_labels[pick])
+    tensors = (np.stack(clouds), np.concatenate(idx), np.concatenate(cur), np.concatenate(goal), np.concatenate(tgt))
+    extra = {"probe_offsets": torch.from_numpy(np.concatenate(offsets)), "probe_labels": torch.from_numpy(np.concatenate(labels))} if probes else {}
+    return tuple(torch.from_numpy(a) for a in tensors), extra
 
 
 def _occupancy_batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator) -> tuple[torch.Tensor, torch.Tensor]:
@@ -212,6 +228,19 @@ def evaluate_occupancy(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
     return total / max(len(envs), 1)
 
 
+@torch.no_grad()
+def evaluate_probes(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
+    """Mean collision-probe BCE over every labelled probe of ``envs`` (eval mode)."""
+    model.eval()
+    total = 0.0
+    for t in envs:
+        z = model.enet(torch.from_numpy(t.cloud[None])).expand(len(t.current), -1)
+        h = model.pnet.features(z, torch.from_numpy(t.current), torch.from_numpy(t.goal))
+        logits = model.probe(h, torch.from_numpy(t.probe_offsets))
+        total += float(torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(t.probe_labels)))
+    return total / max(len(envs), 1)
+
+
 def plot_losses(history: list[dict], path: Path, title: str) -> None:
     import matplotlib
 
@@ -246,6 +275,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     occupancy = config.kind == "mnp" and config.occupancy_weight > 0
     if occupancy:
         add_occupancy(train_envs + val_envs, robot.name, dataset.family, config.occupancy_points, config.seed)
+    probes = config.kind == "mnp" and config.probe_weight > 0
+    if probes:
+        add_probes(train_envs + val_envs, robot.name, dataset.family, config.probe_per_tuple, config.seed)
     uninformed = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in train_envs]) for k in ("current", "goal", "target")))
     num_points = train_envs[0].cloud.shape[0]
     torch.manual_seed(config.seed)
@@ -285,14 +317,20 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         if since_best >= config.patience:
             break
         model.train()
-        t0, running, running_occ = time.perf_counter(), 0.0, 0.0
+        t0, running, running_occ, running_probe = time.perf_counter(), 0.0, 0.0, 0.0
         for _ in range(steps_per_epoch):
             chosen = rng.choice(len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False)
-            batch_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng)
-            if occupancy:
-                loss, occ = model.losses(*batch_tensors, *_occupancy_batch(train_envs, chosen, config.occupancy_batch, rng))
-                total = loss + config.occupancy_weight * occ
-                running_occ += occ.item()
+            batch_tensors, probe_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng, probes)
+            if occupancy or probes:
+                occ_tensors = _occupancy_batch(train_envs, chosen, config.occupancy_batch, rng) if occupancy else (None, None)
+                parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors)
+                loss, total = parts.nll, parts.nll
+                if occupancy:
+                    total = total + config.occupancy_weight * parts.occupancy
+                    running_occ += parts.occupancy.item()
+                if probes:
+                    total = total + config.probe_weight * parts.probe
+                    running_probe += parts.probe.item()
             else:
                 loss = total = model.loss(*batch_tensors)
             optimizer.zero_grad()
@@ -305,7 +343,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         seconds = time.perf_counter() - t0
         history.append({"epoch": epoch, "train": train_loss, "validation": val_loss, "seconds": seconds, "samples_per_second": steps_per_epoch * batch / seconds,
                         "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
-                        "validation_occupancy_bce": evaluate_occupancy(model, val_envs) if occupancy and val_envs else None})
+                        "validation_occupancy_bce": evaluate_occupancy(model, val_envs) if occupancy and val_envs else None,
+                        "probe_bce": running_probe / steps_per_epoch if probes else None,
+                        "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None})
         score = val_loss if val_loss is not None else train_loss
         improved = score < best
         best, since_best = (score, 0) if improved else (best, since_best + 1)
