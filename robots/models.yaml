@@ -72,6 +72,7 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
+    weight_temperature: 1.0
     card: point2d/point2d.md
     uninformed:
       step: 0.33906702517939036
@@ -95,6 +96,7 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
+    weight_temperature: .inf
     card: rigid2d/rigid2d.md
     uninformed:
       step: 0.22118094089704032
