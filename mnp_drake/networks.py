@@ -43,8 +43,8 @@ class MNPConfig:
         probe_hidden: widths of the planning net's auxiliary collision-probe head (an MLP from [the planning
             MLP's last hidden layer for (Z, c_t, c_goal), an offset δ (d, normalized)] to the logit that c_t + δ
             is in collision); empty for none. Training only, like the occupancy head. It asks the planning net's
-            own features to say where the configuration-space obstacles around c_t are, which on the link arms
-            the NLL does not make them do even when Z carries the scene (see training.train).
+            own features to say where the configuration-space obstacles around c_t are; on link3 it did not
+            make the mixture follow the scene (README, "Does the network use the scene?").
     """
 
     dim: int
