@@ -45,6 +45,10 @@ class MNPConfig:
             is in collision); empty for none. Training only, like the occupancy head. It asks the planning net's
             own features to say where the configuration-space obstacles around c_t are; on link3 it did not
             make the mixture follow the scene (README, "Does the network use the scene?").
+        cspace_hidden: widths of the encoder's auxiliary configuration-space occupancy head (an MLP from [Z, a
+            configuration (d, normalized)] to the logit that the robot collides there); empty for none. Training
+            only. The workspace occupancy head makes Z describe the obstacles; this one makes it describe the
+            configuration-space obstacles, the map through the robot's kinematics that the planning net needs.
     """
 
     dim: int
@@ -60,6 +64,7 @@ class MNPConfig:
     latent_norm: bool = False
     occupancy_hidden: tuple[int, ...] = ()
     probe_hidden: tuple[int, ...] = ()
+    cspace_hidden: tuple[int, ...] = ()
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -211,6 +216,19 @@ class ProbeHead(nn.Module):
         return self.mlp(torch.cat([hh, offsets], dim=2))[..., 0]
 
 
+class ConfigurationOccupancyHead(nn.Module):
+    """``forward(z, configs)``: z (E, Z), configs (E, M, d) normalized → logits (E, M) that the robot collides
+    at each configuration."""
+
+    def __init__(self, config: MNPConfig) -> None:
+        super().__init__()
+        self.mlp = _mlp([config.latent_dim + config.dim, *config.cspace_hidden, 1], final_activation=False)
+
+    def forward(self, z: torch.Tensor, configs: torch.Tensor) -> torch.Tensor:
+        zz = z[:, None, :].expand(-1, configs.shape[1], -1)
+        return self.mlp(torch.cat([zz, configs], dim=2))[..., 0]
+
+
 class MNPLosses(NamedTuple):
     """The training objectives of one batch: the mean NLL, and the auxiliary heads' mean binary cross-entropies
     (None where the head or its labels are absent)."""
@@ -218,10 +236,11 @@ class MNPLosses(NamedTuple):
     nll: torch.Tensor
     occupancy: torch.Tensor | None = None
     probe: torch.Tensor | None = None
+    cspace: torch.Tensor | None = None
 
 
 class MNPModel(nn.Module):
-    """Enet + Pnet (+ the optional training-only occupancy and collision-probe heads). ``forward(clouds, env_index, current, goal)``
+    """Enet + Pnet (+ the optional training-only occupancy, collision-probe and configuration-space heads). ``forward(clouds, env_index, current, goal)``
     encodes each of E clouds once and returns the mixture for each of B tuples (``env_index`` (B,) picks its
     cloud)."""
 
@@ -232,20 +251,24 @@ class MNPModel(nn.Module):
         self.pnet = Pnet(config)
         self.occupancy = OccupancyHead(config) if config.occupancy_hidden else None
         self.probe = ProbeHead(config) if config.probe_hidden else None
+        self.cspace = ConfigurationOccupancyHead(config) if config.cspace_hidden else None
 
     def losses(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor,
                occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None,
-               probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None) -> MNPLosses:
+               probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None,
+               cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
         (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
-        and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple."""
+        and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
+        and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
         nll = -mixture_log_likelihood(*self.pnet.mixture(h), target).mean()
         bce = nn.functional.binary_cross_entropy_with_logits
         occupancy = None if occupancy_points is None or self.occupancy is None else bce(self.occupancy(z_env, occupancy_points), occupancy_labels)
         probe = None if probe_offsets is None or self.probe is None else bce(self.probe(h, probe_offsets), probe_labels)
-        return MNPLosses(nll, occupancy, probe)
+        cspace = None if cspace_configs is None or self.cspace is None else bce(self.cspace(z_env, cspace_configs), cspace_labels)
+        return MNPLosses(nll, occupancy, probe, cspace)
 
     def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         z = self.enet(clouds)[env_index]

@@ -5,6 +5,9 @@ samples per second for every epoch, so the numbers are those of the jobs that ma
 
     python scripts/pipeline_speed.py --data data/link2 --runs runs/link2_mnp runs/link2_mpnet [--data ... --runs ...]
 
+A run is a training folder (its ``last.pt``: every epoch) or a checkpoint file such as a shipped model
+(``robots/link2/mnp_simple2d.pt``: the epochs up to the best one, which is what it records).
+
 Pass --data and --runs once per robot, in the same order; a --data with several folders (the jobs a model trained
 on together, e.g. data/panda_cubes data/panda_cubes_seed1) counts them together. Paths per second are per worker
 process (one core); a job with W workers makes about W times as many.
@@ -32,11 +35,17 @@ def dataset_speed(folder: Path) -> dict:
         seconds += meta["seconds"]
         dropped += meta["dropped_queries"]
     return {"robot": config.robot, "family": config.family, "paths": paths, "dropped": dropped, "seconds": seconds,
-            "planner": f"{config.planner} {config.time_limit:g} s x {config.runs}"}
+            "planner": _expert(config)}
 
 
-def run_speed(folder: Path) -> dict:
-    data = load_checkpoint(folder / "last.pt").data
+def _expert(config) -> str:
+    """How the expert planned: a fixed budget per run, or stopped on convergence within one."""
+    budget = f"converged, at most {config.time_limit:g} s" if config.convergence else f"{config.time_limit:g} s x {config.runs}"
+    return f"{config.planner}, {budget}" + (", contracted first" if config.contract_first else "")
+
+
+def run_speed(run: Path) -> dict:
+    data = load_checkpoint(run / "last.pt" if run.is_dir() else run).data
     history = data["history"]
     return {"kind": data["train_config"]["kind"], "epochs": len(history),
             "minutes": sum(h["seconds"] for h in history) / 60,
@@ -46,7 +55,7 @@ def run_speed(folder: Path) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--data", nargs="+", action="append", required=True, help="dataset folder")
-    parser.add_argument("--runs", nargs="+", action="append", required=True, help="training run folders for it")
+    parser.add_argument("--runs", nargs="+", action="append", required=True, help="training run folders or checkpoint files for it")
     args = parser.parse_args()
     if len(args.data) != len(args.runs):
         parser.error("give --runs once for every --data")

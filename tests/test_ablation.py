@@ -16,7 +16,7 @@ from mnp_drake.pointcloud import obstacle_occupancy
 from mnp_drake.queries import family_queries, sample_queries
 from mnp_drake.robot import get_robot
 from mnp_drake.scenes import Scene, box_obstacle, get_family, make_scene
-from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, add_probes, load_dataset, make_tuples
+from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, label_environments, load_dataset, make_tuples
 from mnp_drake.training.train import TrainConfig, train
 
 
@@ -173,7 +173,7 @@ def test_probe_labels_are_the_checkers_and_the_probe_objective_trains(tiny_data,
     ds = load_dataset(tiny_data("point2d"))
     spec = get_robot("point2d")
     envs = make_tuples(ds, spec.lower_array, spec.upper_array)
-    add_probes(envs[:1], "point2d", ds.family, per_tuple=3, seed=0)
+    label_environments(envs[:1], "point2d", ds.family, seed=0, probes_per_tuple=3)
     t = envs[0]
     assert t.probe_offsets.shape == (len(t.current), 3, 2) and t.probe_labels.shape == (len(t.current), 3)
     world = make_world("point2d", get_family(ds.family).make(t.env))
@@ -189,3 +189,32 @@ def test_probe_labels_are_the_checkers_and_the_probe_objective_trains(tiny_data,
         MnpPlanner(ckpt, NeuralPlannerOptions()).mixture(ds.environments[0].cloud, np.zeros(2), np.ones(2))
     with pytest.raises(ValueError, match="probe_weight"):
         TrainConfig(kind="mpnet", probe_weight=1.0)
+
+
+def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_trains(tiny_data, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    spec = get_robot("point2d")
+    envs = make_tuples(ds, spec.lower_array, spec.upper_array)[:1]
+    label_environments(envs, "point2d", ds.family, seed=0, cspace_points=200)
+    t = envs[0]
+    assert t.cspace_configs.shape == (200, 2) and t.cspace_labels.shape == (200,)
+    assert np.all(np.abs(t.cspace_configs) <= 1)  # uniform in the joint limits, normalized
+    world = make_world("point2d", get_family(ds.family).make(t.env))
+    assert np.array_equal(t.cspace_labels == 1, ~world.are_free(spec.denormalize(t.cspace_configs)))
+    assert 0 < t.cspace_labels.mean() < 1
+    together = make_tuples(ds, spec.lower_array, spec.upper_array)[:1]  # every kind in one pass over one world
+    label_environments(together, "point2d", ds.family, seed=0, occupancy_points=64, probes_per_tuple=2, cspace_points=200)
+    alone = make_tuples(ds, spec.lower_array, spec.upper_array)[:1]
+    label_environments(alone, "point2d", ds.family, seed=0, occupancy_points=64)
+    label_environments(alone, "point2d", ds.family, seed=0, probes_per_tuple=2)
+    for name in ("cspace_labels", "occupancy_labels", "probe_labels", "probe_offsets"):
+        assert np.array_equal(getattr(together[0], name), getattr(alone[0] if name != "cspace_labels" else t, name))
+    config = TrainConfig(kind="mnp", preset="tiny", epochs=3, envs_per_batch=2, tuples_per_env=32, learning_rate=3e-3,
+                         validation_fraction=0.34, cspace_weight=1.0, cspace_points=128, cspace_batch=32, threads=1)
+    ckpt = load_checkpoint(train(config, ds, tmp_path, progress=False))
+    assert all(h["cspace_bce"] is not None and h["validation_cspace_bce"] is not None for h in ckpt.data["history"])
+    assert ckpt.model.cspace is not None and ckpt.model.probe is None and ckpt.model.occupancy is None
+    with torch.inference_mode():
+        MnpPlanner(ckpt, NeuralPlannerOptions()).mixture(ds.environments[0].cloud, np.zeros(2), np.ones(2))
+    with pytest.raises(ValueError, match="cspace_weight"):
+        TrainConfig(kind="mpnet", cspace_weight=1.0)

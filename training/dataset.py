@@ -153,6 +153,9 @@ class EnvironmentTuples:
         probe_offsets: (T, P, d) float32 offsets δ (normalized units) around each c_t for the planning net's
             collision-probe objective, or None.
         probe_labels: (T, P) float32, 1 where c_t + δ collides, or None.
+        cspace_configs: (C, d) float32 configurations (normalized units), uniform in the joint limits, for the
+            encoder's configuration-space occupancy objective, or None.
+        cspace_labels: (C,) float32, 1 where the configuration collides, or None.
     """
 
     env: int
@@ -164,6 +167,8 @@ class EnvironmentTuples:
     occupancy_labels: np.ndarray | None = None
     probe_offsets: np.ndarray | None = None
     probe_labels: np.ndarray | None = None
+    cspace_configs: np.ndarray | None = None
+    cspace_labels: np.ndarray | None = None
 
 
 def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *, max_step: float | None = None,
@@ -200,52 +205,70 @@ def dataset_summary(dataset: ExpertDataset) -> str:
     return json.dumps({"robot": dataset.robot, "family": dataset.family, "environments": len(dataset.environments), "paths": dataset.num_paths})
 
 
-def add_occupancy(envs: list[EnvironmentTuples], robot: str, family: str, points_per_env: int, seed: int) -> None:
-    """Label ``points_per_env`` workspace points per environment inside/outside its obstacles (by SceneGraph's
-    signed distance), in place: half uniform in the cloud's bounding box grown by 10 %, half near the cloud
-    (each a cloud point moved by 2 % of the box's size), where the boundary is."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.pointcloud import obstacle_occupancy
-    from mnp_drake.scenes import get_family
-
-    fam = get_family(family)
-    for t in envs:
-        rng = np.random.default_rng([seed, t.env, 11])
-        lo, hi = t.cloud.min(axis=0), t.cloud.max(axis=0)
-        pad = 0.1 * (hi - lo) + 1e-3
-        n_uniform = points_per_env // 2
-        uniform = rng.uniform(lo - pad, hi + pad, size=(n_uniform, t.cloud.shape[1]))
-        near = t.cloud[rng.integers(0, len(t.cloud), size=points_per_env - n_uniform)]
-        near = near + rng.normal(scale=0.02 * (hi - lo + 1e-3), size=near.shape)
-        points = np.concatenate([uniform, near])
-        world = make_world(robot, fam.make(t.env))
-        t.occupancy_points = points.astype(np.float32)
-        t.occupancy_labels = obstacle_occupancy(world, points).astype(np.float32)
-
-
-def add_probes(envs: list[EnvironmentTuples], robot: str, family: str, per_tuple: int, seed: int) -> None:
-    """Label ``per_tuple`` configurations around each tuple's c_t free or colliding (by the robot's collision
-    checker in that environment), in place. Each probe is c_t + δ, δ a step as long as the tuple's own
-    (|c_{t+1} − c_t|, times U(0.3, 1.2)) toward c_{t+1}, toward c_goal or in a random direction (a third each),
-    plus Gaussian noise of 15 % of the step per coordinate, clipped to the joint limits: the places the
-    planner's candidates fall, on both sides of the obstacle the expert went round."""
+def label_environments(envs: list[EnvironmentTuples], robot: str, family: str, *, seed: int, occupancy_points: int = 0,
+                       probes_per_tuple: int = 0, cspace_points: int = 0) -> None:
+    """Add the auxiliary objectives' labels to each environment's tuples, in place, building each environment's
+    world once for all of them: ``occupancy_points`` workspace points (see ``_label_occupancy``),
+    ``probes_per_tuple`` configurations around each c_t (``_label_probes``) and ``cspace_points`` configurations
+    uniform in the joint limits (``_label_cspace``); 0 skips a kind."""
     from mnp_drake.collision import make_world
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
+    if not (occupancy_points or probes_per_tuple or cspace_points):
+        return
     fam, spec = get_family(family), get_robot(robot)
     for t in envs:
-        rng = np.random.default_rng([seed, t.env, 13])
-        n, d = t.current.shape
-        step = t.target - t.current  # (T, d)
-        length = np.linalg.norm(step, axis=1, keepdims=True)[:, None, :]  # (T, 1, 1)
-        unit = lambda v: v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-9)
-        directions = np.stack([unit(step), unit(t.goal - t.current)], axis=1)  # (T, 2, d)
-        kind = rng.integers(0, 3, size=(n, per_tuple))
-        random_dirs = unit(rng.normal(size=(n, per_tuple, d)))
-        chosen = np.where((kind < 2)[..., None], directions[np.arange(n)[:, None], np.minimum(kind, 1)], random_dirs)
-        offsets = chosen * length * rng.uniform(0.3, 1.2, size=(n, per_tuple, 1)) + rng.normal(size=(n, per_tuple, d)) * 0.15 * length
-        t.probe_offsets = (np.clip(t.current[:, None, :] + offsets, -1.0, 1.0) - t.current[:, None, :]).astype(np.float32)
         world = make_world(robot, fam.make(t.env))
-        free = world.are_free(spec.denormalize(t.current[:, None, :] + t.probe_offsets).reshape(-1, d))
-        t.probe_labels = (~free).reshape(n, per_tuple).astype(np.float32)
+        if occupancy_points:
+            _label_occupancy(t, world, occupancy_points, np.random.default_rng([seed, t.env, 11]))
+        if probes_per_tuple:
+            _label_probes(t, world, spec, probes_per_tuple, np.random.default_rng([seed, t.env, 13]))
+        if cspace_points:
+            _label_cspace(t, world, spec, cspace_points, np.random.default_rng([seed, t.env, 17]))
+
+
+def _label_occupancy(t: EnvironmentTuples, world, points_per_env: int, rng: np.random.Generator) -> None:
+    """Label ``points_per_env`` workspace points inside/outside the environment's obstacles (by SceneGraph's
+    signed distance): half uniform in the cloud's bounding box grown by 10 %, half near the cloud (each a cloud
+    point moved by 2 % of the box's size), where the boundary is."""
+    from mnp_drake.pointcloud import obstacle_occupancy
+
+    lo, hi = t.cloud.min(axis=0), t.cloud.max(axis=0)
+    pad = 0.1 * (hi - lo) + 1e-3
+    n_uniform = points_per_env // 2
+    uniform = rng.uniform(lo - pad, hi + pad, size=(n_uniform, t.cloud.shape[1]))
+    near = t.cloud[rng.integers(0, len(t.cloud), size=points_per_env - n_uniform)]
+    near = near + rng.normal(scale=0.02 * (hi - lo + 1e-3), size=near.shape)
+    points = np.concatenate([uniform, near])
+    t.occupancy_points = points.astype(np.float32)
+    t.occupancy_labels = obstacle_occupancy(world, points).astype(np.float32)
+
+
+def _label_probes(t: EnvironmentTuples, world, spec, per_tuple: int, rng: np.random.Generator) -> None:
+    """Label ``per_tuple`` configurations around each tuple's c_t free or colliding (by the robot's collision
+    checker). Each probe is c_t + δ, δ a step as long as the tuple's own (|c_{t+1} − c_t|, times U(0.3, 1.2))
+    toward c_{t+1}, toward c_goal or in a random direction (a third each), plus Gaussian noise of 15 % of the
+    step per coordinate, clipped to the joint limits: the places the planner's candidates fall, on both sides of
+    the obstacle the expert went round."""
+    n, d = t.current.shape
+    step = t.target - t.current  # (T, d)
+    length = np.linalg.norm(step, axis=1, keepdims=True)[:, None, :]  # (T, 1, 1)
+    unit = lambda v: v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-9)
+    directions = np.stack([unit(step), unit(t.goal - t.current)], axis=1)  # (T, 2, d)
+    kind = rng.integers(0, 3, size=(n, per_tuple))
+    random_dirs = unit(rng.normal(size=(n, per_tuple, d)))
+    chosen = np.where((kind < 2)[..., None], directions[np.arange(n)[:, None], np.minimum(kind, 1)], random_dirs)
+    offsets = chosen * length * rng.uniform(0.3, 1.2, size=(n, per_tuple, 1)) + rng.normal(size=(n, per_tuple, d)) * 0.15 * length
+    t.probe_offsets = (np.clip(t.current[:, None, :] + offsets, -1.0, 1.0) - t.current[:, None, :]).astype(np.float32)
+    free = world.are_free(spec.denormalize(t.current[:, None, :] + t.probe_offsets).reshape(-1, d))
+    t.probe_labels = (~free).reshape(n, per_tuple).astype(np.float32)
+
+
+def _label_cspace(t: EnvironmentTuples, world, spec, points_per_env: int, rng: np.random.Generator) -> None:
+    """Label ``points_per_env`` configurations, uniform in the joint limits (normalized [-1, 1]^d), free or
+    colliding by the robot's collision checker: the configuration-space obstacles that the planning net has to
+    go round, which a workspace cloud shows only through the robot's kinematics."""
+    configs = rng.uniform(-1.0, 1.0, size=(points_per_env, t.current.shape[1])).astype(np.float32)
+    t.cspace_configs = configs
+    t.cspace_labels = (~world.are_free(spec.denormalize(configs))).astype(np.float32)

@@ -26,7 +26,7 @@ from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp
 from mnp_drake.files import atomic_write, atomic_write_text
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.serialization import dump_yaml, to_dict
-from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, add_occupancy, add_probes, dataset_summary, make_tuples
+from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, dataset_summary, label_environments, make_tuples
 from mnp_drake.training.generate import versions
 
 logger = logging.getLogger(__name__)
@@ -61,9 +61,16 @@ class TrainConfig:
         occupancy_batch: of those, points per environment in a training step.
         probe_weight: MNP: weight of the planning net's auxiliary objective (binary cross-entropy of whether a
             configuration c_t + δ near each tuple's c_t collides, predicted from the planning MLP's features and
-            δ; see training.dataset.add_probes); 0 for none.
+            δ; see training.dataset.label_environments); 0 for none.
         probe_hidden: widths of the probe head's MLP.
         probe_per_tuple: labelled configurations per tuple.
+        cspace_weight: MNP: weight of the encoder's configuration-space objective (binary cross-entropy of
+            whether the robot collides at a configuration uniform in its joint limits, predicted from [Z,
+            configuration]); 0 for none. It makes Z describe the configuration-space obstacles, which the
+            workspace occupancy objective leaves to the planning net.
+        cspace_hidden: widths of its head's MLP.
+        cspace_points: labelled configurations per environment.
+        cspace_batch: of those, configurations per environment in a training step.
         seed: seeds the split, the batches and the initial weights.
         threads: torch CPU threads.
     """
@@ -89,6 +96,10 @@ class TrainConfig:
     probe_weight: float = 0.0
     probe_hidden: tuple[int, ...] = (128,)
     probe_per_tuple: int = 4
+    cspace_weight: float = 0.0
+    cspace_hidden: tuple[int, ...] = (256, 256, 128)
+    cspace_points: int = 4096
+    cspace_batch: int = 256
     seed: int = 0
     threads: int = 2
 
@@ -102,8 +113,11 @@ class TrainConfig:
             raise ValueError(f"occupancy_weight: expected a weight >= 0, and 0 for mpnet; got {self.occupancy_weight} for {self.kind}")
         if self.probe_weight < 0 or (self.probe_weight > 0 and self.kind != "mnp"):
             raise ValueError(f"probe_weight: expected a weight >= 0, and 0 for mpnet; got {self.probe_weight} for {self.kind}")
-        if self.probe_per_tuple < 1:
-            raise ValueError(f"probe_per_tuple: expected a positive integer, got {self.probe_per_tuple}")
+        if self.cspace_weight < 0 or (self.cspace_weight > 0 and self.kind != "mnp"):
+            raise ValueError(f"cspace_weight: expected a weight >= 0, and 0 for mpnet; got {self.cspace_weight} for {self.kind}")
+        for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if not 0 <= self.validation_fraction < 1:
             raise ValueError(f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}")
 
@@ -117,6 +131,8 @@ def build_model(config: TrainConfig, robot: RobotSpec, num_points: int) -> torch
             extra["occupancy_hidden"] = tuple(config.occupancy_hidden)
         if config.probe_weight > 0:
             extra["probe_hidden"] = tuple(config.probe_hidden)
+        if config.cspace_weight > 0:
+            extra["cspace_hidden"] = tuple(config.cspace_hidden)
         if config.point_frequencies is not None:
             extra["point_frequencies"] = config.point_frequencies
         if config.latent_norm is not None:
@@ -146,12 +162,16 @@ def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng:
     return tuple(torch.from_numpy(a) for a in tensors), extra
 
 
-def _occupancy_batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator) -> tuple[torch.Tensor, torch.Tensor]:
-    """(points (E, M, wd), labels (E, M)) for the chosen environments."""
-    picks = [rng.integers(0, len(envs[e].occupancy_labels), size=per_env) for e in chosen]
-    points = np.stack([envs[e].occupancy_points[p] for e, p in zip(chosen, picks)])
-    labels = np.stack([envs[e].occupancy_labels[p] for e, p in zip(chosen, picks)])
-    return torch.from_numpy(points), torch.from_numpy(labels)
+def _labelled_batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator,
+                    kind: str) -> tuple[torch.Tensor, torch.Tensor]:
+    """(inputs (E, M, ·), labels (E, M)) of per-environment labels for the chosen environments: ``kind``
+    ``occupancy`` (workspace points) or ``cspace`` (configurations)."""
+    inputs_name = {"occupancy": "occupancy_points", "cspace": "cspace_configs"}[kind]
+    labels_of = lambda e: getattr(envs[e], f"{kind}_labels")
+    picks = [rng.integers(0, len(labels_of(e)), size=per_env) for e in chosen]
+    inputs = np.stack([getattr(envs[e], inputs_name)[p] for e, p in zip(chosen, picks)])
+    labels = np.stack([labels_of(e)[p] for e, p in zip(chosen, picks)])
+    return torch.from_numpy(inputs), torch.from_numpy(labels)
 
 
 @torch.no_grad()
@@ -229,6 +249,18 @@ def evaluate_occupancy(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
 
 
 @torch.no_grad()
+def evaluate_cspace(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
+    """Mean configuration-space occupancy BCE over every labelled configuration of ``envs`` (eval mode)."""
+    model.eval()
+    total = 0.0
+    for t in envs:
+        z = model.enet(torch.from_numpy(t.cloud[None]))
+        logits = model.cspace(z, torch.from_numpy(t.cspace_configs[None]))
+        total += float(torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(t.cspace_labels[None])))
+    return total / max(len(envs), 1)
+
+
+@torch.no_grad()
 def evaluate_probes(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
     """Mean collision-probe BCE over every labelled probe of ``envs`` (eval mode)."""
     model.eval()
@@ -273,11 +305,12 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     if not train_envs:
         raise ValueError("dataset: no training tuples (is the dataset empty?)")
     occupancy = config.kind == "mnp" and config.occupancy_weight > 0
-    if occupancy:
-        add_occupancy(train_envs + val_envs, robot.name, dataset.family, config.occupancy_points, config.seed)
     probes = config.kind == "mnp" and config.probe_weight > 0
-    if probes:
-        add_probes(train_envs + val_envs, robot.name, dataset.family, config.probe_per_tuple, config.seed)
+    cspace = config.kind == "mnp" and config.cspace_weight > 0
+    label_environments(train_envs + val_envs, robot.name, dataset.family, seed=config.seed,
+                       occupancy_points=config.occupancy_points if occupancy else 0,
+                       probes_per_tuple=config.probe_per_tuple if probes else 0,
+                       cspace_points=config.cspace_points if cspace else 0)
     uninformed = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in train_envs]) for k in ("current", "goal", "target")))
     num_points = train_envs[0].cloud.shape[0]
     torch.manual_seed(config.seed)
@@ -317,13 +350,14 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         if since_best >= config.patience:
             break
         model.train()
-        t0, running, running_occ, running_probe = time.perf_counter(), 0.0, 0.0, 0.0
+        t0, running, running_occ, running_probe, running_cspace = time.perf_counter(), 0.0, 0.0, 0.0, 0.0
         for _ in range(steps_per_epoch):
             chosen = rng.choice(len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False)
             batch_tensors, probe_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng, probes)
-            if occupancy or probes:
-                occ_tensors = _occupancy_batch(train_envs, chosen, config.occupancy_batch, rng) if occupancy else (None, None)
-                parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors)
+            if occupancy or probes or cspace:
+                occ_tensors = _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy") if occupancy else (None, None)
+                cspace_tensors = _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace") if cspace else (None, None)
+                parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1])
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
@@ -331,6 +365,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 if probes:
                     total = total + config.probe_weight * parts.probe
                     running_probe += parts.probe.item()
+                if cspace:
+                    total = total + config.cspace_weight * parts.cspace
+                    running_cspace += parts.cspace.item()
             else:
                 loss = total = model.loss(*batch_tensors)
             optimizer.zero_grad()
@@ -345,7 +382,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                         "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
                         "validation_occupancy_bce": evaluate_occupancy(model, val_envs) if occupancy and val_envs else None,
                         "probe_bce": running_probe / steps_per_epoch if probes else None,
-                        "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None})
+                        "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None,
+                        "cspace_bce": running_cspace / steps_per_epoch if cspace else None,
+                        "validation_cspace_bce": evaluate_cspace(model, val_envs) if cspace and val_envs else None})
         score = val_loss if val_loss is not None else train_loss
         improved = score < best
         best, since_best = (score, 0) if improved else (best, since_best + 1)
