@@ -59,15 +59,15 @@ def main() -> None:
     args = parser.parse_args()
     if len(args.data) != len(args.runs):
         parser.error("give --runs once for every --data")
-    print("| robot / family | expert planner | paths | dropped queries | paths/s per worker | training | epochs | train minutes | samples/s |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| robot / family | expert planner | paths | dropped queries | paths/s per worker | generation, core-hours | training | epochs | train minutes | samples/s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for data, runs in zip(args.data, args.runs):
         parts = [dataset_speed(Path(folder)) for folder in data]
         d = {**parts[0], **{key: sum(part[key] for part in parts) for key in ("paths", "dropped", "seconds")}}
         for run in runs:
             r = run_speed(Path(run))
             print(f"| {d['robot']} / {d['family']} | {d['planner']} | {d['paths']} | {d['dropped']} | "
-                  f"{d['paths'] / d['seconds']:.2f} | {r['kind']} | {r['epochs']} | {r['minutes']:.1f} | {r['samples_per_second']:,.0f} |")
+                  f"{d['paths'] / d['seconds']:.2f} | {d['seconds'] / 3600:.1f} | {r['kind']} | {r['epochs']} | {r['minutes']:.1f} | {r['samples_per_second']:,.0f} |")
 
 
 if __name__ == "__main__":
