@@ -2,7 +2,8 @@
 
 - the spread of the latent Z across environments, relative to its magnitude;
 - MNP(Origin) success with the environment's own cloud, with another environment's cloud (the cloud-swap
-  drop), and of the network-free ablation (``UninformedPlanner``) in the same online planner, with each one's
+  drop), without its configuration-space screen where the model has one, and of the network-free ablation
+  (``UninformedPlanner``) in the same online planner, with each one's
   edge checks, share of steps whose N_col candidates all collided, and path length on the queries all solved;
 - how many mixture components carry weight at the queries' starts (blocked states: their straight line to the
   goal collides), and in blocked states of the 2-D point (the straight line to the goal runs through a block)
@@ -120,7 +121,10 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     clouds = [sample_surface_points(w, seed=np.random.default_rng([config.seed, e, 1])) for w, e in zip(worlds, envs)]
     with torch.inference_mode():
         latents = np.concatenate([mnp.encode(c).numpy() for c in clouds])
-    ok: dict[str, list[bool]] = {"MNP(Origin)": [], "MNP(Origin), another environment's cloud": [], "Uninformed(Origin)": []}
+    runs = [("MNP(Origin)", mnp, False), ("MNP(Origin), another environment's cloud", mnp, True), ("Uninformed(Origin)", ablation, None)]
+    if mnp.screens_candidates:  # the same mixture without its configuration-space screen
+        runs.insert(2, ("MNP(Origin), unscreened", mnp.with_options(screen_candidates=False), False))
+    ok: dict[str, list[bool]] = {name: [] for name, _, _ in runs}
     checks: dict[str, list[int]] = {k: [] for k in ok}
     steps: dict[str, list[tuple[int, int]]] = {k: [] for k in ok}
     lengths: dict[str, list[float]] = {k: [] for k in ok}
@@ -129,8 +133,8 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
         world, swapped = worlds[i], clouds[(i + 1) % len(clouds)]
         for q in family_queries(world, config.queries, seed=np.random.default_rng([config.seed, envs[i], 2])):
             heavy.append(int((mnp.mixture(clouds[i], q.start, q.goal)[0] > 0.1).sum()))
-            for name, planner, cloud in (("MNP(Origin)", mnp, clouds[i]), ("MNP(Origin), another environment's cloud", mnp, swapped),
-                                         ("Uninformed(Origin)", ablation, None)):
+            for name, planner, swap in runs:
+                cloud = None if swap is None else swapped if swap else clouds[i]
                 result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
                 ok[name].append(bool(result))
                 checks[name].append(result.stats.collision_checks)

@@ -77,6 +77,9 @@ class NeuralPlannerOptions:
             in order of the learned mixture's density (sigma_scale 1), most likely first, which gives shorter
             paths; if that pass does not connect, a second pass tries them in sampled order (the paper's rule),
             which explores more widely. False: the paper's rule only.
+        screen_candidates: MNP with a configuration-space head (a model trained with ``cspace_weight``): each
+            step edge-checks first the candidates the head predicts collision-free, each group in its own order,
+            so the scene decides which candidates Drake checks first. False ignores the head (the paper's MNP).
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
@@ -91,6 +94,7 @@ class NeuralPlannerOptions:
     sigma_scale: float = 1.0
     weight_temperature: float = 1.0
     rank_candidates: bool = True
+    screen_candidates: bool = True
     num_points: int | None = None
     seed: int = 0
     torch_threads: int = 1
@@ -422,8 +426,15 @@ class MnpPlanner(_CheckpointPlanner):
             x_in = x.clamp(-1.0, 1.0)
             ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
             x = x[torch.argsort(ll, descending=True)]
+        if self.screens_candidates:  # predicted free first, a stable partition of the order above
+            x = x[torch.argsort((self.model.cspace(z, x.clamp(-1.0, 1.0)[None])[0] > 0).to(torch.uint8), stable=True)]
         x = x.numpy()
         return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+
+    @property
+    def screens_candidates(self) -> bool:
+        """Whether each step checks the candidates its configuration-space head predicts free first."""
+        return self.options.screen_candidates and self.model.cspace is not None
 
     def _ranks_candidates(self) -> bool:
         return self.options.rank_candidates and self.options.sigma_scale != 1.0

@@ -45,10 +45,11 @@ class MNPConfig:
             is in collision); empty for none. Training only, like the occupancy head. It asks the planning net's
             own features to say where the configuration-space obstacles around c_t are; on link3 it did not
             make the mixture follow the scene (README, "Does the network use the scene?").
-        cspace_hidden: widths of the encoder's auxiliary configuration-space occupancy head (an MLP from [Z, a
-            configuration (d, normalized)] to the logit that the robot collides there); empty for none. Training
-            only. The workspace occupancy head makes Z describe the obstacles; this one makes it describe the
-            configuration-space obstacles, the map through the robot's kinematics that the planning net needs.
+        cspace_hidden: widths of the configuration-space occupancy head (an MLP from [Z, a configuration (d,
+            normalized)] to the logit that the robot collides there); empty for none. Trained beside the NLL, it
+            makes Z describe the configuration-space obstacles (the workspace occupancy head makes it describe
+            the workspace ones); unlike the other auxiliary heads the planner uses it, to check first the
+            candidates it predicts free (``NeuralPlannerOptions.screen_candidates``).
     """
 
     dim: int
@@ -240,7 +241,8 @@ class MNPLosses(NamedTuple):
 
 
 class MNPModel(nn.Module):
-    """Enet + Pnet (+ the optional training-only occupancy, collision-probe and configuration-space heads). ``forward(clouds, env_index, current, goal)``
+    """Enet + Pnet (+ the optional training-only occupancy and collision-probe heads, and the configuration-space
+    head that the planner may use to screen candidates). ``forward(clouds, env_index, current, goal)``
     encodes each of E clouds once and returns the mixture for each of B tuples (``env_index`` (B,) picks its
     cloud)."""
 

@@ -12,6 +12,7 @@ from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Uninfor
 from mnp_drake.ompl_planners import BITStar, ConvergenceStop, OmplOptions
 from mnp_drake.paths import is_feasible
 from mnp_drake.planners import make_planner
+from mnp_drake.planning import PlanningProblem
 from mnp_drake.pointcloud import obstacle_occupancy
 from mnp_drake.queries import family_queries, sample_queries
 from mnp_drake.robot import get_robot
@@ -214,7 +215,23 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     ckpt = load_checkpoint(train(config, ds, tmp_path, progress=False))
     assert all(h["cspace_bce"] is not None and h["validation_cspace_bce"] is not None for h in ckpt.data["history"])
     assert ckpt.model.cspace is not None and ckpt.model.probe is None and ckpt.model.occupancy is None
-    with torch.inference_mode():
-        MnpPlanner(ckpt, NeuralPlannerOptions()).mixture(ds.environments[0].cloud, np.zeros(2), np.ones(2))
+    cloud = ds.environments[0].cloud
+    current, goal = spec.denormalize(np.array([-0.8, -0.8])), spec.denormalize(np.array([0.8, 0.8]))
+    screened = MnpPlanner(ckpt, NeuralPlannerOptions(sigma_scale=4, seed=3))
+    plain = screened.with_options(screen_candidates=False)
+    assert screened.screens_candidates and not plain.screens_candidates
+    head_logits = lambda q: ckpt.model.cspace(screened.encode(cloud), torch.from_numpy(spec.normalize(q).astype(np.float32))[None])[0].numpy()
+    y = plain.sample_next(cloud, current, goal, 40)
+    with torch.inference_mode():  # three epochs on two scenes leave the head near its base rate: put its threshold among these candidates
+        ckpt.model.cspace.mlp[-1].bias -= float(np.median(head_logits(y)))
+        predicted_free = head_logits(y) <= 0
+    assert 0 < predicted_free.sum() < 40
+    x = screened.sample_next(cloud, current, goal, 40)  # the same seed: the same candidates, screened
+    assert np.allclose(x, y[np.argsort(~predicted_free, kind="stable")])  # predicted free first, each group in sampled order
+    world = make_world("point2d", get_family(ds.family).make(t.env))
+    query = family_queries(world, 1, seed=np.random.default_rng(5))[0]
+    result = screened.plan(PlanningProblem(world, query.start, query.goal, cloud))  # MNP(RRT): complete
+    assert result and np.allclose(result.path[0], query.start) and np.allclose(result.path[-1], query.goal)
+    assert is_feasible(recheck_world(world), result.path)
     with pytest.raises(ValueError, match="cspace_weight"):
         TrainConfig(kind="mpnet", cspace_weight=1.0)
