@@ -18,7 +18,7 @@ from mnp_drake.queries import family_queries, sample_queries
 from mnp_drake.robot import get_robot
 from mnp_drake.scenes import Scene, box_obstacle, get_family, make_scene
 from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, label_environments, load_dataset, make_tuples
-from mnp_drake.training.train import TrainConfig, train
+from mnp_drake.training.train import TrainConfig, cloud_swap_nll, train
 
 
 def test_convergence_rule_on_cost_histories():
@@ -233,5 +233,7 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     result = screened.plan(PlanningProblem(world, query.start, query.goal, cloud))  # MNP(RRT): complete
     assert result and np.allclose(result.path[0], query.start) and np.allclose(result.path[-1], query.goal)
     assert is_feasible(recheck_world(world), result.path)
+    swap = cloud_swap_nll(tmp_path / "best.pt", ds)  # the head's cross-entropy with own and swapped clouds, on fresh labels
+    assert swap.cspace_own is not None and swap.cspace_swapped is not None and 0 < swap.cspace_base_rate < 1
     with pytest.raises(ValueError, match="cspace_weight"):
         TrainConfig(kind="mpnet", cspace_weight=1.0)

@@ -197,12 +197,19 @@ class CloudSwapNLL:
     Attributes:
         environments, tuples: held-out environments and tuples measured (blocked states only).
         own, swapped: mean NLL with the tuple's cloud and with the next environment's (of the whole dataset).
+        cspace_own, cspace_swapped: for a model with a configuration-space head, its mean binary cross-entropy
+            (nats) on 4096 configurations per environment, uniform in the joint limits, labelled by the collision
+            checker, with the own and the swapped cloud; None without the head.
+        cspace_base_rate: the share of those configurations in collision (a constant guess scores its entropy).
     """
 
     environments: int
     tuples: int
     own: float
     swapped: float
+    cspace_own: float | None = None
+    cspace_swapped: float | None = None
+    cspace_base_rate: float | None = None
 
     @property
     def gap(self) -> float:
@@ -225,7 +232,10 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
     if not envs or len(order) < 2:
         raise ValueError(f"dataset: needs a held-out environment with blocked states and another environment, has {len(envs)} of {len(order)}")
     encode = lambda cloud: model.enet(torch.from_numpy(np.asarray(cloud, dtype=np.float32)[None]))[0]
-    own, swapped, count = 0.0, 0.0, 0
+    if model.cspace is not None:
+        label_environments(envs, dataset.robot, dataset.family, seed=config["seed"] + 1, cspace_points=4096)
+    own, swapped, count, cspace_own, cspace_swapped = 0.0, 0.0, 0, 0.0, 0.0
+    bce = torch.nn.functional.binary_cross_entropy_with_logits
     for t in envs:
         other = dataset.environments[(order.index(t.env) + 1) % len(order)]  # the next environment of the dataset
         cur, goal, tgt = (torch.from_numpy(a) for a in (t.current, t.goal, t.target))
@@ -233,7 +243,14 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
         own += nll(encode(t.cloud))
         swapped += nll(encode(other.cloud))
         count += len(cur)
-    return CloudSwapNLL(len(envs), count, own / count, swapped / count)
+        if model.cspace is not None:
+            configs, labels = torch.from_numpy(t.cspace_configs[None]), torch.from_numpy(t.cspace_labels[None])
+            cspace_own += float(bce(model.cspace(encode(t.cloud)[None], configs), labels))
+            cspace_swapped += float(bce(model.cspace(encode(other.cloud)[None], configs), labels))
+    if model.cspace is None:
+        return CloudSwapNLL(len(envs), count, own / count, swapped / count)
+    base = float(np.mean([t.cspace_labels.mean() for t in envs]))
+    return CloudSwapNLL(len(envs), count, own / count, swapped / count, cspace_own / len(envs), cspace_swapped / len(envs), base)
 
 
 @torch.no_grad()

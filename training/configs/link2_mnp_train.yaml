@@ -1,6 +1,7 @@
-# Training of the shipped link2 MNP model on data/link2 (900 x 20 converged BIT* paths; the paper's tuples:
-# consecutive waypoints, both directions, of blocked states only), with point2d's recipe: Fourier features of
-# the points and the occupancy objective for the encoder. Rebuild with:
+# Training of the first round-2 link2 MNP model (shipped until link2_mnp_train_cspace.yaml replaced it) on
+# data/link2 (900 x 20 converged BIT* paths; the paper's tuples: consecutive waypoints, both directions, of
+# blocked states only), with point2d's recipe: Fourier features of the points and the occupancy objective for
+# the encoder. Rebuild with:
 #   mnp-drake train --data data/link2 --config training/configs/link2_mnp_train.yaml --out runs/link2_mnp
 kind: mnp
 preset: small

@@ -1,6 +1,7 @@
-# The shipped link2 recipe (link2_mnp_train.yaml) with the encoder's configuration-space objective: a head
-# predicts from [Z, configuration] whether the arm collides there, 4096 labelled configurations per environment,
-# uniform in the joint limits. Run with:
+# Training of the shipped link2 MNP model: the first round-2 recipe (link2_mnp_train.yaml) with the encoder's
+# configuration-space objective: a head predicts from [Z, configuration] whether the arm collides there, 4096
+# labelled configurations per environment, uniform in the joint limits; the planner screens its candidates
+# with the head. Rebuild with:
 #   mnp-drake train --data data/link2 --config training/configs/link2_mnp_train_cspace.yaml --out runs/link2_cspace
 kind: mnp
 preset: small

@@ -1,6 +1,7 @@
-# Training of the shipped link3 MNP model on data/link3 (900 x 20 converged BIT* paths; the paper's tuples:
-# consecutive waypoints, both directions, of blocked states only), with point2d's recipe: Fourier features of
-# the points and the occupancy objective for the encoder. Rebuild with:
+# Training of the first round-2 link3 MNP model (shipped until link3_mnp_train_cspace.yaml replaced it) on
+# data/link3 (900 x 20 converged BIT* paths; the paper's tuples: consecutive waypoints, both directions, of
+# blocked states only), with point2d's recipe: Fourier features of the points and the occupancy objective for
+# the encoder. Rebuild with:
 #   mnp-drake train --data data/link3 --config training/configs/link3_mnp_train.yaml --out runs/link3_mnp
 kind: mnp
 preset: small
