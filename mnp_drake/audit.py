@@ -3,7 +3,8 @@
 - the spread of the latent Z across environments, relative to its magnitude;
 - MNP(Origin) success with the environment's own cloud, with another environment's cloud (the cloud-swap
   drop), without its configuration-space screen where the model has one, and of the network-free ablation
-  (``UninformedPlanner``) in the same online planner, with each one's
+  (``UninformedPlanner``) in the same online planner (and, where the model has the screen, of the ablation
+  screened by it: what the mixture adds to the head), with each one's
   edge checks, share of steps whose N_col candidates all collided, and path length on the queries all solved;
 - how many mixture components carry weight at the queries' starts (blocked states: their straight line to the
   goal collides), and in blocked states of the 2-D point (the straight line to the goal runs through a block)
@@ -122,8 +123,9 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     with torch.inference_mode():
         latents = np.concatenate([mnp.encode(c).numpy() for c in clouds])
     runs = [("MNP(Origin)", mnp, False), ("MNP(Origin), another environment's cloud", mnp, True), ("Uninformed(Origin)", ablation, None)]
-    if mnp.screens_candidates:  # the same mixture without its configuration-space screen
+    if mnp.screens_candidates:  # the same mixture without its configuration-space screen, and the Gaussian with it
         runs.insert(2, ("MNP(Origin), unscreened", mnp.with_options(screen_candidates=False), False))
+        runs.append(("Uninformed(Origin), screened by the model's head", UninformedPlanner(robot, ablation.sampler, options, screen=ckpt.model), False))
     ok: dict[str, list[bool]] = {name: [] for name, _, _ in runs}
     checks: dict[str, list[int]] = {k: [] for k in ok}
     steps: dict[str, list[tuple[int, int]]] = {k: [] for k in ok}

@@ -29,7 +29,7 @@ import torch
 from mnp_drake.checkpoint import Checkpoint
 from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, recommended_replanner, shipped_model_name
 from mnp_drake.collision import CollisionWorld, as_world
-from mnp_drake.networks import mixture_log_likelihood, sample_mixture, temper_weights
+from mnp_drake.networks import MNPModel, mixture_log_likelihood, sample_mixture, temper_weights
 from mnp_drake.ompl_planners import RRT, OmplOptions, RRTConnect
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
 from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
@@ -539,24 +539,33 @@ class UninformedSampler:
 class UninformedPlanner(NeuralPlanner):
     """The ablation: the same online planner (bidirectional steps, PathSimplify, replanning) with a sampler that
     ignores the scene and has no network (:class:`UninformedSampler`). A learned planner that does not beat it
-    has learned nothing from the scene."""
+    has learned nothing from the scene.
+
+    With ``screen`` (an MNP model with a configuration-space head) its candidates are screened as
+    :class:`MnpPlanner` screens its own: the Gaussian with the learned collision head and without the mixture,
+    which tells what the mixture adds to the head. It is then no longer network-free, and its name says so."""
 
     name = "Uninformed(RRT)"
 
-    def __init__(self, robot: RobotSpec, sampler: UninformedSampler, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
+    def __init__(self, robot: RobotSpec, sampler: UninformedSampler, options: NeuralPlannerOptions = NeuralPlannerOptions(), *,
+                 world: "CollisionWorld | object | None" = None, screen: MNPModel | None = None) -> None:
         super().__init__(robot, options, world=world)
+        if screen is not None and (screen.cspace is None or screen.config.dim != robot.dim):
+            raise ValueError(f"screen: expected an MNP model of a {robot.dim}-joint robot with a configuration-space head (trained with cspace_weight)")
         self.sampler = sampler
+        self.screen = screen.eval() if screen is not None else None
+        self.uses_network = screen is not None
         labels = {Replanner.NONE: "Uninformed(Origin)", Replanner.RRT: "Uninformed(RRT)", Replanner.RRT_CONNECT: "Uninformed(RRTConnect)",
                   Replanner.NEURAL: "Uninformed(NR)", Replanner.HYBRID: "Uninformed(HR)"}
-        self.name = labels[options.replanner]
+        self.name = labels[options.replanner] + (", screened" if screen is not None else "")
 
     def with_options(self, **changes: object) -> "UninformedPlanner":
-        return type(self)(self.robot, self.sampler, replace(self.options, **changes), world=self.world)
+        return type(self)(self.robot, self.sampler, replace(self.options, **changes), world=self.world, screen=self.screen)
 
     uses_network = False
 
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
-        return torch.zeros(1, 0)
+        return self.screen.enet(cloud) if self.screen is not None else torch.zeros(1, 0)
 
     def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
         d = self.robot.dim
@@ -564,8 +573,10 @@ class UninformedPlanner(NeuralPlanner):
         noise = torch.randn(n, d, generator=self._generator, dtype=torch.float64).numpy()
         if ranked:  # most likely first under the calibrated spread: nearest the centre
             noise = noise[np.argsort(np.linalg.norm(noise, axis=1))]
-        x = centre + self.sampler.sigma * self.options.sigma_scale * noise
-        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+        x = np.clip(centre + self.sampler.sigma * self.options.sigma_scale * noise, -1.0, 1.0)
+        if self.screen is not None:  # predicted free first, as MnpPlanner screens
+            x = x[np.argsort(self.screen.cspace(z, torch.from_numpy(x.astype(np.float32))[None])[0].numpy() > 0, kind="stable")]
+        return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array)
 
     def _ranks_candidates(self) -> bool:
         return self.options.rank_candidates and self.options.sigma_scale != 1.0

@@ -192,7 +192,7 @@ def test_probe_labels_are_the_checkers_and_the_probe_objective_trains(tiny_data,
         TrainConfig(kind="mpnet", probe_weight=1.0)
 
 
-def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_trains(tiny_data, tmp_path):
+def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_trains(tiny_data, tiny_checkpoint, tmp_path):
     ds = load_dataset(tiny_data("point2d"))
     spec = get_robot("point2d")
     envs = make_tuples(ds, spec.lower_array, spec.upper_array)[:1]
@@ -228,11 +228,20 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     assert 0 < predicted_free.sum() < 40
     x = screened.sample_next(cloud, current, goal, 40)  # the same seed: the same candidates, screened
     assert np.allclose(x, y[np.argsort(~predicted_free, kind="stable")])  # predicted free first, each group in sampled order
+    sampler = UninformedSampler(**ckpt.data["uninformed"])
+    gaussian = UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3), screen=ckpt.model)
+    g, g_plain = gaussian.sample_next(cloud, current, goal, 40), UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3)).sample_next(cloud, current, goal, 40)
+    with torch.inference_mode():
+        g_free = head_logits(g_plain) <= 0
+    assert np.allclose(g, g_plain[np.argsort(~g_free, kind="stable")]) and gaussian.uses_network and "screened" in gaussian.name
+    with pytest.raises(ValueError, match="screen"):
+        UninformedPlanner(spec, sampler, screen=load_checkpoint(tiny_checkpoint("point2d")).model)  # a model without the head
     world = make_world("point2d", get_family(ds.family).make(t.env))
     query = family_queries(world, 1, seed=np.random.default_rng(5))[0]
-    result = screened.plan(PlanningProblem(world, query.start, query.goal, cloud))  # MNP(RRT): complete
-    assert result and np.allclose(result.path[0], query.start) and np.allclose(result.path[-1], query.goal)
-    assert is_feasible(recheck_world(world), result.path)
+    for planner in (screened, gaussian):  # both with RRT repair: complete
+        result = planner.plan(PlanningProblem(world, query.start, query.goal, cloud))
+        assert result and np.allclose(result.path[0], query.start) and np.allclose(result.path[-1], query.goal)
+        assert is_feasible(recheck_world(world), result.path)
     swap = cloud_swap_nll(tmp_path / "best.pt", ds)  # the head's cross-entropy with own and swapped clouds, on fresh labels
     assert swap.cspace_own is not None and swap.cspace_swapped is not None and 0 < swap.cspace_base_rate < 1
     with pytest.raises(ValueError, match="cspace_weight"):
