@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from mnp_drake.checkpoint import load_checkpoint
-from mnp_drake.training.generate import load_config, shard_path
+from mnp_drake.training.generate import GenerateConfig, load_config, shard_path
 
 
 def dataset_speed(folder: Path) -> dict:
@@ -38,7 +38,7 @@ def dataset_speed(folder: Path) -> dict:
             "planner": _expert(config)}
 
 
-def _expert(config) -> str:
+def _expert(config: GenerateConfig) -> str:
     """How the expert planned: a fixed budget per run, or stopped on convergence within one."""
     budget = f"converged, at most {config.time_limit:g} s" if config.convergence else f"{config.time_limit:g} s x {config.runs}"
     return f"{config.planner}, {budget}" + (", contracted first" if config.contract_first else "")
