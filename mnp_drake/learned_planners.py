@@ -376,6 +376,12 @@ class NeuralPlanner(Planner):
         return self._simplify(world, np.concatenate(pieces), stats, budget)
 
 
+def predicted_free_first(model: MNPModel, z: torch.Tensor, candidates: torch.Tensor) -> torch.Tensor:
+    """The order (S,) that puts the candidates (S, d, normalized) the model's configuration-space head predicts
+    collision-free (logit <= 0) for the latent z (1, Z) first, each group in its given order."""
+    return torch.argsort((model.cspace(z, candidates[None])[0] > 0).to(torch.uint8), stable=True)
+
+
 class _CheckpointPlanner(NeuralPlanner):
     """An online planner whose sampler is a trained network (``kind`` names the checkpoint kind it needs)."""
 
@@ -426,8 +432,8 @@ class MnpPlanner(_CheckpointPlanner):
             x_in = x.clamp(-1.0, 1.0)
             ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
             x = x[torch.argsort(ll, descending=True)]
-        if self.screens_candidates:  # predicted free first, a stable partition of the order above
-            x = x[torch.argsort((self.model.cspace(z, x.clamp(-1.0, 1.0)[None])[0] > 0).to(torch.uint8), stable=True)]
+        if self.screens_candidates:
+            x = x[predicted_free_first(self.model, z, x.clamp(-1.0, 1.0))]
         x = x.numpy()
         return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
 
@@ -574,8 +580,8 @@ class UninformedPlanner(NeuralPlanner):
         if ranked:  # most likely first under the calibrated spread: nearest the centre
             noise = noise[np.argsort(np.linalg.norm(noise, axis=1))]
         x = np.clip(centre + self.sampler.sigma * self.options.sigma_scale * noise, -1.0, 1.0)
-        if self.screen is not None:  # predicted free first, as MnpPlanner screens
-            x = x[np.argsort(self.screen.cspace(z, torch.from_numpy(x.astype(np.float32))[None])[0].numpy() > 0, kind="stable")]
+        if self.screen is not None:
+            x = x[predicted_free_first(self.screen, z, torch.from_numpy(x.astype(np.float32))).numpy()]
         return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array)
 
     def _ranks_candidates(self) -> bool:

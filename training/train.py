@@ -109,12 +109,10 @@ class TrainConfig:
         for name in ("epochs", "envs_per_batch", "tuples_per_env", "patience", "threads"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
-        if self.occupancy_weight < 0 or (self.occupancy_weight > 0 and self.kind != "mnp"):
-            raise ValueError(f"occupancy_weight: expected a weight >= 0, and 0 for mpnet; got {self.occupancy_weight} for {self.kind}")
-        if self.probe_weight < 0 or (self.probe_weight > 0 and self.kind != "mnp"):
-            raise ValueError(f"probe_weight: expected a weight >= 0, and 0 for mpnet; got {self.probe_weight} for {self.kind}")
-        if self.cspace_weight < 0 or (self.cspace_weight > 0 and self.kind != "mnp"):
-            raise ValueError(f"cspace_weight: expected a weight >= 0, and 0 for mpnet; got {self.cspace_weight} for {self.kind}")
+        for name in ("occupancy_weight", "probe_weight", "cspace_weight"):
+            weight = getattr(self, name)
+            if weight < 0 or (weight > 0 and self.kind != "mnp"):
+                raise ValueError(f"{name}: expected a weight >= 0, and 0 for mpnet; got {weight} for {self.kind}")
         for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
@@ -162,15 +160,24 @@ def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng:
     return tuple(torch.from_numpy(a) for a in tensors), extra
 
 
+_SCENE_LABEL_INPUTS = {"occupancy": "occupancy_points", "cspace": "cspace_configs"}
+"""Per-environment labels (``EnvironmentTuples.<kind>_labels``) by the name of the head (``MNPModel.<kind>``) that
+reads Z and their inputs (the attribute named here)."""
+
+
+def _scene_labels(t: EnvironmentTuples, kind: str) -> tuple[np.ndarray, np.ndarray]:
+    """(inputs (M, ·), labels (M,)) of one environment's ``kind`` labels (see ``_SCENE_LABEL_INPUTS``)."""
+    return getattr(t, _SCENE_LABEL_INPUTS[kind]), getattr(t, f"{kind}_labels")
+
+
 def _labelled_batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator,
                     kind: str) -> tuple[torch.Tensor, torch.Tensor]:
     """(inputs (E, M, ·), labels (E, M)) of per-environment labels for the chosen environments: ``kind``
     ``occupancy`` (workspace points) or ``cspace`` (configurations)."""
-    inputs_name = {"occupancy": "occupancy_points", "cspace": "cspace_configs"}[kind]
-    labels_of = lambda e: getattr(envs[e], f"{kind}_labels")
-    picks = [rng.integers(0, len(labels_of(e)), size=per_env) for e in chosen]
-    inputs = np.stack([getattr(envs[e], inputs_name)[p] for e, p in zip(chosen, picks)])
-    labels = np.stack([labels_of(e)[p] for e, p in zip(chosen, picks)])
+    pairs = [_scene_labels(envs[e], kind) for e in chosen]
+    picks = [rng.integers(0, len(labels), size=per_env) for _, labels in pairs]
+    inputs = np.stack([x[p] for (x, _), p in zip(pairs, picks)])
+    labels = np.stack([y[p] for (_, y), p in zip(pairs, picks)])
     return torch.from_numpy(inputs), torch.from_numpy(labels)
 
 
@@ -254,26 +261,15 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
 
 
 @torch.no_grad()
-def evaluate_occupancy(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
-    """Mean occupancy BCE over every labelled point of ``envs`` (eval mode)."""
+def evaluate_scene_head(model: MNPModel, envs: list[EnvironmentTuples], kind: str) -> float:
+    """Mean BCE of the head on Z named ``kind`` (``occupancy``: workspace points; ``cspace``: configurations) over
+    every labelled input of ``envs`` (eval mode)."""
     model.eval()
-    total = 0.0
+    head, total = getattr(model, kind), 0.0
     for t in envs:
-        z = model.enet(torch.from_numpy(t.cloud[None]))
-        logits = model.occupancy(z, torch.from_numpy(t.occupancy_points[None]))
-        total += float(torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(t.occupancy_labels[None])))
-    return total / max(len(envs), 1)
-
-
-@torch.no_grad()
-def evaluate_cspace(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
-    """Mean configuration-space occupancy BCE over every labelled configuration of ``envs`` (eval mode)."""
-    model.eval()
-    total = 0.0
-    for t in envs:
-        z = model.enet(torch.from_numpy(t.cloud[None]))
-        logits = model.cspace(z, torch.from_numpy(t.cspace_configs[None]))
-        total += float(torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(t.cspace_labels[None])))
+        inputs, labels = _scene_labels(t, kind)
+        logits = head(model.enet(torch.from_numpy(t.cloud[None])), torch.from_numpy(inputs[None]))
+        total += float(torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(labels[None])))
     return total / max(len(envs), 1)
 
 
@@ -397,11 +393,11 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         seconds = time.perf_counter() - t0
         history.append({"epoch": epoch, "train": train_loss, "validation": val_loss, "seconds": seconds, "samples_per_second": steps_per_epoch * batch / seconds,
                         "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
-                        "validation_occupancy_bce": evaluate_occupancy(model, val_envs) if occupancy and val_envs else None,
+                        "validation_occupancy_bce": evaluate_scene_head(model, val_envs, "occupancy") if occupancy and val_envs else None,
                         "probe_bce": running_probe / steps_per_epoch if probes else None,
                         "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None,
                         "cspace_bce": running_cspace / steps_per_epoch if cspace else None,
-                        "validation_cspace_bce": evaluate_cspace(model, val_envs) if cspace and val_envs else None})
+                        "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace") if cspace and val_envs else None})
         score = val_loss if val_loss is not None else train_loss
         improved = score < best
         best, since_best = (score, 0) if improved else (best, since_best + 1)
