@@ -182,12 +182,14 @@ def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: i
 class SamplingVariant:
     """One way to sample a model's candidates, compared by :func:`compare_sampling`. Attributes: ``label``; the
     :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` fields it sets (``sigma_scale``,
-    ``weight_temperature``, ``rank_candidates``, ``replanner``); ``uninformed``: plan with the model's network-free
-    ablation instead of its network."""
+    ``weight_temperature``, ``rank_candidates``, ``screen_candidates``, ``screen_edge_points``, ``replanner``);
+    ``uninformed``: plan with the model's network-free ablation instead of its network; ``screened`` (with
+    ``uninformed``): the ablation's candidates screened by the model's configuration-space head."""
 
     label: str
     options: dict = field(default_factory=dict)
     uninformed: bool = False
+    screened: bool = False
 
 
 @dataclass(frozen=True)
@@ -223,6 +225,7 @@ def compare_sampling(model: str, variants: list[SamplingVariant], *, envs: int =
     planners = [(UninformedPlanner if v.uninformed else MnpPlanner).from_pretrained(model, None, NeuralPlannerOptions(seed=seed, **v.options))
                 for v in variants]
     mnp = next((p for p in planners if isinstance(p, MnpPlanner)), None) or MnpPlanner.from_pretrained(model)
+    planners = [UninformedPlanner(p.robot, p.sampler, p.options, screen=mnp.model) if v.screened else p for v, p in zip(variants, planners)]
     family = get_family(json.loads(mnp.checkpoint.data["dataset"]["summary"])["family"])
     rows: list[list[tuple[bool, int, float, float]]] = [[] for _ in variants]
     for env in tqdm(list(family.indices(split))[:envs], desc="sampling variants", disable=not progress):

@@ -78,8 +78,14 @@ class NeuralPlannerOptions:
             paths; if that pass does not connect, a second pass tries them in sampled order (the paper's rule),
             which explores more widely. False: the paper's rule only.
         screen_candidates: MNP with a configuration-space head (a model trained with ``cspace_weight``): each
-            step edge-checks first the candidates the head predicts collision-free, each group in its own order,
-            so the scene decides which candidates Drake checks first. False ignores the head (the paper's MNP).
+            step edge-checks first the candidates whose edge from the current end and whose straight connection to
+            the other tree's end the head predicts collision-free, then those with only the edge predicted free,
+            then the rest, each group in its own order (:func:`screen_order`), so the scene decides which
+            candidates Drake checks first; Drake still checks every edge it keeps. False ignores the head (the
+            paper's MNP).
+        screen_edge_points: configurations along each segment (evenly spaced, its far end included) at which the
+            screen asks the head; a segment is predicted free when all are. 0 asks only about the candidate
+            configurations themselves (the first version of the screen).
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
@@ -95,6 +101,7 @@ class NeuralPlannerOptions:
     weight_temperature: float = 1.0
     rank_candidates: bool = True
     screen_candidates: bool = True
+    screen_edge_points: int = 8
     num_points: int | None = None
     seed: int = 0
     torch_threads: int = 1
@@ -104,6 +111,8 @@ class NeuralPlannerOptions:
         for name in ("max_iterations", "max_samples", "check_batch", "torch_threads"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+        if self.screen_edge_points < 0:
+            raise ValueError(f"screen_edge_points: expected a non-negative integer, got {self.screen_edge_points}")
         for name in ("sigma_scale", "weight_temperature"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name}: expected a positive number, got {getattr(self, name)}")
@@ -376,10 +385,29 @@ class NeuralPlanner(Planner):
         return self._simplify(world, np.concatenate(pieces), stats, budget)
 
 
-def predicted_free_first(model: MNPModel, z: torch.Tensor, candidates: torch.Tensor) -> torch.Tensor:
-    """The order (S,) that puts the candidates (S, d, normalized) the model's configuration-space head predicts
-    collision-free (logit <= 0) for the latent z (1, Z) first, each group in its given order."""
-    return torch.argsort((model.cspace(z, candidates[None])[0] > 0).to(torch.uint8), stable=True)
+def _normalized(robot: RobotSpec, q: np.ndarray) -> torch.Tensor:
+    """A configuration (d,) in joint units as a float32 tensor (d,) in normalized units."""
+    return torch.from_numpy(robot.normalize(np.asarray(q, dtype=float)).astype(np.float32))
+
+
+def screen_order(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candidates: torch.Tensor, target: torch.Tensor,
+                 edge_points: int) -> torch.Tensor:
+    """The order (S,) in which a step edge-checks its candidates (S, d), going from ``current`` toward ``target``
+    (d,) (all normalized), by the model's configuration-space head for the latent z (1, Z): first the candidates
+    whose edge from ``current`` and whose straight connection to ``target`` it predicts free (logit <= 0 at
+    ``edge_points`` evenly spaced configurations of each segment, its far end included), then those with only the
+    edge predicted free, then the rest; each group in its given order. ``edge_points`` 0: the candidates predicted
+    free first, the rest after."""
+    if edge_points == 0:
+        return torch.argsort((model.cspace(z, candidates[None])[0] > 0).to(torch.uint8), stable=True)
+    s = torch.arange(1, edge_points + 1, dtype=candidates.dtype) / edge_points
+    edges = current + s[None, :, None] * (candidates - current)[:, None, :]  # (S, P, d), from current
+    links = candidates[:, None, :] + s[None, :-1, None] * (target - candidates)[:, None, :]  # to target, its end left out
+    points = torch.cat([edges, links], dim=1)
+    blocked = model.cspace(z, points.reshape(1, -1, points.shape[-1]))[0].reshape(points.shape[:2]) > 0
+    edge_blocked = blocked[:, :edge_points].any(dim=1)
+    tier = edge_blocked.to(torch.uint8) * 2 + (~edge_blocked & blocked[:, edge_points:].any(dim=1)).to(torch.uint8)
+    return torch.argsort(tier, stable=True)
 
 
 class _CheckpointPlanner(NeuralPlanner):
@@ -433,7 +461,8 @@ class MnpPlanner(_CheckpointPlanner):
             ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
             x = x[torch.argsort(ll, descending=True)]
         if self.screens_candidates:
-            x = x[predicted_free_first(self.model, z, x.clamp(-1.0, 1.0))]
+            x = x[screen_order(self.model, z, _normalized(self.robot, current), x.clamp(-1.0, 1.0), _normalized(self.robot, goal),
+                               self.options.screen_edge_points)]
         x = x.numpy()
         return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
 
@@ -581,7 +610,8 @@ class UninformedPlanner(NeuralPlanner):
             noise = noise[np.argsort(np.linalg.norm(noise, axis=1))]
         x = np.clip(centre + self.sampler.sigma * self.options.sigma_scale * noise, -1.0, 1.0)
         if self.screen is not None:
-            x = x[predicted_free_first(self.screen, z, torch.from_numpy(x.astype(np.float32))).numpy()]
+            x = x[screen_order(self.screen, z, _normalized(self.robot, current), torch.from_numpy(x.astype(np.float32)),
+                               _normalized(self.robot, goal), self.options.screen_edge_points).numpy()]
         return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array)
 
     def _ranks_candidates(self) -> bool:

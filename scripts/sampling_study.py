@@ -1,6 +1,8 @@
 """How should an MNP model sample its candidates? Its shipped sampling, without the candidate ranking, with equal
 mixture weights, the learned mixture as it is, and its network-free ablation, on the same unseen queries with RRT
-repair (not a test):
+repair (not a test). Where the model has a configuration-space head, also its shipped sampling with the screen
+asking only about the candidates (``screen_edge_points`` 0) and without the screen, and the ablation screened by
+the head:
 
     python scripts/sampling_study.py point2d [--envs 10] [--queries 10] [--replanner rrt] [--time-limit 1]
 
@@ -18,7 +20,7 @@ import pydrake  # noqa: F401  (pydrake sets the "drake" logger's level on import
 
 from mnp_drake.audit import SamplingVariant, compare_sampling
 from mnp_drake.learned_planners import NeuralPlannerOptions, Replanner
-from mnp_drake.models import recommended_options
+from mnp_drake.models import load_pretrained, recommended_options
 
 
 def main() -> None:
@@ -42,6 +44,12 @@ def main() -> None:
         SamplingVariant("MNP, the learned mixture as it is (sigma_scale 1)", {**base, "sigma_scale": 1.0}),
         SamplingVariant(f"Uninformed (sigma_scale {u_scale:g})", {**base, "sigma_scale": u_scale}, uninformed=True),
     ]
+    if load_pretrained(args.model, "mnp").model.cspace is not None:
+        variants[1:1] = [SamplingVariant("MNP, shipped, the screen asking about the candidates only (screen_edge_points 0)",
+                                         {**shipped, "screen_edge_points": 0}),
+                         SamplingVariant("MNP, shipped, unscreened", {**shipped, "screen_candidates": False})]
+        variants.append(SamplingVariant(f"Uninformed (sigma_scale {u_scale:g}), screened by the model's head", {**base, "sigma_scale": u_scale},
+                                        uninformed=True, screened=True))
     results = compare_sampling(args.model, variants, envs=args.envs, queries=args.queries, seed=args.seed)
     print("| sampling | success | edge checks a query | median time | mean length (queries all solved) |")
     print("|---|---|---|---|---|")

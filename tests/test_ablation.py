@@ -226,14 +226,26 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
         ckpt.model.cspace.mlp[-1].bias -= float(np.median(head_logits(y)))
         predicted_free = head_logits(y) <= 0
     assert 0 < predicted_free.sum() < 40
-    x = screened.sample_next(cloud, current, goal, 40)  # the same seed: the same candidates, screened
+    first = screened.with_options(screen_edge_points=0)  # the screen of the candidate configurations alone
+    x = first.sample_next(cloud, current, goal, 40)  # the same seed: the same candidates, screened
     assert np.allclose(x, y[np.argsort(~predicted_free, kind="stable")])  # predicted free first, each group in sampled order
+    def segment_free(a, b, n):  # the head asked at n evenly spaced configurations of each segment a[i] -> b[i] past a[i]
+        s = np.arange(1, n + 1)[None, :, None] / n
+        pts = a[:, None, :] + s * (b - a)[:, None, :]
+        with torch.inference_mode():
+            return (head_logits(pts.reshape(-1, 2)).reshape(len(a), n) <= 0).all(axis=1)
+    edge_free = segment_free(np.repeat(current[None], 40, axis=0), y, 8)
+    link_free = segment_free(y, np.repeat(goal[None], 40, axis=0), 7)  # toward the target, its end left out
+    tier = np.where(edge_free & link_free, 0, np.where(edge_free, 1, 2))
+    assert len(np.unique(tier)) > 1
+    x = screened.sample_next(cloud, current, goal, 40)  # edge and connection predicted free first, then the edge only
+    assert np.allclose(x, y[np.argsort(tier, kind="stable")])
     sampler = UninformedSampler(**ckpt.data["uninformed"])
     gaussian = UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3), screen=ckpt.model)
     g, g_plain = gaussian.sample_next(cloud, current, goal, 40), UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3)).sample_next(cloud, current, goal, 40)
-    with torch.inference_mode():
-        g_free = head_logits(g_plain) <= 0
-    assert np.allclose(g, g_plain[np.argsort(~g_free, kind="stable")]) and gaussian.uses_network and "screened" in gaussian.name
+    g_edge, g_link = segment_free(np.repeat(current[None], 40, axis=0), g_plain, 8), segment_free(g_plain, np.repeat(goal[None], 40, axis=0), 7)
+    g_tier = np.where(g_edge & g_link, 0, np.where(g_edge, 1, 2))
+    assert np.allclose(g, g_plain[np.argsort(g_tier, kind="stable")]) and gaussian.uses_network and "screened" in gaussian.name
     with pytest.raises(ValueError, match="screen"):
         UninformedPlanner(spec, sampler, screen=load_checkpoint(tiny_checkpoint("point2d")).model)  # a model without the head
     world = make_world("point2d", get_family(ds.family).make(t.env))
