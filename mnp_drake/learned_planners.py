@@ -83,9 +83,10 @@ class NeuralPlannerOptions:
             then the rest, each group in its own order (:func:`screen_order`), so the scene decides which
             candidates Drake checks first; Drake still checks every edge it keeps. False ignores the head (the
             paper's MNP).
-        screen_edge_points: configurations along each segment (evenly spaced, its far end included) at which the
-            screen asks the head; a segment is predicted free when all are. 0 asks only about the candidate
-            configurations themselves (the first version of the screen).
+        screen_edge_points: configurations evenly spaced along each segment at which the screen asks the head (on
+            the edge its far end, the candidate, is one of them; on the connection the other tree's end is not); a
+            segment is predicted free when all are. 0 asks only about the candidate configurations themselves (the
+            first version of the screen).
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
@@ -395,8 +396,9 @@ def screen_order(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candid
     """The order (S,) in which a step edge-checks its candidates (S, d), going from ``current`` toward ``target``
     (d,) (all normalized), by the model's configuration-space head for the latent z (1, Z): first the candidates
     whose edge from ``current`` and whose straight connection to ``target`` it predicts free (logit <= 0 at
-    ``edge_points`` evenly spaced configurations of each segment, its far end included), then those with only the
-    edge predicted free, then the rest; each group in its given order. ``edge_points`` 0: the candidates predicted
+    ``edge_points`` evenly spaced configurations of the edge, the candidate among them, and at the
+    ``edge_points - 1`` between the candidate and ``target``), then those with only the edge predicted free, then
+    the rest; each group in its given order. ``edge_points`` 0: the candidates predicted
     free first, the rest after."""
     if edge_points == 0:
         return torch.argsort((model.cspace(z, candidates[None])[0] > 0).to(torch.uint8), stable=True)

@@ -258,3 +258,5 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     assert swap.cspace_own is not None and swap.cspace_swapped is not None and 0 < swap.cspace_base_rate < 1
     with pytest.raises(ValueError, match="cspace_weight"):
         TrainConfig(kind="mpnet", cspace_weight=1.0)
+    with pytest.raises(ValueError, match="screen_edge_points"):
+        NeuralPlannerOptions(screen_edge_points=-1)
