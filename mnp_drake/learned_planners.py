@@ -81,7 +81,8 @@ class NeuralPlannerOptions:
             step edge-checks first the candidates whose edge from the current end and whose straight connection to
             the other tree's end the head predicts collision-free, then those with only the edge predicted free,
             then the rest, each group in its own order (:func:`screen_order`), so the scene decides which
-            candidates Drake checks first; Drake still checks every edge it keeps. False ignores the head (the
+            candidates Drake checks first; those of the first group one per call, since each is likely free.
+            Drake still checks every edge the planner keeps. False ignores the head (the
             paper's MNP).
         screen_edge_points: configurations evenly spaced along each segment at which the screen asks the head (on
             the edge its far end, the candidate, is one of them; on the connection the other tree's end is not); a
@@ -169,9 +170,11 @@ class NeuralPlanner(Planner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         raise NotImplementedError
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
         """``n`` candidate next configurations (n, d) in joint units, clipped to the joint limits; ``ranked``:
-        in the order a ranked step tries them (see :meth:`_ranks_candidates`), else as sampled."""
+        in the order a ranked step tries them (see :meth:`_ranks_candidates`), else as sampled. And how many of
+        the first a screen predicts free, edge and connection (0 without a screen): each of those is checked
+        alone, since it is likely free and checking it in a batch would check edges that are never used."""
         raise NotImplementedError
 
     def _ranks_candidates(self) -> bool:
@@ -199,7 +202,7 @@ class NeuralPlanner(Planner):
         """``n`` next configurations (n, d) from ``current`` toward ``goal`` (d,), as the planner samples them
         (same sigma_scale or dropout), for the cloud (N, wd); joint units, within the joint limits."""
         with torch.inference_mode():
-            return self._sample(self.encode(cloud), np.asarray(current, dtype=float), np.asarray(goal, dtype=float), n)
+            return self._sample(self.encode(cloud), np.asarray(current, dtype=float), np.asarray(goal, dtype=float), n)[0]
 
     def obstacle_cloud(self, world: CollisionWorld) -> np.ndarray:
         """A cloud sampled from the world's obstacle geometry (kept while the planner plans in the same world)."""
@@ -300,20 +303,22 @@ class NeuralPlanner(Planner):
 
     def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
         """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is
-        free; if all collide, the first candidate (Replan repairs that edge later). Counts the steps in
+        free (those a screen predicts free checked one per Drake call, the rest ``check_batch`` per call); if all
+        collide, the first candidate (Replan repairs that edge later). Counts the steps in
         ``stats.extra["steps"]`` and those whose candidates all collided in ``stats.extra["blocked_steps"]``."""
         stats.extra["steps"] = stats.extra.get("steps", 0) + 1
         t = time.perf_counter()
         with torch.inference_mode():
-            candidates = self._sample(z, current, target, self.options.max_samples, ranked)
+            candidates, likely_free = self._sample(z, current, target, self.options.max_samples, ranked)
         if self.uses_network:
             stats.network_time += time.perf_counter() - t
             stats.network_calls += 1
         else:
             stats.extra["sampler_time"] = stats.extra.get("sampler_time", 0.0) + time.perf_counter() - t
         b = self.options.check_batch
-        for s in range(0, len(candidates), b):
-            chunk = candidates[s : s + b]
+        starts = list(range(likely_free)) + list(range(likely_free, len(candidates), b))
+        for s, e in zip(starts, starts[1:] + [len(candidates)]):
+            chunk = candidates[s:e]
             free = self._edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats)
             hits = np.flatnonzero(free)
             if hits.size:
@@ -392,16 +397,17 @@ def _normalized(robot: RobotSpec, q: np.ndarray) -> torch.Tensor:
 
 
 def screen_order(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candidates: torch.Tensor, target: torch.Tensor,
-                 edge_points: int) -> torch.Tensor:
+                 edge_points: int) -> tuple[torch.Tensor, int]:
     """The order (S,) in which a step edge-checks its candidates (S, d), going from ``current`` toward ``target``
     (d,) (all normalized), by the model's configuration-space head for the latent z (1, Z): first the candidates
     whose edge from ``current`` and whose straight connection to ``target`` it predicts free (logit <= 0 at
     ``edge_points`` evenly spaced configurations of the edge, the candidate among them, and at the
     ``edge_points - 1`` between the candidate and ``target``), then those with only the edge predicted free, then
-    the rest; each group in its given order. ``edge_points`` 0: the candidates predicted
-    free first, the rest after."""
+    the rest; each group in its given order. And the size of the first group. ``edge_points`` 0: the candidates
+    predicted free first, the rest after."""
     if edge_points == 0:
-        return torch.argsort((model.cspace(z, candidates[None])[0] > 0).to(torch.uint8), stable=True)
+        blocked = model.cspace(z, candidates[None])[0] > 0
+        return torch.argsort(blocked.to(torch.uint8), stable=True), int((~blocked).sum())
     s = torch.arange(1, edge_points + 1, dtype=candidates.dtype) / edge_points
     edges = current + s[None, :, None] * (candidates - current)[:, None, :]  # (S, P, d), from current
     links = candidates[:, None, :] + s[None, :-1, None] * (target - candidates)[:, None, :]  # to target, its end left out
@@ -409,7 +415,7 @@ def screen_order(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candid
     blocked = model.cspace(z, points.reshape(1, -1, points.shape[-1]))[0].reshape(points.shape[:2]) > 0
     edge_blocked = blocked[:, :edge_points].any(dim=1)
     tier = edge_blocked.to(torch.uint8) * 2 + (~edge_blocked & blocked[:, edge_points:].any(dim=1)).to(torch.uint8)
-    return torch.argsort(tier, stable=True)
+    return torch.argsort(tier, stable=True), int((tier == 0).sum())
 
 
 class _CheckpointPlanner(NeuralPlanner):
@@ -454,7 +460,7 @@ class MnpPlanner(_CheckpointPlanner):
         gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
         return self.model.pnet(z, cur, gl)
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
         log_w, means, sigmas = self._pnet(z, current, goal)
         x = sample_mixture(temper_weights(log_w, self.options.weight_temperature), means, sigmas * self.options.sigma_scale, n,
                            generator=self._generator)[0]
@@ -462,11 +468,13 @@ class MnpPlanner(_CheckpointPlanner):
             x_in = x.clamp(-1.0, 1.0)
             ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
             x = x[torch.argsort(ll, descending=True)]
+        likely_free = 0
         if self.screens_candidates:
-            x = x[screen_order(self.model, z, _normalized(self.robot, current), x.clamp(-1.0, 1.0), _normalized(self.robot, goal),
-                               self.options.screen_edge_points)]
+            order, likely_free = screen_order(self.model, z, _normalized(self.robot, current), x.clamp(-1.0, 1.0),
+                                              _normalized(self.robot, goal), self.options.screen_edge_points)
+            x = x[order]
         x = x.numpy()
-        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array), likely_free
 
     @property
     def screens_candidates(self) -> bool:
@@ -516,14 +524,14 @@ class MPNetPlanner(_CheckpointPlanner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.model.encode(self._resampled(cloud))
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
         cur = torch.from_numpy(np.repeat(self.robot.normalize(current)[None], n, axis=0).astype(np.float32))
         gl = torch.from_numpy(np.repeat(self.robot.normalize(goal)[None], n, axis=0).astype(np.float32))
         self.model.pnet.train()  # dropout on: MPNet's stochastic sampling
         torch.manual_seed(int(self._rng.integers(2**31)))
         x = self.model.pnet(torch.cat([z.expand(n, -1), cur, gl], dim=1)).numpy()
         self.model.pnet.eval()
-        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array), 0
 
     @classmethod
     def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MPNetPlanner":
@@ -604,17 +612,19 @@ class UninformedPlanner(NeuralPlanner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.screen.enet(cloud) if self.screen is not None else torch.zeros(1, 0)
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> np.ndarray:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
         d = self.robot.dim
         centre = self.sampler.centres(self.robot.normalize(current)[None], self.robot.normalize(goal)[None], self.sampler.step)
         noise = torch.randn(n, d, generator=self._generator, dtype=torch.float64).numpy()
         if ranked:  # most likely first under the calibrated spread: nearest the centre
             noise = noise[np.argsort(np.linalg.norm(noise, axis=1))]
         x = np.clip(centre + self.sampler.sigma * self.options.sigma_scale * noise, -1.0, 1.0)
+        likely_free = 0
         if self.screen is not None:
-            x = x[screen_order(self.screen, z, _normalized(self.robot, current), torch.from_numpy(x.astype(np.float32)),
-                               _normalized(self.robot, goal), self.options.screen_edge_points).numpy()]
-        return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array)
+            order, likely_free = screen_order(self.screen, z, _normalized(self.robot, current), torch.from_numpy(x.astype(np.float32)),
+                                              _normalized(self.robot, goal), self.options.screen_edge_points)
+            x = x[order.numpy()]
+        return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array), likely_free
 
     def _ranks_candidates(self) -> bool:
         return self.options.rank_candidates and self.options.sigma_scale != 1.0

@@ -12,7 +12,7 @@ from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Uninfor
 from mnp_drake.ompl_planners import BITStar, ConvergenceStop, OmplOptions
 from mnp_drake.paths import is_feasible
 from mnp_drake.planners import make_planner
-from mnp_drake.planning import PlanningProblem
+from mnp_drake.planning import PlanningProblem, PlanStats
 from mnp_drake.pointcloud import obstacle_occupancy
 from mnp_drake.queries import family_queries, sample_queries
 from mnp_drake.robot import get_robot
@@ -49,7 +49,7 @@ def test_convergence_stop_ends_a_converged_run_and_not_one_still_improving():
 
 
 def world_problem(world, query):
-    from mnp_drake.planning import PlanningProblem
+    from mnp_drake.planning import PlanningProblem, PlanStats
 
     return PlanningProblem(world, query.start, query.goal)
 
@@ -240,6 +240,9 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     assert len(np.unique(tier)) > 1
     x = screened.sample_next(cloud, current, goal, 40)  # edge and connection predicted free first, then the edge only
     assert np.allclose(x, y[np.argsort(tier, kind="stable")])
+    with torch.inference_mode():  # the first group's size comes with the candidates: the step checks each of those alone
+        _, likely_free = screened.with_options()._sample(screened.encode(cloud), current, goal, 40)
+    assert likely_free == int((tier == 0).sum())
     sampler = UninformedSampler(**ckpt.data["uninformed"])
     gaussian = UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3), screen=ckpt.model)
     g, g_plain = gaussian.sample_next(cloud, current, goal, 40), UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3)).sample_next(cloud, current, goal, 40)
@@ -249,6 +252,18 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     with pytest.raises(ValueError, match="screen"):
         UninformedPlanner(spec, sampler, screen=load_checkpoint(tiny_checkpoint("point2d")).model)  # a model without the head
     world = make_world("point2d", get_family(ds.family).make(t.env))
+    with torch.inference_mode():  # a target near enough that some candidates' edge and connection are predicted free
+        for near in (current + f * (goal - current) for f in (0.5, 0.25, 0.1, 0.05)):
+            if (likely_free := screened.with_options()._sample(screened.encode(cloud), current, near, 40)[1]) > 0:
+                break
+    assert likely_free > 0
+    calls, check = [], world.edges_are_free
+    world.edges_are_free = lambda a, b: (calls.append(len(a)), check(a, b))[1]
+    with torch.inference_mode():  # the same seed, so the same candidates: the first group one per Drake call, then batches
+        screened.with_options()._steer(world, screened.encode(cloud), current, near, PlanStats())
+    starts = list(range(likely_free)) + list(range(likely_free, 40, screened.options.check_batch))
+    assert calls and calls == list(np.diff(starts + [40]))[: len(calls)]
+    del world.edges_are_free
     query = family_queries(world, 1, seed=np.random.default_rng(5))[0]
     for planner in (screened, gaussian):  # both with RRT repair: complete
         result = planner.plan(PlanningProblem(world, query.start, query.goal, cloud))
