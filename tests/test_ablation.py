@@ -49,7 +49,7 @@ def test_convergence_stop_ends_a_converged_run_and_not_one_still_improving():
 
 
 def world_problem(world, query):
-    from mnp_drake.planning import PlanningProblem, PlanStats
+    from mnp_drake.planning import PlanningProblem
 
     return PlanningProblem(world, query.start, query.goal)
 
