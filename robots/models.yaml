@@ -22,8 +22,8 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 2.0
-    weight_temperature: 1.0
+    sigma_scale: 1.5
+    weight_temperature: .inf
     card: link3/link3.md
     uninformed:
       step: 0.5586673372080856
