@@ -11,7 +11,7 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
-    weight_temperature: .inf
+    weight_temperature: 1.0
     card: link2/link2.md
     uninformed:
       step: 0.4733950380518614
