@@ -96,7 +96,7 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
-    weight_temperature: .inf
+    weight_temperature: 1.0
     card: rigid2d/rigid2d.md
     uninformed:
       step: 0.22118094089704032
