@@ -229,11 +229,12 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     first = screened.with_options(screen_edge_points=0)  # the screen of the candidate configurations alone
     x = first.sample_next(cloud, current, goal, 40)  # the same seed: the same candidates, screened
     assert np.allclose(x, y[np.argsort(~predicted_free, kind="stable")])  # predicted free first, each group in sampled order
-    def segment_free(a, b, n):  # the head asked at n evenly spaced configurations of each segment a[i] -> b[i] past a[i]
+    def segment_logit(a, b, n):  # the head's largest logit at n evenly spaced configurations of each segment a[i] -> b[i] past a[i]
         s = np.arange(1, n + 1)[None, :, None] / n
         pts = a[:, None, :] + s * (b - a)[:, None, :]
         with torch.inference_mode():
-            return (head_logits(pts.reshape(-1, 2)).reshape(len(a), n) <= 0).all(axis=1)
+            return head_logits(pts.reshape(-1, 2)).reshape(len(a), n).max(axis=1)
+    segment_free = lambda a, b, n: segment_logit(a, b, n) <= 0
     edge_free = segment_free(np.repeat(current[None], 40, axis=0), y, 8)
     link_free = segment_free(y, np.repeat(goal[None], 40, axis=0), 7)  # toward the target, its end left out
     tier = np.where(edge_free & link_free, 0, np.where(edge_free, 1, 2))
@@ -252,11 +253,13 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     with pytest.raises(ValueError, match="screen"):
         UninformedPlanner(spec, sampler, screen=load_checkpoint(tiny_checkpoint("point2d")).model)  # a model without the head
     world = make_world("point2d", get_family(ds.family).make(t.env))
-    with torch.inference_mode():  # a target near enough that some candidates' edge and connection are predicted free
-        for near in (current + f * (goal - current) for f in (0.5, 0.25, 0.1, 0.05)):
-            if (likely_free := screened.with_options()._sample(screened.encode(cloud), current, near, 40)[1]) > 0:
-                break
-    assert likely_free > 0
+    near = current + 0.25 * (goal - current)
+    y_near = plain.sample_next(cloud, current, near, 40)
+    worst = np.maximum(segment_logit(np.repeat(current[None], 40, axis=0), y_near, 8), segment_logit(y_near, np.repeat(near[None], 40, axis=0), 7))
+    with torch.inference_mode():  # the threshold among these candidates' edges and connections, so that some are predicted free on both
+        ckpt.model.cspace.mlp[-1].bias -= float(np.median(worst))
+        likely_free = screened.with_options()._sample(screened.encode(cloud), current, near, 40)[1]
+    assert 0 < likely_free < 40
     calls, check = [], world.edges_are_free
     world.edges_are_free = lambda a, b: (calls.append(len(a)), check(a, b))[1]
     with torch.inference_mode():  # the same seed, so the same candidates: the first group one per Drake call, then batches
