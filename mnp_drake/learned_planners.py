@@ -82,8 +82,7 @@ class NeuralPlannerOptions:
             the other tree's end the head predicts collision-free, then those with only the edge predicted free,
             then the rest, each group in its own order (:func:`screen_order`), so the scene decides which
             candidates Drake checks first; those of the first group one per call, since each is likely free.
-            Drake still checks every edge the planner keeps. False ignores the head (the
-            paper's MNP).
+            Drake still checks every edge the planner keeps. False ignores the head (the paper's MNP).
         screen_edge_points: configurations evenly spaced along each segment at which the screen asks the head (on
             the edge its far end, the candidate, is one of them; on the connection the other tree's end is not); a
             segment is predicted free when all are. 0 asks only about the candidate configurations themselves (the
@@ -456,9 +455,7 @@ class MnpPlanner(_CheckpointPlanner):
     def _pnet(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """The mixture for the next configuration (normalized units): log weights (1, K), means (1, K, d),
         sigmas (1, K)."""
-        cur = torch.from_numpy(self.robot.normalize(current)[None].astype(np.float32))
-        gl = torch.from_numpy(self.robot.normalize(goal)[None].astype(np.float32))
-        return self.model.pnet(z, cur, gl)
+        return self.model.pnet(z, _normalized(self.robot, current)[None], _normalized(self.robot, goal)[None])
 
     def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
         log_w, means, sigmas = self._pnet(z, current, goal)
