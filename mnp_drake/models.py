@@ -32,13 +32,14 @@ def shipped_model_name(name: str | Path) -> str | None:
     return next((m for m in mine if models[m]["family"] == default_family), mine[0])
 
 
-SAMPLING_FIELDS = {"mnp": ("sigma_scale", "weight_temperature"), "uninformed": ("sigma_scale",)}
+SAMPLING_FIELDS = {"mnp": ("sigma_scale", "weight_temperature", "rank_candidates"), "uninformed": ("sigma_scale", "rank_candidates")}
 """The sampling options a published model recommends, by planner kind (tuned on seen environments)."""
 
 
 def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") -> OptionsT:
-    """``options`` with the model's recommended sampling for ``kind`` (``mnp``: ``sigma_scale`` and
-    ``weight_temperature``; ``uninformed``: its ``sigma_scale``): a shipped model's from ``models.yaml``, a
+    """``options`` with the model's recommended sampling for ``kind`` (``mnp``: ``sigma_scale``,
+    ``weight_temperature`` and ``rank_candidates``; ``uninformed``: its ``sigma_scale`` and ``rank_candidates``;
+    each where recorded): a shipped model's from ``models.yaml``, a
     checkpoint's from what ``publish`` recorded in it; unchanged for an MPNet or a checkpoint never published."""
     if kind not in SAMPLING_FIELDS:
         return options
@@ -52,7 +53,7 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
         if entry is not None and kind == "uninformed":
             entry = entry.get("uninformed")
         found = {f: entry[f] for f in SAMPLING_FIELDS[kind] if f in entry} if entry else {}
-    return replace(options, **{k: float(v) for k, v in found.items()}) if found else options
+    return replace(options, **{k: type(getattr(options, k))(v) for k, v in found.items()}) if found else options
 
 
 def recommended_replanner(name: str | Path) -> str | None:

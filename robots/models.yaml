@@ -2,8 +2,9 @@
 # MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
 # `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name rrtconnect,
 # the repair that solved the most MotionBenchMaker problems (README, the real Panda). publish keeps it.
-# `sigma_scale` and `weight_temperature` (optional, default 1): MNP's sampling, tuned by publish on seen
-# environments; `uninformed`: the network-free ablation's Gaussian (fitted to the training tuples) and its spread.
+# `sigma_scale`, `weight_temperature` (optional, default 1) and `rank_candidates` (optional, default true): MNP's
+# sampling, tuned by publish on seen environments (the fewest edge checks within a point of the best success);
+# `uninformed`: the network-free ablation's Gaussian (fitted to the training tuples), its spread and order.
 models:
   link2:
     robot: link2
@@ -11,24 +12,28 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
-    weight_temperature: 1.0
+    rank_candidates: false
+    weight_temperature: .inf
     card: link2/link2.md
     uninformed:
       step: 0.4733950380518614
       sigma: 0.3057740440974194
-      sigma_scale: 1.5
+      sigma_scale: 2.0
+      rank_candidates: true
   link3:
     robot: link3
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 1.5
-    weight_temperature: .inf
+    sigma_scale: 2.0
+    rank_candidates: false
+    weight_temperature: 1.0
     card: link3/link3.md
     uninformed:
       step: 0.5586673372080856
       sigma: 0.3184172931405034
       sigma_scale: 2.0
+      rank_candidates: false
   panda_cubes:
     robot: panda
     family: panda_cubes
@@ -72,33 +77,39 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
-    weight_temperature: 1.0
+    rank_candidates: false
+    weight_temperature: .inf
     card: point2d/point2d.md
     uninformed:
       step: 0.33906702517939036
       sigma: 0.2692984917819191
       sigma_scale: 2.0
+      rank_candidates: false
   point3d:
     robot: point3d
     family: complex3d
     mnp: mnp_complex3d.pt
     mpnet: mpnet_complex3d.pt
-    sigma_scale: 1.0
+    sigma_scale: 2.0
+    rank_candidates: false
     weight_temperature: .inf
     card: point3d/point3d.md
     uninformed:
       step: 0.5384860659906576
       sigma: 0.2696386953879909
-      sigma_scale: 1.5
+      sigma_scale: 2.0
+      rank_candidates: false
   rigid2d:
     robot: rigid2d
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
-    weight_temperature: 1.0
+    rank_candidates: false
+    weight_temperature: .inf
     card: rigid2d/rigid2d.md
     uninformed:
       step: 0.22118094089704032
       sigma: 0.24668171406854028
-      sigma_scale: 1.5
+      sigma_scale: 2.0
+      rank_candidates: true

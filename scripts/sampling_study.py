@@ -1,8 +1,8 @@
-"""How should an MNP model sample its candidates? Its shipped sampling, without the candidate ranking, with equal
-mixture weights, the learned mixture as it is, and its network-free ablation, on the same unseen queries with RRT
-repair (not a test). Where the model has a configuration-space head, also its shipped sampling with the screen
-asking only about the candidates (``screen_edge_points`` 0) and without the screen, and the ablation screened by
-the head:
+"""How should an MNP model sample its candidates? Its shipped sampling, with the other candidate order (ranked or
+sampled), with equal mixture weights, the learned mixture as it is, and its network-free ablation, on the same
+unseen queries with RRT repair (not a test). Where the model has a configuration-space head, also its shipped
+sampling with the screen asking only about the candidates (``screen_edge_points`` 0) and without the screen, and
+the ablation screened by the head:
 
     python scripts/sampling_study.py point2d [--envs 10] [--queries 10] [--replanner rrt] [--time-limit 1]
 
@@ -34,22 +34,25 @@ def main() -> None:
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
     tuned = recommended_options(args.model, NeuralPlannerOptions())
-    u_scale = recommended_options(args.model, NeuralPlannerOptions(), kind="uninformed").sigma_scale
+    u_tuned = recommended_options(args.model, NeuralPlannerOptions(), kind="uninformed")
+    order = {True: "ranked", False: "sampled order"}
     base = {"replanner": args.replanner, "time_limit": args.time_limit}
-    shipped = {**base, "sigma_scale": tuned.sigma_scale, "weight_temperature": tuned.weight_temperature}
+    shipped = {**base, "sigma_scale": tuned.sigma_scale, "weight_temperature": tuned.weight_temperature, "rank_candidates": tuned.rank_candidates}
+    uninformed = {**base, "sigma_scale": u_tuned.sigma_scale, "rank_candidates": u_tuned.rank_candidates}
+    u_label = f"Uninformed (sigma_scale {u_tuned.sigma_scale:g}, {order[u_tuned.rank_candidates]})"
     variants = [
-        SamplingVariant(f"MNP, shipped (sigma_scale {tuned.sigma_scale:g}, weight_temperature {tuned.weight_temperature:g}, ranked)", shipped),
-        SamplingVariant("MNP, shipped, candidates in sampled order", {**shipped, "rank_candidates": False}),
+        SamplingVariant(f"MNP, shipped (sigma_scale {tuned.sigma_scale:g}, weight_temperature {tuned.weight_temperature:g}, "
+                        f"{order[tuned.rank_candidates]})", shipped),
+        SamplingVariant(f"MNP, shipped, candidates {order[not tuned.rank_candidates]}", {**shipped, "rank_candidates": not tuned.rank_candidates}),
         SamplingVariant("MNP, shipped, equal weights (weight_temperature inf)", {**shipped, "weight_temperature": math.inf}),
         SamplingVariant("MNP, the learned mixture as it is (sigma_scale 1)", {**base, "sigma_scale": 1.0}),
-        SamplingVariant(f"Uninformed (sigma_scale {u_scale:g})", {**base, "sigma_scale": u_scale}, uninformed=True),
+        SamplingVariant(u_label, uninformed, uninformed=True),
     ]
     if load_pretrained(args.model, "mnp").model.cspace is not None:
         variants[1:1] = [SamplingVariant("MNP, shipped, the screen asking about the candidates only (screen_edge_points 0)",
                                          {**shipped, "screen_edge_points": 0}),
                          SamplingVariant("MNP, shipped, unscreened", {**shipped, "screen_candidates": False})]
-        variants.append(SamplingVariant(f"Uninformed (sigma_scale {u_scale:g}), screened by the model's head", {**base, "sigma_scale": u_scale},
-                                        uninformed=True, screened=True))
+        variants.append(SamplingVariant(f"{u_label}, screened by the model's head", uninformed, uninformed=True, screened=True))
     results = compare_sampling(args.model, variants, envs=args.envs, queries=args.queries, seed=args.seed)
     print("| sampling | success | edge checks a query | median time | mean length (queries all solved) |")
     print("|---|---|---|---|---|")

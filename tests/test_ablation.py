@@ -66,6 +66,26 @@ def test_uninformed_sampler_fit_recovers_step_and_spread():
         UninformedSampler.fit(current[:0], goal[:0], target[:0])
 
 
+def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success(tiny_checkpoint):
+    from mnp_drake.training.publish import SamplingScore, choose_sampling, tune_sampling
+
+    scores = {(1.0, 1.0, True): SamplingScore(0.99, 80.0), (2.0, 1.0, True): SamplingScore(1.00, 100.0),
+              (2.0, 1.0, False): SamplingScore(0.99, 50.0), (2.0, float("inf"), False): SamplingScore(0.97, 20.0)}
+    strict = choose_sampling(scores)
+    assert (strict.sigma_scale, strict.weight_temperature, strict.rank_candidates) == (2.0, 1.0, True)
+    loose = choose_sampling(scores, success_tolerance=0.01)  # one point given up for half the edge checks
+    assert (loose.sigma_scale, loose.rank_candidates) == (2.0, False)
+    assert loose.recommended() == {"sigma_scale": 2.0, "rank_candidates": False, "weight_temperature": 1.0}
+    assert choose_sampling(scores, 0.01, uninformed=True).recommended("uninformed_") == {
+        "uninformed_sigma_scale": 2.0, "uninformed_rank_candidates": False}  # no mixture weights to record
+    # the real tuner plans every sampling it scores; the order only matters with a widened spread
+    choice = tune_sampling(tiny_checkpoint("point2d"), "point2d", "simple2d", [0], queries=2, scales=(1.0, 2.0), temperatures=(1.0,))
+    assert set(choice.scores) == {(1.0, 1.0, True), (2.0, 1.0, True), (2.0, 1.0, False)}
+    assert all(0.0 <= v.success <= 1.0 and v.edge_checks > 0 for v in choice.scores.values())
+    assert choice.scores[(choice.sigma_scale, choice.weight_temperature, choice.rank_candidates)].success == max(
+        v.success for v in choice.scores.values())
+
+
 def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkpoint):
     best = tiny_checkpoint("point2d")
     world = make_world("point2d", make_scene("simple2d", 950))

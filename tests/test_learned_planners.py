@@ -151,6 +151,7 @@ def test_every_shipped_model_loads():
         planner = MnpPlanner.from_pretrained(name, world)
         assert planner.robot.name == entry["robot"] and planner.options.sigma_scale == entry["sigma_scale"]
         assert planner.options.weight_temperature == entry.get("weight_temperature", 1.0)
+        assert planner.options.rank_candidates is entry.get("rank_candidates", True)
         assert planner.options.replanner.value == entry.get("replanner", "rrt")  # the repair models.yaml recommends
         assert pretrained_options(name, time_limit=3.0) == replace(planner.options, time_limit=3.0)
         if "mpnet" in entry:

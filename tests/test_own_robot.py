@@ -188,7 +188,10 @@ def test_the_readme_worked_example_runs_end_to_end(tmp_path, capsys):
 
     recommended = load_checkpoint(run / "best.pt").data["recommended"]
     options = recommended_options(str(run / "best.pt"), NeuralPlannerOptions())
-    assert (options.sigma_scale, options.weight_temperature) == (recommended["sigma_scale"], recommended["weight_temperature"])
+    assert (options.sigma_scale, options.weight_temperature, options.rank_candidates) == (
+        recommended["sigma_scale"], recommended["weight_temperature"], recommended["rank_candidates"])
+    u_options = recommended_options(str(run / "best.pt"), NeuralPlannerOptions(), kind="uninformed")
+    assert (u_options.sigma_scale, u_options.rank_candidates) == (recommended["uninformed_sigma_scale"], recommended["uninformed_rank_candidates"])
     card = (run / "arm4_workcell.md").read_text()
     assert "Uninformed(RRT)" in card and "another environment's cloud" in card and "components with weight > 0.1" in card
     # a checkpoint for the user's robot is refused for another robot

@@ -32,10 +32,45 @@ WEIGHT_TEMPERATURES = (1.0, math.inf)
 mixture's minor modes are often the free way round an obstacle)."""
 
 
-def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
-                   *, uninformed=None, weight_temperature: float = 1.0) -> float:
-    """MNP(Origin) success rate with ``sigma_scale`` (and ``weight_temperature``) over ``queries`` queries in
-    each of ``envs``; with ``uninformed`` (an UninformedSampler), the network-free ablation's (Uninformed(Origin))
+@dataclass(frozen=True)
+class SamplingScore:
+    """One sampling on the tuning queries, planned without repair (MNP(Origin) or Uninformed(Origin)): success
+    rate, and mean edge checks a query (solved or not)."""
+
+    success: float
+    edge_checks: float
+
+
+@dataclass(frozen=True)
+class SamplingChoice:
+    """What tuning chose: ``sigma_scale``, ``weight_temperature`` (1 for the network-free sampler, which has no
+    mixture weights: ``uninformed``), ``rank_candidates``, and the score of every sampling tried, keyed by (scale,
+    temperature, ranked)."""
+
+    sigma_scale: float
+    weight_temperature: float
+    rank_candidates: bool
+    scores: dict[tuple[float, float, bool], SamplingScore]
+    uninformed: bool = False
+
+    def recommended(self, prefix: str = "") -> dict:
+        """The choice as models.yaml and a checkpoint's ``recommended`` record it (``prefix`` names the planner
+        kind: "" for MNP, ``uninformed_`` for its ablation)."""
+        fields = {"sigma_scale": self.sigma_scale, "rank_candidates": self.rank_candidates}
+        if not self.uninformed:
+            fields["weight_temperature"] = self.weight_temperature
+        return {prefix + k: v for k, v in fields.items()}
+
+    def describe(self) -> str:
+        """The scores for a model card: ``scale/temperature/order: success, edge checks``."""
+        return ", ".join(f"{s:g}/{t:g}/{'ranked' if r else 'sampled'}: {v.success:.2f}, {v.edge_checks:.0f}"
+                         for (s, t, r), v in self.scores.items())
+
+
+def origin_score(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
+                 *, uninformed=None, weight_temperature: float = 1.0, rank_candidates: bool = True) -> SamplingScore:
+    """MNP(Origin) with ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` over ``queries`` queries
+    in each of ``envs``; with ``uninformed`` (an UninformedSampler), the network-free ablation's (Uninformed(Origin))
     instead."""
     from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
@@ -46,8 +81,9 @@ def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[
 
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
-    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, weight_temperature=weight_temperature, seed=seed)
-    ok = []
+    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, weight_temperature=weight_temperature,
+                                   rank_candidates=rank_candidates, seed=seed)
+    ok, checks = [], []
     for env in envs:
         world = make_world(robot, fam.make(env))
         cloud = sample_surface_points(world, seed=seed)
@@ -56,26 +92,35 @@ def origin_success(checkpoint: Path | None, robot: str, family: str, envs: list[
         else:
             planner = MnpPlanner(ckpt, options, world=world)
         for q in family_queries(world, queries, seed=np.random.default_rng([seed, env, 7])):
-            ok.append(bool(planner.plan(PlanningProblem(world, q.start, q.goal, cloud))))
-    return float(np.mean(ok))
+            result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
+            ok.append(bool(result))
+            checks.append(result.stats.edge_checks)
+    return SamplingScore(float(np.mean(ok)), float(np.mean(checks)))
 
 
-def tune_sigma_scale(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
-                     *, uninformed=None) -> tuple[float, dict[float, float]]:
-    """The scale with the best MNP(Origin) success on ``envs`` (seen environments; ties go to the smaller); with
-    ``uninformed`` (an UninformedSampler), the network-free ablation's, by the same rule."""
-    scores = {s: origin_success(checkpoint, robot, family, envs, queries, s, uninformed=uninformed) for s in scales}
-    best = max(scales, key=lambda s: (scores[s], -s))
-    return best, scores
+def choose_sampling(scores: dict[tuple[float, float, bool], SamplingScore], success_tolerance: float = 0.0, *, uninformed: bool = False) -> SamplingChoice:
+    """The sampling with the fewest edge checks among those whose success is within ``success_tolerance`` (a
+    fraction) of the best; ties go to the smaller scale, then the smaller temperature, then ranked."""
+    best = max(v.success for v in scores.values())
+    eligible = [k for k, v in scores.items() if v.success >= best - success_tolerance - 1e-12]
+    s, t, r = min(eligible, key=lambda k: (scores[k].edge_checks, k[0], k[1], not k[2]))
+    return SamplingChoice(s, t, r, scores, uninformed)
 
 
-def tune_sampling(checkpoint: Path, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
-                  temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES) -> tuple[float, float, dict[tuple[float, float], float]]:
-    """MNP's ``sigma_scale`` and ``weight_temperature`` with the best MNP(Origin) success on ``envs`` (seen
-    environments; ties go to the smaller scale, then the smaller temperature), and the success of each pair."""
-    scores = {(s, t): origin_success(checkpoint, robot, family, envs, queries, s, weight_temperature=t) for s in scales for t in temperatures}
-    best = max(scores, key=lambda st: (scores[st], -st[0], -st[1]))
-    return best[0], best[1], scores
+def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> list[tuple[float, float, bool]]:
+    # ranking only changes anything when the spread is widened (NeuralPlannerOptions.rank_candidates)
+    return [(s, t, r) for s in scales for t in temperatures for r in ((True, False) if s != 1.0 else (True,))]
+
+
+def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
+                  temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES, *, uninformed=None, success_tolerance: float = 0.0) -> SamplingChoice:
+    """Tune MNP's ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` on ``envs`` (seen
+    environments) by MNP(Origin)'s success, then its edge checks (:func:`choose_sampling`); with ``uninformed``
+    (an UninformedSampler), the network-free ablation's scale and order by the same rule (its temperature is 1)."""
+    temperatures = temperatures if uninformed is None else (1.0,)
+    scores = {(s, t, r): origin_score(checkpoint, robot, family, envs, queries, s, uninformed=uninformed, weight_temperature=t, rank_candidates=r)
+              for s, t, r in _samplings(scales, temperatures)}
+    return choose_sampling(scores, success_tolerance, uninformed=uninformed is not None)
 
 
 def write_registry(path: Path, models: dict) -> None:
@@ -91,12 +136,15 @@ class PublishOptions:
         eval_envs: unseen environments for the card's numbers.
         queries: queries per environment.
         time_limit: planning budget per query for the card (s).
+        success_tolerance: MNP(Origin) success (a fraction of the tuning queries) the tuner gives up for fewer edge
+            checks: it picks the sampling with the fewest among those within this of the best.
     """
 
     tune_envs: int = 5
     eval_envs: int = 10
     queries: int = 10
     time_limit: float = 1.0
+    success_tolerance: float = 0.01
 
 
 def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions()) -> Path:
@@ -114,12 +162,13 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     fam = get_family(family)
     t0 = time.perf_counter()
     tune_envs = list(fam.indices("seen"))[: options.tune_envs]
-    sigma, temperature, scores = tune_sampling(best, robot, family, tune_envs, options.queries)
+    choice = tune_sampling(best, robot, family, tune_envs, options.queries, success_tolerance=options.success_tolerance)
     if "uninformed" not in ckpt.data:
         raise ValueError(f"run: {best} records no uninformed calibration; retrain it with this version")
     from mnp_drake.learned_planners import UninformedSampler
 
-    u_sigma, u_scores = tune_sigma_scale(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]))
+    u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]),
+                             success_tolerance=options.success_tolerance)
     spec = get_robot(robot)
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
@@ -132,14 +181,14 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         registry = yaml.safe_load(registry_path.read_text()) or {}
         models = registry.get("models") or {}
         kept = {k: v for k, v in (models.get(name) or {}).items() if k == "replanner"}  # chosen by a benchmark, not here
-        models[name] = {"robot": robot, "family": family, **files, "sigma_scale": sigma, "weight_temperature": temperature, "card": f"{robot}/{name}.md",
-                        "uninformed": {**ckpt.data["uninformed"], "sigma_scale": u_sigma}, **kept}
+        models[name] = {"robot": robot, "family": family, **files, **choice.recommended(), "card": f"{robot}/{name}.md",
+                        "uninformed": {**ckpt.data["uninformed"], **u_choice.recommended()}, **kept}
         registry["models"] = dict(sorted(models.items()))
         write_registry(registry_path, registry["models"])
         model_ref, mpnet_ref = name, name
     else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
         target_dir = run
-        update_checkpoint(best, recommended={"sigma_scale": sigma, "weight_temperature": temperature, "uninformed_sigma_scale": u_sigma})
+        update_checkpoint(best, recommended={**choice.recommended(), **u_choice.recommended("uninformed_")})
         model_ref, mpnet_ref = str(best), str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None
     planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
     bench_dir = run / "card_benchmark"
@@ -162,8 +211,10 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"expert paths ({digest_summary['paths']} paths; the paper used {PAPER_DATA}); dataset digest `{ckpt.data['dataset']['digest'][:12]}`.",
         f"- Training: {len(history)} epochs, {train_seconds / 60:.1f} min on this machine's CPU; best held-out NLL "
         f"{min(h['validation'] for h in history if h['validation'] is not None):.3f} per tuple (normalized configuration units).",
-        f"- Sampling `sigma_scale = {sigma:g}`, `weight_temperature = {temperature:g}`, tuned on {options.tune_envs} seen environments "
-        "(MNP(Origin) success by scale and temperature: " + ", ".join(f"{s:g}/{t:g}: {v:.2f}" for (s, t), v in scores.items()) + ").",
+        f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
+        f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
+        f"fewest edge checks within {100 * options.success_tolerance:g} points of the best MNP(Origin) success "
+        "(by scale/temperature/candidate order: success, mean edge checks: " + choice.describe() + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
         "",
         "| planner | success | median time (s) | mean time (s) |",
@@ -183,8 +234,8 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         "",
         f"Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the target, "
         f"step {ckpt.data['uninformed']['step']:.4f} and sigma {ckpt.data['uninformed']['sigma']:.4f} in normalized units, fitted to the "
-        f"training tuples; its spread tuned by the same rule: `sigma_scale = {u_sigma:g}`, success by scale: "
-        + ", ".join(f"{k:g}: {v:.2f}" for k, v in u_scores.items()) + "). The rows above use each at its tuned scale.",
+        f"training tuples; its spread and order tuned by the same rule: `sigma_scale = {u_choice.sigma_scale:g}`, "
+        f"`rank_candidates = {u_choice.rank_candidates}`: " + u_choice.describe() + "). The rows above use each at its tuned sampling.",
         "",
         f"Does the model use the scene? Unseen environments, both samplers at `sigma_scale` 1 "
         f"(`python scripts/ablation.py {f'robots/{robot}/' + files['mnp'] if spec.is_shipped else best}`):",
@@ -220,9 +271,10 @@ def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: i
     spec = get_robot(robot)
     tuples = make_tuples(dataset, spec.lower_array, spec.upper_array)
     sampler = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in tuples]) for k in ("current", "goal", "target")))
-    scale, _ = tune_sigma_scale(None, robot, family, list(fam.indices("seen"))[: options.tune_envs], options.queries, uninformed=sampler)
+    choice = tune_sampling(None, robot, family, list(fam.indices("seen"))[: options.tune_envs], options.queries, uninformed=sampler,
+                           success_tolerance=options.success_tolerance)
     registry_path = Path(robots_dir) / "models.yaml"
     registry = yaml.safe_load(registry_path.read_text())
-    registry["models"][name]["uninformed"] = {"step": sampler.step, "sigma": sampler.sigma, "sigma_scale": scale}
+    registry["models"][name]["uninformed"] = {"step": sampler.step, "sigma": sampler.sigma, **choice.recommended()}
     write_registry(registry_path, registry["models"])
     return registry["models"][name]["uninformed"]
