@@ -22,7 +22,8 @@ def summarize(records: list[dict]) -> dict:
     """(robot, split, planner) → success rate, mean and median time, median time to the first solution (the
     OMPL planners' search before their simplification or further optimization; NaN where a planner does not
     record it), mean length relative to BIT* (on the queries both solved; BIT*(10%) where the run has no plain
-    BIT*). Queries whose start or goal is in collision (possible in problem files) are counted apart as
+    BIT*), and the mean and median edge checks a query, solved or not (NaN where no record counts them). Queries
+    whose start or goal is in collision (possible in problem files) are counted apart as
     ``invalid``, not as failures."""
     table: dict = {}
     names = {r["planner"] for r in records}
@@ -36,6 +37,7 @@ def summarize(records: list[dict]) -> dict:
         first = [r["time_to_first_solution"] for r in solved if r.get("time_to_first_solution") is not None]
         rel = [r["length"] / bit[(r["robot"], r["split"], r["env"], r["query"])] for r in solved
                if (r["robot"], r["split"], r["env"], r["query"]) in bit]
+        checks = [r["edge_checks"] for r in rs if r.get("edge_checks") is not None]
         table[key] = {
             "runs": len(rs),
             "invalid": len(every) - len(rs),
@@ -44,13 +46,16 @@ def summarize(records: list[dict]) -> dict:
             "median_time": float(np.median(times)) if times else float("nan"),
             "median_first_solution": float(np.median(first)) if first else float("nan"),
             "relative_length": float(np.mean(rel)) if rel else float("nan"),
+            "mean_edge_checks": float(np.mean(checks)) if checks else float("nan"),
+            "median_edge_checks": float(np.median(checks)) if checks else float("nan"),
         }
     return table
 
 
 def markdown_tables(records: list[dict]) -> str:
-    """The paper's three tables (success rate, mean time, relative length) per split, with the median time and
-    the median time to the first solution, planners as columns."""
+    """The paper's three tables (success rate, mean time, relative length) per split, with the median time, the
+    median time to the first solution and the edge checks a query (the learning's cost measure), planners as
+    columns."""
     summary = summarize(records)
     planners = [p for p in PLANNERS if any(k[2] == p for k in summary)]
     robots = sorted({k[0] for k in summary})
@@ -62,6 +67,8 @@ def markdown_tables(records: list[dict]) -> str:
             ("median_time", "Median planning time (s) of solved queries", "{:.4f}"),
             ("median_first_solution", "Median time (s) to the first solution of solved queries (OMPL planners: the search alone)", "{:.4f}"),
             ("relative_length", "Mean path length relative to BIT*", "{:.3f}"),
+            ("mean_edge_checks", "Mean edge checks a query (solved or not)", "{:.1f}"),
+            ("median_edge_checks", "Median edge checks a query (solved or not)", "{:.1f}"),
         ):
             out.append(f"### {title}: {split} environments\n")
             out.append("| robot | " + " | ".join(_label(p) for p in planners) + " |")

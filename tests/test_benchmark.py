@@ -114,6 +114,12 @@ def test_markdown_tables_shape():
     recs[1]["time_to_first_solution"], recs[2]["time_to_first_solution"] = 0.1, 0.3  # the two BIT* runs
     first = markdown_tables(recs).split("### Median time (s) to the first solution")[1]
     assert first.splitlines()[4] == "| point2d | - | 0.2000 |"
+    # edge checks count every query, solved or not; records without them show "-"
+    assert "| point2d | - | - |" in markdown_tables(recs).split("### Mean edge checks a query")[1]
+    for r, n in zip(recs, (10, 40, 30, 50)):
+        r["edge_checks"] = n
+    mean = markdown_tables(recs).split("### Mean edge checks a query")[1].split("###")[0]
+    assert "| point2d | 30.0 | 35.0 |" in mean  # MNP: (10 + 50) / 2 over its solved and failed query
 
 
 def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, capsys):

@@ -1,7 +1,10 @@
-# The point2d recipe (point2d_mnp_train.yaml) with the encoder's configuration-space objective, as link2 and link3 ship it:
-# a head predicts from [Z, configuration] whether the robot collides there, 4096 labelled configurations per
-# environment, uniform in the limits; the planner screens its candidates with the head. Run with:
+# The shipped point2d MNP model: the point2d recipe (point2d_mnp_train.yaml) with the encoder's configuration-space
+# objective, as link2, link3 and rigid2d ship it: a head predicts from [Z, configuration] whether the robot collides
+# there, 4096 labelled configurations per environment, uniform in the limits; the planner screens its candidates
+# with the head. Shipped once publish tuned the candidate order by edge checks (README, "The tuner weighs edge
+# checks"). Run and ship with:
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_cspace.yaml --out runs/point2d_cspace
+#   mnp-drake publish --run runs/point2d_cspace --name point2d --mpnet-run runs/point2d_mpnet --eval-envs 20 --tune-envs 10 --robots-dir robots
 kind: mnp
 preset: small
 epochs: 60
