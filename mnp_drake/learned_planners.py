@@ -76,7 +76,8 @@ class NeuralPlannerOptions:
         rank_candidates: MNP with sigma_scale > 1: the first bidirectional pass tries each step's N_col candidates
             in order of the learned mixture's density (sigma_scale 1), most likely first, which gives shorter
             paths; if that pass does not connect, a second pass tries them in sampled order (the paper's rule),
-            which explores more widely. False: the paper's rule only.
+            which explores more widely. False: the paper's rule only, which needs fewer edge checks (the shipped
+            models carry the order ``publish`` tuned, robots/models.yaml).
         screen_candidates: MNP with a configuration-space head (a model trained with ``cspace_weight``): each
             step edge-checks first the candidates whose edge from the current end and whose straight connection to
             the other tree's end the head predicts collision-free, then those with only the edge predicted free,

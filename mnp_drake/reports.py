@@ -52,6 +52,12 @@ def summarize(records: list[dict]) -> dict:
     return table
 
 
+def _pooled_success(entries: list[dict]) -> float:
+    """Success over every split's valid runs together (a problem file's splits are its sets); NaN for none."""
+    runs = sum(e["runs"] for e in entries)
+    return sum(e["success"] * e["runs"] for e in entries if e["runs"]) / runs if runs else float("nan")
+
+
 def markdown_tables(records: list[dict]) -> str:
     """The paper's three tables (success rate, mean time, relative length) per split, with the median time, the
     median time to the first solution and the edge checks a query (the learning's cost measure), planners as
@@ -114,7 +120,7 @@ def plot_results(records: list[dict], out_dir: str | Path) -> list[Path]:
     fig, ax = plt.subplots(figsize=(8, 4))
     width = 0.8 / max(len(planners), 1)
     for i, p in enumerate(planners):
-        vals = [np.nanmean([summary[(robot, s, p)]["success"] for s in ("seen", "unseen") if (robot, s, p) in summary] or [np.nan]) for robot in robots]
+        vals = [_pooled_success([v for k, v in summary.items() if (k[0], k[2]) == (robot, p)]) for robot in robots]
         ax.bar(np.arange(len(robots)) + i * width, vals, width, label=_label(p))
     ax.set_xticks(np.arange(len(robots)) + 0.4 - width / 2, robots)
     ax.set_ylim(0, 1.05)
