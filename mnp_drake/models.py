@@ -39,8 +39,9 @@ SAMPLING_FIELDS = {"mnp": ("sigma_scale", "weight_temperature", "rank_candidates
 def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") -> OptionsT:
     """``options`` with the model's recommended sampling for ``kind`` (``mnp``: ``sigma_scale``,
     ``weight_temperature`` and ``rank_candidates``; ``uninformed``: its ``sigma_scale`` and ``rank_candidates``;
-    each where recorded): a shipped model's from ``models.yaml``, a
-    checkpoint's from what ``publish`` recorded in it; unchanged for an MPNet or a checkpoint never published."""
+    each where recorded): a shipped model's from ``models.yaml``, a checkpoint's from what ``publish`` recorded in
+    it; unchanged for an MPNet or a checkpoint never published. ValueError for a recorded order that is not a
+    boolean."""
     if kind not in SAMPLING_FIELDS:
         return options
     if isinstance(name, Path) or str(name).endswith(".pt"):
@@ -53,7 +54,9 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
         if entry is not None and kind == "uninformed":
             entry = entry.get("uninformed")
         found = {f: entry[f] for f in SAMPLING_FIELDS[kind] if f in entry} if entry else {}
-    return replace(options, **{k: type(getattr(options, k))(v) for k, v in found.items()}) if found else options
+    if not isinstance(found.get("rank_candidates", False), bool):
+        raise ValueError(f"rank_candidates: expected true or false in {name}'s recommended sampling, got {found['rank_candidates']!r}")
+    return replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()}) if found else options
 
 
 def recommended_replanner(name: str | Path) -> str | None:

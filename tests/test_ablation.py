@@ -66,7 +66,11 @@ def test_uninformed_sampler_fit_recovers_step_and_spread():
         UninformedSampler.fit(current[:0], goal[:0], target[:0])
 
 
-def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success(tiny_checkpoint):
+def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success(tiny_checkpoint, tmp_path):
+    import shutil
+
+    from mnp_drake.checkpoint import update_checkpoint
+    from mnp_drake.models import recommended_options
     from mnp_drake.training.publish import SamplingScore, choose_sampling, tune_sampling
 
     scores = {(1.0, 1.0, True): SamplingScore(0.99, 80.0), (2.0, 1.0, True): SamplingScore(1.00, 100.0),
@@ -84,6 +88,15 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success(tiny_
     assert all(0.0 <= v.success <= 1.0 and v.edge_checks > 0 for v in choice.scores.values())
     assert choice.scores[(choice.sigma_scale, choice.weight_temperature, choice.rank_candidates)].success == max(
         v.success for v in choice.scores.values())
+    # what a checkpoint records is what the planner options read back; a malformed order is refused by name
+    ckpt = tmp_path / "published.pt"
+    shutil.copyfile(tiny_checkpoint("point2d"), ckpt)
+    update_checkpoint(ckpt, recommended=loose.recommended())
+    options = recommended_options(ckpt, NeuralPlannerOptions(sigma_scale=3))
+    assert (options.sigma_scale, options.weight_temperature, options.rank_candidates) == (2.0, 1.0, False)
+    update_checkpoint(ckpt, recommended={"sigma_scale": 2.0, "rank_candidates": "no"})
+    with pytest.raises(ValueError, match="rank_candidates"):
+        recommended_options(ckpt, NeuralPlannerOptions())
 
 
 def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkpoint):
