@@ -71,7 +71,7 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success(tiny_
 
     from mnp_drake.checkpoint import update_checkpoint
     from mnp_drake.models import recommended_options
-    from mnp_drake.training.publish import SamplingScore, choose_sampling, tune_sampling
+    from mnp_drake.training.publish import PublishOptions, SamplingScore, choose_sampling, tune_sampling
 
     scores = {(1.0, 1.0, True): SamplingScore(0.99, 80.0), (2.0, 1.0, True): SamplingScore(1.00, 100.0),
               (2.0, 1.0, False): SamplingScore(0.99, 50.0), (2.0, float("inf"), False): SamplingScore(0.97, 20.0)}
@@ -82,6 +82,8 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success(tiny_
     assert loose.recommended() == {"sigma_scale": 2.0, "rank_candidates": False, "weight_temperature": 1.0}
     assert choose_sampling(scores, 0.01, uninformed=True).recommended("uninformed_") == {
         "uninformed_sigma_scale": 2.0, "uninformed_rank_candidates": False}  # no mixture weights to record
+    with pytest.raises(ValueError, match="success_tolerance"):
+        PublishOptions(success_tolerance=5.0)
     # the real tuner plans every sampling it scores; the order only matters with a widened spread
     choice = tune_sampling(tiny_checkpoint("point2d"), "point2d", "simple2d", [0], queries=2, scales=(1.0, 2.0), temperatures=(1.0,))
     assert set(choice.scores) == {(1.0, 1.0, True), (2.0, 1.0, True), (2.0, 1.0, False)}

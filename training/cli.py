@@ -99,14 +99,16 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--run", required=True, help="MNP run folder (its best.pt is shipped)")
     p.add_argument("--mpnet-run", help="MPNet run folder to ship beside it")
     p.add_argument("--name", required=True, help="model name in robots/models.yaml (e.g. point2d, panda_mbm); for your own robot, "
-                   "the card's name (the model stays in the run folder and records its tuned spreads)")
+                   "the card's name (the model stays in the run folder and records its tuned sampling)")
     p.add_argument("--robots-dir", help="shipped robots: the robots/ folder to write into (default: the installed package's)")
     p.add_argument("--eval-envs", type=int, default=10, help="unseen environments for the model card")
-    p.add_argument("--tune-envs", type=int, default=5, help="seen environments the sampling spread is tuned on")
+    p.add_argument("--tune-envs", type=int, default=5, help="seen environments the sampling (spread, weights, order) is tuned on")
     p.add_argument("--queries", type=int, default=10, help="queries per environment, for tuning and for the card")
+    p.add_argument("--success-tolerance", type=float,
+                   help="MNP(Origin) success (a fraction) the tuner may give up for fewer edge checks (default: 0.01, a point)")
 
 
-@command("publish", "tune a trained model's sampling spread, evaluate it against its ablation, write its card (and ship it into robots/ for a shipped robot)", _publish_args)
+@command("publish", "tune a trained model's sampling (spread, weights, candidate order), evaluate it against its ablation, write its card (and ship it into robots/ for a shipped robot)", _publish_args)
 def _publish(args: argparse.Namespace) -> int:
     from importlib.resources import files
     from pathlib import Path
@@ -115,6 +117,7 @@ def _publish(args: argparse.Namespace) -> int:
 
     robots_dir = Path(args.robots_dir) if args.robots_dir else Path(str(files("mnp_drake.robots")))
     card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
-                   options=PublishOptions(eval_envs=args.eval_envs, tune_envs=args.tune_envs, queries=args.queries))
+                   options=PublishOptions(eval_envs=args.eval_envs, tune_envs=args.tune_envs, queries=args.queries,
+                                          **({} if args.success_tolerance is None else {"success_tolerance": args.success_tolerance})))
     print(card.read_text())
     return 0

@@ -146,6 +146,10 @@ class PublishOptions:
     time_limit: float = 1.0
     success_tolerance: float = 0.01
 
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.success_tolerance <= 1.0:
+            raise ValueError(f"success_tolerance: expected a fraction in [0, 1], got {self.success_tolerance!r}")
+
 
 def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions()) -> Path:
     """Ship the best checkpoint of ``run`` (and of ``mpnet_run``) as model ``name``; returns the card's path."""
