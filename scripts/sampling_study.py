@@ -1,8 +1,8 @@
 """How should an MNP model sample its candidates? Its shipped sampling, with the other candidate order (ranked or
-sampled), with equal mixture weights, the learned mixture as it is, and its network-free ablation, on the same
-unseen queries with RRT repair (not a test). Where the model has a configuration-space head, also its shipped
-sampling with the screen asking only about the candidates (``screen_edge_points`` 0) and without the screen, and
-the ablation screened by the head:
+sampled), with the other mixture weights (equal or learned), the learned mixture as it is, and its network-free
+ablation, on the same unseen queries with RRT repair (not a test). Where the model has a configuration-space head,
+also its shipped sampling with the screen asking only about the candidates (``screen_edge_points`` 0) and without
+the screen, and the ablation screened by the head:
 
     python scripts/sampling_study.py point2d [--envs 10] [--queries 10] [--replanner rrt] [--time-limit 1]
 
@@ -44,7 +44,9 @@ def main() -> None:
         SamplingVariant(f"MNP, shipped (sigma_scale {tuned.sigma_scale:g}, weight_temperature {tuned.weight_temperature:g}, "
                         f"{order[tuned.rank_candidates]})", shipped),
         SamplingVariant(f"MNP, shipped, candidates {order[not tuned.rank_candidates]}", {**shipped, "rank_candidates": not tuned.rank_candidates}),
-        SamplingVariant("MNP, shipped, equal weights (weight_temperature inf)", {**shipped, "weight_temperature": math.inf}),
+        SamplingVariant("MNP, shipped, learned weights (weight_temperature 1)" if math.isinf(tuned.weight_temperature)
+                        else "MNP, shipped, equal weights (weight_temperature inf)",
+                        {**shipped, "weight_temperature": 1.0 if math.isinf(tuned.weight_temperature) else math.inf}),
         SamplingVariant("MNP, the learned mixture as it is (sigma_scale 1)", {**base, "sigma_scale": 1.0}),
         SamplingVariant(u_label, uninformed, uninformed=True),
     ]
