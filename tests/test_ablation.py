@@ -73,21 +73,27 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success(tiny_
     from mnp_drake.models import recommended_options
     from mnp_drake.training.publish import PublishOptions, SamplingScore, choose_sampling, tune_sampling
 
-    scores = {(1.0, 1.0, True): SamplingScore(0.99, 80.0), (2.0, 1.0, True): SamplingScore(1.00, 100.0),
-              (2.0, 1.0, False): SamplingScore(0.99, 50.0), (2.0, float("inf"), False): SamplingScore(0.97, 20.0)}
+    scores = {(1.0, 1.0, True): SamplingScore(0.99, 80.0, 1.20), (2.0, 1.0, True): SamplingScore(1.00, 100.0, 1.25),
+              (2.0, 1.0, False): SamplingScore(0.99, 50.0, 1.30), (2.0, float("inf"), False): SamplingScore(0.99, 20.0, 1.60),
+              (1.5, 1.0, False): SamplingScore(0.97, 10.0, 1.10)}
     strict = choose_sampling(scores)
     assert (strict.sigma_scale, strict.weight_temperature, strict.rank_candidates) == (2.0, 1.0, True)
-    loose = choose_sampling(scores, success_tolerance=0.01)  # one point given up for half the edge checks
-    assert (loose.sigma_scale, loose.rank_candidates) == (2.0, False)
+    loose = choose_sampling(scores, success_tolerance=0.01)  # one point given up for a fifth of the edge checks...
+    assert (loose.sigma_scale, loose.weight_temperature, loose.rank_candidates) == (2.0, float("inf"), False)
+    loose = choose_sampling(scores, success_tolerance=0.01, length_tolerance=0.10)  # ...but not for paths 33 % longer
+    assert (loose.sigma_scale, loose.weight_temperature, loose.rank_candidates) == (2.0, 1.0, False)
     assert loose.recommended() == {"sigma_scale": 2.0, "rank_candidates": False, "weight_temperature": 1.0}
     assert choose_sampling(scores, 0.01, uninformed=True).recommended("uninformed_") == {
         "uninformed_sigma_scale": 2.0, "uninformed_rank_candidates": False}  # no mixture weights to record
     with pytest.raises(ValueError, match="success_tolerance"):
         PublishOptions(success_tolerance=5.0)
+    with pytest.raises(ValueError, match="length_tolerance"):
+        PublishOptions(length_tolerance=-0.1)
     # the real tuner plans every sampling it scores; the order only matters with a widened spread
     choice = tune_sampling(tiny_checkpoint("point2d"), "point2d", "simple2d", [0], queries=2, scales=(1.0, 2.0), temperatures=(1.0,))
     assert set(choice.scores) == {(1.0, 1.0, True), (2.0, 1.0, True), (2.0, 1.0, False)}
     assert all(0.0 <= v.success <= 1.0 and v.edge_checks > 0 for v in choice.scores.values())
+    assert all(v.relative_length >= 1.0 for v in choice.scores.values() if v.success > 0)  # no path beats the straight line
     assert choice.scores[(choice.sigma_scale, choice.weight_temperature, choice.rank_candidates)].success == max(
         v.success for v in choice.scores.values())
     # what a checkpoint records is what the planner options read back; a malformed order is refused by name

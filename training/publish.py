@@ -35,10 +35,12 @@ mixture's minor modes are often the free way round an obstacle)."""
 @dataclass(frozen=True)
 class SamplingScore:
     """One sampling on the tuning queries, planned without repair (MNP(Origin) or Uninformed(Origin)): success
-    rate, and mean edge checks a query (solved or not)."""
+    rate, mean edge checks a query (solved or not), and mean path length over the straight-line distance from
+    start to goal, over the solved queries (NaN if none)."""
 
     success: float
     edge_checks: float
+    relative_length: float = float("nan")
 
 
 @dataclass(frozen=True)
@@ -62,8 +64,8 @@ class SamplingChoice:
         return {prefix + k: v for k, v in fields.items()}
 
     def describe(self) -> str:
-        """The scores for a model card: ``scale/temperature/order: success, edge checks``."""
-        return ", ".join(f"{s:g}/{t:g}/{'ranked' if r else 'sampled'}: {v.success:.2f}, {v.edge_checks:.0f}"
+        """The scores for a model card: ``scale/temperature/order: success, edge checks, relative length``."""
+        return ", ".join(f"{s:g}/{t:g}/{'ranked' if r else 'sampled'}: {v.success:.2f}, {v.edge_checks:.0f}, {v.relative_length:.2f}"
                          for (s, t, r), v in self.scores.items())
 
 
@@ -83,7 +85,7 @@ def origin_score(checkpoint: Path | None, robot: str, family: str, envs: list[in
     fam = get_family(family)
     options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, weight_temperature=weight_temperature,
                                    rank_candidates=rank_candidates, seed=seed)
-    ok, checks = [], []
+    ok, checks, lengths = [], [], []
     for env in envs:
         world = make_world(robot, fam.make(env))
         cloud = sample_surface_points(world, seed=seed)
@@ -95,14 +97,21 @@ def origin_score(checkpoint: Path | None, robot: str, family: str, envs: list[in
             result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
             ok.append(bool(result))
             checks.append(result.stats.edge_checks)
-    return SamplingScore(float(np.mean(ok)), float(np.mean(checks)))
+            if result:
+                lengths.append(result.length / float(np.linalg.norm(q.goal - q.start)))
+    return SamplingScore(float(np.mean(ok)), float(np.mean(checks)), float(np.mean(lengths)) if lengths else float("nan"))
 
 
-def choose_sampling(scores: dict[tuple[float, float, bool], SamplingScore], success_tolerance: float = 0.0, *, uninformed: bool = False) -> SamplingChoice:
+def choose_sampling(scores: dict[tuple[float, float, bool], SamplingScore], success_tolerance: float = 0.0, length_tolerance: float = math.inf,
+                    *, uninformed: bool = False) -> SamplingChoice:
     """The sampling with the fewest edge checks among those whose success is within ``success_tolerance`` (a
-    fraction) of the best; ties go to the smaller scale, then the smaller temperature, then ranked."""
+    fraction) of the best and whose relative path length is within ``length_tolerance`` (a fraction) of the
+    shortest of those; ties go to the smaller scale, then the smaller temperature, then ranked."""
     best = max(v.success for v in scores.values())
     eligible = [k for k, v in scores.items() if v.success >= best - success_tolerance - 1e-12]
+    shortest = min((scores[k].relative_length for k in eligible if np.isfinite(scores[k].relative_length)), default=math.nan)
+    if np.isfinite(shortest):
+        eligible = [k for k in eligible if scores[k].relative_length <= shortest * (1.0 + length_tolerance) + 1e-12]
     s, t, r = min(eligible, key=lambda k: (scores[k].edge_checks, k[0], k[1], not k[2]))
     return SamplingChoice(s, t, r, scores, uninformed)
 
@@ -113,14 +122,15 @@ def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> li
 
 
 def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
-                  temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES, *, uninformed=None, success_tolerance: float = 0.0) -> SamplingChoice:
+                  temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES, *, uninformed=None, success_tolerance: float = 0.0,
+                  length_tolerance: float = math.inf) -> SamplingChoice:
     """Tune MNP's ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` on ``envs`` (seen
-    environments) by MNP(Origin)'s success, then its edge checks (:func:`choose_sampling`); with ``uninformed``
+    environments) by MNP(Origin)'s success, its path length and its edge checks (:func:`choose_sampling`); with ``uninformed``
     (an UninformedSampler), the network-free ablation's scale and order by the same rule (its temperature is 1)."""
     temperatures = temperatures if uninformed is None else (1.0,)
     scores = {(s, t, r): origin_score(checkpoint, robot, family, envs, queries, s, uninformed=uninformed, weight_temperature=t, rank_candidates=r)
               for s, t, r in _samplings(scales, temperatures)}
-    return choose_sampling(scores, success_tolerance, uninformed=uninformed is not None)
+    return choose_sampling(scores, success_tolerance, length_tolerance, uninformed=uninformed is not None)
 
 
 def write_registry(path: Path, models: dict) -> None:
@@ -137,7 +147,9 @@ class PublishOptions:
         queries: queries per environment.
         time_limit: planning budget per query for the card (s).
         success_tolerance: MNP(Origin) success (a fraction of the tuning queries) the tuner gives up for fewer edge
-            checks: it picks the sampling with the fewest among those within this of the best.
+            checks: it picks the sampling with the fewest among those within this of the best...
+        length_tolerance: ...and whose mean path length (over the straight-line distance) is within this fraction
+            of the shortest of those (fewer edge checks bought with wandering paths are not a better planner).
     """
 
     tune_envs: int = 5
@@ -145,10 +157,13 @@ class PublishOptions:
     queries: int = 10
     time_limit: float = 1.0
     success_tolerance: float = 0.01
+    length_tolerance: float = 0.10
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.success_tolerance <= 1.0:
             raise ValueError(f"success_tolerance: expected a fraction in [0, 1], got {self.success_tolerance!r}")
+        if not self.length_tolerance >= 0.0:
+            raise ValueError(f"length_tolerance: expected a fraction >= 0, got {self.length_tolerance!r}")
 
 
 def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions()) -> Path:
@@ -166,13 +181,13 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     fam = get_family(family)
     t0 = time.perf_counter()
     tune_envs = list(fam.indices("seen"))[: options.tune_envs]
-    choice = tune_sampling(best, robot, family, tune_envs, options.queries, success_tolerance=options.success_tolerance)
+    choice = tune_sampling(best, robot, family, tune_envs, options.queries, success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance)
     if "uninformed" not in ckpt.data:
         raise ValueError(f"run: {best} records no uninformed calibration; retrain it with this version")
     from mnp_drake.learned_planners import UninformedSampler
 
     u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]),
-                             success_tolerance=options.success_tolerance)
+                             success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance)
     spec = get_robot(robot)
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
@@ -217,8 +232,9 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"{min(h['validation'] for h in history if h['validation'] is not None):.3f} per tuple (normalized configuration units).",
         f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
         f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
-        f"fewest edge checks within {100 * options.success_tolerance:g} points of the best MNP(Origin) success "
-        "(by scale/temperature/candidate order: success, mean edge checks: " + choice.describe() + ").",
+        f"fewest edge checks within {100 * options.success_tolerance:g} points of the best MNP(Origin) success and "
+        f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: success, mean edge "
+        "checks, mean path length over the straight-line distance: " + choice.describe() + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
         "",
         "| planner | success | median time (s) | mean time (s) |",
@@ -276,7 +292,7 @@ def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: i
     tuples = make_tuples(dataset, spec.lower_array, spec.upper_array)
     sampler = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in tuples]) for k in ("current", "goal", "target")))
     choice = tune_sampling(None, robot, family, list(fam.indices("seen"))[: options.tune_envs], options.queries, uninformed=sampler,
-                           success_tolerance=options.success_tolerance)
+                           success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance)
     registry_path = Path(robots_dir) / "models.yaml"
     registry = yaml.safe_load(registry_path.read_text())
     registry["models"][name]["uninformed"] = {"step": sampler.step, "sigma": sampler.sigma, **choice.recommended()}
