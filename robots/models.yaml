@@ -11,7 +11,7 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 2.0
+    sigma_scale: 1.5
     rank_candidates: false
     weight_temperature: .inf
     card: link2/link2.md
@@ -26,25 +26,28 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
-    rank_candidates: false
-    weight_temperature: 1.0
+    rank_candidates: true
+    weight_temperature: .inf
     card: link3/link3.md
     uninformed:
       step: 0.5586673372080856
       sigma: 0.3184172931405034
       sigma_scale: 2.0
-      rank_candidates: false
+      rank_candidates: true
   panda_cubes:
     robot: panda
     family: panda_cubes
     mnp: mnp_panda_cubes.pt
     mpnet: mpnet_panda_cubes.pt
-    sigma_scale: 1.0
+    sigma_scale: 2.0
+    rank_candidates: true
+    weight_temperature: 1.0
     card: panda/panda_cubes.md
     uninformed:
       step: 0.7996425001318332
       sigma: 0.2831990916489263
       sigma_scale: 2.0
+      rank_candidates: true
     replanner: rrtconnect
   panda_mbm:
     robot: panda
@@ -84,29 +87,29 @@ models:
       step: 0.33906702517939036
       sigma: 0.2692984917819191
       sigma_scale: 2.0
-      rank_candidates: false
+      rank_candidates: true
   point3d:
     robot: point3d
     family: complex3d
     mnp: mnp_complex3d.pt
     mpnet: mpnet_complex3d.pt
-    sigma_scale: 2.0
-    rank_candidates: false
+    sigma_scale: 1.0
+    rank_candidates: true
     weight_temperature: .inf
     card: point3d/point3d.md
     uninformed:
       step: 0.5384860659906576
       sigma: 0.2696386953879909
       sigma_scale: 2.0
-      rank_candidates: false
+      rank_candidates: true
   rigid2d:
     robot: rigid2d
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
-    rank_candidates: false
-    weight_temperature: .inf
+    rank_candidates: true
+    weight_temperature: 1.0
     card: rigid2d/rigid2d.md
     uninformed:
       step: 0.22118094089704032
