@@ -3,7 +3,8 @@
 # `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name rrtconnect,
 # the repair that solved the most MotionBenchMaker problems (README, the real Panda). publish keeps it.
 # `sigma_scale`, `weight_temperature` (optional, default 1) and `rank_candidates` (optional, default true): MNP's
-# sampling, tuned by publish on seen environments (the fewest edge checks within a point of the best success);
+# sampling, tuned by publish on seen environments (the fewest edge checks within a point of the best success and
+# 10 % of the shortest paths);
 # `uninformed`: the network-free ablation's Gaussian (fitted to the training tuples), its spread and order.
 models:
   link2:
