@@ -40,15 +40,12 @@ models:
     family: panda_cubes
     mnp: mnp_panda_cubes.pt
     mpnet: mpnet_panda_cubes.pt
-    sigma_scale: 2.0
-    rank_candidates: true
-    weight_temperature: 1.0
+    sigma_scale: 1.0
     card: panda/panda_cubes.md
     uninformed:
       step: 0.7996425001318332
       sigma: 0.2831990916489263
       sigma_scale: 2.0
-      rank_candidates: true
     replanner: rrtconnect
   panda_mbm:
     robot: panda
