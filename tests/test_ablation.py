@@ -66,7 +66,7 @@ def test_uninformed_sampler_fit_recovers_step_and_spread():
         UninformedSampler.fit(current[:0], goal[:0], target[:0])
 
 
-def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success(tiny_checkpoint, tmp_path):
+def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_the_shortest_paths(tiny_checkpoint, tmp_path):
     import shutil
 
     from mnp_drake.checkpoint import update_checkpoint
