@@ -523,8 +523,7 @@ class MPNetPlanner(_CheckpointPlanner):
         return self.model.encode(self._resampled(cloud))
 
     def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
-        cur = torch.from_numpy(np.repeat(self.robot.normalize(current)[None], n, axis=0).astype(np.float32))
-        gl = torch.from_numpy(np.repeat(self.robot.normalize(goal)[None], n, axis=0).astype(np.float32))
+        cur, gl = _normalized(self.robot, current).expand(n, -1), _normalized(self.robot, goal).expand(n, -1)
         self.model.pnet.train()  # dropout on: MPNet's stochastic sampling
         torch.manual_seed(int(self._rng.integers(2**31)))
         x = self.model.pnet(torch.cat([z.expand(n, -1), cur, gl], dim=1)).numpy()
