@@ -96,28 +96,28 @@ def latent_spread(latents: np.ndarray) -> float:
 
 
 def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress: bool = True) -> AuditReport:
-    """Measure an MNP checkpoint against its ablation on unseen environments of the family it was trained on."""
+    """Measure an MNP model (a checkpoint path or a shipped model name) against its ablation on unseen environments
+    of the family it was trained on; the ablation's calibration is the one its planner uses (the checkpoint's, or
+    ``robots/models.yaml``'s for a shipped model)."""
     import json
 
-    from mnp_drake.checkpoint import load_checkpoint
     from mnp_drake.collision import make_world
-    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner, UninformedSampler
+    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
+    from mnp_drake.models import load_pretrained
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.queries import family_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
-    ckpt = load_checkpoint(checkpoint_path, kind="mnp")
-    if "uninformed" not in ckpt.data:
-        raise ValueError(f"checkpoint: {checkpoint_path} records no uninformed calibration (train it with this version)")
+    ckpt = load_pretrained(checkpoint_path, "mnp")
     robot = get_robot(ckpt.robot)
     family = get_family(json.loads(ckpt.data["dataset"]["summary"])["family"])
     envs = list(family.indices("unseen"))[: config.envs]
     options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=config.sigma_scale, seed=config.seed, time_limit=config.time_limit,
                                    max_iterations=config.max_iterations)
     mnp = MnpPlanner(ckpt, replace(options, weight_temperature=config.weight_temperature))
-    ablation = UninformedPlanner(robot, UninformedSampler(**ckpt.data["uninformed"]), options)
+    ablation = UninformedPlanner.from_pretrained(checkpoint_path, None, options)
     worlds = [make_world(robot, family.make(e)) for e in envs]
     clouds = [sample_surface_points(w, seed=np.random.default_rng([config.seed, e, 1])) for w, e in zip(worlds, envs)]
     with torch.inference_mode():

@@ -21,7 +21,7 @@ from mnp_drake.audit import AuditConfig, audit
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("checkpoint", help="an MNP checkpoint (.pt) trained with this version")
+    parser.add_argument("checkpoint", help="an MNP checkpoint (.pt) trained with this version, or a shipped model name")
     parser.add_argument("--envs", type=int, default=20, help="unseen environments (default 20)")
     parser.add_argument("--queries", type=int, default=10, help="queries per environment (default 10)")
     parser.add_argument("--sigma-scale", type=float, default=1.0, help="spread of both samplers (default 1)")
