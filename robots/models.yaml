@@ -65,13 +65,14 @@ models:
     family: panda_shelves
     mnp: mnp_panda_shelves.pt
     mpnet: mpnet_panda_shelves.pt
-    sigma_scale: 4.0
+    sigma_scale: 2.0
     card: panda/panda_shelves.md
     replanner: rrtconnect
     uninformed:
       step: 0.9878432393595317
       sigma: 0.26581178218323753
       sigma_scale: 2.0
+    rank_candidates: false
   point2d:
     robot: point2d
     family: simple2d
