@@ -97,6 +97,11 @@ class CollisionWorld:
         model_instance: the robot's model instance in the plant.
         edge_check: how segments are checked (every planner's edges go through :meth:`edge_is_free` and
             :meth:`edges_are_free`); with ``CERTIFIED`` the checker's padding is the safety margin.
+        configurations_checked: a running count of the configurations the world's checks have asked Drake about:
+            one per configuration check, and per fixed-step edge ``ceil(length / edge_step) + 1`` (length in the
+            Euclidean configuration metric, Drake's default; at most, since Drake stops at the first colliding
+            configuration). Certified edge checks are not counted. Planners report their share as
+            ``PlanStats.configurations``: an edge's cost grows with its length, which the edge count hides.
     """
 
     robot: RobotSpec
@@ -105,6 +110,7 @@ class CollisionWorld:
     checker: SceneGraphCollisionChecker
     model_instance: ModelInstanceIndex
     edge_check: EdgeCheck = EdgeCheck.FIXED_STEP
+    configurations_checked: int = field(default=0, repr=False, compare=False)
     _certified: object = field(default=None, repr=False, compare=False)
 
     def certified_checker(self):
@@ -121,6 +127,7 @@ class CollisionWorld:
 
     def is_free(self, q: np.ndarray) -> bool:
         """Whether configuration ``q`` (d,) is collision-free."""
+        self.configurations_checked += 1
         return bool(self.checker.CheckConfigCollisionFree(np.asarray(q, dtype=float)))
 
     def are_free(self, qs: np.ndarray) -> np.ndarray:
@@ -128,6 +135,7 @@ class CollisionWorld:
         qs = np.asarray(qs, dtype=float)
         if len(qs) == 0:
             return np.zeros(0, dtype=bool)
+        self.configurations_checked += len(qs)
         return np.asarray(self.checker.CheckConfigsCollisionFree(list(qs), parallelize=len(qs) > 16), dtype=bool)
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
@@ -135,6 +143,7 @@ class CollisionWorld:
         a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
         if self.edge_check is EdgeCheck.CERTIFIED:
             return self.certified_checker().edge_is_free(a, b)
+        self._count_edges(a[None], b[None])
         return bool(self.checker.CheckEdgeCollisionFree(a, b))
 
     def edges_are_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
@@ -145,8 +154,13 @@ class CollisionWorld:
         if self.edge_check is EdgeCheck.CERTIFIED:
             certified = self.certified_checker()
             return np.array([certified.edge_is_free(a, b) for a, b in zip(starts, ends)], dtype=bool)
+        self._count_edges(starts, ends)
         pairs = list(zip(starts, ends))
         return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 16), dtype=bool)
+
+    def _count_edges(self, starts: np.ndarray, ends: np.ndarray) -> None:
+        steps = np.maximum(1.0, np.ceil(np.linalg.norm(ends - starts, axis=1) / self.checker.edge_step_size()))
+        self.configurations_checked += int(steps.sum()) + len(steps)
 
     def edge_step_size(self) -> float:
         return float(self.checker.edge_step_size())

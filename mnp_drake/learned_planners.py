@@ -177,9 +177,13 @@ class NeuralPlanner(Planner):
         alone, since it is likely free and checking it in a batch would check edges that are never used."""
         raise NotImplementedError
 
+    can_rank = False
+    """Whether :meth:`_sample` can order its candidates most likely first (``ranked``); a sampler that can is
+    asked to wherever ``options.rank_candidates`` is set and ``options.sigma_scale`` widens it."""
+
     def _ranks_candidates(self) -> bool:
         """Whether the first bidirectional pass asks :meth:`_sample` for ranked candidates."""
-        return False
+        return self.can_rank and self.options.rank_candidates and self.options.sigma_scale != 1.0
 
     uses_network = True
     """Whether the sampler is a network that reads the obstacle cloud (when the caller gives no cloud, one is
@@ -221,11 +225,14 @@ class NeuralPlanner(Planner):
         """Plan a query: a PlanningProblem, or ``start, goal`` on the planner's world.
 
         The cloud is the problem's, else ``point_cloud``, else sampled from the world's obstacles. The result's
-        stats hold network calls and time, edge and configuration checks and their time, replanned segments and
-        time; the time to the first solution is the planning time (the planner stops at its first solution).
+        stats hold network calls and time, edge and configuration checks (and the configurations Drake checked
+        along the edges) and their time, replanned segments and time; the time to the first solution is the planning time (the planner stops at its first solution).
         """
         budget = _Budget(validate_time_limit(time_limit, self.options.time_limit))
-        result = self._plan(as_problem(self.world, problem, goal, point_cloud), budget)
+        problem = as_problem(self.world, problem, goal, point_cloud)
+        checked = problem.world.configurations_checked
+        result = self._plan(problem, budget)
+        result.stats.configurations = problem.world.configurations_checked - checked
         if result:
             result.stats.time_to_first_solution = result.planning_time
         return result
@@ -443,6 +450,7 @@ class MnpPlanner(_CheckpointPlanner):
 
     name = "MNP(RRT)"
     kind = "mnp"
+    can_rank = True
 
     def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
         super().__init__(checkpoint, options, world=world)
@@ -478,9 +486,6 @@ class MnpPlanner(_CheckpointPlanner):
     def screens_candidates(self) -> bool:
         """Whether each step checks the candidates its configuration-space head predicts free first."""
         return self.options.screen_candidates and self.model.cspace is not None
-
-    def _ranks_candidates(self) -> bool:
-        return self.options.rank_candidates and self.options.sigma_scale != 1.0
 
     def mixture(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The predicted mixture for the next configuration, in normalized units: weights (K,), means (K, d),
@@ -588,6 +593,7 @@ class UninformedPlanner(NeuralPlanner):
     which tells what the mixture adds to the head. It is then no longer network-free, and its name says so."""
 
     name = "Uninformed(RRT)"
+    can_rank = True
 
     def __init__(self, robot: RobotSpec, sampler: UninformedSampler, options: NeuralPlannerOptions = NeuralPlannerOptions(), *,
                  world: "CollisionWorld | object | None" = None, screen: MNPModel | None = None) -> None:
@@ -622,9 +628,6 @@ class UninformedPlanner(NeuralPlanner):
                                               _normalized(self.robot, goal), self.options.screen_edge_points)
             x = x[order.numpy()]
         return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array), likely_free
-
-    def _ranks_candidates(self) -> bool:
-        return self.options.rank_candidates and self.options.sigma_scale != 1.0
 
     @classmethod
     def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "UninformedPlanner":

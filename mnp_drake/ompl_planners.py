@@ -182,6 +182,12 @@ class OmplPlanner(Planner):
         t0 = time.perf_counter()
         problem = as_problem(self.world, problem, goal, point_cloud)
         limit = validate_time_limit(time_limit, self.options.time_limit)
+        checked = problem.world.configurations_checked
+        result = self._solve(problem, limit, t0)
+        result.stats.configurations = problem.world.configurations_checked - checked
+        return result
+
+    def _solve(self, problem: PlanningProblem, limit: float, t0: float) -> PlanResult:
         threshold = self.options.cost_threshold
         stats = PlanStats()
         failure = problem.endpoint_failure(self.name, stats, time.perf_counter() - t0)

@@ -71,7 +71,7 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
 
     from mnp_drake.checkpoint import update_checkpoint
     from mnp_drake.models import recommended_options
-    from mnp_drake.training.publish import PublishOptions, SamplingScore, choose_sampling, tune_sampling
+    from mnp_drake.training.publish import PublishOptions, SamplingCost, SamplingScore, choose_sampling, tune_sampling
 
     scores = {(1.0, 1.0, True): SamplingScore(0.99, 80.0, 1.20), (2.0, 1.0, True): SamplingScore(1.00, 100.0, 1.25),
               (2.0, 1.0, False): SamplingScore(0.99, 50.0, 1.30), (2.0, float("inf"), False): SamplingScore(0.99, 20.0, 1.60),
@@ -85,6 +85,10 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
     assert loose.recommended() == {"sigma_scale": 2.0, "rank_candidates": False, "weight_temperature": 1.0}
     assert choose_sampling(scores, 0.01, uninformed=True).recommended("uninformed_") == {
         "uninformed_sigma_scale": 2.0, "uninformed_rank_candidates": False}  # no mixture weights to record
+    # fewer but longer edges: the cheaper sampling by edge count costs Drake more configurations
+    by_length = {(1.0, 1.0, True): SamplingScore(1.0, 30.0, 1.10, 900.0), (2.0, 1.0, False): SamplingScore(1.0, 20.0, 1.15, 1500.0)}
+    assert choose_sampling(by_length, cost=SamplingCost.EDGE_CHECKS).sigma_scale == 2.0
+    assert choose_sampling(by_length, cost=SamplingCost.CONFIGURATIONS).sigma_scale == 1.0
     with pytest.raises(ValueError, match="success_tolerance"):
         PublishOptions(success_tolerance=5.0)
     with pytest.raises(ValueError, match="length_tolerance"):
@@ -92,7 +96,7 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
     # the real tuner plans every sampling it scores; the order only matters with a widened spread
     choice = tune_sampling(tiny_checkpoint("point2d"), "point2d", "simple2d", [0], queries=2, scales=(1.0, 2.0), temperatures=(1.0,))
     assert set(choice.scores) == {(1.0, 1.0, True), (2.0, 1.0, True), (2.0, 1.0, False)}
-    assert all(0.0 <= v.success <= 1.0 and v.edge_checks > 0 for v in choice.scores.values())
+    assert all(0.0 <= v.success <= 1.0 and v.configurations > v.edge_checks > 0 for v in choice.scores.values())
     assert all(v.relative_length >= 1.0 for v in choice.scores.values() if v.success > 0)  # no path beats the straight line
     assert choice.scores[(choice.sigma_scale, choice.weight_temperature, choice.rank_candidates)].success == max(
         v.success for v in choice.scores.values())

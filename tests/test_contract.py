@@ -32,6 +32,7 @@ def test_every_registry_planner_plans_one_seeded_query_through_the_same_call(nam
     stats = result.stats
     assert stats.config_checks >= 2 and stats.edge_checks >= 1
     assert stats.collision_checks == stats.edge_checks + stats.config_checks
+    assert stats.configurations > stats.edge_checks  # every fixed-step edge asks Drake about both ends at least
     again = planner.plan(PlanningProblem(point2d_world, query.start, query.goal), time_limit=2.0)
     assert again.status.value in {s.value for s in type(result.status)}
 

@@ -48,6 +48,18 @@ def test_planar_and_point_robots_classify_known_configurations(robot, scene, fre
     assert batch.tolist() == [True] * len(free) + [False] * len(colliding)
 
 
+def test_the_world_counts_the_configurations_its_checks_cost():
+    world = make_world("point2d", one_box((15, 15, 0)))
+    step = world.edge_step_size()
+    before = world.configurations_checked
+    assert world.edge_is_free(np.zeros(2), np.array([10.5 * step, 0.0]))  # 11 steps: 12 configurations, both ends
+    assert world.configurations_checked - before == 12
+    world.edges_are_free(np.zeros((2, 2)), np.array([[3 * step, 0.0], [0.0, 0.5 * step]]))  # 4, then 2 for a short one
+    world.is_free(np.ones(2))
+    world.are_free(np.ones((3, 2)))
+    assert world.configurations_checked - before == 12 + 6 + 1 + 3
+
+
 def test_link3_folds_into_itself():
     world = make_world("link3")
     assert world.is_free([0, 0, 0, 0, 0])

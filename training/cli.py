@@ -108,6 +108,8 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
                    help="MNP(Origin) success (a fraction) the tuner may give up for fewer edge checks (default: 0.01, a point)")
     p.add_argument("--length-tolerance", type=float,
                    help="path length (a fraction of the shortest) the tuner may give up for fewer edge checks (default: 0.10)")
+    p.add_argument("--cost", choices=["edge_checks", "configurations"],
+                   help="what the tuner minimizes: edge checks, or the configurations Drake checks along them (default: edge_checks)")
 
 
 @command("publish", "tune a trained model's sampling (spread, weights, candidate order), evaluate it against its ablation, write its card (and ship it into robots/ for a shipped robot)", _publish_args)
@@ -120,6 +122,6 @@ def _publish(args: argparse.Namespace) -> int:
     robots_dir = Path(args.robots_dir) if args.robots_dir else Path(str(files("mnp_drake.robots")))
     card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
                    options=PublishOptions(eval_envs=args.eval_envs, tune_envs=args.tune_envs, queries=args.queries,
-                                          **{k: v for k in ("success_tolerance", "length_tolerance") if (v := getattr(args, k)) is not None}))
+                                          **{k: v for k in ("success_tolerance", "length_tolerance", "cost") if (v := getattr(args, k)) is not None}))
     print(card.read_text())
     return 0

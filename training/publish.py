@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import enum
 import json
 import logging
 import math
@@ -32,15 +33,30 @@ WEIGHT_TEMPERATURES = (1.0, math.inf)
 mixture's minor modes are often the free way round an obstacle)."""
 
 
+class SamplingCost(str, enum.Enum):
+    """What the tuner minimizes among the samplings that plan as well as the best (:func:`choose_sampling`)."""
+
+    EDGE_CHECKS = "edge_checks"
+    """Mean edge checks a query: each one Drake call, whatever its length."""
+    CONFIGURATIONS = "configurations"
+    """Mean configurations Drake checked a query, along the edges at the edge step and alone: what the checks
+    cost, since a fixed-step edge check costs in proportion to its length."""
+
+
 @dataclass(frozen=True)
 class SamplingScore:
     """One sampling on the tuning queries, planned without repair (MNP(Origin) or Uninformed(Origin)): success
-    rate, mean edge checks a query (solved or not), and mean path length over the straight-line distance from
-    start to goal, over the solved queries (NaN if none)."""
+    rate, mean edge checks a query (solved or not), mean path length over the straight-line distance from
+    start to goal, over the solved queries (NaN if none), and mean configurations Drake checked a query (solved
+    or not; ``PlanStats.configurations``)."""
 
     success: float
     edge_checks: float
     relative_length: float = float("nan")
+    configurations: float = float("nan")
+
+    def cost(self, cost: SamplingCost) -> float:
+        return float(getattr(self, cost.value))
 
 
 @dataclass(frozen=True)
@@ -64,9 +80,10 @@ class SamplingChoice:
         return {prefix + k: v for k, v in fields.items()}
 
     def describe(self) -> str:
-        """The scores for a model card: ``scale/temperature/order: success, edge checks, relative length``."""
-        return ", ".join(f"{s:g}/{t:g}/{'ranked' if r else 'sampled'}: {v.success:.2f}, {v.edge_checks:.0f}, {v.relative_length:.2f}"
-                         for (s, t, r), v in self.scores.items())
+        """The scores for a model card: ``scale/temperature/order: success, edge checks, configurations, relative
+        length``."""
+        return ", ".join(f"{s:g}/{t:g}/{'ranked' if r else 'sampled'}: {v.success:.2f}, {v.edge_checks:.0f}, {v.configurations:.0f}, "
+                         f"{v.relative_length:.2f}" for (s, t, r), v in self.scores.items())
 
 
 def origin_score(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
@@ -85,7 +102,7 @@ def origin_score(checkpoint: Path | None, robot: str, family: str, envs: list[in
     fam = get_family(family)
     options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, weight_temperature=weight_temperature,
                                    rank_candidates=rank_candidates, seed=seed)
-    ok, checks, lengths = [], [], []
+    ok, checks, configurations, lengths = [], [], [], []
     for env in envs:
         world = make_world(robot, fam.make(env))
         cloud = sample_surface_points(world, seed=seed)
@@ -97,22 +114,25 @@ def origin_score(checkpoint: Path | None, robot: str, family: str, envs: list[in
             result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
             ok.append(bool(result))
             checks.append(result.stats.edge_checks)
+            configurations.append(result.stats.configurations)
             if result:
                 lengths.append(result.length / float(np.linalg.norm(q.goal - q.start)))
-    return SamplingScore(float(np.mean(ok)), float(np.mean(checks)), float(np.mean(lengths)) if lengths else float("nan"))
+    return SamplingScore(float(np.mean(ok)), float(np.mean(checks)), float(np.mean(lengths)) if lengths else float("nan"),
+                         float(np.mean(configurations)))
 
 
 def choose_sampling(scores: dict[tuple[float, float, bool], SamplingScore], success_tolerance: float = 0.0, length_tolerance: float = math.inf,
-                    *, uninformed: bool = False) -> SamplingChoice:
-    """The sampling with the fewest edge checks among those whose success is within ``success_tolerance`` (a
-    fraction) of the best and whose relative path length is within ``length_tolerance`` (a fraction) of the
-    shortest of those; ties go to the smaller scale, then the smaller temperature, then ranked."""
+                    *, uninformed: bool = False, cost: SamplingCost = SamplingCost.EDGE_CHECKS) -> SamplingChoice:
+    """The sampling of least ``cost`` among those whose success is within ``success_tolerance`` (a fraction) of
+    the best and whose relative path length is within ``length_tolerance`` (a fraction) of the shortest of those;
+    ties go to the smaller scale, then the smaller temperature, then ranked."""
+    cost = SamplingCost(cost)
     best = max(v.success for v in scores.values())
     eligible = [k for k, v in scores.items() if v.success >= best - success_tolerance - 1e-12]
     shortest = min((scores[k].relative_length for k in eligible if np.isfinite(scores[k].relative_length)), default=math.nan)
     if np.isfinite(shortest):
         eligible = [k for k in eligible if scores[k].relative_length <= shortest * (1.0 + length_tolerance) + 1e-12]
-    s, t, r = min(eligible, key=lambda k: (scores[k].edge_checks, k[0], k[1], not k[2]))
+    s, t, r = min(eligible, key=lambda k: (scores[k].cost(cost), k[0], k[1], not k[2]))
     return SamplingChoice(s, t, r, scores, uninformed)
 
 
@@ -123,14 +143,14 @@ def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> li
 
 def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
                   temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES, *, uninformed=None, success_tolerance: float = 0.0,
-                  length_tolerance: float = math.inf) -> SamplingChoice:
+                  length_tolerance: float = math.inf, cost: SamplingCost = SamplingCost.EDGE_CHECKS) -> SamplingChoice:
     """Tune MNP's ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` on ``envs`` (seen
     environments) by MNP(Origin)'s success, its path length and its edge checks (:func:`choose_sampling`); with ``uninformed``
     (an UninformedSampler), the network-free ablation's scale and order by the same rule (its temperature is 1)."""
     temperatures = temperatures if uninformed is None else (1.0,)
     scores = {(s, t, r): origin_score(checkpoint, robot, family, envs, queries, s, uninformed=uninformed, weight_temperature=t, rank_candidates=r)
               for s, t, r in _samplings(scales, temperatures)}
-    return choose_sampling(scores, success_tolerance, length_tolerance, uninformed=uninformed is not None)
+    return choose_sampling(scores, success_tolerance, length_tolerance, uninformed=uninformed is not None, cost=cost)
 
 
 def write_registry(path: Path, models: dict) -> None:
@@ -150,6 +170,8 @@ class PublishOptions:
             checks: it picks the sampling with the fewest among those within this of the best...
         length_tolerance: ...and whose mean path length (over the straight-line distance) is within this fraction
             of the shortest of those (fewer edge checks bought with wandering paths are not a better planner).
+        cost: what "fewest" counts (:class:`SamplingCost`): edge checks, or the configurations Drake checks along
+            them.
     """
 
     tune_envs: int = 5
@@ -158,8 +180,13 @@ class PublishOptions:
     time_limit: float = 1.0
     success_tolerance: float = 0.01
     length_tolerance: float = 0.10
+    cost: SamplingCost = SamplingCost.EDGE_CHECKS
 
     def __post_init__(self) -> None:
+        try:
+            object.__setattr__(self, "cost", SamplingCost(self.cost))
+        except ValueError:
+            raise ValueError(f"cost: expected one of {[c.value for c in SamplingCost]}, got {self.cost!r}") from None
         if not 0.0 <= self.success_tolerance <= 1.0:
             raise ValueError(f"success_tolerance: expected a fraction in [0, 1], got {self.success_tolerance!r}")
         if not self.length_tolerance >= 0.0:
@@ -181,13 +208,14 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     fam = get_family(family)
     t0 = time.perf_counter()
     tune_envs = list(fam.indices("seen"))[: options.tune_envs]
-    choice = tune_sampling(best, robot, family, tune_envs, options.queries, success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance)
+    choice = tune_sampling(best, robot, family, tune_envs, options.queries, success_tolerance=options.success_tolerance,
+                           length_tolerance=options.length_tolerance, cost=options.cost)
     if "uninformed" not in ckpt.data:
         raise ValueError(f"run: {best} records no uninformed calibration; retrain it with this version")
     from mnp_drake.learned_planners import UninformedSampler
 
     u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]),
-                             success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance)
+                             success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost)
     spec = get_robot(robot)
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
@@ -232,9 +260,9 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"{min(h['validation'] for h in history if h['validation'] is not None):.3f} per tuple (normalized configuration units).",
         f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
         f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
-        f"fewest edge checks within {100 * options.success_tolerance:g} points of the best MNP(Origin) success and "
+        f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best MNP(Origin) success and "
         f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: success, mean edge "
-        "checks, mean path length over the straight-line distance: " + choice.describe() + ").",
+        "checks, mean configurations checked, mean path length over the straight-line distance: " + choice.describe() + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
         "",
         "| planner | success | median time (s) | mean time (s) |",
