@@ -88,6 +88,12 @@ class NeuralPlannerOptions:
             the edge its far end, the candidate, is one of them; on the connection the other tree's end is not); a
             segment is predicted free when all are. 0 asks only about the candidate configurations themselves (the
             first version of the screen).
+        repair_roots: RRT and RRT-Connect repairs of a path with a single colliding segment grow their trees from up
+            to this many free configurations of the path on each side of it (its waypoints and points one planner
+            range apart along its free segments: :meth:`OmplPlanner.connect
+            <mnp_drake.ompl_planners.OmplPlanner.connect>`), so a tree tip that ended somewhere awkward does not
+            decide the repair; 1 grows them from the segment's two ends only (the paper's Replan). Paths with more
+            colliding segments are repaired segment by segment.
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
@@ -104,13 +110,14 @@ class NeuralPlannerOptions:
     rank_candidates: bool = True
     screen_candidates: bool = True
     screen_edge_points: int = 8
+    repair_roots: int = 1
     num_points: int | None = None
     seed: int = 0
     torch_threads: int = 1
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "replanner", Replanner(self.replanner))
-        for name in ("max_iterations", "max_samples", "check_batch", "torch_threads"):
+        for name in ("max_iterations", "max_samples", "check_batch", "torch_threads", "repair_roots"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if self.screen_edge_points < 0:
@@ -381,6 +388,8 @@ class NeuralPlanner(Planner):
             if mode is Replanner.NEURAL:
                 return path
         ok = segment_feasibility(world, path)
+        if self.options.repair_roots > 1 and np.count_nonzero(~ok) == 1:
+            return self._repair_gap(world, path, int(np.flatnonzero(~ok)[0]), stats, budget)
         pieces = [path[:1]]
         for i in range(len(path) - 1):
             if ok[i]:
@@ -396,6 +405,43 @@ class NeuralPlanner(Planner):
                 return None
             pieces.append(result.path[1:])
         return self._simplify(world, np.concatenate(pieces), stats, budget)
+
+    def _repair_gap(self, world: CollisionWorld, path: np.ndarray, i: int, stats: PlanStats, budget: _Budget) -> np.ndarray | None:
+        """Repair the one colliding segment ``i`` of ``path`` (waypoints free) by the repair planner grown from the
+        free path on both sides of it (``options.repair_roots``)."""
+        if budget.left() <= 0:
+            return None
+        stats.replanned_segments += 1
+        spacing = self._repair_planner.options.range or self.robot.planner_range or 0.2 * float(np.linalg.norm(self.robot.upper_array - self.robot.lower_array))
+        starts, before = roots_along(path[: i + 1], spacing, self.options.repair_roots)
+        goals, after = roots_along(path[i + 1 :][::-1], spacing, self.options.repair_roots)
+        result = self._repair_planner.connect(world, starts, goals, time_limit=max(budget.left(), 1e-3))
+        stats.edge_checks += result.stats.edge_checks
+        stats.config_checks += result.stats.config_checks
+        if not result:
+            return None
+        j = int(np.flatnonzero((starts == result.path[0]).all(axis=1))[0])
+        k = int(np.flatnonzero((goals == result.path[-1]).all(axis=1))[0])
+        tail = path[i + 1 :][::-1][: after[k] + 1][::-1]
+        joined = np.concatenate([path[: before[j] + 1], result.path, tail])
+        return self._simplify(world, remove_duplicates(joined), stats, budget)
+
+
+def roots_along(run: np.ndarray, spacing: float, limit: int) -> tuple[np.ndarray, np.ndarray]:
+    """Configurations along the polyline ``run`` (W, d), from its first waypoint to its last: each segment's
+    start and points at most ``spacing`` apart on it, and the last waypoint; at most ``limit`` of them (evenly
+    thinned, the last waypoint always kept). Returns the configurations (R, d) and, for each, the index of the
+    waypoint it follows (so ``run[: m + 1]`` then the configuration is the polyline up to it)."""
+    points, follows = [], []
+    for m in range(len(run) - 1):
+        n = max(1, int(np.ceil(np.linalg.norm(run[m + 1] - run[m]) / spacing)))
+        for t in np.arange(n) / n:
+            points.append(run[m] + t * (run[m + 1] - run[m]))
+            follows.append(m)
+    points.append(run[-1])
+    follows.append(len(run) - 1)
+    keep = np.unique(np.round(np.linspace(len(points) - 1, 0, min(limit, len(points)))).astype(int))
+    return np.stack(points)[keep], np.asarray(follows)[keep]
 
 
 def _normalized(robot: RobotSpec, q: np.ndarray) -> torch.Tensor:

@@ -183,18 +183,33 @@ class OmplPlanner(Planner):
         problem = as_problem(self.world, problem, goal, point_cloud)
         limit = validate_time_limit(time_limit, self.options.time_limit)
         checked = problem.world.configurations_checked
-        result = self._solve(problem, limit, t0)
+        stats = PlanStats()
+        result = problem.endpoint_failure(self.name, stats, time.perf_counter() - t0)
+        if result is None:
+            result = self._solve(problem.world, problem.start[None], problem.goal[None], limit, t0, stats)
         result.stats.configurations = problem.world.configurations_checked - checked
         return result
 
-    def _solve(self, problem: PlanningProblem, limit: float, t0: float) -> PlanResult:
+    def connect(self, world: CollisionWorld, starts: np.ndarray, goals: np.ndarray, *, time_limit: float | None = None) -> PlanResult:
+        """Plan from any of ``starts`` (S, d) to any of ``goals`` (G, d), all collision-free configurations: the
+        tree planners grow from every start (one tree with S roots) and toward every goal. The path begins at one
+        of ``starts`` and ends at one of ``goals``, exactly. A learned planner's repair uses it to grow RRT from
+        the whole free part of its path rather than from the two ends of a colliding segment."""
+        t0 = time.perf_counter()
+        d = world.robot.dim
+        starts, goals = (np.asarray(a, dtype=float) for a in (starts, goals))
+        for name, a in (("starts", starts), ("goals", goals)):
+            if a.ndim != 2 or a.shape[1] != d or len(a) == 0 or not np.all(np.isfinite(a)):
+                raise ValueError(f"{name}: expected a finite array (n, {d}) with n >= 1, got shape {a.shape}")
+        checked = world.configurations_checked
+        result = self._solve(world, starts, goals, validate_time_limit(time_limit, self.options.time_limit), t0, PlanStats())
+        result.stats.configurations = world.configurations_checked - checked
+        return result
+
+    def _solve(self, world: CollisionWorld, starts: np.ndarray, goals: np.ndarray, limit: float, t0: float, stats: PlanStats) -> PlanResult:
         threshold = self.options.cost_threshold
-        stats = PlanStats()
-        failure = problem.endpoint_failure(self.name, stats, time.perf_counter() - t0)
-        if failure is not None:
-            return failure
         seed_ompl(self.options.seed)
-        world, spec = problem.world, problem.world.robot
+        spec = world.robot
         d = spec.dim
         space = ob.RealVectorStateSpace(d)
         bounds = ob.RealVectorBounds(d)
@@ -216,10 +231,19 @@ class OmplPlanner(Planner):
         si.setMotionValidator(validator)
         si.setup()
         pdef = ob.ProblemDefinition(si)
-        start, goal = si.allocState(), si.allocState()
-        _fill_state(start, problem.start)
-        _fill_state(goal, problem.goal)
-        pdef.setStartAndGoalStates(start, goal)
+        states = []
+        for q in (*starts, *goals):
+            states.append(si.allocState())
+            _fill_state(states[-1], q)
+        if len(starts) == len(goals) == 1:  # a single goal state: what the informed samplers (BIT*, Informed-RRT*) need
+            pdef.setStartAndGoalStates(states[0], states[1])
+        else:
+            goal_states = ob.GoalStates(si)
+            for state in states[len(starts):]:
+                goal_states.addState(state)
+            for state in states[: len(starts)]:
+                pdef.addStartState(state)
+            pdef.setGoal(goal_states)
         objective = ob.PathLengthOptimizationObjective(si)
         if threshold is not None:
             objective.setCostThreshold(ob.Cost(float(threshold)))
@@ -271,9 +295,11 @@ class OmplPlanner(Planner):
             simplifier = og.PathSimplifier(si)
             simplifier.simplify(solution, self.options.simplify_time)
             path = np.array([state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())])
-        # OMPL keeps the exact start and goal states; make it exact to the last bit anyway.
-        path = remove_duplicates(np.vstack([problem.start, path[1:-1], problem.goal]))
-        raw = np.vstack([problem.start, raw[1:-1], problem.goal])
+        # OMPL keeps the exact start and goal states; make them exact to the last bit anyway.
+        start = starts[np.argmin(np.linalg.norm(starts - raw[0], axis=1))]
+        goal = goals[np.argmin(np.linalg.norm(goals - raw[-1], axis=1))]
+        path = remove_duplicates(np.vstack([start, path[1:-1], goal]))
+        raw = np.vstack([start, raw[1:-1], goal])
         if hasattr(planner, "numIterations"):
             stats.iterations = int(planner.numIterations())
         stats.extra["raw_length"] = path_length(raw)

@@ -3,7 +3,7 @@ import pytest
 
 from mnp_drake.cli import main
 from mnp_drake.collision import make_world, recheck_world
-from mnp_drake.ompl_planners import OMPL_PLANNERS, BITStar, InformedRRTStar, OmplOptions, RRTConnect
+from mnp_drake.ompl_planners import OMPL_PLANNERS, RRT, BITStar, InformedRRTStar, OmplOptions, RRTConnect
 from mnp_drake.paths import interpolate, is_feasible, path_length, segment_feasibility, simplify
 from mnp_drake.planfile import PlanRecord, load_plan, save_plan
 from mnp_drake.planning import PlanningProblem, PlanStatus
@@ -92,6 +92,20 @@ def test_endpoints_in_collision_are_statuses():
         which = "start" if status is PlanStatus.START_IN_COLLISION else "goal"
         obstacle = world.scene.obstacles[0].name
         assert result.message.startswith(f"{which} in collision: ") and obstacle in result.message and "(-" in result.message
+
+
+@pytest.mark.parametrize("cls", [RRTConnect, RRT])
+def test_connect_plans_from_any_start_to_any_goal(cls):
+    world = world_for("link2")
+    queries = sample_queries(world, 3, seed=5)
+    starts = np.stack([q.start for q in queries[:2]])
+    goals = np.stack([q.goal for q in queries])
+    result = cls(OmplOptions(seed=2, simplify_time=0.0)).connect(world, starts, goals, time_limit=10.0)
+    assert result, result.status
+    assert (starts == result.path[0]).all(axis=1).any() and (goals == result.path[-1]).all(axis=1).any()
+    assert is_feasible(fine_world("link2"), result.path) and result.stats.edge_checks >= 1
+    with pytest.raises(ValueError, match="goals"):
+        cls().connect(world, starts, goals[:, :2])
 
 
 def test_bad_time_limit_raises():

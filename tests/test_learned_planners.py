@@ -63,13 +63,33 @@ def test_mnp_origin_reports_infeasible_paths_as_a_status():
         else:
             assert result.status is PlanStatus.INFEASIBLE_PATH and not is_feasible(world, result.path)
     assert PlanStatus.INFEASIBLE_PATH in statuses
+    fine = recheck_world(world)
     for replanner in (Replanner.RRT, Replanner.RRT_CONNECT):  # an untrained network: the repair does the work
-        repaired = origin.with_options(replanner=replanner, time_limit=10.0)
-        for q in sample_queries(world, 3, seed=0):
-            result = repaired.plan(q.start, q.goal)
-            assert result, result.status
-            assert is_feasible(world, result.path) and np.array_equal(result.path[-1], q.goal)
+        for roots in (1, 16):  # from the colliding segment's ends, or from the free path on both sides of it
+            repaired = origin.with_options(replanner=replanner, time_limit=10.0, repair_roots=roots)
+            replanned = 0
+            for q in sample_queries(world, 3, seed=0):
+                result = repaired.plan(q.start, q.goal)
+                assert result, result.status
+                assert is_feasible(fine, result.path) and np.array_equal(result.path[0], q.start) and np.array_equal(result.path[-1], q.goal)
+                replanned += result.stats.replanned_segments
+            assert replanned >= 1
     assert repaired.name == "MNP(RRTConnect)"
+    with pytest.raises(ValueError, match="repair_roots"):
+        NeuralPlannerOptions(repair_roots=0)
+
+
+def test_repair_roots_lie_along_the_free_path():
+    from mnp_drake.learned_planners import roots_along
+
+    run = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
+    roots, follows = roots_along(run, 0.5, 100)
+    assert len(roots) == 2 + 4 + 1 and np.array_equal(roots[-1], run[-1]) and follows[-1] == 2
+    for q, m in zip(roots, follows):  # each lies on the segment after waypoint m (the last: on the last waypoint)
+        a, b = run[m], run[min(m + 1, len(run) - 1)]
+        assert np.isclose(np.linalg.norm(q - a) + np.linalg.norm(b - q), np.linalg.norm(b - a))
+    thinned, _ = roots_along(run, 0.5, 3)
+    assert len(thinned) == 3 and np.array_equal(thinned[-1], run[-1]) and np.array_equal(thinned[0], run[0])
 
 
 def test_budget_stops_an_unsolvable_query():
