@@ -93,7 +93,8 @@ class NeuralPlannerOptions:
             range apart along its free segments: :meth:`OmplPlanner.connect
             <mnp_drake.ompl_planners.OmplPlanner.connect>`), so a tree tip that ended somewhere awkward does not
             decide the repair; 1 grows them from the segment's two ends only (the paper's Replan). Paths with more
-            colliding segments are repaired segment by segment.
+            colliding segments are repaired segment by segment. On MotionBenchMaker's hardest problems 32 solved no
+            more than 1 (docs/results/motionbenchmaker_hard/summary.md).
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
