@@ -27,10 +27,10 @@ import numpy as np
 import torch
 
 from mnp_drake.checkpoint import Checkpoint
-from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, recommended_replanner, shipped_model_name
+from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, recommended_planner_options, shipped_model_name
 from mnp_drake.collision import CollisionWorld, as_world
 from mnp_drake.networks import MNPModel, mixture_log_likelihood, sample_mixture, temper_weights
-from mnp_drake.ompl_planners import RRT, OmplOptions, RRTConnect
+from mnp_drake.ompl_planners import RRT, OmplOptions, RRTConnect, shortcut
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
 from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
 from mnp_drake.pointcloud import sample_surface_points
@@ -95,6 +95,11 @@ class NeuralPlannerOptions:
             decide the repair; 1 grows them from the segment's two ends only (the paper's Replan). Paths with more
             colliding segments are repaired segment by segment. On MotionBenchMaker's hardest problems 32 solved no
             more than 1 (docs/results/motionbenchmaker_hard/summary.md).
+        shortcut_steps: after a path is found (PathSimplify, and the repair where there was one), up to this many
+            attempts of OMPL's shortcutting (:func:`~mnp_drake.ompl_planners.shortcut`: two points anywhere on
+            the path joined by a free straight segment, one edge check each), the shortened path kept only if
+            Drake re-checks it free. 0: the paper's PathSimplify alone (it only drops waypoints, so it leaves the
+            corners a wide sampling makes).
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
@@ -112,6 +117,7 @@ class NeuralPlannerOptions:
     screen_candidates: bool = True
     screen_edge_points: int = 8
     repair_roots: int = 1
+    shortcut_steps: int = 0
     num_points: int | None = None
     seed: int = 0
     torch_threads: int = 1
@@ -121,8 +127,9 @@ class NeuralPlannerOptions:
         for name in ("max_iterations", "max_samples", "check_batch", "torch_threads", "repair_roots"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
-        if self.screen_edge_points < 0:
-            raise ValueError(f"screen_edge_points: expected a non-negative integer, got {self.screen_edge_points}")
+        for name in ("screen_edge_points", "shortcut_steps"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"{name}: expected a non-negative integer, got {getattr(self, name)}")
         for name in ("sigma_scale", "weight_temperature"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name}: expected a positive number, got {getattr(self, name)}")
@@ -130,9 +137,9 @@ class NeuralPlannerOptions:
 
 def pretrained_options(name: str | Path, **changes: object) -> NeuralPlannerOptions:
     """The options :meth:`MnpPlanner.from_pretrained` plans with for a shipped model or a published checkpoint
-    (its tuned ``sigma_scale`` and ``weight_temperature``, and the repair ``robots/models.yaml`` recommends),
-    with ``changes`` (fields of :class:`NeuralPlannerOptions`, e.g. ``time_limit=5.0``) on top."""
-    base = NeuralPlannerOptions(replanner=recommended_replanner(name) or Replanner.RRT)
+    (its tuned ``sigma_scale`` and ``weight_temperature``, and the repair and shortcutting ``robots/models.yaml``
+    recommends), with ``changes`` (fields of :class:`NeuralPlannerOptions`, e.g. ``time_limit=5.0``) on top."""
+    base = NeuralPlannerOptions(**recommended_planner_options(name))
     return replace(recommended_options(name, base), **changes)
 
 
@@ -281,7 +288,7 @@ class NeuralPlanner(Planner):
         stats.extra["connected"] = connected
         path = self._simplify(world, raw, stats, budget)
         if self._feasible(world, path, stats):
-            return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+            return PlanResult(PlanStatus.SOLVED, self._shortcut(world, path, stats, budget), budget.elapsed(), self.name, raw_path=raw, stats=stats)
         if self.options.replanner is Replanner.NONE:
             return PlanResult(PlanStatus.INFEASIBLE_PATH, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
         if budget.left() <= 0:
@@ -290,7 +297,7 @@ class NeuralPlanner(Planner):
         path = self._replan(world, z, path, stats, budget)
         stats.replan_time += time.perf_counter() - t_replan
         if path is not None and self._feasible(world, path, stats):
-            return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+            return PlanResult(PlanStatus.SOLVED, self._shortcut(world, path, stats, budget), budget.elapsed(), self.name, raw_path=raw, stats=stats)
         status = PlanStatus.TIMEOUT if budget.left() <= 0 else PlanStatus.FAILED
         return PlanResult(status, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
 
@@ -315,6 +322,18 @@ class NeuralPlanner(Planner):
                        out_of_time=lambda: budget.left() <= 0)
         stats.collision_time += time.perf_counter() - t
         return out
+
+    def _shortcut(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: _Budget) -> np.ndarray:
+        """A feasible ``path`` shortened by ``options.shortcut_steps`` of OMPL's shortcutting where the budget
+        allows and Drake re-checks the result free; else ``path``."""
+        if self.options.shortcut_steps < 1 or budget.left() <= 0:
+            return path
+        t = time.perf_counter()
+        shorter = shortcut(world, path, self.options.shortcut_steps, stats)
+        stats.collision_time += time.perf_counter() - t
+        if len(shorter) == len(path) and np.array_equal(shorter, path):
+            return path
+        return shorter if self._feasible(world, shorter, stats) else path
 
     def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
         """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is
@@ -687,7 +706,7 @@ class UninformedPlanner(NeuralPlanner):
                 raise ValueError(f"name: the shipped model {model!r} has no uninformed calibration in robots/models.yaml")
             calib = entry["uninformed"]
             robot = get_robot(entry["robot"])
-            base = options or NeuralPlannerOptions(sigma_scale=float(calib.get("sigma_scale", 1.0)), replanner=recommended_replanner(model) or Replanner.RRT)
+            base = options or NeuralPlannerOptions(sigma_scale=float(calib.get("sigma_scale", 1.0)), **recommended_planner_options(model))
         else:
             ckpt = load_pretrained(name, "mnp")
             if "uninformed" not in ckpt.data:

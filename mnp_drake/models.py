@@ -59,11 +59,22 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
     return replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()}) if found else options
 
 
-def recommended_replanner(name: str | Path) -> str | None:
-    """The repair a shipped model's entry in ``models.yaml`` recommends (``replanner``: the one that solved the
-    most in its benchmark, e.g. ``rrtconnect`` for the Panda); None for a checkpoint path or an entry without one."""
+PLANNER_FIELDS = ("replanner", "shortcut_steps")
+"""The online planner's options a shipped model's entry may recommend, for MNP and its ablation alike (chosen by a
+benchmark, not by ``publish``): the repair (``rrtconnect`` for the Panda, which solved the most MotionBenchMaker
+problems) and the shortcutting after it."""
+
+
+def recommended_planner_options(name: str | Path) -> dict:
+    """The :data:`PLANNER_FIELDS` a shipped model's entry in ``models.yaml`` sets; empty for a checkpoint path.
+    ValueError for a ``shortcut_steps`` that is not a non-negative integer."""
     model = shipped_model_name(name)
-    return pretrained_models()[model].get("replanner") if model else None
+    entry = pretrained_models()[model] if model else {}
+    found = {k: entry[k] for k in PLANNER_FIELDS if k in entry}
+    steps = found.get("shortcut_steps", 0)
+    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 0:
+        raise ValueError(f"shortcut_steps: expected a non-negative integer in {model}'s entry of models.yaml, got {steps!r}")
+    return found
 
 
 def pretrained_models() -> dict[str, dict]:

@@ -145,6 +145,32 @@ def _path_geometric(si: ob.SpaceInformation, path: np.ndarray) -> og.PathGeometr
     return out
 
 
+def shortcut(world: CollisionWorld, path: np.ndarray, steps: int, stats: PlanStats) -> np.ndarray:
+    """``path`` (K, d) shortened by OMPL's ``PathSimplifier.partialShortcutPath``: up to ``steps`` attempts (each
+    one Drake edge check, counted in ``stats``) to join two points on the path, vertices or not, by a free
+    straight segment, stopping after ``steps`` failures in a row. The ends stay. OMPL takes the pieces it keeps of
+    the old segments as free; the caller re-checks the result (see :meth:`NeuralPlanner._shortcut
+    <mnp_drake.learned_planners.NeuralPlanner>`)."""
+    if steps < 1 or len(path) < 3:
+        return path
+    d = world.robot.dim
+    space = ob.RealVectorStateSpace(d)
+    bounds = ob.RealVectorBounds(d)
+    for i in range(d):
+        bounds.setLow(i, world.robot.lower[i])
+        bounds.setHigh(i, world.robot.upper[i])
+    space.setBounds(bounds)
+    si = ob.SpaceInformation(space)
+    si.setStateValidityChecker(lambda state: bool(world.is_free(state_to_array(state, d))))
+    validator = _DrakeMotionValidator(si, world, d, stats)
+    si.setMotionValidator(validator)
+    si.setup()
+    geometric = _path_geometric(si, path)
+    og.PathSimplifier(si).partialShortcutPath(geometric, steps, steps, 0.33, 0.005)
+    out = np.array([state_to_array(geometric.getState(i), d) for i in range(geometric.getStateCount())])
+    return remove_duplicates(np.vstack([path[0], out[1:-1], path[-1]]))
+
+
 class OmplPlanner(Planner):
     """An OMPL geometric planner on a :class:`~mnp_drake.collision.CollisionWorld`.
 

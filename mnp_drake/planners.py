@@ -54,15 +54,17 @@ def _ompl(class_name: str) -> Callable[..., "Planner"]:
 def _learned(class_name: str, replanner: str) -> Callable[..., "Planner"]:
     def build(world, *, seed: int, time_limit: float, model: str | None = None) -> "Planner":
         from mnp_drake import learned_planners
-        from mnp_drake.models import recommended_options
+        from mnp_drake.models import recommended_options, recommended_planner_options
 
         if model is None:
             if world is None or not hasattr(world, "robot"):
                 raise ValueError(f"model: {class_name} needs a model (a shipped model name or a .pt checkpoint)")
             model = world.robot.name
         cls = getattr(learned_planners, class_name)
-        options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner)
         kind = {"MnpPlanner": "mnp", "MPNetPlanner": "mpnet", "UninformedPlanner": "uninformed"}[class_name]
+        # the registry name fixes the repair; MNP and its ablation take the model's recommended shortcutting
+        shortcut = recommended_planner_options(model).get("shortcut_steps", 0) if kind != "mpnet" else 0
+        options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner, shortcut_steps=shortcut)
         return cls.from_pretrained(model, world, recommended_options(model, options, kind))
 
     return build

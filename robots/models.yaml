@@ -2,6 +2,8 @@
 # MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
 # `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name rrtconnect,
 # the repair that solved the most MotionBenchMaker problems (README, the real Panda). publish keeps it.
+# `shortcut_steps` (optional, default 0): OMPL's shortcutting after MNP's and its ablation's PathSimplify (README,
+# the paper's table). publish keeps it.
 # `sigma_scale`, `weight_temperature` (optional, default 1) and `rank_candidates` (optional, default true): MNP's
 # sampling, tuned by publish on seen environments (the fewest edge checks within a point of the best success and
 # 10 % of the shortest paths);
@@ -21,6 +23,7 @@ models:
       sigma: 0.3057740440974194
       sigma_scale: 2.0
       rank_candidates: true
+    shortcut_steps: 50
   link3:
     robot: link3
     family: simple2d
@@ -35,6 +38,7 @@ models:
       sigma: 0.3184172931405034
       sigma_scale: 2.0
       rank_candidates: true
+    shortcut_steps: 50
   panda_cubes:
     robot: panda
     family: panda_cubes
@@ -87,6 +91,7 @@ models:
       sigma: 0.2692984917819191
       sigma_scale: 2.0
       rank_candidates: true
+    shortcut_steps: 50
   point3d:
     robot: point3d
     family: complex3d
@@ -101,6 +106,7 @@ models:
       sigma: 0.2696386953879909
       sigma_scale: 2.0
       rank_candidates: true
+    shortcut_steps: 50
   rigid2d:
     robot: rigid2d
     family: simple2d
@@ -115,3 +121,4 @@ models:
       sigma: 0.24668171406854028
       sigma_scale: 2.0
       rank_candidates: true
+    shortcut_steps: 50

@@ -108,6 +108,20 @@ def test_connect_plans_from_any_start_to_any_goal(cls):
         cls().connect(world, starts, goals[:, :2])
 
 
+def test_shortcut_shortens_a_free_path_and_keeps_its_ends():
+    from mnp_drake.ompl_planners import shortcut
+    from mnp_drake.planning import PlanStats
+
+    world = world_for("link2")
+    result = RRT(OmplOptions(seed=4, simplify_time=0.0)).plan(PlanningProblem(world, *(lambda q: (q.start, q.goal))(query_for("link2", seed=3))), time_limit=10.0)
+    assert result and len(result.raw_path) >= 3
+    stats = PlanStats()
+    shorter = shortcut(world, result.raw_path, 50, stats)
+    assert np.array_equal(shorter[0], result.raw_path[0]) and np.array_equal(shorter[-1], result.raw_path[-1])
+    assert path_length(shorter) < path_length(result.raw_path) and 1 <= stats.edge_checks <= 50 + 50
+    assert np.array_equal(shortcut(world, result.raw_path, 0, stats), result.raw_path)
+
+
 def test_bad_time_limit_raises():
     q = query_for("point2d")
     with pytest.raises(ValueError, match="time_limit"):

@@ -79,6 +79,25 @@ def test_mnp_origin_reports_infeasible_paths_as_a_status():
         NeuralPlannerOptions(repair_roots=0)
 
 
+def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_checkpoint):
+    ckpt = load_checkpoint(tiny_checkpoint("link3"), robot=get_robot("link3"))
+    world = unseen_world("link3")
+    fine = recheck_world(world)
+    plain = MnpPlanner(ckpt, NeuralPlannerOptions(time_limit=10.0, seed=3, sigma_scale=2.0, replanner=Replanner.NONE), world=world)
+    shortened = plain.with_options(shortcut_steps=50)
+    compared = 0
+    for q in sample_queries(world, 4, seed=6):
+        a, b = plain.plan(q.start, q.goal), shortened.plan(q.start, q.goal)
+        assert bool(a) == bool(b)  # the same seeded search; shortcutting only follows a solution
+        if b:
+            assert np.array_equal(b.path[0], q.start) and np.array_equal(b.path[-1], q.goal) and is_feasible(fine, b.path)
+            assert b.length <= a.length + 1e-9 and b.stats.edge_checks >= a.stats.edge_checks
+            compared += 1
+    assert compared >= 1
+    with pytest.raises(ValueError, match="shortcut_steps"):
+        NeuralPlannerOptions(shortcut_steps=-1)
+
+
 def test_repair_roots_lie_along_the_free_path():
     from mnp_drake.learned_planners import roots_along
 

@@ -20,6 +20,7 @@ import yaml
 
 from mnp_drake.checkpoint import load_checkpoint, update_checkpoint
 from mnp_drake.files import atomic_write_text
+from mnp_drake.models import PLANNER_FIELDS
 from mnp_drake.robot import get_robot
 
 logger = logging.getLogger(__name__)
@@ -227,7 +228,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         registry_path = Path(robots_dir) / "models.yaml"
         registry = yaml.safe_load(registry_path.read_text()) or {}
         models = registry.get("models") or {}
-        kept = {k: v for k, v in (models.get(name) or {}).items() if k == "replanner"}  # chosen by a benchmark, not here
+        kept = {k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_FIELDS}  # chosen by a benchmark, not here
         models[name] = {"robot": robot, "family": family, **files, **choice.recommended(), "card": f"{robot}/{name}.md",
                         "uninformed": {**ckpt.data["uninformed"], **u_choice.recommended()}, **kept}
         registry["models"] = dict(sorted(models.items()))
