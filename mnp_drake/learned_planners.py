@@ -241,7 +241,8 @@ class NeuralPlanner(Planner):
 
         The cloud is the problem's, else ``point_cloud``, else sampled from the world's obstacles. The result's
         stats hold network calls and time, edge and configuration checks (and the configurations Drake checked
-        along the edges) and their time, replanned segments and time; the time to the first solution is the planning time (the planner stops at its first solution).
+        along the edges) and their time, replanned segments and time; the time to the first solution is the
+        planning time (the planner stops at its first solution).
         """
         budget = _Budget(validate_time_limit(time_limit, self.options.time_limit))
         problem = as_problem(self.world, problem, goal, point_cloud)
