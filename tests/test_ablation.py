@@ -100,6 +100,11 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
     assert all(v.relative_length >= 1.0 for v in choice.scores.values() if v.success > 0)  # no path beats the straight line
     assert choice.scores[(choice.sigma_scale, choice.weight_temperature, choice.rank_candidates)].success == max(
         v.success for v in choice.scores.values())
+    # scored with the repair the model plans with, the same seeded queries: the repair only adds solved queries
+    repaired = tune_sampling(tiny_checkpoint("point2d"), "point2d", "simple2d", [0], queries=2, scales=(1.0,), temperatures=(1.0,), replanner="rrt")
+    assert repaired.scores[(1.0, 1.0, True)].success == 1.0 >= choice.scores[(1.0, 1.0, True)].success
+    with pytest.raises(ValueError):
+        PublishOptions(cost="seconds")
     # what a checkpoint records is what the planner options read back; a malformed order is refused by name
     ckpt = tmp_path / "published.pt"
     shutil.copyfile(tiny_checkpoint("point2d"), ckpt)

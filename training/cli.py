@@ -108,6 +108,8 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
                    help="MNP(Origin) success (a fraction) the tuner may give up for fewer edge checks (default: 0.01, a point)")
     p.add_argument("--length-tolerance", type=float,
                    help="path length (a fraction of the shortest) the tuner may give up for fewer edge checks (default: 0.10)")
+    p.add_argument("--tune-with-repair", action="store_true",
+                   help="score the samplings with the model's repair (MNP(RRT), or its models.yaml replanner) instead of MNP(Origin)")
     p.add_argument("--cost", choices=["edge_checks", "configurations"],
                    help="what the tuner minimizes: edge checks, or the configurations Drake checks along them (default: edge_checks)")
 
@@ -122,6 +124,7 @@ def _publish(args: argparse.Namespace) -> int:
     robots_dir = Path(args.robots_dir) if args.robots_dir else Path(str(files("mnp_drake.robots")))
     card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
                    options=PublishOptions(eval_envs=args.eval_envs, tune_envs=args.tune_envs, queries=args.queries,
-                                          **{k: v for k in ("success_tolerance", "length_tolerance", "cost") if (v := getattr(args, k)) is not None}))
+                                          **{k: v for k in ("success_tolerance", "length_tolerance", "cost") if (v := getattr(args, k)) is not None},
+                                          tune_with_repair=args.tune_with_repair))
     print(card.read_text())
     return 0

@@ -46,10 +46,10 @@ class SamplingCost(str, enum.Enum):
 
 @dataclass(frozen=True)
 class SamplingScore:
-    """One sampling on the tuning queries, planned without repair (MNP(Origin) or Uninformed(Origin)): success
-    rate, mean edge checks a query (solved or not), mean path length over the straight-line distance from
-    start to goal, over the solved queries (NaN if none), and mean configurations Drake checked a query (solved
-    or not; ``PlanStats.configurations``)."""
+    """One sampling on the tuning queries, planned without repair (MNP(Origin) or Uninformed(Origin)) or with the
+    repair the model plans with (:attr:`PublishOptions.tune_with_repair`): success rate, mean edge checks a query
+    (solved or not), mean path length over the straight-line distance from start to goal, over the solved queries
+    (NaN if none), and mean configurations Drake checked a query (solved or not; ``PlanStats.configurations``)."""
 
     success: float
     edge_checks: float
@@ -87,11 +87,11 @@ class SamplingChoice:
                          f"{v.relative_length:.2f}" for (s, t, r), v in self.scores.items())
 
 
-def origin_score(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
-                 *, uninformed=None, weight_temperature: float = 1.0, rank_candidates: bool = True) -> SamplingScore:
-    """MNP(Origin) with ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` over ``queries`` queries
-    in each of ``envs``; with ``uninformed`` (an UninformedSampler), the network-free ablation's (Uninformed(Origin))
-    instead."""
+def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
+                   *, uninformed=None, weight_temperature: float = 1.0, rank_candidates: bool = True, replanner: str = "none") -> SamplingScore:
+    """MNP with ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` over ``queries`` queries in each of
+    ``envs``, repaired by ``replanner`` (a :class:`~mnp_drake.learned_planners.Replanner` value; ``none``:
+    MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's instead."""
     from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
     from mnp_drake.planning import PlanningProblem
@@ -101,7 +101,7 @@ def origin_score(checkpoint: Path | None, robot: str, family: str, envs: list[in
 
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
-    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=sigma_scale, weight_temperature=weight_temperature,
+    options = NeuralPlannerOptions(replanner=Replanner(replanner), sigma_scale=sigma_scale, weight_temperature=weight_temperature,
                                    rank_candidates=rank_candidates, seed=seed)
     ok, checks, configurations, lengths = [], [], [], []
     for env in envs:
@@ -144,12 +144,14 @@ def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> li
 
 def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
                   temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES, *, uninformed=None, success_tolerance: float = 0.0,
-                  length_tolerance: float = math.inf, cost: SamplingCost = SamplingCost.EDGE_CHECKS) -> SamplingChoice:
+                  length_tolerance: float = math.inf, cost: SamplingCost = SamplingCost.EDGE_CHECKS, replanner: str = "none") -> SamplingChoice:
     """Tune MNP's ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` on ``envs`` (seen
-    environments) by MNP(Origin)'s success, its path length and its edge checks (:func:`choose_sampling`); with ``uninformed``
-    (an UninformedSampler), the network-free ablation's scale and order by the same rule (its temperature is 1)."""
+    environments) by its success, its path length and its ``cost`` (:func:`choose_sampling`), planned with
+    ``replanner`` (``none``: MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's
+    scale and order by the same rule (its temperature is 1)."""
     temperatures = temperatures if uninformed is None else (1.0,)
-    scores = {(s, t, r): origin_score(checkpoint, robot, family, envs, queries, s, uninformed=uninformed, weight_temperature=t, rank_candidates=r)
+    scores = {(s, t, r): sampling_score(checkpoint, robot, family, envs, queries, s, uninformed=uninformed, weight_temperature=t,
+                                        rank_candidates=r, replanner=replanner)
               for s, t, r in _samplings(scales, temperatures)}
     return choose_sampling(scores, success_tolerance, length_tolerance, uninformed=uninformed is not None, cost=cost)
 
@@ -173,6 +175,9 @@ class PublishOptions:
             of the shortest of those (fewer edge checks bought with wandering paths are not a better planner).
         cost: what "fewest" counts (:class:`SamplingCost`): edge checks, or the configurations Drake checks along
             them.
+        tune_with_repair: score the samplings with the repair the model plans with (its ``replanner`` in
+            ``robots/models.yaml``, else RRT: MNP(RRT)), so that the cost counts the queries the repair finishes;
+            False scores MNP(Origin), without repair.
     """
 
     tune_envs: int = 5
@@ -182,6 +187,7 @@ class PublishOptions:
     success_tolerance: float = 0.01
     length_tolerance: float = 0.10
     cost: SamplingCost = SamplingCost.EDGE_CHECKS
+    tune_with_repair: bool = False
 
     def __post_init__(self) -> None:
         try:
@@ -209,15 +215,17 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     fam = get_family(family)
     t0 = time.perf_counter()
     tune_envs = list(fam.indices("seen"))[: options.tune_envs]
-    choice = tune_sampling(best, robot, family, tune_envs, options.queries, success_tolerance=options.success_tolerance,
-                           length_tolerance=options.length_tolerance, cost=options.cost)
+    spec = get_robot(robot)
+    registry_path = Path(robots_dir) / "models.yaml"
+    entry = ((yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}).get(name) or {} if spec.is_shipped else {}
+    replanner = entry.get("replanner", "rrt") if options.tune_with_repair else "none"
+    rule = dict(success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost, replanner=replanner)
+    choice = tune_sampling(best, robot, family, tune_envs, options.queries, **rule)
     if "uninformed" not in ckpt.data:
         raise ValueError(f"run: {best} records no uninformed calibration; retrain it with this version")
     from mnp_drake.learned_planners import UninformedSampler
 
-    u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]),
-                             success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost)
-    spec = get_robot(robot)
+    u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]), **rule)
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
         target_dir = Path(robots_dir) / robot
@@ -225,7 +233,6 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         if mpnet_run is not None:
             files["mpnet"] = f"mpnet_{family}.pt"
             shutil.copyfile(Path(mpnet_run) / "best.pt", target_dir / files["mpnet"])
-        registry_path = Path(robots_dir) / "models.yaml"
         registry = yaml.safe_load(registry_path.read_text()) or {}
         models = registry.get("models") or {}
         kept = {k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_FIELDS}  # chosen by a benchmark, not here
@@ -261,7 +268,8 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"{min(h['validation'] for h in history if h['validation'] is not None):.3f} per tuple (normalized configuration units).",
         f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
         f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
-        f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best MNP(Origin) success and "
+        f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best success "
+        f"({'with its ' + replanner + ' repair' if replanner != 'none' else 'MNP(Origin)'}) and "
         f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: success, mean edge "
         "checks, mean configurations checked, mean path length over the straight-line distance: " + choice.describe() + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
