@@ -99,7 +99,8 @@ class NeuralPlannerOptions:
             attempts of OMPL's shortcutting (:func:`~mnp_drake.ompl_planners.shortcut`: two points anywhere on
             the path joined by a free straight segment, one edge check each), the shortened path kept only if
             Drake re-checks it free. 0: the paper's PathSimplify alone (it only drops waypoints, so it leaves the
-            corners a wide sampling makes).
+            corners a wide sampling makes). The small robots' shipped models recommend 50 (``robots/models.yaml``):
+            paths 9-13 % shorter for 3-46 ms a query.
         num_points: cloud size sampled from the obstacles when the caller gives none (None: the robot's default).
         seed: seeds the network's sampling and the cloud.
         torch_threads: torch CPU threads while planning (one is fastest at these sizes).
