@@ -2,7 +2,7 @@
 robots/models.yaml (a small converged-expert dataset of the family's seen environments, the sampler fitted to
 it, its spread tuned by the rule sigma_scale is tuned by). Not a test.
 
-    python scripts/calibrate_uninformed.py --models rigid2d link2 --data /tmp/calibration
+    python scripts/calibrate_uninformed.py --models rigid2d link2 --data DATA_DIR
 """
 
 from __future__ import annotations
