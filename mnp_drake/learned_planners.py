@@ -78,6 +78,10 @@ class NeuralPlannerOptions:
             paths; if that pass does not connect, a second pass tries them in sampled order (the paper's rule),
             which explores more widely. False: the paper's rule only, which needs fewer edge checks (the shipped
             models carry the order ``publish`` tuned, robots/models.yaml).
+        sampled_passes: bidirectional passes in sampled order (each with fresh trees, of ``max_iterations`` steps)
+            until the trees connect: after the ranked pass where the candidates are ranked, else from the start.
+            1 is the paper's single pass; a ranked sampling then gets two passes in all, a sampled one one, so a
+            shipped model in sampled order may recommend 2 (``robots/models.yaml``).
         screen_candidates: MNP with a configuration-space head (a model trained with ``cspace_weight``): each
             step edge-checks first the candidates whose edge from the current end and whose straight connection to
             the other tree's end the head predicts collision-free, then those with only the edge predicted free,
@@ -115,6 +119,7 @@ class NeuralPlannerOptions:
     sigma_scale: float = 1.0
     weight_temperature: float = 1.0
     rank_candidates: bool = True
+    sampled_passes: int = 1
     screen_candidates: bool = True
     screen_edge_points: int = 8
     repair_roots: int = 1
@@ -125,7 +130,7 @@ class NeuralPlannerOptions:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "replanner", Replanner(self.replanner))
-        for name in ("max_iterations", "max_samples", "check_batch", "torch_threads", "repair_roots"):
+        for name in ("max_iterations", "max_samples", "check_batch", "torch_threads", "repair_roots", "sampled_passes"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         for name in ("screen_edge_points", "shortcut_steps"):
@@ -285,7 +290,10 @@ class NeuralPlanner(Planner):
 
         ranked = self._ranks_candidates()
         raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked)
-        if not connected and ranked and budget.left() > 0:  # the likeliest steps led nowhere: explore as sampled
+        # where the likeliest steps led nowhere, explore as sampled; fresh trees for each further sampled pass
+        for _ in range(self.options.sampled_passes - (0 if ranked else 1)):
+            if connected or budget.left() <= 0:
+                break
             raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget)
         stats.extra["connected"] = connected
         path = self._simplify(world, raw, stats, budget)

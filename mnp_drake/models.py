@@ -59,21 +59,22 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
     return replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()}) if found else options
 
 
-PLANNER_FIELDS = ("replanner", "shortcut_steps")
+PLANNER_FIELDS = ("replanner", "shortcut_steps", "sampled_passes")
 """The online planner's options a shipped model's entry may recommend, for MNP and its ablation alike (chosen by a
 benchmark, not by ``publish``): the repair (``rrtconnect`` for the Panda, which solved the most MotionBenchMaker
-problems) and the shortcutting after it."""
+problems), the shortcutting after it, and the sampled passes before it."""
 
 
 def recommended_planner_options(name: str | Path) -> dict:
     """The :data:`PLANNER_FIELDS` a shipped model's entry in ``models.yaml`` sets; empty for a checkpoint path.
-    ValueError for a ``shortcut_steps`` that is not a non-negative integer."""
+    ValueError for a ``shortcut_steps`` or ``sampled_passes`` that is not an integer (the options check the range)."""
     model = shipped_model_name(name)
     entry = pretrained_models()[model] if model else {}
     found = {k: entry[k] for k in PLANNER_FIELDS if k in entry}
-    steps = found.get("shortcut_steps", 0)
-    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 0:
-        raise ValueError(f"shortcut_steps: expected a non-negative integer in {model}'s entry of models.yaml, got {steps!r}")
+    for field_name in ("shortcut_steps", "sampled_passes"):
+        value = found.get(field_name, 1)
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError(f"{field_name}: expected an integer in {model}'s entry of models.yaml, got {value!r}")
     return found
 
 

@@ -62,9 +62,9 @@ def _learned(class_name: str, replanner: str) -> Callable[..., "Planner"]:
             model = world.robot.name
         cls = getattr(learned_planners, class_name)
         kind = {"MnpPlanner": "mnp", "MPNetPlanner": "mpnet", "UninformedPlanner": "uninformed"}[class_name]
-        # the registry name fixes the repair; MNP and its ablation take the model's recommended shortcutting
-        shortcut = recommended_planner_options(model).get("shortcut_steps", 0) if kind != "mpnet" else 0
-        options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner, shortcut_steps=shortcut)
+        # the registry name fixes the repair; MNP and its ablation take the model's other recommended planner options
+        planner_options = {k: v for k, v in recommended_planner_options(model).items() if k != "replanner"} if kind != "mpnet" else {}
+        options = learned_planners.NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner=replanner, **planner_options)
         return cls.from_pretrained(model, world, recommended_options(model, options, kind))
 
     return build

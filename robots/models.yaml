@@ -3,7 +3,8 @@
 # `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name rrtconnect,
 # the repair that solved the most MotionBenchMaker problems (README, the real Panda). publish keeps it.
 # `shortcut_steps` (optional, default 0): OMPL's shortcutting after MNP's and its ablation's PathSimplify (README,
-# the paper's table). publish keeps it.
+# the paper's table). `sampled_passes` (optional, default 1): bidirectional passes in sampled order before giving up
+# or repairing (a ranked sampling gets a ranked pass first). publish keeps both.
 # `sigma_scale`, `weight_temperature` (optional, default 1) and `rank_candidates` (optional, default true): MNP's
 # sampling, tuned by publish on seen environments (the fewest edge checks within a point of the best success and
 # 10 % of the shortest paths);
@@ -24,6 +25,7 @@ models:
       sigma_scale: 2.0
       rank_candidates: true
     shortcut_steps: 50
+    sampled_passes: 2
   link3:
     robot: link3
     family: simple2d
@@ -92,6 +94,7 @@ models:
       sigma_scale: 2.0
       rank_candidates: true
     shortcut_steps: 50
+    sampled_passes: 2
   point3d:
     robot: point3d
     family: complex3d

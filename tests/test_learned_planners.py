@@ -98,6 +98,23 @@ def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_che
         NeuralPlannerOptions(shortcut_steps=-1)
 
 
+def test_a_second_sampled_pass_only_adds_solutions():
+    world = unseen_world("link3")
+    base = MnpPlanner(_untrained("link3"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=3, sigma_scale=2.0,
+                                                                rank_candidates=False), world=world)
+    solved_one = solved_two = second_passes = 0
+    for i, q in enumerate(sample_queries(world, 6, seed=1)):  # fresh planners, one seed a query: the same first pass
+        a = base.with_options(seed=i).plan(q.start, q.goal)
+        b = base.with_options(seed=i, sampled_passes=2).plan(q.start, q.goal)
+        assert bool(b) or not a  # the first pass is the same seeded pass
+        assert b.stats.extra["steps"] >= a.stats.extra["steps"]
+        second_passes += b.stats.extra["steps"] > a.stats.extra["steps"]
+        solved_one, solved_two = solved_one + bool(a), solved_two + bool(b)
+    assert solved_two >= solved_one and second_passes >= 1
+    with pytest.raises(ValueError, match="sampled_passes"):
+        NeuralPlannerOptions(sampled_passes=0)
+
+
 def test_repair_roots_lie_along_the_free_path():
     from mnp_drake.learned_planners import roots_along
 
