@@ -338,9 +338,7 @@ class NeuralPlanner(Planner):
         allows and Drake re-checks the result free; else ``path``."""
         if self.options.shortcut_steps < 1 or budget.left() <= 0:
             return path
-        t = time.perf_counter()
-        shorter = shortcut(world, path, self.options.shortcut_steps, stats)
-        stats.collision_time += time.perf_counter() - t
+        shorter = shortcut(world, path, self.options.shortcut_steps, stats)  # its Drake checks count their own time
         if len(shorter) == len(path) and np.array_equal(shorter, path):
             return path
         return shorter if self._feasible(world, shorter, stats) else path

@@ -145,6 +145,33 @@ def _path_geometric(si: ob.SpaceInformation, path: np.ndarray) -> og.PathGeometr
     return out
 
 
+def _space_information(world: CollisionWorld, stats: PlanStats) -> tuple[ob.SpaceInformation, _DrakeMotionValidator]:
+    """OMPL's view of ``world``: the joint-limit box, states and motions checked by Drake and counted in ``stats``.
+    The motion validator is returned so that the caller keeps it alive while it uses the space information."""
+    spec = world.robot
+    d = spec.dim
+    space = ob.RealVectorStateSpace(d)
+    bounds = ob.RealVectorBounds(d)
+    for i in range(d):
+        bounds.setLow(i, spec.lower[i])
+        bounds.setHigh(i, spec.upper[i])
+    space.setBounds(bounds)
+    si = ob.SpaceInformation(space)
+
+    def state_free(state: ob.State) -> bool:
+        stats.config_checks += 1
+        t = time.perf_counter()
+        free = bool(world.is_free(state_to_array(state, d)))
+        stats.collision_time += time.perf_counter() - t
+        return free
+
+    si.setStateValidityChecker(state_free)
+    validator = _DrakeMotionValidator(si, world, d, stats)
+    si.setMotionValidator(validator)
+    si.setup()
+    return si, validator
+
+
 def shortcut(world: CollisionWorld, path: np.ndarray, steps: int, stats: PlanStats) -> np.ndarray:
     """``path`` (K, d) shortened by OMPL's ``PathSimplifier.partialShortcutPath``: up to ``steps`` attempts (each
     one Drake edge check, counted in ``stats``) to join two points on the path, vertices or not, by a free
@@ -154,17 +181,7 @@ def shortcut(world: CollisionWorld, path: np.ndarray, steps: int, stats: PlanSta
     if steps < 1 or len(path) < 3:
         return path
     d = world.robot.dim
-    space = ob.RealVectorStateSpace(d)
-    bounds = ob.RealVectorBounds(d)
-    for i in range(d):
-        bounds.setLow(i, world.robot.lower[i])
-        bounds.setHigh(i, world.robot.upper[i])
-    space.setBounds(bounds)
-    si = ob.SpaceInformation(space)
-    si.setStateValidityChecker(lambda state: bool(world.is_free(state_to_array(state, d))))
-    validator = _DrakeMotionValidator(si, world, d, stats)
-    si.setMotionValidator(validator)
-    si.setup()
+    si, _validator = _space_information(world, stats)  # the validator lives as long as si is used
     geometric = _path_geometric(si, path)
     og.PathSimplifier(si).partialShortcutPath(geometric, steps, steps, 0.33, 0.005)
     out = np.array([state_to_array(geometric.getState(i), d) for i in range(geometric.getStateCount())])
@@ -237,25 +254,7 @@ class OmplPlanner(Planner):
         seed_ompl(self.options.seed)
         spec = world.robot
         d = spec.dim
-        space = ob.RealVectorStateSpace(d)
-        bounds = ob.RealVectorBounds(d)
-        for i in range(d):
-            bounds.setLow(i, spec.lower[i])
-            bounds.setHigh(i, spec.upper[i])
-        space.setBounds(bounds)
-        si = ob.SpaceInformation(space)
-
-        def state_free(state: ob.State) -> bool:
-            stats.config_checks += 1
-            t = time.perf_counter()
-            free = bool(world.is_free(state_to_array(state, d)))
-            stats.collision_time += time.perf_counter() - t
-            return free
-
-        si.setStateValidityChecker(state_free)
-        validator = _DrakeMotionValidator(si, world, d, stats)
-        si.setMotionValidator(validator)
-        si.setup()
+        si, _validator = _space_information(world, stats)
         pdef = ob.ProblemDefinition(si)
         states = []
         for q in (*starts, *goals):
