@@ -156,6 +156,13 @@ def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[i
     return choose_sampling(scores, success_tolerance, length_tolerance, uninformed=uninformed is not None, cost=cost)
 
 
+def _tuning_rule(options: "PublishOptions", entry: dict) -> dict:
+    """The keyword arguments of :func:`tune_sampling` that ``options`` set, for a model whose ``models.yaml`` entry
+    is ``entry`` (empty for a user's robot): its repair is scored where ``tune_with_repair`` asks for it."""
+    return dict(success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost,
+                replanner=entry.get("replanner", "rrt") if options.tune_with_repair else "none")
+
+
 def write_registry(path: Path, models: dict) -> None:
     """Write ``models.yaml`` atomically with ``models``, keeping its comment header."""
     header = "".join(line for line in Path(path).read_text().splitlines(keepends=True) if line.startswith("#"))
@@ -218,8 +225,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     spec = get_robot(robot)
     registry_path = Path(robots_dir) / "models.yaml"
     entry = ((yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}).get(name) or {} if spec.is_shipped else {}
-    replanner = entry.get("replanner", "rrt") if options.tune_with_repair else "none"
-    rule = dict(success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost, replanner=replanner)
+    rule = _tuning_rule(options, entry)
     choice = tune_sampling(best, robot, family, tune_envs, options.queries, **rule)
     if "uninformed" not in ckpt.data:
         raise ValueError(f"run: {best} records no uninformed calibration; retrain it with this version")
@@ -233,13 +239,12 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         if mpnet_run is not None:
             files["mpnet"] = f"mpnet_{family}.pt"
             shutil.copyfile(Path(mpnet_run) / "best.pt", target_dir / files["mpnet"])
-        registry = yaml.safe_load(registry_path.read_text()) or {}
-        models = registry.get("models") or {}
+        # read again after the minutes of tuning: another publish may have written its model meanwhile
+        models = (yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}
         kept = {k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_FIELDS}  # chosen by a benchmark, not here
         models[name] = {"robot": robot, "family": family, **files, **choice.recommended(), "card": f"{robot}/{name}.md",
                         "uninformed": {**ckpt.data["uninformed"], **u_choice.recommended()}, **kept}
-        registry["models"] = dict(sorted(models.items()))
-        write_registry(registry_path, registry["models"])
+        write_registry(registry_path, dict(sorted(models.items())))
         model_ref, mpnet_ref = name, name
     else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
         target_dir = run
@@ -269,7 +274,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
         f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
         f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best success "
-        f"({'with its ' + replanner + ' repair' if replanner != 'none' else 'MNP(Origin)'}) and "
+        f"({'with its ' + rule['replanner'] + ' repair' if rule['replanner'] != 'none' else 'MNP(Origin)'}) and "
         f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: success, mean edge "
         "checks, mean configurations checked, mean path length over the straight-line distance: " + choice.describe() + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
@@ -329,7 +334,7 @@ def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: i
     tuples = make_tuples(dataset, spec.lower_array, spec.upper_array)
     sampler = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in tuples]) for k in ("current", "goal", "target")))
     choice = tune_sampling(None, robot, family, list(fam.indices("seen"))[: options.tune_envs], options.queries, uninformed=sampler,
-                           success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance)
+                           **_tuning_rule(options, entry))
     registry_path = Path(robots_dir) / "models.yaml"
     registry = yaml.safe_load(registry_path.read_text())
     registry["models"][name]["uninformed"] = {"step": sampler.step, "sigma": sampler.sigma, **choice.recommended()}
