@@ -69,7 +69,12 @@ def recommended_planner_options(name: str | Path) -> dict:
     """The :data:`PLANNER_FIELDS` a shipped model's entry in ``models.yaml`` sets; empty for a checkpoint path.
     ValueError for a ``shortcut_steps`` or ``sampled_passes`` that is not an integer (the options check the range)."""
     model = shipped_model_name(name)
-    entry = pretrained_models()[model] if model else {}
+    return planner_fields(pretrained_models()[model], model) if model else {}
+
+
+def planner_fields(entry: dict, model: str = "the model") -> dict:
+    """The :data:`PLANNER_FIELDS` that a ``models.yaml`` ``entry`` (of ``model``) sets, checked as
+    :func:`recommended_planner_options` checks them."""
     found = {k: entry[k] for k in PLANNER_FIELDS if k in entry}
     for field_name in ("shortcut_steps", "sampled_passes"):
         value = found.get(field_name, 1)

@@ -71,7 +71,7 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
 
     from mnp_drake.checkpoint import update_checkpoint
     from mnp_drake.models import recommended_options
-    from mnp_drake.training.publish import PublishOptions, SamplingCost, SamplingScore, choose_sampling, tune_sampling
+    from mnp_drake.training.publish import PublishOptions, SamplingCost, SamplingScore, _tuning_rule, choose_sampling, tune_sampling
 
     scores = {(1.0, 1.0, True): SamplingScore(0.99, 80.0, 1.20), (2.0, 1.0, True): SamplingScore(1.00, 100.0, 1.25),
               (2.0, 1.0, False): SamplingScore(0.99, 50.0, 1.30), (2.0, float("inf"), False): SamplingScore(0.99, 20.0, 1.60),
@@ -103,6 +103,14 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
     # scored with the repair the model plans with, the same seeded queries: the repair only adds solved queries
     repaired = tune_sampling(tiny_checkpoint("point2d"), "point2d", "simple2d", [0], queries=2, scales=(1.0,), temperatures=(1.0,), replanner="rrt")
     assert repaired.scores[(1.0, 1.0, True)].success == 1.0 >= choice.scores[(1.0, 1.0, True)].success
+    # the model's own planner fields are scored: a second sampled pass only adds solved queries
+    passes = tune_sampling(tiny_checkpoint("point2d"), "point2d", "simple2d", [0], queries=2, scales=(2.0,), temperatures=(1.0,),
+                           planner_fields={"sampled_passes": 2})
+    assert passes.scores[(2.0, 1.0, False)].success >= choice.scores[(2.0, 1.0, False)].success
+    rule = _tuning_rule(PublishOptions(), {"replanner": "rrtconnect", "sampled_passes": 2, "shortcut_steps": 50, "sigma_scale": 2.0})
+    assert rule["replanner"] == "none" and rule["planner_fields"] == {"sampled_passes": 2, "shortcut_steps": 50}
+    with pytest.raises(ValueError, match="sampled_passes"):
+        _tuning_rule(PublishOptions(), {"sampled_passes": "two"})
     with pytest.raises(ValueError):
         PublishOptions(cost="seconds")
     # what a checkpoint records is what the planner options read back; a malformed order is refused by name

@@ -20,7 +20,7 @@ import yaml
 
 from mnp_drake.checkpoint import load_checkpoint, update_checkpoint
 from mnp_drake.files import atomic_write_text
-from mnp_drake.models import PLANNER_FIELDS
+from mnp_drake.models import PLANNER_FIELDS, planner_fields
 from mnp_drake.robot import get_robot
 
 logger = logging.getLogger(__name__)
@@ -88,10 +88,13 @@ class SamplingChoice:
 
 
 def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
-                   *, uninformed=None, weight_temperature: float = 1.0, rank_candidates: bool = True, replanner: str = "none") -> SamplingScore:
+                   *, uninformed=None, weight_temperature: float = 1.0, rank_candidates: bool = True, replanner: str = "none",
+                   planner_fields: dict | None = None) -> SamplingScore:
     """MNP with ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` over ``queries`` queries in each of
     ``envs``, repaired by ``replanner`` (a :class:`~mnp_drake.learned_planners.Replanner` value; ``none``:
-    MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's instead."""
+    MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's instead.
+    ``planner_fields``: further :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` the model plans with
+    (its ``sampled_passes`` and ``shortcut_steps`` in ``robots/models.yaml``), so that what is scored is what ships."""
     from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
     from mnp_drake.planning import PlanningProblem
@@ -102,7 +105,7 @@ def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
     options = NeuralPlannerOptions(replanner=Replanner(replanner), sigma_scale=sigma_scale, weight_temperature=weight_temperature,
-                                   rank_candidates=rank_candidates, seed=seed)
+                                   rank_candidates=rank_candidates, seed=seed, **(planner_fields or {}))
     ok, checks, configurations, lengths = [], [], [], []
     for env in envs:
         world = make_world(robot, fam.make(env))
@@ -144,23 +147,26 @@ def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> li
 
 def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
                   temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES, *, uninformed=None, success_tolerance: float = 0.0,
-                  length_tolerance: float = math.inf, cost: SamplingCost = SamplingCost.EDGE_CHECKS, replanner: str = "none") -> SamplingChoice:
+                  length_tolerance: float = math.inf, cost: SamplingCost = SamplingCost.EDGE_CHECKS, replanner: str = "none",
+                  planner_fields: dict | None = None) -> SamplingChoice:
     """Tune MNP's ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` on ``envs`` (seen
     environments) by its success, its path length and its ``cost`` (:func:`choose_sampling`), planned with
-    ``replanner`` (``none``: MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's
-    scale and order by the same rule (its temperature is 1)."""
+    ``replanner`` (``none``: MNP(Origin)) and ``planner_fields`` (:func:`sampling_score`); with ``uninformed`` (an
+    UninformedSampler), the network-free ablation's scale and order by the same rule (its temperature is 1)."""
     temperatures = temperatures if uninformed is None else (1.0,)
     scores = {(s, t, r): sampling_score(checkpoint, robot, family, envs, queries, s, uninformed=uninformed, weight_temperature=t,
-                                        rank_candidates=r, replanner=replanner)
+                                        rank_candidates=r, replanner=replanner, planner_fields=planner_fields)
               for s, t, r in _samplings(scales, temperatures)}
     return choose_sampling(scores, success_tolerance, length_tolerance, uninformed=uninformed is not None, cost=cost)
 
 
 def _tuning_rule(options: "PublishOptions", entry: dict) -> dict:
     """The keyword arguments of :func:`tune_sampling` that ``options`` set, for a model whose ``models.yaml`` entry
-    is ``entry`` (empty for a user's robot): its repair is scored where ``tune_with_repair`` asks for it."""
+    is ``entry`` (empty for a user's robot): its repair is scored where ``tune_with_repair`` asks for it, and its
+    other planner fields (sampled passes, shortcutting) always, since they change what a sampling costs."""
+    fields = {k: v for k, v in planner_fields(entry).items() if k != "replanner"}
     return dict(success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost,
-                replanner=entry.get("replanner", "rrt") if options.tune_with_repair else "none")
+                replanner=entry.get("replanner", "rrt") if options.tune_with_repair else "none", planner_fields=fields)
 
 
 def write_registry(path: Path, models: dict) -> None:
@@ -274,7 +280,8 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
         f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
         f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best success "
-        f"({'with its ' + rule['replanner'] + ' repair' if rule['replanner'] != 'none' else 'MNP(Origin)'}) and "
+        f"({'with its ' + rule['replanner'] + ' repair' if rule['replanner'] != 'none' else 'MNP(Origin)'}"
+        f"{''.join(f', {k} {v}' for k, v in rule['planner_fields'].items())}) and "
         f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: success, mean edge "
         "checks, mean configurations checked, mean path length over the straight-line distance: " + choice.describe() + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
