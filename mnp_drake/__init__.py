@@ -23,6 +23,8 @@ _PUBLIC = {
     "RRTStar": "mnp_drake.ompl_planners",
     "RRTConnect": "mnp_drake.ompl_planners",
     "RRT": "mnp_drake.ompl_planners",
+    "BKPIECE": "mnp_drake.ompl_planners",
+    "LBKPIECE": "mnp_drake.ompl_planners",
     "OmplOptions": "mnp_drake.ompl_planners",
     "ConvergenceStop": "mnp_drake.ompl_planners",
     "Planner": "mnp_drake.planning",

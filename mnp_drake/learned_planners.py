@@ -30,7 +30,7 @@ from mnp_drake.checkpoint import Checkpoint
 from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, recommended_planner_options, shipped_model_name
 from mnp_drake.collision import CollisionWorld, as_world
 from mnp_drake.networks import MNPModel, mixture_log_likelihood, sample_mixture, temper_weights
-from mnp_drake.ompl_planners import RRT, OmplOptions, RRTConnect, shortcut
+from mnp_drake.ompl_planners import BKPIECE, LBKPIECE, RRT, OmplOptions, OmplPlanner, RRTConnect, shortcut
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
 from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
 from mnp_drake.pointcloud import sample_surface_points
@@ -52,6 +52,21 @@ class Replanner(str, enum.Enum):
     """The network's bidirectional planner again, between the segment's ends (MPNet(NR))."""
     HYBRID = "hybrid"
     """Neural replanning first, then RRT for what is left (MPNet(HR))."""
+    BKPIECE = "bkpiece"
+    """OMPL's bidirectional KPIECE for each colliding segment (complete)."""
+    LBKPIECE = "lbkpiece"
+    """OMPL's lazy bidirectional KPIECE for each colliding segment (complete; on MotionBenchMaker's hardest
+    problems it finds in tenths of a second the paths RRT-Connect misses in 5 s)."""
+
+    @property
+    def label(self) -> str:
+        """The repair's name in a planner's label, as in MNP(RRT): Origin for none, NR and HR for the neural ones."""
+        return {"none": "Origin", "rrtconnect": "RRTConnect", "neural": "NR", "hybrid": "HR"}.get(self.value, self.value.upper())
+
+    @property
+    def ompl_planner(self) -> type[OmplPlanner]:
+        """The OMPL planner that repairs colliding segments (RRT for the ones that repair with none or a network)."""
+        return {Replanner.RRT_CONNECT: RRTConnect, Replanner.BKPIECE: BKPIECE, Replanner.LBKPIECE: LBKPIECE}.get(self, RRT)
 
 
 @dataclass(frozen=True)
@@ -62,7 +77,10 @@ class NeuralPlannerOptions:
         time_limit: default budget of a query (s).
         max_iterations: N_iter, bidirectional steps (each extends one side); the authors used 20.
         max_samples: N_col, candidates per step; the authors used 40.
-        check_batch: candidates edge-checked per Drake call (the rest only if these all collide).
+        check_batch: candidates edge-checked per Drake call (the rest only if these all collide). A batch pays
+            where the checker runs it on several threads or an edge costs microseconds; on one thread with the
+            Panda's millisecond edges it checks candidates after the first free one for nothing, so the Panda's
+            shipped models recommend 1 (``robots/models.yaml``: MotionBenchMaker's median query 17 % faster).
         replanner: how colliding segments are repaired.
         neural_replan_attempts: rounds of neural replanning (NEURAL and HYBRID).
         sigma_scale: MNP: multiplies every mixture component's sigma when sampling candidates (1 samples the
@@ -143,8 +161,8 @@ class NeuralPlannerOptions:
 
 def pretrained_options(name: str | Path, **changes: object) -> NeuralPlannerOptions:
     """The options :meth:`MnpPlanner.from_pretrained` plans with for a shipped model or a published checkpoint
-    (its tuned ``sigma_scale`` and ``weight_temperature``, and the repair and shortcutting ``robots/models.yaml``
-    recommends), with ``changes`` (fields of :class:`NeuralPlannerOptions`, e.g. ``time_limit=5.0``) on top."""
+    (its tuned ``sigma_scale`` and ``weight_temperature``, and the planner options ``robots/models.yaml``
+    recommends: :data:`~mnp_drake.models.PLANNER_FIELDS`), with ``changes`` (fields of :class:`NeuralPlannerOptions`, e.g. ``time_limit=5.0``) on top."""
     base = NeuralPlannerOptions(**recommended_planner_options(name))
     return replace(recommended_options(name, base), **changes)
 
@@ -179,8 +197,7 @@ class NeuralPlanner(Planner):
         self._rng = np.random.default_rng(options.seed)
         self._encoding_cache: tuple[str, torch.Tensor] | None = None
         self._cloud_cache: tuple[CollisionWorld, np.ndarray] | None = None
-        repair = RRTConnect if options.replanner is Replanner.RRT_CONNECT else RRT
-        self._repair_planner = repair(OmplOptions(seed=options.seed, simplify_time=0.0))
+        self._repair_planner = options.replanner.ompl_planner(OmplOptions(seed=options.seed, simplify_time=0.0))
 
     def _check_world(self, world: CollisionWorld) -> None:
         if world.robot.name != self.robot.name or world.robot.dim != self.robot.dim:
@@ -528,9 +545,7 @@ class MnpPlanner(_CheckpointPlanner):
 
     def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
         super().__init__(checkpoint, options, world=world)
-        labels = {Replanner.NONE: "MNP(Origin)", Replanner.RRT: "MNP(RRT)", Replanner.RRT_CONNECT: "MNP(RRTConnect)",
-                  Replanner.NEURAL: "MNP(NR)", Replanner.HYBRID: "MNP(HR)"}
-        self.name = labels[options.replanner]
+        self.name = f"MNP({options.replanner.label})"
 
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.model.enet(cloud)
@@ -574,7 +589,8 @@ class MnpPlanner(_CheckpointPlanner):
         ``panda_mbm``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
         :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
         our robot model. Without ``options``, a shipped model's recommended sampling (``sigma_scale``,
-        ``weight_temperature``) and repair (``replanner``, where ``robots/models.yaml`` names one) are used."""
+        ``weight_temperature``) and planner options (:data:`~mnp_drake.models.PLANNER_FIELDS`: the repair and
+        the rest, where ``robots/models.yaml`` names them) are used."""
         return cls(load_pretrained(name, cls.kind), options or pretrained_options(name), world=checker)
 
 
@@ -587,9 +603,7 @@ class MPNetPlanner(_CheckpointPlanner):
 
     def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID), *, world: "CollisionWorld | object | None" = None) -> None:
         super().__init__(checkpoint, options, world=world)
-        labels = {Replanner.NONE: "MPNet", Replanner.NEURAL: "MPNet(NR)", Replanner.HYBRID: "MPNet(HR)", Replanner.RRT: "MPNet(RRT)",
-                  Replanner.RRT_CONNECT: "MPNet(RRTConnect)"}
-        self.name = labels[options.replanner]
+        self.name = "MPNet" if options.replanner is Replanner.NONE else f"MPNet({options.replanner.label})"
 
     def _resampled(self, cloud: torch.Tensor) -> torch.Tensor:
         n = self.model.config.num_points
@@ -677,9 +691,7 @@ class UninformedPlanner(NeuralPlanner):
         self.sampler = sampler
         self.screen = screen.eval() if screen is not None else None
         self.uses_network = screen is not None
-        labels = {Replanner.NONE: "Uninformed(Origin)", Replanner.RRT: "Uninformed(RRT)", Replanner.RRT_CONNECT: "Uninformed(RRTConnect)",
-                  Replanner.NEURAL: "Uninformed(NR)", Replanner.HYBRID: "Uninformed(HR)"}
-        self.name = labels[options.replanner] + (", screened" if screen is not None else "")
+        self.name = f"Uninformed({options.replanner.label})" + (", screened" if screen is not None else "")
 
     def with_options(self, **changes: object) -> "UninformedPlanner":
         return type(self)(self.robot, self.sampler, replace(self.options, **changes), world=self.world, screen=self.screen)

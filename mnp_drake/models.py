@@ -59,15 +59,17 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
     return replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()}) if found else options
 
 
-PLANNER_FIELDS = ("replanner", "shortcut_steps", "sampled_passes")
+PLANNER_FIELDS = ("replanner", "shortcut_steps", "sampled_passes", "check_batch")
 """The online planner's options a shipped model's entry may recommend, for MNP and its ablation alike (chosen by a
-benchmark, not by ``publish``): the repair (``rrtconnect`` for the Panda, which solved the most MotionBenchMaker
-problems), the shortcutting after it, and the sampled passes before it."""
+benchmark, not by ``publish``): the repair (``lbkpiece`` for the Panda, which solved the most MotionBenchMaker
+problems), the shortcutting after it, the sampled passes before it, and the candidates checked per Drake call
+(1 for the Panda, whose edge checks cost milliseconds each on one thread)."""
 
 
 def recommended_planner_options(name: str | Path) -> dict:
     """The :data:`PLANNER_FIELDS` a shipped model's entry in ``models.yaml`` sets; empty for a checkpoint path.
-    ValueError for a ``shortcut_steps`` or ``sampled_passes`` that is not an integer (the options check the range)."""
+    ValueError for a ``shortcut_steps``, ``sampled_passes`` or ``check_batch`` that is not an integer (the options check
+    the range)."""
     model = shipped_model_name(name)
     return planner_fields(pretrained_models()[model], model) if model else {}
 
@@ -76,7 +78,7 @@ def planner_fields(entry: dict, model: str = "the model") -> dict:
     """The :data:`PLANNER_FIELDS` that a ``models.yaml`` ``entry`` (of ``model``) sets, checked as
     :func:`recommended_planner_options` checks them."""
     found = {k: entry[k] for k in PLANNER_FIELDS if k in entry}
-    for field_name in ("shortcut_steps", "sampled_passes"):
+    for field_name in ("shortcut_steps", "sampled_passes", "check_batch"):
         value = found.get(field_name, 1)
         if isinstance(value, bool) or not isinstance(value, int):
             raise ValueError(f"{field_name}: expected an integer in {model}'s entry of models.yaml, got {value!r}")

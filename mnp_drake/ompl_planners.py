@@ -369,11 +369,32 @@ class RRT(OmplPlanner):
     ompl_class = og.RRT
 
 
+class BKPIECE(OmplPlanner):
+    """Bidirectional KPIECE (Sucan and Kavraki), OMPL's ``BKPIECE1``: two trees grown from the least explored cells
+    of a grid on a projection of the configuration space (OMPL's default projection of the joint space), which
+    leaves the crowded regions a tree has already covered. Among MotionBenchMaker's shelves it finds paths where
+    RRT-Connect's trees keep growing toward the same blocked side (README, the real Panda)."""
+
+    name = "BKPIECE"
+    ompl_class = og.BKPIECE1
+
+
+class LBKPIECE(OmplPlanner):
+    """Lazy bidirectional KPIECE, OMPL's ``LBKPIECE1``: BKPIECE that checks a motion only once it lies on a path
+    joining the trees (a colliding one is removed and the search goes on), so it spends Drake's edge checks on
+    the candidate paths alone."""
+
+    name = "LBKPIECE"
+    ompl_class = og.LBKPIECE1
+
+
 OMPL_PLANNERS: dict[str, type[OmplPlanner]] = {
     "bitstar": BITStar,
     "informed_rrtstar": InformedRRTStar,
     "rrtstar": RRTStar,
     "rrtconnect": RRTConnect,
     "rrt": RRT,
+    "bkpiece": BKPIECE,
+    "lbkpiece": LBKPIECE,
 }
 """Command-line names of the OMPL planners."""

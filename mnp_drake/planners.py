@@ -76,10 +76,14 @@ PLANNERS: dict[str, PlannerRecord] = {
         PlannerRecord("mnp_origin", "MNP(Origin)", "MNP without replanning: bidirectional MDN steps, then PathSimplify", False, True, _learned("MnpPlanner", "none")),
         PlannerRecord("mnp", "MNP(RRT)", "MNP, colliding segments replanned by OMPL's RRT (complete)", False, True, _learned("MnpPlanner", "rrt")),
         PlannerRecord("mnp_rrtconnect", "MNP(RRTConnect)", "MNP, colliding segments replanned by RRT-Connect", False, True, _learned("MnpPlanner", "rrtconnect")),
+        PlannerRecord("mnp_lbkpiece", "MNP(LBKPIECE)", "MNP, colliding segments replanned by lazy bidirectional KPIECE", False, True,
+                      _learned("MnpPlanner", "lbkpiece")),
         PlannerRecord("uninformed_origin", "Uninformed(Origin)", "the network-free ablation of MNP(Origin)", False, True, _learned("UninformedPlanner", "none")),
         PlannerRecord("uninformed", "Uninformed(RRT)", "the network-free ablation of MNP(RRT)", False, True, _learned("UninformedPlanner", "rrt")),
         PlannerRecord("uninformed_rrtconnect", "Uninformed(RRTConnect)", "the network-free ablation of MNP(RRTConnect)", False, True,
                       _learned("UninformedPlanner", "rrtconnect")),
+        PlannerRecord("uninformed_lbkpiece", "Uninformed(LBKPIECE)", "the network-free ablation of MNP(LBKPIECE)", False, True,
+                      _learned("UninformedPlanner", "lbkpiece")),
         PlannerRecord("mpnet_nr", "MPNet(NR)", "MPNet (re-implemented), neural replanning", False, True, _learned("MPNetPlanner", "neural")),
         PlannerRecord("mpnet_hr", "MPNet(HR)", "MPNet (re-implemented), neural then RRT replanning", False, True, _learned("MPNetPlanner", "hybrid")),
         PlannerRecord("informed_rrtstar", "IRRT*", "OMPL's Informed RRT*", True, False, _ompl("InformedRRTStar")),
@@ -89,6 +93,8 @@ PLANNERS: dict[str, PlannerRecord] = {
         PlannerRecord("rrtstar", "RRT*", "OMPL's RRT*", True, False, _ompl("RRTStar")),
         PlannerRecord("rrtconnect", "RRT-Connect", "OMPL's RRT-Connect", False, False, _ompl("RRTConnect")),
         PlannerRecord("rrt", "RRT", "OMPL's RRT (the paper's replanner)", False, False, _ompl("RRT")),
+        PlannerRecord("bkpiece", "BKPIECE", "OMPL's bidirectional KPIECE", False, False, _ompl("BKPIECE")),
+        PlannerRecord("lbkpiece", "LBKPIECE", "OMPL's lazy bidirectional KPIECE", False, False, _ompl("LBKPIECE")),
     )
 }
 """The registry, in the order tables list the planners."""

@@ -1,7 +1,9 @@
 # The shipped models: name -> robot folder, scene family trained on, and checkpoint files in that folder.
 # MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
-# `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name rrtconnect,
+# `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name lbkpiece,
 # the repair that solved the most MotionBenchMaker problems (README, the real Panda). publish keeps it.
+# `check_batch` (optional, default 4): candidates edge-checked per Drake call; the Panda's models check one at a
+# time, since each of its edge checks costs milliseconds on one thread.
 # `shortcut_steps` (optional, default 0): OMPL's shortcutting after MNP's and its ablation's PathSimplify (README,
 # the paper's table). `sampled_passes` (optional, default 1): bidirectional passes in sampled order before giving up
 # or repairing (a ranked sampling gets a ranked pass first). publish keeps both.
@@ -52,7 +54,8 @@ models:
       step: 0.7996425001318332
       sigma: 0.2831990916489263
       sigma_scale: 2.0
-    replanner: rrtconnect
+    replanner: lbkpiece
+    check_batch: 1
   panda_mbm:
     robot: panda
     family: panda_mbm
@@ -65,7 +68,8 @@ models:
       step: 0.2843510333394375
       sigma: 0.1814106733555858
       sigma_scale: 1.5
-    replanner: rrtconnect
+    replanner: lbkpiece
+    check_batch: 1
   panda_shelves:
     robot: panda
     family: panda_shelves
@@ -73,7 +77,8 @@ models:
     mpnet: mpnet_panda_shelves.pt
     sigma_scale: 2.0
     card: panda/panda_shelves.md
-    replanner: rrtconnect
+    replanner: lbkpiece
+    check_batch: 1
     uninformed:
       step: 0.9878432393595317
       sigma: 0.26581178218323753

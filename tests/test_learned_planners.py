@@ -64,7 +64,7 @@ def test_mnp_origin_reports_infeasible_paths_as_a_status():
             assert result.status is PlanStatus.INFEASIBLE_PATH and not is_feasible(world, result.path)
     assert PlanStatus.INFEASIBLE_PATH in statuses
     fine = recheck_world(world)
-    for replanner in (Replanner.RRT, Replanner.RRT_CONNECT):  # an untrained network: the repair does the work
+    for replanner in (Replanner.RRT, Replanner.RRT_CONNECT, Replanner.BKPIECE, Replanner.LBKPIECE):  # an untrained network: the repair does the work
         for roots in (1, 16):  # from the colliding segment's ends, or from the free path on both sides of it
             repaired = origin.with_options(replanner=replanner, time_limit=10.0, repair_roots=roots)
             replanned = 0
@@ -74,7 +74,7 @@ def test_mnp_origin_reports_infeasible_paths_as_a_status():
                 assert is_feasible(fine, result.path) and np.array_equal(result.path[0], q.start) and np.array_equal(result.path[-1], q.goal)
                 replanned += result.stats.replanned_segments
             assert replanned >= 1
-    assert repaired.name == "MNP(RRTConnect)"
+    assert repaired.name == "MNP(LBKPIECE)" and origin.name == "MNP(Origin)"
     with pytest.raises(ValueError, match="repair_roots"):
         NeuralPlannerOptions(repair_roots=0)
 
@@ -209,10 +209,16 @@ def test_every_shipped_model_loads():
         assert planner.options.weight_temperature == entry.get("weight_temperature", 1.0)
         assert planner.options.rank_candidates is entry.get("rank_candidates", True)
         assert planner.options.replanner.value == entry.get("replanner", "rrt")  # the repair models.yaml recommends
+        assert planner.options.check_batch == entry.get("check_batch", NeuralPlannerOptions().check_batch)
         assert pretrained_options(name, time_limit=3.0) == replace(planner.options, time_limit=3.0)
         if "mpnet" in entry:
             assert MPNetPlanner.from_pretrained(name, world).name == "MPNet(HR)"
     panda = MnpPlanner.from_pretrained("panda", make_world("panda"))  # a robot name: its default family's model
     assert panda.robot.name == "panda" and panda.options.sigma_scale == models["panda_cubes"]["sigma_scale"]
+    assert panda.name == "MNP(LBKPIECE)"  # the repair that solved the most MotionBenchMaker problems
     with pytest.raises(ValueError, match="no shipped model"):
         MnpPlanner.from_pretrained("ur5")
+    from mnp_drake.models import planner_fields
+
+    with pytest.raises(ValueError, match="check_batch"):
+        planner_fields({"check_batch": 1.5}, "panda_cubes")

@@ -94,7 +94,8 @@ def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[
     ``envs``, repaired by ``replanner`` (a :class:`~mnp_drake.learned_planners.Replanner` value; ``none``:
     MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's instead.
     ``planner_fields``: further :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` the model plans with
-    (its ``sampled_passes`` and ``shortcut_steps`` in ``robots/models.yaml``), so that what is scored is what ships."""
+    (its ``sampled_passes``, ``shortcut_steps`` and ``check_batch`` in ``robots/models.yaml``), so that what is scored
+    is what ships."""
     from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
     from mnp_drake.planning import PlanningProblem
