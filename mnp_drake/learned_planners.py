@@ -56,7 +56,7 @@ class Replanner(str, enum.Enum):
     """OMPL's bidirectional KPIECE for each colliding segment (complete)."""
     LBKPIECE = "lbkpiece"
     """OMPL's lazy bidirectional KPIECE for each colliding segment (complete; on MotionBenchMaker's hardest
-    problems it finds in tenths of a second the paths RRT-Connect misses in 5 s)."""
+    problems it finds in half a second on average the paths RRT-Connect misses in 5 s: the Panda's repair)."""
 
     @property
     def label(self) -> str:

@@ -372,8 +372,8 @@ class RRT(OmplPlanner):
 class BKPIECE(OmplPlanner):
     """Bidirectional KPIECE (Sucan and Kavraki), OMPL's ``BKPIECE1``: two trees grown from the least explored cells
     of a grid on a projection of the configuration space (OMPL's default projection of the joint space), which
-    leaves the crowded regions a tree has already covered. Among MotionBenchMaker's shelves it finds paths where
-    RRT-Connect's trees keep growing toward the same blocked side (README, the real Panda)."""
+    leaves the crowded regions a tree has already covered. Among MotionBenchMaker's shelves it finds the paths
+    RRT-Connect misses within 5 s (README, the real Panda)."""
 
     name = "BKPIECE"
     ompl_class = og.BKPIECE1

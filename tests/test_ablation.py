@@ -105,10 +105,10 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
     assert repaired.scores[(1.0, 1.0, True)].success == 1.0 >= choice.scores[(1.0, 1.0, True)].success
     # the model's own planner fields are scored: a second sampled pass only adds solved queries
     passes = tune_sampling(tiny_checkpoint("point2d"), "point2d", "simple2d", [0], queries=2, scales=(2.0,), temperatures=(1.0,),
-                           planner_fields={"sampled_passes": 2})
+                           planner_options={"sampled_passes": 2})
     assert passes.scores[(2.0, 1.0, False)].success >= choice.scores[(2.0, 1.0, False)].success
     rule = _tuning_rule(PublishOptions(), {"replanner": "rrtconnect", "sampled_passes": 2, "shortcut_steps": 50, "sigma_scale": 2.0})
-    assert rule["replanner"] == "none" and rule["planner_fields"] == {"sampled_passes": 2, "shortcut_steps": 50}
+    assert rule["replanner"] == "none" and rule["planner_options"] == {"sampled_passes": 2, "shortcut_steps": 50}
     with pytest.raises(ValueError, match="sampled_passes"):
         _tuning_rule(PublishOptions(), {"sampled_passes": "two"})
     with pytest.raises(ValueError):

@@ -89,11 +89,11 @@ class SamplingChoice:
 
 def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
                    *, uninformed=None, weight_temperature: float = 1.0, rank_candidates: bool = True, replanner: str = "none",
-                   planner_fields: dict | None = None) -> SamplingScore:
+                   planner_options: dict | None = None) -> SamplingScore:
     """MNP with ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` over ``queries`` queries in each of
     ``envs``, repaired by ``replanner`` (a :class:`~mnp_drake.learned_planners.Replanner` value; ``none``:
     MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's instead.
-    ``planner_fields``: further :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` the model plans with
+    ``planner_options``: further :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` the model plans with
     (its ``sampled_passes``, ``shortcut_steps`` and ``check_batch`` in ``robots/models.yaml``), so that what is scored
     is what ships."""
     from mnp_drake.collision import make_world
@@ -106,7 +106,7 @@ def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
     options = NeuralPlannerOptions(replanner=Replanner(replanner), sigma_scale=sigma_scale, weight_temperature=weight_temperature,
-                                   rank_candidates=rank_candidates, seed=seed, **(planner_fields or {}))
+                                   rank_candidates=rank_candidates, seed=seed, **(planner_options or {}))
     ok, checks, configurations, lengths = [], [], [], []
     for env in envs:
         world = make_world(robot, fam.make(env))
@@ -149,14 +149,14 @@ def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> li
 def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
                   temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES, *, uninformed=None, success_tolerance: float = 0.0,
                   length_tolerance: float = math.inf, cost: SamplingCost = SamplingCost.EDGE_CHECKS, replanner: str = "none",
-                  planner_fields: dict | None = None) -> SamplingChoice:
+                  planner_options: dict | None = None) -> SamplingChoice:
     """Tune MNP's ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` on ``envs`` (seen
     environments) by its success, its path length and its ``cost`` (:func:`choose_sampling`), planned with
-    ``replanner`` (``none``: MNP(Origin)) and ``planner_fields`` (:func:`sampling_score`); with ``uninformed`` (an
+    ``replanner`` (``none``: MNP(Origin)) and ``planner_options`` (:func:`sampling_score`); with ``uninformed`` (an
     UninformedSampler), the network-free ablation's scale and order by the same rule (its temperature is 1)."""
     temperatures = temperatures if uninformed is None else (1.0,)
     scores = {(s, t, r): sampling_score(checkpoint, robot, family, envs, queries, s, uninformed=uninformed, weight_temperature=t,
-                                        rank_candidates=r, replanner=replanner, planner_fields=planner_fields)
+                                        rank_candidates=r, replanner=replanner, planner_options=planner_options)
               for s, t, r in _samplings(scales, temperatures)}
     return choose_sampling(scores, success_tolerance, length_tolerance, uninformed=uninformed is not None, cost=cost)
 
@@ -167,7 +167,7 @@ def _tuning_rule(options: "PublishOptions", entry: dict) -> dict:
     other planner fields (sampled passes, shortcutting) always, since they change what a sampling costs."""
     fields = {k: v for k, v in planner_fields(entry).items() if k != "replanner"}
     return dict(success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost,
-                replanner=entry.get("replanner", "rrt") if options.tune_with_repair else "none", planner_fields=fields)
+                replanner=entry.get("replanner", "rrt") if options.tune_with_repair else "none", planner_options=fields)
 
 
 def write_registry(path: Path, models: dict) -> None:
@@ -282,7 +282,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
         f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best success "
         f"({'with its ' + rule['replanner'] + ' repair' if rule['replanner'] != 'none' else 'MNP(Origin)'}"
-        f"{''.join(f', {k} {v}' for k, v in rule['planner_fields'].items())}) and "
+        f"{''.join(f', {k} {v}' for k, v in rule['planner_options'].items())}) and "
         f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: success, mean edge "
         "checks, mean configurations checked, mean path length over the straight-line distance: " + choice.describe() + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
