@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from mnp_drake.collision import make_world, recheck_world
+from mnp_drake.learned_planners import MnpPlanner, pretrained_options
 from mnp_drake.ompl_planners import OmplOptions, RRTConnect
 from mnp_drake.paths import is_feasible
 from mnp_drake.planning import PlanResult, PlanStatus, PlanningProblem
@@ -108,6 +109,11 @@ def test_plan_in_a_bookshelf_rechecks_free_unpadded_at_a_quarter_step(mbm_root):
     result = RRTConnect(OmplOptions(time_limit=20.0, seed=2)).plan(PlanningProblem(world, problem.queries[0].start, problem.queries[0].goal))
     assert result, result.status
     assert is_feasible(recheck_world(world), result.path)
+    # the planner a user gets for the Panda: MNP with the lazy bidirectional KPIECE repair
+    mnp = MnpPlanner.from_pretrained("panda_shelves", world, pretrained_options("panda_shelves", time_limit=20.0, seed=2))
+    result = mnp.plan(PlanningProblem(world, problem.queries[0].start, problem.queries[0].goal, problem.point_cloud))
+    assert result, result.status
+    assert result.planner == "MNP(LBKPIECE)" and is_feasible(recheck_world(world), result.path)
 
 
 @pytest.mark.parametrize("robot, family", [("point2d", "simple2d"), ("link3", "simple2d"), ("point3d", "complex3d"), ("panda", "panda_cubes")])
