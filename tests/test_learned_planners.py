@@ -198,7 +198,7 @@ def test_bad_inputs_raise(tiny_checkpoint):
 
 
 def test_every_shipped_model_loads():
-    from mnp_drake.models import pretrained_models
+    from mnp_drake.models import PLANNER_FIELDS, pretrained_models
 
     models = pretrained_models()
     assert models, "robots/models.yaml lists no shipped model"
@@ -209,7 +209,8 @@ def test_every_shipped_model_loads():
         assert planner.options.weight_temperature == entry.get("weight_temperature", 1.0)
         assert planner.options.rank_candidates is entry.get("rank_candidates", True)
         assert planner.options.replanner.value == entry.get("replanner", "rrt")  # the repair models.yaml recommends
-        assert planner.options.check_batch == entry.get("check_batch", NeuralPlannerOptions().check_batch)
+        for field_name in set(PLANNER_FIELDS) - {"replanner"}:  # the other planner options models.yaml recommends, or the defaults
+            assert getattr(planner.options, field_name) == entry.get(field_name, getattr(NeuralPlannerOptions(), field_name))
         assert pretrained_options(name, time_limit=3.0) == replace(planner.options, time_limit=3.0)
         if "mpnet" in entry:
             assert MPNetPlanner.from_pretrained(name, world).name == "MPNet(HR)"
