@@ -356,7 +356,7 @@ class NeuralPlanner(Planner):
         if self.options.shortcut_steps < 1 or budget.left() <= 0:
             return path
         shorter = shortcut(world, path, self.options.shortcut_steps, stats)  # its Drake checks count their own time
-        if len(shorter) == len(path) and np.array_equal(shorter, path):
+        if np.array_equal(shorter, path):
             return path
         return shorter if self._feasible(world, shorter, stats) else path
 
@@ -457,7 +457,8 @@ class NeuralPlanner(Planner):
         if budget.left() <= 0:
             return None
         stats.replanned_segments += 1
-        spacing = self._repair_planner.options.range or self.robot.planner_range or 0.2 * float(np.linalg.norm(self.robot.upper_array - self.robot.lower_array))
+        # OMPL's own default range, where neither sets one: a fifth of the joint-limit box's diagonal
+        spacing = self._repair_planner.extension_range(self.robot) or 0.2 * float(np.linalg.norm(self.robot.upper_array - self.robot.lower_array))
         starts, before = roots_along(path[: i + 1], spacing, self.options.repair_roots)
         goals, after = roots_along(path[i + 1 :][::-1], spacing, self.options.repair_roots)
         result = self._repair_planner.connect(world, starts, goals, time_limit=max(budget.left(), 1e-3))

@@ -68,8 +68,7 @@ problems), the shortcutting after it, the sampled passes before it, and the cand
 
 def recommended_planner_options(name: str | Path) -> dict:
     """The :data:`PLANNER_FIELDS` a shipped model's entry in ``models.yaml`` sets; empty for a checkpoint path.
-    ValueError for a ``shortcut_steps``, ``sampled_passes`` or ``check_batch`` that is not an integer (the options check
-    the range)."""
+    ValueError for a count (every field but ``replanner``) that is not an integer (the options check the range)."""
     model = shipped_model_name(name)
     return planner_fields(pretrained_models()[model], model) if model else {}
 
@@ -78,9 +77,8 @@ def planner_fields(entry: dict, model: str = "the model") -> dict:
     """The :data:`PLANNER_FIELDS` that a ``models.yaml`` ``entry`` (of ``model``) sets, checked as
     :func:`recommended_planner_options` checks them."""
     found = {k: entry[k] for k in PLANNER_FIELDS if k in entry}
-    for field_name in ("shortcut_steps", "sampled_passes", "check_batch"):
-        value = found.get(field_name, 1)
-        if isinstance(value, bool) or not isinstance(value, int):
+    for field_name, value in found.items():
+        if field_name != "replanner" and (isinstance(value, bool) or not isinstance(value, int)):
             raise ValueError(f"{field_name}: expected an integer in {model}'s entry of models.yaml, got {value!r}")
     return found
 

@@ -25,6 +25,7 @@ from ompl import util as ou
 from mnp_drake.collision import CollisionWorld, as_world
 from mnp_drake.paths import path_length, remove_duplicates, simplify
 from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
+from mnp_drake.robot import RobotSpec
 
 logger = logging.getLogger(__name__)
 
@@ -207,6 +208,11 @@ class OmplPlanner(Planner):
         """A planner of the same kind with some options changed."""
         return type(self)(replace(self.options, **changes), world=self.world)
 
+    def extension_range(self, robot: RobotSpec) -> float:
+        """The longest step its tree planners extend by for ``robot`` (configuration units): ``options.range``,
+        else the robot's ``planner_range``; 0 where both are 0 (OMPL then takes its own default)."""
+        return self.options.range or robot.planner_range
+
     def plan(
         self,
         problem: PlanningProblem | np.ndarray,
@@ -274,7 +280,7 @@ class OmplPlanner(Planner):
             objective.setCostThreshold(ob.Cost(float(threshold)))
         pdef.setOptimizationObjective(objective)
         planner = self.ompl_class(si)
-        step = self.options.range or spec.planner_range
+        step = self.extension_range(spec)
         if step > 0 and hasattr(planner, "setRange"):
             planner.setRange(step)
         planner.setProblemDefinition(pdef)

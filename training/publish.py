@@ -164,7 +164,7 @@ def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[i
 def _tuning_rule(options: "PublishOptions", entry: dict) -> dict:
     """The keyword arguments of :func:`tune_sampling` that ``options`` set, for a model whose ``models.yaml`` entry
     is ``entry`` (empty for a user's robot): its repair is scored where ``tune_with_repair`` asks for it, and its
-    other planner fields (sampled passes, shortcutting) always, since they change what a sampling costs."""
+    other planner fields (:data:`~mnp_drake.models.PLANNER_FIELDS`) always, since they change what a sampling costs."""
     fields = {k: v for k, v in planner_fields(entry).items() if k != "replanner"}
     return dict(success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost,
                 replanner=entry.get("replanner", "rrt") if options.tune_with_repair else "none", planner_options=fields)
