@@ -150,32 +150,10 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
                          {k: v / mean_length["Uninformed(Origin)"] for k, v in mean_length.items()}, int(solved_by_all.sum()),
                          float(np.mean(heavy)))
     if robot.name == "point2d":
+        from mnp_drake.multimodality import blocked_state_modes
+
         report.heavy_components, report.two_sided_share = blocked_state_modes(mnp, worlds, clouds, config.blocked_states, config.seed)
     return report
-
-
-def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:
-    """For blocked states of the 2-D point (c_t in front of a block, the goal behind it): the mean number of
-    mixture components with weight > 0.1, and the share of states with two components of weight >= 0.1 whose
-    means lie on different sides of the line c_t → goal."""
-    from mnp_drake.multimodality import blocked_state
-
-    rng = np.random.default_rng(seed)
-    heavy, two_sided = [], []
-    while len(heavy) < n_states:
-        k = int(rng.integers(len(worlds)))
-        state = blocked_state(worlds[k], rng)
-        if state is None:
-            continue
-        start, goal = state
-        w, mu, _ = mnp.mixture(clouds[k], start, goal)
-        means = mnp.robot.denormalize(mu)
-        d = (goal - start) / np.linalg.norm(goal - start)
-        side = np.sign(d[0] * (means[:, 1] - start[1]) - d[1] * (means[:, 0] - start[0]))
-        heavy.append(int((w > 0.1).sum()))
-        strong = w >= 0.1
-        two_sided.append(bool((side[strong] > 0).any() and (side[strong] < 0).any()))
-    return float(np.mean(heavy)), float(np.mean(two_sided))
 
 
 @dataclass(frozen=True)

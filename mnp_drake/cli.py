@@ -424,8 +424,11 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", default="point2d", help="shipped point2d model name or MNP checkpoint (.pt)")
     p.add_argument("--mpnet-model", help="MPNet checkpoint (.pt); default: the shipped model's MPNet")
     p.add_argument("--png", default="multimodality.png", help="where to write the scatter of next-configuration samples")
-    p.add_argument("--envs", type=int, default=10, help="unseen simple2d environments for the collision rates")
+    p.add_argument("--envs", type=int, default=100,
+                   help="unseen simple2d environments for the collision rates and the blocked states (default 100: on 10, "
+                        "the ratio of two rates near 10 %% moves by about 0.1 from one set of states to another)")
     p.add_argument("--states", type=int, default=50, help="states per environment")
+    p.add_argument("--blocked-states", type=int, default=200, help="blocked states for the count of MNP's modes round the block")
     p.add_argument("--sigma-scale", type=float, default=1.0,
                    help="MNP's sampling spread (1: the mixture as trained; the shipped planners use models.yaml's)")
     p.add_argument("--seed", type=int, default=0, help="seeds the states and the samplers")
@@ -433,8 +436,10 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
 
 @command("multimodality", "the paper's multimodality study: MNP vs MPNet next-configuration samples and collision rates", _multimodality_args)
 def _multimodality(args: argparse.Namespace) -> int:
-    from mnp_drake.multimodality import multimodality_figure, next_configuration_collision_rates
+    from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
+    from mnp_drake.multimodality import blocked_state_modes, multimodality_figure, next_configuration_collision_rates
+    from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.scenes import get_family
 
     mnp = MnpPlanner.from_pretrained(args.model, None, NeuralPlannerOptions(seed=args.seed, sigma_scale=args.sigma_scale))
@@ -442,12 +447,23 @@ def _multimodality(args: argparse.Namespace) -> int:
     if mnp.robot.name != "point2d":
         raise ValueError(f"--model: the study is on the 2-D point; {args.model!r} is a {mnp.robot.name} model")
     inside = multimodality_figure(mnp, mpnet, args.png)
-    envs = list(get_family("simple2d").indices("unseen"))[: args.envs]
+    family = get_family("simple2d")
+    envs = list(family.indices("unseen"))[: args.envs]
     rates = next_configuration_collision_rates(mnp, mpnet, "point2d", envs, args.states, args.seed)
+    worlds = [make_world("point2d", family.make(env)) for env in envs]
+    heavy, two_sided = blocked_state_modes(mnp, worlds, [sample_surface_points(w, seed=args.seed) for w in worlds], args.blocked_states, args.seed)
     for label, share in inside.items():
         print(f"{label}: {100 * share:.1f}% of next configurations collide in front of the block")
-    for label, rate in rates.items():
-        print(f"{label}: next-configuration collision rate {100 * rate:.1f}% over {len(envs)} unseen environments x {args.states} states")
+    n = int(rates.states.sum())
+    print(f"MNP: next-configuration collision rate {100 * rates.mnp:.1f}% over {len(envs)} unseen environments x {args.states} states")
+    print(f"MPNet: next-configuration collision rate {100 * rates.mpnet:.1f}% over the same {n} states")
+    if rates.screened is not None:
+        print(f"MNP's planner, its first try (the first of {mnp.options.max_samples} samples in the order of its configuration-space "
+              f"screen): collision rate {100 * rates.screened:.1f}%, {rates.screened / rates.mpnet:.2f} of MPNet's")
+    lo, hi = rates.ratio_interval()
+    print(f"MNP / MPNet: {rates.ratio:.2f} (95% interval over environments {lo:.2f}-{hi:.2f}; the paper: 0.48, the target: at most 0.6)")
+    print(f"MNP in {args.blocked_states} blocked states: {heavy:.2f} components with weight > 0.1; in {100 * two_sided:.0f}% of them "
+          f"two of weight >= 0.1 on different sides of the block (the target: at least half)")
     print(f"wrote {args.png}")
     return 0
 

@@ -1,18 +1,70 @@
-"""The paper's multimodality study on the 2-D point: next-configuration collision rates of MNP and MPNet, and the
-figure of their samples in front of a block."""
+"""The paper's multimodality study on the 2-D point: next-configuration collision rates of MNP and MPNet, how
+many of MNP's mixture components go round a block on either side, and the figure of their samples in front of a
+block."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 
-def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], states_per_env: int = 50, seed: int = 0) -> dict[str, float]:
+@dataclass(frozen=True)
+class CollisionRates:
+    """Next-configuration collisions of MNP and MPNet on the same states, counted per environment.
+
+    Attributes:
+        mnp_hits: colliding next configurations of MNP in each environment (E,): one sample of its mixture, the
+            paper's measure.
+        mpnet_hits: the same for MPNet (E,).
+        states: states sampled in each environment (E,).
+        screened_hits: where MNP has a configuration-space screen, the colliding first tries of its planner in
+            each environment (E,): of N_col samples, the first in the screen's order (what the planner edge-checks
+            first; MPNet's planner tries its samples as drawn, so its first try is one sample). None without one.
+    """
+
+    mnp_hits: np.ndarray
+    mpnet_hits: np.ndarray
+    states: np.ndarray
+    screened_hits: np.ndarray | None = None
+
+    @property
+    def screened(self) -> float | None:
+        """The collision rate of MNP's screened first tries over all states (None without a screen)."""
+        return None if self.screened_hits is None else float(self.screened_hits.sum() / self.states.sum())
+
+    @property
+    def mnp(self) -> float:
+        """MNP's collision rate over all states."""
+        return float(self.mnp_hits.sum() / self.states.sum())
+
+    @property
+    def mpnet(self) -> float:
+        """MPNet's collision rate over all states."""
+        return float(self.mpnet_hits.sum() / self.states.sum())
+
+    @property
+    def ratio(self) -> float:
+        """MNP's rate over MPNet's (the paper: 20 % / 42 % = 0.48)."""
+        return self.mnp / self.mpnet if self.mpnet > 0 else float("nan")
+
+    def ratio_interval(self, level: float = 0.95, resamples: int = 2000, seed: int = 0) -> tuple[float, float]:
+        """A bootstrap interval of :attr:`ratio` that resamples whole environments (states of one environment
+        are not independent)."""
+        rng = np.random.default_rng(seed)
+        idx = rng.integers(len(self.states), size=(resamples, len(self.states)))
+        ratios = self.mnp_hits[idx].sum(axis=1) / np.maximum(self.mpnet_hits[idx].sum(axis=1), 1)
+        lo, hi = np.quantile(ratios, [(1 - level) / 2, (1 + level) / 2])
+        return float(lo), float(hi)
+
+
+def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], states_per_env: int = 50, seed: int = 0) -> CollisionRates:
     """The paper's next-configuration collision rate: from free states c_t toward goals of non-trivial queries
     in ``envs``, one sample of c_{t+1} from each planner's network; the share whose edge c_t → c_{t+1} collides.
 
-    ``mnp`` and ``mpnet`` are an MnpPlanner and an MPNetPlanner (their sampling options as configured)."""
+    ``mnp`` and ``mpnet`` are an MnpPlanner and an MPNetPlanner (their sampling options as configured). Where
+    MNP screens its candidates, its planner's first tries are counted too (:attr:`CollisionRates.screened_hits`)."""
     from mnp_drake.collision import make_world
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.queries import sample_queries
@@ -21,15 +73,21 @@ def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], 
 
     spec = get_robot(robot)
     family = get_family(spec.default_family)
-    hits = {"MNP": [], "MPNet": []}
-    for env in envs:
+    screening = mnp.with_options() if mnp.screens_candidates else None  # its own draws: the paper's measure stays as it was
+    hits = np.zeros((len(envs), 3), dtype=int)
+    states = np.zeros(len(envs), dtype=int)
+    for i, env in enumerate(envs):
         world = make_world(spec, family.make(env))
         cloud = sample_surface_points(world, seed=seed)
         for q in sample_queries(world, states_per_env, seed=np.random.default_rng([seed, env, 3])):
-            for label, planner in (("MNP", mnp), ("MPNet", mpnet)):
+            states[i] += 1
+            for j, planner in enumerate((mnp, mpnet)):
                 nxt = planner.sample_next(cloud, q.start, q.goal, 1)[0]
-                hits[label].append(not world.edge_is_free(q.start, nxt))
-    return {k: float(np.mean(v)) for k, v in hits.items()}
+                hits[i, j] += not world.edge_is_free(q.start, nxt)
+            if screening is not None:
+                first = screening.sample_next(cloud, q.start, q.goal, mnp.options.max_samples)[0]
+                hits[i, 2] += not world.edge_is_free(q.start, first)
+    return CollisionRates(hits[:, 0], hits[:, 1], states, hits[:, 2] if screening is not None else None)
 
 
 def blocked_state(world, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0):
@@ -44,6 +102,32 @@ def blocked_state(world, rng: np.random.Generator, gap: float = 1.5, behind: flo
                 if np.all(np.abs(np.concatenate([start, goal])) < 19.5) and world.are_free(np.stack([start, goal])).all():
                     return start, goal
     return None
+
+
+def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:
+    """For blocked states of the 2-D point (c_t in front of a block, the goal behind it: :func:`blocked_state`)
+    in ``worlds`` with their ``clouds``: the mean number of mixture components with weight > 0.1, and the share
+    of states with two components of weight >= 0.1 whose means lie on different sides of the line c_t → goal."""
+    rng = np.random.default_rng(seed)
+    heavy, two_sided = [], []
+    candidates = list(range(len(worlds)))
+    while len(heavy) < n_states:
+        if not candidates:
+            raise ValueError("worlds: none has a block with free space in front of and behind it")
+        k = candidates[int(rng.integers(len(candidates)))]
+        state = blocked_state(worlds[k], rng)
+        if state is None:  # blocked_state tried every face of every block there
+            candidates.remove(k)
+            continue
+        start, goal = state
+        w, mu, _ = mnp.mixture(clouds[k], start, goal)
+        means = mnp.robot.denormalize(mu)
+        d = (goal - start) / np.linalg.norm(goal - start)
+        side = np.sign(d[0] * (means[:, 1] - start[1]) - d[1] * (means[:, 0] - start[0]))
+        heavy.append(int((w > 0.1).sum()))
+        strong = w >= 0.1
+        two_sided.append(bool((side[strong] > 0).any() and (side[strong] < 0).any()))
+    return float(np.mean(heavy)), float(np.mean(two_sided))
 
 
 def multimodality_figure(mnp, mpnet, path: str | Path, *, env: int | None = None, samples: int = 300, seed: int = 0) -> dict[str, float]:

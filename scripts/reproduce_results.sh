@@ -17,8 +17,8 @@ mnp-drake benchmark --robots panda --model panda=panda_cubes --envs 5 --queries 
   --planners mnp_origin mnp mpnet_hr bitstar_40 bitstar_10 --learned-time-limit 1 --baseline-time-limit 20 \
   --out "$OUT/panda_cubes"
 
-mnp-drake multimodality --png "$OUT/multimodality.png" --envs 10 --states 50 | tee "$OUT/multimodality.txt"
-mnp-drake multimodality --sigma-scale 16 --png "$OUT/multimodality_sigma16.png" --envs 10 --states 50 \
+mnp-drake multimodality --png "$OUT/multimodality.png" --envs 100 --states 50 | tee "$OUT/multimodality.txt"
+mnp-drake multimodality --sigma-scale 16 --png "$OUT/multimodality_sigma16.png" --envs 100 --states 50 \
   | tee "$OUT/multimodality_sigma16.txt"
 
 sets=()

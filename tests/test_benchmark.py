@@ -127,11 +127,24 @@ def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, caps
 
     png = tmp_path / "mm.png"
     argv = ["multimodality", "--model", str(tiny_checkpoint("point2d")), "--mpnet-model", str(tiny_checkpoint("point2d", "mpnet")),
-            "--png", str(png), "--envs", "1", "--states", "4"]
+            "--png", str(png), "--envs", "1", "--states", "4", "--blocked-states", "5"]
     assert main(argv) == 0
     assert png.stat().st_size > 1000
-    rates = [float(line.split("rate ")[1].split("%")[0]) for line in capsys.readouterr().out.splitlines() if "collision rate" in line]
+    out = capsys.readouterr().out
+    rates = [float(line.split("rate ")[1].split("%")[0]) for line in out.splitlines() if "collision rate" in line]
     assert len(rates) == 2 and all(0.0 <= r <= 100.0 for r in rates)
+    assert "MNP / MPNet:" in out and "blocked states:" in out
+
+
+def test_collision_rate_ratio_and_its_interval_come_from_the_counts():
+    from mnp_drake.multimodality import CollisionRates
+
+    rates = CollisionRates(np.array([2, 4, 0, 4]), np.array([4, 8, 4, 4]), np.array([10, 10, 10, 10]))
+    assert rates.mnp == pytest.approx(0.25) and rates.mpnet == pytest.approx(0.5) and rates.ratio == pytest.approx(0.5)
+    lo, hi = rates.ratio_interval(resamples=500)
+    assert 0.0 <= lo < 0.5 < hi <= 1.0  # the environments disagree (0 to 1), so the interval is wide
+    same = CollisionRates(np.array([3, 3, 3]), np.array([6, 6, 6]), np.array([10, 10, 10]))
+    assert same.ratio_interval(resamples=200) == pytest.approx((0.5, 0.5))
 
 
 def test_import_mbm_writes_a_problem_file(mbm_root, tmp_path):
@@ -143,3 +156,21 @@ def test_import_mbm_writes_a_problem_file(mbm_root, tmp_path):
     assert problems.robot == "panda" and [p.name for p in problems.problems] == ["box/0001", "box/0002", "table_pick/0001", "table_pick/0002"]
     assert problems.problems[0].queries[0].start.shape == (7,)
     assert dict(problems.welded_joints) == {"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065}  # MotionBenchMaker's opening
+
+
+def test_collision_rates_count_the_shipped_models_screened_first_tries():
+    from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
+    from mnp_drake.multimodality import next_configuration_collision_rates
+    from mnp_drake.scenes import get_family
+
+    mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0))
+    mpnet = MPNetPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL))
+    envs = list(get_family("simple2d").indices("unseen"))[:2]
+    rates = next_configuration_collision_rates(mnp, mpnet, "point2d", envs, states_per_env=6)
+    assert mnp.screens_candidates and rates.screened_hits is not None
+    assert rates.states.tolist() == [6, 6]
+    for hits in (rates.mnp_hits, rates.mpnet_hits, rates.screened_hits):
+        assert hits.shape == (2,) and np.all((0 <= hits) & (hits <= 6))
+    unscreened = next_configuration_collision_rates(mnp.with_options(screen_candidates=False), mpnet, "point2d", envs, states_per_env=6)
+    assert unscreened.screened_hits is None
+    assert unscreened.mnp_hits.tolist() == rates.mnp_hits.tolist()  # counting the first tries leaves the paper's measure's draws alone
