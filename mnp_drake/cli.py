@@ -457,6 +457,7 @@ def _multimodality(args: argparse.Namespace) -> int:
     n = int(rates.states.sum())
     print(f"MNP: next-configuration collision rate {100 * rates.mnp:.1f}% over {len(envs)} unseen environments x {args.states} states")
     print(f"MPNet: next-configuration collision rate {100 * rates.mpnet:.1f}% over the same {n} states")
+    print(f"MNP: {100 * rates.colliding_modes:.1f}% of its mixture's weight on modes whose edge from c_t collides")
     if rates.screened is not None:
         print(f"MNP's planner, its first try (the first of {mnp.options.max_samples} samples in the order of its configuration-space "
               f"screen): collision rate {100 * rates.screened:.1f}%, {rates.screened / rates.mpnet:.2f} of MPNet's")

@@ -19,6 +19,8 @@ class CollisionRates:
             paper's measure.
         mpnet_hits: the same for MPNet (E,).
         states: states sampled in each environment (E,).
+        colliding_mode_weight: MNP's mixture weight on components whose mean's edge from c_t collides, summed
+            over each environment's states (E,): where the collisions come from, the modes or their spread.
         screened_hits: where MNP has a configuration-space screen, the colliding first tries of its planner in
             each environment (E,): of N_col samples, the first in the screen's order (what the planner edge-checks
             first; MPNet's planner tries its samples as drawn, so its first try is one sample). None without one.
@@ -27,7 +29,13 @@ class CollisionRates:
     mnp_hits: np.ndarray
     mpnet_hits: np.ndarray
     states: np.ndarray
+    colliding_mode_weight: np.ndarray
     screened_hits: np.ndarray | None = None
+
+    @property
+    def colliding_modes(self) -> float:
+        """The mean share of MNP's mixture weight on modes whose edge from c_t collides."""
+        return float(self.colliding_mode_weight.sum() / self.states.sum())
 
     @property
     def screened(self) -> float | None:
@@ -76,6 +84,7 @@ def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], 
     screening = mnp.with_options() if mnp.screens_candidates else None  # its own draws: the paper's measure stays as it was
     hits = np.zeros((len(envs), 3), dtype=int)
     states = np.zeros(len(envs), dtype=int)
+    mode_weight = np.zeros(len(envs))
     for i, env in enumerate(envs):
         world = make_world(spec, family.make(env))
         cloud = sample_surface_points(world, seed=seed)
@@ -84,10 +93,13 @@ def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], 
             for j, planner in enumerate((mnp, mpnet)):
                 nxt = planner.sample_next(cloud, q.start, q.goal, 1)[0]
                 hits[i, j] += not world.edge_is_free(q.start, nxt)
+            w, mu, _ = mnp.mixture(cloud, q.start, q.goal)
+            means = mnp.robot.denormalize(mu)
+            mode_weight[i] += w[~world.edges_are_free(np.repeat(q.start[None], len(means), axis=0), means)].sum()
             if screening is not None:
                 first = screening.sample_next(cloud, q.start, q.goal, mnp.options.max_samples)[0]
                 hits[i, 2] += not world.edge_is_free(q.start, first)
-    return CollisionRates(hits[:, 0], hits[:, 1], states, hits[:, 2] if screening is not None else None)
+    return CollisionRates(hits[:, 0], hits[:, 1], states, mode_weight, hits[:, 2] if screening is not None else None)
 
 
 def blocked_state(world, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0):

@@ -139,11 +139,12 @@ def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, caps
 def test_collision_rate_ratio_and_its_interval_come_from_the_counts():
     from mnp_drake.multimodality import CollisionRates
 
-    rates = CollisionRates(np.array([2, 4, 0, 4]), np.array([4, 8, 4, 4]), np.array([10, 10, 10, 10]))
+    rates = CollisionRates(np.array([2, 4, 0, 4]), np.array([4, 8, 4, 4]), np.array([10, 10, 10, 10]), np.array([1.0, 2.0, 0.0, 1.0]))
     assert rates.mnp == pytest.approx(0.25) and rates.mpnet == pytest.approx(0.5) and rates.ratio == pytest.approx(0.5)
+    assert rates.colliding_modes == pytest.approx(0.1)
     lo, hi = rates.ratio_interval(resamples=500)
     assert 0.0 <= lo < 0.5 < hi <= 1.0  # the environments disagree (0 to 1), so the interval is wide
-    same = CollisionRates(np.array([3, 3, 3]), np.array([6, 6, 6]), np.array([10, 10, 10]))
+    same = CollisionRates(np.array([3, 3, 3]), np.array([6, 6, 6]), np.array([10, 10, 10]), np.zeros(3))
     assert same.ratio_interval(resamples=200) == pytest.approx((0.5, 0.5))
 
 
@@ -169,7 +170,7 @@ def test_collision_rates_count_the_shipped_models_screened_first_tries():
     rates = next_configuration_collision_rates(mnp, mpnet, "point2d", envs, states_per_env=6)
     assert mnp.screens_candidates and rates.screened_hits is not None
     assert rates.states.tolist() == [6, 6]
-    for hits in (rates.mnp_hits, rates.mpnet_hits, rates.screened_hits):
+    for hits in (rates.mnp_hits, rates.mpnet_hits, rates.screened_hits, rates.colliding_mode_weight):
         assert hits.shape == (2,) and np.all((0 <= hits) & (hits <= 6))
     unscreened = next_configuration_collision_rates(mnp.with_options(screen_candidates=False), mpnet, "point2d", envs, states_per_env=6)
     assert unscreened.screened_hits is None
