@@ -238,6 +238,7 @@ class MNPLosses(NamedTuple):
     occupancy: torch.Tensor | None = None
     probe: torch.Tensor | None = None
     cspace: torch.Tensor | None = None
+    modes: torch.Tensor | None = None
 
 
 class MNPModel(nn.Module):
@@ -258,19 +259,39 @@ class MNPModel(nn.Module):
     def losses(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor,
                occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None,
                probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None,
-               cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None) -> MNPLosses:
+               cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None,
+               mode_edge_points: int = 0) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
         (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
         and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
-        and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud."""
+        and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud. ``mode_edge_points`` > 0
+        (with the configuration-space head) adds :meth:`colliding_mode_weight` at that many points an edge."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
-        nll = -mixture_log_likelihood(*self.pnet.mixture(h), target).mean()
+        log_w, means, sigmas = self.pnet.mixture(h)
+        nll = -mixture_log_likelihood(log_w, means, sigmas, target).mean()
         bce = nn.functional.binary_cross_entropy_with_logits
         occupancy = None if occupancy_points is None or self.occupancy is None else bce(self.occupancy(z_env, occupancy_points), occupancy_labels)
         probe = None if probe_offsets is None or self.probe is None else bce(self.probe(h, probe_offsets), probe_labels)
         cspace = None if cspace_configs is None or self.cspace is None else bce(self.cspace(z_env, cspace_configs), cspace_labels)
-        return MNPLosses(nll, occupancy, probe, cspace)
+        modes = None
+        if mode_edge_points > 0 and self.cspace is not None:
+            modes = self.colliding_mode_weight(z_env[env_index], current, log_w, means, mode_edge_points).mean()
+        return MNPLosses(nll, occupancy, probe, cspace, modes)
+
+    def colliding_mode_weight(self, z: torch.Tensor, current: torch.Tensor, log_w: torch.Tensor, means: torch.Tensor,
+                              edge_points: int) -> torch.Tensor:
+        """Σ_k α_k P(edge c_t → μ_k collides) (B,), the collision probability of an edge its largest at
+        ``edge_points`` evenly spaced configurations of it (μ_k among them), by the configuration-space head
+        with its weights and z (B, Z) held fixed: a gradient that moves the mixture's modes, and weight, off
+        what the head says collides, and leaves the head and the encoder to their own objectives. current (B, d)
+        and means (B, K, d) normalized, log_w (B, K)."""
+        s = torch.arange(1, edge_points + 1, dtype=means.dtype) / edge_points
+        points = current[:, None, None, :] + s[None, None, :, None] * (means - current[:, None, :])[:, :, None, :]  # (B, K, P, d)
+        frozen = {name: p.detach() for name, p in self.cspace.named_parameters()}
+        logits = torch.func.functional_call(self.cspace, frozen, (z.detach(), points.reshape(len(z), -1, means.shape[-1])))
+        collides = torch.sigmoid(logits.reshape(points.shape[:3]).amax(dim=2))  # (B, K)
+        return (log_w.exp() * collides).sum(dim=1)
 
     def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         z = self.enet(clouds)[env_index]

@@ -336,3 +336,32 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
         TrainConfig(kind="mpnet", cspace_weight=1.0)
     with pytest.raises(ValueError, match="screen_edge_points"):
         NeuralPlannerOptions(screen_edge_points=-1)
+
+
+def test_the_mode_objective_moves_modes_off_what_the_head_predicts_colliding_and_leaves_the_head_alone():
+    from mnp_drake.networks import MNPModel, mnp_config
+
+    class RightHalfCollides(torch.nn.Module):  # a configuration-space head: collides where the first coordinate > 0
+        def __init__(self) -> None:
+            super().__init__()
+            self.scale = torch.nn.Parameter(torch.tensor(40.0))
+
+        def forward(self, z: torch.Tensor, configs: torch.Tensor) -> torch.Tensor:
+            return self.scale * configs[..., 0] + 0.0 * z.sum(dim=1, keepdim=True)
+
+    model = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=20.0))
+    model.cspace = RightHalfCollides()
+    z = torch.randn(1, model.config.latent_dim, requires_grad=True)
+    current = torch.tensor([[-0.5, 0.0]])
+    means = torch.tensor([[[0.5, 0.0], [-0.9, 0.3], [-0.2, -0.4], [0.02, 0.8]]], requires_grad=True)  # edges 1 and 4 cross x = 0
+    log_w = torch.log(torch.tensor([[0.4, 0.3, 0.2, 0.1]])).requires_grad_()
+    value = model.colliding_mode_weight(z, current, log_w, means, edge_points=8)
+    expected = 0.4 * 1.0 + 0.1 * float(torch.sigmoid(torch.tensor(40.0 * 0.02)))  # mode 1 deep in, mode 4 just across
+    assert value.shape == (1,) and float(value) == pytest.approx(expected, abs=2e-3)
+    value.sum().backward()
+    assert model.cspace.scale.grad is None and z.grad is None  # the head and the latent are left to their own objectives
+    assert log_w.grad[0, 0] > 0.3 and log_w.grad[0, 3] > 0 and torch.all(log_w.grad[0, 1:3].abs() < 1e-3)  # weight off the colliding modes
+    assert means.grad[0, 3, 0] > 0  # and the mode near the boundary moved back across it
+    assert torch.all(means.grad[0, 1:3].abs() < 1e-2)
+    with pytest.raises(ValueError, match="mode_weight"):
+        TrainConfig(kind="mnp", mode_weight=1.0)  # without the configuration-space head to ask

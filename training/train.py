@@ -24,6 +24,7 @@ from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.learned_planners import UninformedSampler
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config
 from mnp_drake.files import atomic_write, atomic_write_text
+from mnp_drake.models import load_pretrained
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.serialization import dump_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, dataset_summary, label_environments, make_tuples
@@ -71,6 +72,12 @@ class TrainConfig:
         cspace_hidden: widths of its head's MLP.
         cspace_points: labelled configurations per environment.
         cspace_batch: of those, configurations per environment in a training step.
+        mode_weight: MNP with ``cspace_weight``: weight of the planning net's mode objective, the mixture weight on
+            components whose edge from c_t the configuration-space head predicts colliding
+            (:meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`, the head held fixed in it); 0 for none.
+            The NLL alone leaves 58 % of the shipped point2d mixture's weight on such modes in unseen scenes
+            (``mnp-drake multimodality``).
+        mode_edge_points: configurations of each edge c_t → μ_k at which the mode objective asks the head.
         seed: seeds the split, the batches and the initial weights.
         threads: torch CPU threads.
     """
@@ -100,6 +107,8 @@ class TrainConfig:
     cspace_hidden: tuple[int, ...] = (256, 256, 128)
     cspace_points: int = 4096
     cspace_batch: int = 256
+    mode_weight: float = 0.0
+    mode_edge_points: int = 8
     seed: int = 0
     threads: int = 2
 
@@ -113,7 +122,9 @@ class TrainConfig:
             weight = getattr(self, name)
             if weight < 0 or (weight > 0 and self.kind != "mnp"):
                 raise ValueError(f"{name}: expected a weight >= 0, and 0 for mpnet; got {weight} for {self.kind}")
-        for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch"):
+        if self.mode_weight < 0 or (self.mode_weight > 0 and self.cspace_weight == 0):
+            raise ValueError(f"mode_weight: expected a weight >= 0, and 0 without cspace_weight (the objective asks its head); got {self.mode_weight}")
+        for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch", "mode_edge_points"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if not 0 <= self.validation_fraction < 1:
@@ -225,10 +236,10 @@ class CloudSwapNLL:
 
 @torch.no_grad()
 def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: int = 80) -> CloudSwapNLL:
-    """The NLL with own and swapped clouds on the checkpoint's held-out environments of ``dataset`` (the split it
-    was trained with), over the tuples of blocked states (the states the planner asks about, whatever tuples the
-    model was trained on)."""
-    ckpt = load_checkpoint(checkpoint, kind="mnp")
+    """The NLL with own and swapped clouds on the held-out environments of ``dataset`` (the split it was trained
+    with) of a checkpoint or a shipped model's name, over the tuples of blocked states (the states the planner
+    asks about, whatever tuples the model was trained on)."""
+    ckpt = load_pretrained(checkpoint, "mnp")
     model, config = ckpt.model.eval(), ckpt.data["train_config"]
     if ckpt.data["dataset"]["digest"] != dataset.digest:
         raise ValueError(f"dataset: {checkpoint} was trained on another dataset (digest {ckpt.data['dataset']['digest'][:12]})")
@@ -320,6 +331,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     occupancy = config.kind == "mnp" and config.occupancy_weight > 0
     probes = config.kind == "mnp" and config.probe_weight > 0
     cspace = config.kind == "mnp" and config.cspace_weight > 0
+    modes = cspace and config.mode_weight > 0
     label_environments(train_envs + val_envs, robot.name, dataset.family, seed=config.seed,
                        occupancy_points=config.occupancy_points if occupancy else 0,
                        probes_per_tuple=config.probe_per_tuple if probes else 0,
@@ -363,14 +375,15 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         if since_best >= config.patience:
             break
         model.train()
-        t0, running, running_occ, running_probe, running_cspace = time.perf_counter(), 0.0, 0.0, 0.0, 0.0
+        t0, running, running_occ, running_probe, running_cspace, running_modes = time.perf_counter(), 0.0, 0.0, 0.0, 0.0, 0.0
         for _ in range(steps_per_epoch):
             chosen = rng.choice(len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False)
             batch_tensors, probe_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng, probes)
             if occupancy or probes or cspace:
                 occ_tensors = _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy") if occupancy else (None, None)
                 cspace_tensors = _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace") if cspace else (None, None)
-                parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1])
+                parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
+                                     mode_edge_points=config.mode_edge_points if modes else 0)
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
@@ -381,6 +394,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 if cspace:
                     total = total + config.cspace_weight * parts.cspace
                     running_cspace += parts.cspace.item()
+                if modes:
+                    total = total + config.mode_weight * parts.modes
+                    running_modes += parts.modes.item()
             else:
                 loss = total = model.loss(*batch_tensors)
             optimizer.zero_grad()
@@ -397,7 +413,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                         "probe_bce": running_probe / steps_per_epoch if probes else None,
                         "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None,
                         "cspace_bce": running_cspace / steps_per_epoch if cspace else None,
-                        "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace") if cspace and val_envs else None})
+                        "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace") if cspace and val_envs else None,
+                        "colliding_mode_weight": running_modes / steps_per_epoch if modes else None})
         score = val_loss if val_loss is not None else train_loss
         improved = score < best
         best, since_best = (score, 0) if improved else (best, since_best + 1)
