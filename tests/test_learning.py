@@ -440,3 +440,18 @@ def test_ctrl_c_stops_benchmark_and_train_within_seconds_keeping_what_is_done(tm
     took = _interrupt_when(proc, lambda: (run / "last.pt").exists(), log)
     assert took < 5
     assert load_checkpoint(run / "last.pt").data["epoch"] >= 0  # a whole checkpoint of a finished epoch
+
+
+def test_every_shipped_training_config_reads_as_its_config_type():
+    from importlib.resources import files
+    from pathlib import Path
+
+    from mnp_drake.serialization import load_yaml
+    from mnp_drake.training.generate import GenerateConfig
+    from mnp_drake.training.train import TrainConfig
+
+    configs = sorted(Path(str(files("mnp_drake.training"))).joinpath("configs").glob("*.yaml"))
+    assert len(configs) > 20
+    for path in configs:
+        kind = GenerateConfig if path.stem.endswith("_data") else TrainConfig
+        assert isinstance(load_yaml(kind, path), kind), path.name  # unknown fields and bad values raise ValueError
