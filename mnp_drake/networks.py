@@ -260,12 +260,13 @@ class MNPModel(nn.Module):
                occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None,
                probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None,
                cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None,
-               mode_edge_points: int = 0) -> MNPLosses:
+               mode_edge_points: int = 0, mode_batch: int = 64) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
         (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
         and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
         and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud. ``mode_edge_points`` > 0
-        (with the configuration-space head) adds :meth:`colliding_mode_weight` at that many points an edge."""
+        (with the configuration-space head) adds :meth:`colliding_mode_weight` at that many points an edge, over
+        ``mode_batch`` of the B tuples spread evenly through the batch (the head runs at K x points of each)."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
         log_w, means, sigmas = self.pnet.mixture(h)
@@ -276,16 +277,16 @@ class MNPModel(nn.Module):
         cspace = None if cspace_configs is None or self.cspace is None else bce(self.cspace(z_env, cspace_configs), cspace_labels)
         modes = None
         if mode_edge_points > 0 and self.cspace is not None:
-            modes = self.colliding_mode_weight(z_env[env_index], current, log_w, means, mode_edge_points).mean()
+            pick = torch.arange(0, len(current), max(len(current) // mode_batch, 1))[:mode_batch]
+            modes = self.colliding_mode_weight(z_env[env_index[pick]], current[pick], log_w[pick], means[pick], mode_edge_points).mean()
         return MNPLosses(nll, occupancy, probe, cspace, modes)
 
     def colliding_mode_weight(self, z: torch.Tensor, current: torch.Tensor, log_w: torch.Tensor, means: torch.Tensor,
                               edge_points: int) -> torch.Tensor:
-        """Σ_k α_k P(edge c_t → μ_k collides) (B,), the collision probability of an edge its largest at
-        ``edge_points`` evenly spaced configurations of it (μ_k among them), by the configuration-space head
-        with its weights and z (B, Z) held fixed: a gradient that moves the mixture's modes, and weight, off
-        what the head says collides, and leaves the head and the encoder to their own objectives. current (B, d)
-        and means (B, K, d) normalized, log_w (B, K)."""
+        """Σ_k α_k P(edge c_t → μ_k collides) (B,), an edge's probability the head's largest at ``edge_points``
+        evenly spaced configurations of it (μ_k among them), with the head's weights and z (B, Z) held fixed:
+        its gradient moves the mixture's weight and modes off what the head predicts colliding and leaves the
+        head and the encoder to their own objectives. current (B, d) and means (B, K, d) normalized, log_w (B, K)."""
         s = torch.arange(1, edge_points + 1, dtype=means.dtype) / edge_points
         points = current[:, None, None, :] + s[None, None, :, None] * (means - current[:, None, :])[:, :, None, :]  # (B, K, P, d)
         frozen = {name: p.detach() for name, p in self.cspace.named_parameters()}

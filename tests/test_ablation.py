@@ -365,3 +365,14 @@ def test_the_mode_objective_moves_modes_off_what_the_head_predicts_colliding_and
     assert torch.all(means.grad[0, 1:3].abs() < 1e-2)
     with pytest.raises(ValueError, match="mode_weight"):
         TrainConfig(kind="mnp", mode_weight=1.0)  # without the configuration-space head to ask
+
+
+def test_the_mode_objective_trains_and_is_recorded(tiny_data, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    config = TrainConfig(kind="mnp", preset="tiny", epochs=2, envs_per_batch=2, tuples_per_env=32, learning_rate=3e-3,
+                         validation_fraction=0.34, cspace_weight=1.0, cspace_points=128, cspace_batch=32, mode_weight=1.0,
+                         mode_batch=16, threads=1)
+    ckpt = load_checkpoint(train(config, ds, tmp_path, progress=False))
+    history = ckpt.data["history"]
+    assert len(history) == 2 and all(0.0 <= h["colliding_mode_weight"] <= 1.0 for h in history)
+    assert ckpt.data["train_config"]["mode_weight"] == 1.0

@@ -78,6 +78,9 @@ class TrainConfig:
             The NLL alone leaves 58 % of the shipped point2d mixture's weight on such modes in unseen scenes
             (``mnp-drake multimodality``).
         mode_edge_points: configurations of each edge c_t → μ_k at which the mode objective asks the head.
+        mode_batch: tuples of each training step the mode objective is taken over (the head runs at K x
+            ``mode_edge_points`` configurations of each: at every tuple it would cost several times the rest of
+            the step).
         seed: seeds the split, the batches and the initial weights.
         threads: torch CPU threads.
     """
@@ -108,7 +111,8 @@ class TrainConfig:
     cspace_points: int = 4096
     cspace_batch: int = 256
     mode_weight: float = 0.0
-    mode_edge_points: int = 8
+    mode_edge_points: int = 4
+    mode_batch: int = 64
     seed: int = 0
     threads: int = 2
 
@@ -124,7 +128,7 @@ class TrainConfig:
                 raise ValueError(f"{name}: expected a weight >= 0, and 0 for mpnet; got {weight} for {self.kind}")
         if self.mode_weight < 0 or (self.mode_weight > 0 and self.cspace_weight == 0):
             raise ValueError(f"mode_weight: expected a weight >= 0, and 0 without cspace_weight (the objective asks its head); got {self.mode_weight}")
-        for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch", "mode_edge_points"):
+        for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch", "mode_edge_points", "mode_batch"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if not 0 <= self.validation_fraction < 1:
@@ -383,7 +387,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 occ_tensors = _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy") if occupancy else (None, None)
                 cspace_tensors = _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace") if cspace else (None, None)
                 parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
-                                     mode_edge_points=config.mode_edge_points if modes else 0)
+                                     mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch)
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy

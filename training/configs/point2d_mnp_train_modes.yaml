@@ -4,7 +4,7 @@
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_modes.yaml --out runs/point2d_modes
 kind: mnp
 preset: small
-epochs: 60
+epochs: 45
 envs_per_batch: 8
 tuples_per_env: 64
 learning_rate: 0.001
@@ -16,9 +16,10 @@ occupancy_weight: 1.0
 occupancy_points: 2048
 occupancy_batch: 256
 seed: 0
-threads: 1
+threads: 2
 cspace_weight: 1.0
 cspace_points: 4096
 cspace_batch: 256
 mode_weight: 1.0
-mode_edge_points: 8
+mode_edge_points: 4
+mode_batch: 64
