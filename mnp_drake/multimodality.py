@@ -6,8 +6,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from mnp_drake.collision import CollisionWorld
+    from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner
 
 
 @dataclass(frozen=True)
@@ -67,7 +72,7 @@ class CollisionRates:
         return float(lo), float(hi)
 
 
-def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], states_per_env: int = 50, seed: int = 0) -> CollisionRates:
+def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, robot: str, envs: list[int], states_per_env: int = 50, seed: int = 0) -> CollisionRates:
     """The paper's next-configuration collision rate: from free states c_t toward goals of non-trivial queries
     in ``envs``, one sample of c_{t+1} from each planner's network; the share whose edge c_t → c_{t+1} collides.
 
@@ -102,7 +107,7 @@ def next_configuration_collision_rates(mnp, mpnet, robot: str, envs: list[int], 
     return CollisionRates(hits[:, 0], hits[:, 1], states, mode_weight, hits[:, 2] if screening is not None else None)
 
 
-def blocked_state(world, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0):
+def blocked_state(world: CollisionWorld, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0) -> tuple[np.ndarray, np.ndarray] | None:
     """A free c_t ``gap`` in front of one face of a block and a free goal ``behind`` past the opposite face,
     the straight line between them through the block (two routes around it), or None."""
     for obstacle in rng.permutation(list(world.scene.obstacles)):
@@ -116,7 +121,7 @@ def blocked_state(world, rng: np.random.Generator, gap: float = 1.5, behind: flo
     return None
 
 
-def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:
+def blocked_state_modes(mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:
     """For blocked states of the 2-D point (c_t in front of a block, the goal behind it: :func:`blocked_state`)
     in ``worlds`` with their ``clouds``: the mean number of mixture components with weight > 0.1, and the share
     of states with two components of weight >= 0.1 whose means lie on different sides of the line c_t → goal."""
@@ -142,7 +147,7 @@ def blocked_state_modes(mnp, worlds: list, clouds: list[np.ndarray], n_states: i
     return float(np.mean(heavy)), float(np.mean(two_sided))
 
 
-def multimodality_figure(mnp, mpnet, path: str | Path, *, env: int | None = None, samples: int = 300, seed: int = 0) -> dict[str, float]:
+def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path, *, env: int | None = None, samples: int = 300, seed: int = 0) -> dict[str, float]:
     """Scatter of next-configuration samples of MNP and MPNet (dropout on) for the 2-D point just in front of a
     block of an unseen simple2d environment (``env``, default: the first unseen one), with its goal behind the
     block, so that the two ways around it are about equally short. Returns the share of colliding steps per
