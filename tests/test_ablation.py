@@ -363,6 +363,10 @@ def test_the_mode_objective_moves_modes_off_what_the_head_predicts_colliding_and
     assert log_w.grad[0, 0] > 0.3 and log_w.grad[0, 3] > 0 and torch.all(log_w.grad[0, 1:3].abs() < 1e-3)  # weight off the colliding modes
     assert means.grad[0, 3, 0] > 0  # and the mode near the boundary moved back across it
     assert torch.all(means.grad[0, 1:3].abs() < 1e-2)
+    assert abs(float(means.grad[0, 0, 0])) < 1e-6  # the probability saturates deep inside: that mode only loses weight
+    deep = means.detach().clone().requires_grad_()
+    model.colliding_mode_weight(z, current, log_w.detach(), deep, edge_points=8, cross_entropy=True).sum().backward()
+    assert deep.grad[0, 0, 0] > 1.0  # -log P(free) still pushes the deep mode out
     with pytest.raises(ValueError, match="mode_weight"):
         TrainConfig(kind="mnp", mode_weight=1.0)  # without the configuration-space head to ask
 

@@ -78,6 +78,8 @@ class TrainConfig:
             The NLL alone leaves 58 % of the shipped point2d mixture's weight on such modes in unseen scenes
             (``mnp-drake multimodality``).
         mode_edge_points: configurations of each edge c_t → μ_k at which the mode objective asks the head.
+        mode_cross_entropy: score each mode by -log P(its edge is free) under the head rather than by P(it
+            collides): the gradient then moves modes that lie deep inside an obstacle, not only their weight.
         mode_batch: tuples of each training step the mode objective is taken over (the head runs at K x
             ``mode_edge_points`` configurations of each: at every tuple it would cost several times the rest of
             the step).
@@ -113,6 +115,7 @@ class TrainConfig:
     mode_weight: float = 0.0
     mode_edge_points: int = 4
     mode_batch: int = 64
+    mode_cross_entropy: bool = False
     seed: int = 0
     threads: int = 2
 
@@ -387,7 +390,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 occ_tensors = _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy") if occupancy else (None, None)
                 cspace_tensors = _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace") if cspace else (None, None)
                 parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
-                                     mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch)
+                                     mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch,
+                                     mode_cross_entropy=config.mode_cross_entropy)
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
