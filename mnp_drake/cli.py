@@ -436,10 +436,8 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
 
 @command("multimodality", "the paper's multimodality study: MNP vs MPNet next-configuration samples and collision rates", _multimodality_args)
 def _multimodality(args: argparse.Namespace) -> int:
-    from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
-    from mnp_drake.multimodality import blocked_state_modes, multimodality_figure, next_configuration_collision_rates
-    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.multimodality import blocked_state_modes, multimodality_figure, next_configuration_collision_rates, study_worlds
     from mnp_drake.scenes import get_family
 
     mnp = MnpPlanner.from_pretrained(args.model, None, NeuralPlannerOptions(seed=args.seed, sigma_scale=args.sigma_scale))
@@ -447,11 +445,10 @@ def _multimodality(args: argparse.Namespace) -> int:
     if mnp.robot.name != "point2d":
         raise ValueError(f"--model: the study is on the 2-D point; {args.model!r} is a {mnp.robot.name} model")
     inside = multimodality_figure(mnp, mpnet, args.png)
-    family = get_family("simple2d")
-    envs = list(family.indices("unseen"))[: args.envs]
-    rates = next_configuration_collision_rates(mnp, mpnet, "point2d", envs, args.states, args.seed)
-    worlds = [make_world("point2d", family.make(env)) for env in envs]
-    heavy, two_sided = blocked_state_modes(mnp, worlds, [sample_surface_points(w, seed=args.seed) for w in worlds], args.blocked_states, args.seed)
+    envs = list(get_family("simple2d").indices("unseen"))[: args.envs]
+    worlds, clouds = study_worlds("point2d", envs, args.seed)
+    rates = next_configuration_collision_rates(mnp, mpnet, envs, worlds, clouds, args.states, args.seed)
+    heavy, two_sided = blocked_state_modes(mnp, worlds, clouds, args.blocked_states, args.seed)
     for label, share in inside.items():
         print(f"{label}: {100 * share:.1f}% of next configurations collide in front of the block")
     n = int(rates.states.sum())

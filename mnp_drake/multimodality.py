@@ -72,27 +72,35 @@ class CollisionRates:
         return float(lo), float(hi)
 
 
-def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, robot: str, envs: list[int], states_per_env: int = 50, seed: int = 0) -> CollisionRates:
-    """The paper's next-configuration collision rate: from free states c_t toward goals of non-trivial queries
-    in ``envs``, one sample of c_{t+1} from each planner's network; the share whose edge c_t → c_{t+1} collides.
-
-    ``mnp`` and ``mpnet`` are an MnpPlanner and an MPNetPlanner (their sampling options as configured). Where
-    MNP screens its candidates, its planner's first tries are counted too (:attr:`CollisionRates.screened_hits`)."""
+def study_worlds(robot: str, envs: list[int], seed: int = 0) -> tuple[list[CollisionWorld], list[np.ndarray]]:
+    """The worlds of environments ``envs`` of the robot's scene family, and a cloud of each (seeded by ``seed``):
+    what the collision rates and the blocked-state modes are measured in."""
     from mnp_drake.collision import make_world
     from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import sample_queries
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
 
     spec = get_robot(robot)
     family = get_family(spec.default_family)
+    worlds = [make_world(spec, family.make(env)) for env in envs]
+    return worlds, [sample_surface_points(world, seed=seed) for world in worlds]
+
+
+def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, envs: list[int], worlds: list[CollisionWorld],
+                                       clouds: list[np.ndarray], states_per_env: int = 50, seed: int = 0) -> CollisionRates:
+    """The paper's next-configuration collision rate: from free states c_t toward goals of non-trivial queries
+    in environments ``envs`` (their ``worlds`` and ``clouds``: :func:`study_worlds`), one sample of c_{t+1} from
+    each planner's network; the share whose edge c_t → c_{t+1} collides.
+
+    ``mnp`` and ``mpnet`` are an MnpPlanner and an MPNetPlanner (their sampling options as configured). Where
+    MNP screens its candidates, its planner's first tries are counted too (:attr:`CollisionRates.screened_hits`)."""
+    from mnp_drake.queries import sample_queries
+
     screening = mnp.with_options() if mnp.screens_candidates else None  # its own draws: the paper's measure stays as it was
     hits = np.zeros((len(envs), 3), dtype=int)
     states = np.zeros(len(envs), dtype=int)
     mode_weight = np.zeros(len(envs))
-    for i, env in enumerate(envs):
-        world = make_world(spec, family.make(env))
-        cloud = sample_surface_points(world, seed=seed)
+    for i, (env, world, cloud) in enumerate(zip(envs, worlds, clouds, strict=True)):
         for q in sample_queries(world, states_per_env, seed=np.random.default_rng([seed, env, 3])):
             states[i] += 1
             for j, planner in enumerate((mnp, mpnet)):

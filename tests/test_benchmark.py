@@ -161,17 +161,18 @@ def test_import_mbm_writes_a_problem_file(mbm_root, tmp_path):
 
 def test_collision_rates_count_the_shipped_models_screened_first_tries():
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
-    from mnp_drake.multimodality import next_configuration_collision_rates
+    from mnp_drake.multimodality import next_configuration_collision_rates, study_worlds
     from mnp_drake.scenes import get_family
 
     mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0))
     mpnet = MPNetPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL))
     envs = list(get_family("simple2d").indices("unseen"))[:2]
-    rates = next_configuration_collision_rates(mnp, mpnet, "point2d", envs, states_per_env=6)
+    worlds, clouds = study_worlds("point2d", envs)
+    rates = next_configuration_collision_rates(mnp, mpnet, envs, worlds, clouds, states_per_env=6)
     assert mnp.screens_candidates and rates.screened_hits is not None
     assert rates.states.tolist() == [6, 6]
     for hits in (rates.mnp_hits, rates.mpnet_hits, rates.screened_hits, rates.colliding_mode_weight):
         assert hits.shape == (2,) and np.all((0 <= hits) & (hits <= 6))
-    unscreened = next_configuration_collision_rates(mnp.with_options(screen_candidates=False), mpnet, "point2d", envs, states_per_env=6)
+    unscreened = next_configuration_collision_rates(mnp.with_options(screen_candidates=False), mpnet, envs, worlds, clouds, states_per_env=6)
     assert unscreened.screened_hits is None
     assert unscreened.mnp_hits.tolist() == rates.mnp_hits.tolist()  # counting the first tries leaves the paper's measure's draws alone
