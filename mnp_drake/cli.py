@@ -444,13 +444,17 @@ def _multimodality(args: argparse.Namespace) -> int:
     mpnet = MPNetPlanner.from_pretrained(args.mpnet_model or args.model, None, NeuralPlannerOptions(seed=args.seed, replanner=Replanner.NEURAL))
     if mnp.robot.name != "point2d":
         raise ValueError(f"--model: the study is on the 2-D point; {args.model!r} is a {mnp.robot.name} model")
-    inside = multimodality_figure(mnp, mpnet, args.png)
+    figure = multimodality_figure(mnp, mpnet, args.png)
     envs = list(get_family("simple2d").indices("unseen"))[: args.envs]
     worlds, clouds = study_worlds("point2d", envs, args.seed)
     rates = next_configuration_collision_rates(mnp, mpnet, envs, worlds, clouds, args.states, args.seed)
     heavy, two_sided = blocked_state_modes(mnp, worlds, clouds, args.blocked_states, args.seed)
-    for label, share in inside.items():
+    for label, share in figure.colliding.items():
         print(f"{label}: {100 * share:.1f}% of next configurations collide in front of the block")
+    heavy_there = figure.mnp_weights > 0.1
+    print(f"there, c_t at ({figure.start[0]:.1f}, {figure.start[1]:.1f}) m, the goal at ({figure.goal[0]:.1f}, {figure.goal[1]:.1f}) m: MNP's mixture "
+          + ", ".join(f"weight {w:.2f} at ({m[0]:.1f}, {m[1]:.1f})" for w, m in zip(figure.mnp_weights[heavy_there], figure.mnp_means[heavy_there]))
+          + f" and {int((~heavy_there).sum())} lighter; MPNet's mean (dropout off) at ({figure.mpnet_mean[0]:.1f}, {figure.mpnet_mean[1]:.1f})")
     n = int(rates.states.sum())
     print(f"MNP: next-configuration collision rate {100 * rates.mnp:.1f}% over {len(envs)} unseen environments x {args.states} states")
     print(f"MPNet: next-configuration collision rate {100 * rates.mpnet:.1f}% over the same {n} states")

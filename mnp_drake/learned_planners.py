@@ -624,6 +624,15 @@ class MPNetPlanner(_CheckpointPlanner):
         self.model.pnet.eval()
         return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array), 0
 
+    def prediction(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> np.ndarray:
+        """The network's deterministic next configuration (dropout off: the mean its MSE training learns) from
+        ``current`` toward ``goal`` (d,) for the cloud (N, wd); joint units, within the joint limits."""
+        cur, gl = _normalized(self.robot, current)[None], _normalized(self.robot, goal)[None]
+        with torch.inference_mode():
+            self.model.pnet.eval()
+            x = self.model.pnet(torch.cat([self.encode(cloud), cur, gl], dim=1))[0].numpy()
+        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+
     @classmethod
     def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MPNetPlanner":
         """As :meth:`MnpPlanner.from_pretrained`, for the shipped MPNet models (default: MPNet(HR))."""

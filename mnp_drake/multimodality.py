@@ -155,11 +155,31 @@ def blocked_state_modes(mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: l
     return float(np.mean(heavy)), float(np.mean(two_sided))
 
 
-def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path, *, env: int | None = None, samples: int = 300, seed: int = 0) -> dict[str, float]:
+@dataclass(frozen=True)
+class StudyFigure:
+    """What :func:`multimodality_figure` drew for its one blocked state.
+
+    Attributes:
+        colliding: the share of each network's samples whose step from c_t collides, by panel title.
+        start, goal: c_t and the goal behind the block (2,), metres.
+        mnp_means: the means of MNP's components of weight >= 0.01 (K', 2), metres, drawn sized by weight.
+        mnp_weights: their weights (K',).
+        mpnet_mean: MPNet's deterministic prediction (dropout off) (2,), metres.
+    """
+
+    colliding: dict[str, float]
+    start: np.ndarray
+    goal: np.ndarray
+    mnp_means: np.ndarray
+    mnp_weights: np.ndarray
+    mpnet_mean: np.ndarray
+
+
+def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path, *, env: int | None = None, samples: int = 300, seed: int = 0) -> StudyFigure:
     """Scatter of next-configuration samples of MNP and MPNet (dropout on) for the 2-D point just in front of a
     block of an unseen simple2d environment (``env``, default: the first unseen one), with its goal behind the
-    block, so that the two ways around it are about equally short. Returns the share of colliding steps per
-    network."""
+    block, so that the two ways around it are about equally short, and the networks' means: MNP's mixture
+    components (sized by weight) and MPNet's dropout-free prediction."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -178,8 +198,12 @@ def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path,
     if state is None:
         raise ValueError(f"env: simple2d environment {env} has no block with free space in front of and behind it")
     start, goal = state
+    w, mu, _ = mnp.mixture(cloud, start, goal)
+    keep = w >= 0.01
+    mnp_means, mnp_weights = mnp.robot.denormalize(mu[keep]), w[keep]
     fig, axes = plt.subplots(1, 2, figsize=(10, 5), sharey=True)
     inside = {}
+    mpnet_mean = None
     for ax, (label, planner) in zip(axes, (("MNP (mixture density)", mnp), ("MPNet (MSE, dropout)", mpnet))):
         pts = planner.sample_next(cloud, start, goal, samples)
         blocked = ~world.are_free(pts) | ~world.edges_are_free(np.repeat(start[None], len(pts), axis=0), pts)
@@ -190,12 +214,20 @@ def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path,
         ax.scatter(pts[blocked, 0], pts[blocked, 1], s=6, c="tab:red", label="colliding step")
         ax.plot(*start, "go", ms=9, label="c_t")
         ax.plot(*goal, "k*", ms=12, label="goal")
+        if planner is mnp:
+            ax.scatter(mnp_means[:, 0], mnp_means[:, 1], s=30 + 400 * mnp_weights, marker="D", facecolors="gold",
+                       edgecolors="k", zorder=5, label="mixture means (size: weight)")
+        else:
+            mpnet_mean = mpnet.prediction(cloud, start, goal)
+            ax.scatter(*mpnet_mean, s=120, marker="D", facecolors="gold", edgecolors="k", zorder=5, label="mean (dropout off)")
         ax.set_title(f"{label}: {100 * inside[label]:.0f}% of steps collide")
-        ax.set_xlim(-20, 20)
-        ax.set_ylim(-20, 20)
+        half = min(0.5 * np.abs(goal - start).max() + 6.0, 20.0)  # a square round the block and both ways past it
+        centre = np.clip((start + goal) / 2, -20.0 + half, 20.0 - half)
+        ax.set_xlim(centre[0] - half, centre[0] + half)
+        ax.set_ylim(centre[1] - half, centre[1] + half)
         ax.set_aspect("equal")
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=3)
     fig.suptitle(f"Next-configuration samples from c_t toward the goal behind a block ({world.scene.name})")
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
-    return inside
+    return StudyFigure(inside, start, goal, mnp_means, mnp_weights, mpnet_mean)

@@ -136,6 +136,33 @@ def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, caps
     assert "MNP / MPNet:" in out and "blocked states:" in out
 
 
+def test_the_study_figure_draws_the_mixture_means_and_mpnets_dropout_free_mean(tmp_path):
+    from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
+    from mnp_drake.collision import make_world
+    from mnp_drake.multimodality import multimodality_figure
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.scenes import get_family
+
+    mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0))
+    mpnet = MPNetPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL))
+    figure = multimodality_figure(mnp, mpnet, tmp_path / "mm.png", samples=50)
+    assert (tmp_path / "mm.png").stat().st_size > 1000
+    assert set(figure.colliding) == {"MNP (mixture density)", "MPNet (MSE, dropout)"}
+    assert figure.mnp_means.shape == (len(figure.mnp_weights), 2) and len(figure.mnp_weights) >= 1
+    assert np.all(figure.mnp_weights >= 0.01) and figure.mnp_weights.sum() <= 1.0 + 1e-6
+    assert np.all(np.abs(figure.mnp_means) <= 20.0) and np.all(np.abs(figure.mpnet_mean) <= 20.0)
+    # what was drawn is the networks' own: the mixture's components and MPNet's prediction for the figure's cloud
+    world = make_world("point2d", get_family("simple2d").make(get_family("simple2d").indices("unseen")[0]))
+    cloud = sample_surface_points(world, 1400, seed=0)
+    w, mu, _ = mnp.mixture(cloud, figure.start, figure.goal)
+    assert np.allclose(np.sort(figure.mnp_weights), np.sort(w[w >= 0.01]))
+    assert np.allclose(figure.mnp_means[np.argsort(figure.mnp_weights)], mnp.robot.denormalize(mu[w >= 0.01])[np.argsort(w[w >= 0.01])])
+    again = mpnet.prediction(cloud, figure.start, figure.goal)
+    assert np.allclose(again, figure.mpnet_mean)  # dropout off: the same point on every call
+    samples = mpnet.sample_next(cloud, figure.start, figure.goal, 20)
+    assert np.ptp(samples, axis=0).max() > 1e-3  # while the dropout samples spread
+
+
 def test_collision_rate_ratio_and_its_interval_come_from_the_counts():
     from mnp_drake.multimodality import CollisionRates
 
