@@ -458,6 +458,8 @@ def _multimodality(args: argparse.Namespace) -> int:
     n = int(rates.states.sum())
     print(f"MNP: next-configuration collision rate {100 * rates.mnp:.1f}% over {len(envs)} unseen environments x {args.states} states")
     print(f"MPNet: next-configuration collision rate {100 * rates.mpnet:.1f}% over the same {n} states")
+    mnp_in, mpnet_in = 100 * rates.configuration_hits.sum(axis=0) / n
+    print(f"counting the next configuration itself, not its edge: MNP {mnp_in:.1f}%, MPNet {mpnet_in:.1f}% ({rates.configuration_ratio:.2f})")
     print(f"MNP: {100 * rates.colliding_modes:.1f}% of its mixture's weight on modes whose edge from c_t collides")
     if rates.screened is not None:
         print(f"MNP's planner, its first try (the first of {mnp.options.max_samples} samples in the order of its configuration-space "

@@ -29,6 +29,9 @@ class CollisionRates:
         screened_hits: where MNP has a configuration-space screen, the colliding first tries of its planner in
             each environment (E,): of N_col samples, the first in the screen's order (what the planner edge-checks
             first; MPNet's planner tries its samples as drawn, so its first try is one sample). None without one.
+        configuration_hits: the same samples as ``mnp_hits`` and ``mpnet_hits`` counted where the next
+            configuration itself collides, not its edge from c_t (E, 2): MNP's, MPNet's. The paper's words
+            ("next-configuration collision") fit either; the edge is the stricter and the headline.
     """
 
     mnp_hits: np.ndarray
@@ -36,6 +39,15 @@ class CollisionRates:
     states: np.ndarray
     colliding_mode_weight: np.ndarray
     screened_hits: np.ndarray | None = None
+    configuration_hits: np.ndarray | None = None
+
+    @property
+    def configuration_ratio(self) -> float | None:
+        """MNP's rate of colliding next configurations (the configuration alone) over MPNet's (None if not counted)."""
+        if self.configuration_hits is None:
+            return None
+        mnp, mpnet = self.configuration_hits.sum(axis=0)
+        return float(mnp / mpnet) if mpnet > 0 else float("nan")
 
     @property
     def colliding_modes(self) -> float:
@@ -97,7 +109,7 @@ def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, env
     from mnp_drake.queries import sample_queries
 
     screening = mnp.with_options() if mnp.screens_candidates else None  # its own draws: the paper's measure stays as it was
-    hits = np.zeros((len(envs), 3), dtype=int)
+    hits = np.zeros((len(envs), 5), dtype=int)  # MNP's, MPNet's edges; MNP's screened first try; MNP's, MPNet's configurations
     states = np.zeros(len(envs), dtype=int)
     mode_weight = np.zeros(len(envs))
     for i, (env, world, cloud) in enumerate(zip(envs, worlds, clouds, strict=True)):
@@ -106,13 +118,14 @@ def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, env
             for j, planner in enumerate((mnp, mpnet)):
                 nxt = planner.sample_next(cloud, q.start, q.goal, 1)[0]
                 hits[i, j] += not world.edge_is_free(q.start, nxt)
+                hits[i, 3 + j] += not world.is_free(nxt)
             w, mu, _ = mnp.mixture(cloud, q.start, q.goal)
             means = mnp.robot.denormalize(mu)
             mode_weight[i] += w[~world.edges_are_free(np.repeat(q.start[None], len(means), axis=0), means)].sum()
             if screening is not None:
                 first = screening.sample_next(cloud, q.start, q.goal, mnp.options.max_samples)[0]
                 hits[i, 2] += not world.edge_is_free(q.start, first)
-    return CollisionRates(hits[:, 0], hits[:, 1], states, mode_weight, hits[:, 2] if screening is not None else None)
+    return CollisionRates(hits[:, 0], hits[:, 1], states, mode_weight, hits[:, 2] if screening is not None else None, hits[:, 3:])
 
 
 def blocked_state(world: CollisionWorld, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0) -> tuple[np.ndarray, np.ndarray] | None:

@@ -200,6 +200,9 @@ def test_collision_rates_count_the_shipped_models_screened_first_tries():
     assert rates.states.tolist() == [6, 6]
     for hits in (rates.mnp_hits, rates.mpnet_hits, rates.screened_hits, rates.colliding_mode_weight):
         assert hits.shape == (2,) and np.all((0 <= hits) & (hits <= 6))
+    # a next configuration that collides makes its edge collide: the configuration count is the looser reading
+    assert rates.configuration_hits.shape == (2, 2)
+    assert np.all(rates.configuration_hits <= np.stack([rates.mnp_hits, rates.mpnet_hits], axis=1))
     unscreened = next_configuration_collision_rates(mnp.with_options(screen_candidates=False), mpnet, envs, worlds, clouds, states_per_env=6)
     assert unscreened.screened_hits is None
     assert unscreened.mnp_hits.tolist() == rates.mnp_hits.tolist()  # counting the first tries leaves the paper's measure's draws alone
