@@ -1,0 +1,26 @@
+# Pilot: the point2d MNP on the padded expert's paths (point2d_padded_data.yaml, 900 x 10) with the configuration-space
+# head and the mode objective scored by its cross-entropy (as point2d_mnp_train_modes_cross_entropy.yaml), 30 epochs.
+# Rebuild with:
+#   mnp-drake train --data runs/point2d_padded --config training/configs/point2d_mnp_train_padded_modes.yaml --out runs/point2d_mnp_padded_modes
+kind: mnp
+preset: small
+epochs: 30
+envs_per_batch: 8
+tuples_per_env: 64
+learning_rate: 0.001
+validation_fraction: 0.1
+patience: 12
+blocked_only: true
+point_frequencies: 6
+occupancy_weight: 1.0
+occupancy_points: 2048
+occupancy_batch: 256
+seed: 0
+threads: 1
+cspace_weight: 1.0
+cspace_points: 4096
+cspace_batch: 256
+mode_weight: 1.0
+mode_edge_points: 4
+mode_batch: 64
+mode_cross_entropy: true
