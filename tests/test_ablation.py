@@ -357,7 +357,7 @@ def test_the_mode_objective_moves_modes_off_what_the_head_predicts_colliding_and
     log_w = torch.log(torch.tensor([[0.4, 0.3, 0.2, 0.1]])).requires_grad_()
     value = model.colliding_mode_weight(z, current, log_w, means, edge_points=8)
     expected = 0.4 * 1.0 + 0.1 * float(torch.sigmoid(torch.tensor(40.0 * 0.02)))  # mode 1 deep in, mode 4 just across
-    assert value.shape == (1,) and float(value) == pytest.approx(expected, abs=2e-3)
+    assert value.shape == (1,) and float(value.detach()) == pytest.approx(expected, abs=2e-3)
     value.sum().backward()
     assert model.cspace.scale.grad is None and z.grad is None  # the head and the latent are left to their own objectives
     assert log_w.grad[0, 0] > 0.3 and log_w.grad[0, 3] > 0 and torch.all(log_w.grad[0, 1:3].abs() < 1e-3)  # weight off the colliding modes
