@@ -137,8 +137,8 @@ def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, caps
 
 
 def test_the_study_figure_draws_the_mixture_means_and_mpnets_dropout_free_mean(tmp_path):
-    from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
     from mnp_drake.collision import make_world
+    from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
     from mnp_drake.multimodality import multimodality_figure
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.scenes import get_family
