@@ -495,6 +495,11 @@ def _normalized(robot: RobotSpec, q: np.ndarray) -> torch.Tensor:
     return torch.from_numpy(robot.normalize(np.asarray(q, dtype=float)).astype(np.float32))
 
 
+def _in_joints(robot: RobotSpec, x: np.ndarray) -> np.ndarray:
+    """Network outputs (..., d) in normalized units as configurations in joint units, within the joint limits."""
+    return np.clip(robot.denormalize(np.clip(x, -1.0, 1.0)), robot.lower_array, robot.upper_array)
+
+
 def screen_order(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candidates: torch.Tensor, target: torch.Tensor,
                  edge_points: int) -> tuple[torch.Tensor, int]:
     """The order (S,) in which a step edge-checks its candidates (S, d), going from ``current`` toward ``target``
@@ -570,7 +575,7 @@ class MnpPlanner(_CheckpointPlanner):
                                               _normalized(self.robot, goal), self.options.screen_edge_points)
             x = x[order]
         x = x.numpy()
-        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array), likely_free
+        return _in_joints(self.robot, x), likely_free
 
     @property
     def screens_candidates(self) -> bool:
@@ -622,7 +627,7 @@ class MPNetPlanner(_CheckpointPlanner):
         torch.manual_seed(int(self._rng.integers(2**31)))
         x = self.model.pnet(torch.cat([z.expand(n, -1), cur, gl], dim=1)).numpy()
         self.model.pnet.eval()
-        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array), 0
+        return _in_joints(self.robot, x), 0
 
     def prediction(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> np.ndarray:
         """The network's deterministic next configuration (dropout off: the mean its MSE training learns) from
@@ -631,7 +636,7 @@ class MPNetPlanner(_CheckpointPlanner):
         with torch.inference_mode():
             self.model.pnet.eval()
             x = self.model.pnet(torch.cat([self.encode(cloud), cur, gl], dim=1))[0].numpy()
-        return np.clip(self.robot.denormalize(np.clip(x, -1.0, 1.0)), self.robot.lower_array, self.robot.upper_array)
+        return _in_joints(self.robot, x)
 
     @classmethod
     def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MPNetPlanner":

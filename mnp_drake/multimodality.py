@@ -214,9 +214,9 @@ def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path,
     w, mu, _ = mnp.mixture(cloud, start, goal)
     keep = w >= 0.01
     mnp_means, mnp_weights = mnp.robot.denormalize(mu[keep]), w[keep]
+    mpnet_mean = mpnet.prediction(cloud, start, goal)
     fig, axes = plt.subplots(1, 2, figsize=(10, 5), sharey=True)
     inside = {}
-    mpnet_mean = None
     for ax, (label, planner) in zip(axes, (("MNP (mixture density)", mnp), ("MPNet (MSE, dropout)", mpnet))):
         pts = planner.sample_next(cloud, start, goal, samples)
         blocked = ~world.are_free(pts) | ~world.edges_are_free(np.repeat(start[None], len(pts), axis=0), pts)
@@ -231,7 +231,6 @@ def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path,
             ax.scatter(mnp_means[:, 0], mnp_means[:, 1], s=30 + 400 * mnp_weights, marker="D", facecolors="gold",
                        edgecolors="k", zorder=5, label="mixture means (size: weight)")
         else:
-            mpnet_mean = mpnet.prediction(cloud, start, goal)
             ax.scatter(*mpnet_mean, s=120, marker="D", facecolors="gold", edgecolors="k", zorder=5, label="mean (dropout off)")
         ax.set_title(f"{label}: {100 * inside[label]:.0f}% of steps collide")
         half = min(0.5 * np.abs(goal - start).max() + 6.0, 20.0)  # a square round the block and both ways past it
