@@ -18,7 +18,7 @@ from mnp_drake.queries import family_queries, sample_queries
 from mnp_drake.robot import get_robot
 from mnp_drake.scenes import Scene, box_obstacle, get_family, make_scene
 from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, label_environments, load_dataset, make_tuples
-from mnp_drake.training.train import TrainConfig, cloud_swap_nll, train
+from mnp_drake.training.train import TrainConfig, cloud_swap_nll, evaluate_modes, train
 
 
 def test_convergence_rule_on_cost_histories():
@@ -373,10 +373,19 @@ def test_the_mode_objective_moves_modes_off_what_the_head_predicts_colliding_and
 
 def test_the_mode_objective_trains_and_is_recorded(tiny_data, tmp_path):
     ds = load_dataset(tiny_data("point2d"))
-    config = TrainConfig(kind="mnp", preset="tiny", epochs=2, envs_per_batch=2, tuples_per_env=32, learning_rate=3e-3,
+    config = TrainConfig(kind="mnp", preset="tiny", epochs=3, envs_per_batch=2, tuples_per_env=32, learning_rate=3e-3,
                          validation_fraction=0.34, cspace_weight=1.0, cspace_points=128, cspace_batch=32, mode_weight=1.0,
-                         mode_batch=16, threads=1)
-    ckpt = load_checkpoint(train(config, ds, tmp_path, progress=False))
-    history = ckpt.data["history"]
-    assert len(history) == 2 and all(0.0 <= h["colliding_mode_weight"] <= 1.0 for h in history)
-    assert ckpt.data["train_config"]["mode_weight"] == 1.0
+                         mode_batch=16, patience=10, threads=1)
+    best = load_checkpoint(train(config, ds, tmp_path, progress=False))
+    history = load_checkpoint(tmp_path / "last.pt").data["history"]
+    assert len(history) == 3 and all(0.0 <= h["colliding_mode_weight"] <= 1.0 for h in history)
+    assert best.data["train_config"]["mode_weight"] == 1.0
+    # best.pt is the epoch of the lowest held-out objective the planning net trains on: NLL + mode_weight x modes
+    scores = [h["validation"] + config.mode_weight * h["validation_colliding_mode_weight"] for h in history]
+    assert best.data["epoch"] == int(np.argmin(scores))
+    spec = get_robot("point2d")
+    _, held_out = ds.split(config.validation_fraction, config.seed)
+    envs = make_tuples(held_out, spec.lower_array, spec.upper_array)
+    label_environments(envs, ds.robot, ds.family, seed=config.seed, cspace_points=config.cspace_points)
+    recorded = history[best.data["epoch"]]["validation_colliding_mode_weight"]
+    assert evaluate_modes(best.model, envs, config.mode_edge_points, config.mode_cross_entropy) == pytest.approx(recorded, rel=1e-5)

@@ -104,6 +104,26 @@ def test_training_resumes_from_last_checkpoint(tiny_data, tmp_path):
     assert load_checkpoint(tmp_path / "last.pt").data["history"] == first["history"]
 
 
+def test_a_fine_tuning_stage_starts_from_its_checkpoint_and_refuses_another_split_or_size(tiny_data, tiny_checkpoint, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    start = tiny_checkpoint("point2d")
+    start_weights = load_checkpoint(start).model.state_dict()
+    # the fixture's split and sizes; a step size of 1e-12 leaves the weights where the stage began
+    stage = dict(preset="tiny", epochs=1, envs_per_batch=2, tuples_per_env=16, learning_rate=1e-12, validation_fraction=0.34)
+    tuned = load_checkpoint(train(TrainConfig(**stage, init_from=str(start)), ds, tmp_path / "tuned", progress=False))
+    fresh = load_checkpoint(train(TrainConfig(**stage), ds, tmp_path / "fresh", progress=False)).model.state_dict()
+    for name, weight in tuned.model.state_dict().items():
+        assert torch.allclose(weight, start_weights[name], atol=1e-6), name
+    assert any(not torch.allclose(fresh[name], start_weights[name]) for name in fresh)
+    assert tuned.data["init_from"]["source"] == str(start) and tuned.data["init_from"]["dataset_digest"] == ds.digest
+    with pytest.raises(ValueError, match="init_from: .*another split"):
+        train(TrainConfig(**{**stage, "validation_fraction": 0.5}, init_from=str(start)), ds, tmp_path / "split", progress=False)
+    with pytest.raises(ValueError, match="init_from: .*other network sizes"):
+        train(TrainConfig(**{**stage, "preset": "small"}, init_from=str(start)), ds, tmp_path / "size", progress=False)
+    with pytest.raises(ValueError, match="init_from: .*link2"):
+        train(TrainConfig(**stage, init_from="link2"), ds, tmp_path / "robot", progress=False)
+
+
 def test_an_expert_padding_keeps_the_paths_that_far_from_the_obstacles(tmp_path):
     from dataclasses import replace
 

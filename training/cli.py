@@ -66,6 +66,7 @@ def _train_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--preset", choices=["paper", "small", "tiny"], help="network size")
     p.add_argument("--epochs", type=int, help="training epochs")
     p.add_argument("--seed", type=int, help="seeds initialisation and batches")
+    p.add_argument("--init-from", help="start from this model's weights (a checkpoint or a shipped model's name): a fine-tuning stage")
 
 
 @command("train", "train an MNP (NLL) or MPNet (MSE) model on an expert dataset", _train_args)
@@ -75,7 +76,7 @@ def _train(args: argparse.Namespace) -> int:
     from mnp_drake.training.train import TrainConfig, train
 
     base = to_dict(load_yaml(TrainConfig, args.config)) if args.config else {}
-    base.update({k: getattr(args, k) for k in ("kind", "preset", "epochs", "seed") if getattr(args, k) is not None})
+    base.update({k: getattr(args, k) for k in ("kind", "preset", "epochs", "seed", "init_from") if getattr(args, k) is not None})
     config = from_dict(TrainConfig, base, "train config")
     best = train(config, load_datasets(args.data), args.out)
     print(f"best checkpoint: {best}")

@@ -5,7 +5,7 @@ tuples from each, so the encoder runs once per environment per step, not once pe
 over a 1400-point cloud for every tuple of a 512 batch would be hundreds of GFLOP a step).
 
 The output folder holds ``last.pt`` (with the optimizer state, to resume), ``best.pt`` (lowest validation
-loss), ``train.yaml`` (the config), ``loss.png`` and, after export, ``model.pt2`` (a torch.export program).
+score: see ``TrainConfig.patience``), ``train.yaml`` (the config), ``loss.png`` and, after export, ``model.pt2`` (a torch.export program).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.learned_planners import UninformedSampler
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config
 from mnp_drake.files import atomic_write, atomic_write_text
-from mnp_drake.models import load_pretrained
+from mnp_drake.models import check_model_robot, load_pretrained
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.serialization import dump_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, dataset_summary, label_environments, make_tuples
@@ -46,7 +46,9 @@ class TrainConfig:
         learning_rate: Adam's initial step size; it follows a cosine schedule down to 5 % of it.
         weight_decay: Adam's L2 penalty.
         validation_fraction: share of environments held out for validation.
-        patience: stop after this many epochs without a better validation loss.
+        patience: stop after this many epochs without a better validation score: the held-out NLL, plus
+            ``mode_weight`` times the held-out mode objective where that is trained (``best.pt`` is the epoch of the
+            best score).
         max_step: resample expert paths so that no step is longer than this (configuration units); None keeps
             the planner's waypoints (the paper's tuples).
         blocked_only: train only on tuples whose goal is not in straight sight along the expert path (drop each
@@ -83,6 +85,11 @@ class TrainConfig:
         mode_batch: tuples of each training step the mode objective is taken over (the head runs at K x
             ``mode_edge_points`` configurations of each: at every tuple it would cost several times the rest of
             the step).
+        init_from: start from the weights of this model (a checkpoint path or a shipped model's name) instead of
+            random ones: a fine-tuning stage, such as the mode objective once the NLL has converged. It must be of
+            the same kind, robot and network sizes; trained on the same dataset, it must have had the same split
+            (``validation_fraction`` and ``seed``), so that no held-out environment is trained on. The learning rate
+            schedule and the optimizer start afresh. None: random initial weights.
         seed: seeds the split, the batches and the initial weights.
         threads: torch CPU threads.
     """
@@ -116,6 +123,7 @@ class TrainConfig:
     mode_edge_points: int = 4
     mode_batch: int = 64
     mode_cross_entropy: bool = False
+    init_from: str | None = None
     seed: int = 0
     threads: int = 2
 
@@ -155,6 +163,28 @@ def build_model(config: TrainConfig, robot: RobotSpec, num_points: int) -> torch
             extra["latent_norm"] = config.latent_norm
         return MNPModel(mnp_config(config.preset, dim=dim, workspace_dim=workspace_dim, cloud_scale=scale, **extra))
     return MPNetModel(mpnet_config(config.preset, dim=dim, workspace_dim=workspace_dim, num_points=num_points, cloud_scale=scale))
+
+
+def _initial_weights(config: TrainConfig, model: torch.nn.Module, robot: RobotSpec, dataset: ExpertDataset) -> dict:
+    """Load ``config.init_from`` into ``model``; returns what the checkpoint records of where it came from."""
+    check_model_robot(config.init_from, robot, "init_from")
+    try:
+        start = load_pretrained(config.init_from, config.kind)
+    except ValueError as exc:
+        raise ValueError(f"init_from: {exc}") from None
+    expected, found = model.config.to_dict(), start.model.config.to_dict()
+    differ = sorted(k for k in expected.keys() | found.keys() if expected.get(k) != found.get(k))
+    if differ:
+        raise ValueError(f"init_from: {config.init_from} has other network sizes than this config builds ({', '.join(differ)})")
+    trained = start.data.get("train_config", {})
+    same_data = start.data.get("dataset", {}).get("digest") == dataset.digest
+    if same_data and (trained.get("validation_fraction"), trained.get("seed")) != (config.validation_fraction, config.seed):
+        raise ValueError(f"init_from: {config.init_from} was trained on this dataset with another split (validation_fraction "
+                         f"{trained.get('validation_fraction')}, seed {trained.get('seed')}); its training environments "
+                         f"would be held out here")
+    model.load_state_dict(start.model.state_dict())
+    return {"source": str(config.init_from), "dataset_digest": start.data.get("dataset", {}).get("digest"),
+            "epoch": start.data.get("epoch"), "validation_loss": start.data.get("validation_loss")}
 
 
 def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator,
@@ -292,6 +322,22 @@ def evaluate_scene_head(model: MNPModel, envs: list[EnvironmentTuples], kind: st
 
 
 @torch.no_grad()
+def evaluate_modes(model: MNPModel, envs: list[EnvironmentTuples], edge_points: int, cross_entropy: bool, per_env: int = 32) -> float:
+    """Mean mode objective (:meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`) over ``per_env`` tuples of
+    each of ``envs``, evenly spaced through its tuples (the same ones every call; eval mode)."""
+    model.eval()
+    total, count = 0.0, 0
+    for t in envs:
+        pick = np.unique(np.linspace(0, len(t.current) - 1, per_env).round().astype(int))
+        cur, goal = torch.from_numpy(t.current[pick]), torch.from_numpy(t.goal[pick])
+        z = model.enet(torch.from_numpy(t.cloud[None])).expand(len(pick), -1)
+        log_w, means, _ = model.pnet.mixture(model.pnet.features(z, cur, goal))
+        total += float(model.colliding_mode_weight(z, cur, log_w, means, edge_points, cross_entropy=cross_entropy).sum())
+        count += len(pick)
+    return total / max(count, 1)
+
+
+@torch.no_grad()
 def evaluate_probes(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
     """Mean collision-probe BCE over every labelled probe of ``envs`` (eval mode)."""
     model.eval()
@@ -347,6 +393,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     num_points = train_envs[0].cloud.shape[0]
     torch.manual_seed(config.seed)
     model = build_model(config, robot, num_points)
+    initial = _initial_weights(config, model, robot, dataset) if config.init_from is not None else None
     optimizer = torch.optim.Adam(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
     n_tuples = sum(len(t.current) for t in train_envs)
     batch = config.envs_per_batch * config.tuples_per_env
@@ -363,6 +410,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         "train_config": to_dict(config),
         "versions": versions(),
         "uninformed": {"step": uninformed.step, "sigma": uninformed.sigma},
+        **({"init_from": initial} if initial is not None else {}),
     }
     if last_path.exists():
         previous = load_checkpoint(last_path, robot=robot, kind=config.kind)
@@ -414,6 +462,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
             running += loss.item()
         train_loss = running / steps_per_epoch
         val_loss = evaluate(model, val_envs) if val_envs else None
+        val_modes = evaluate_modes(model, val_envs, config.mode_edge_points, config.mode_cross_entropy) if modes and val_envs else None
         seconds = time.perf_counter() - t0
         history.append({"epoch": epoch, "train": train_loss, "validation": val_loss, "seconds": seconds, "samples_per_second": steps_per_epoch * batch / seconds,
                         "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
@@ -422,8 +471,10 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                         "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None,
                         "cspace_bce": running_cspace / steps_per_epoch if cspace else None,
                         "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace") if cspace and val_envs else None,
-                        "colliding_mode_weight": running_modes / steps_per_epoch if modes else None})
-        score = val_loss if val_loss is not None else train_loss
+                        "colliding_mode_weight": running_modes / steps_per_epoch if modes else None,
+                        "validation_colliding_mode_weight": val_modes})
+        # the planning net's objective on held-out environments picks best.pt (and counts patience)
+        score = (val_loss if val_loss is not None else train_loss) + (config.mode_weight * val_modes if val_modes is not None else 0.0)
         improved = score < best
         best, since_best = (score, 0) if improved else (best, since_best + 1)
         state = {**meta, "history": history, "epoch": epoch, "best": best, "since_best": since_best,
