@@ -178,10 +178,10 @@ def test_occupancy_labels_come_from_the_obstacles():
         obstacle_occupancy(world, np.zeros((3, 3)))
 
 
-def _wall_cloud(gap_x: float, rng: np.random.Generator) -> np.ndarray:
-    """Points on a wall along y = 0 from x = -15 to 15 with a 4 m gap centred at gap_x."""
-    x = rng.uniform(-15, 15, size=1200)
-    x = x[np.abs(x - gap_x) > 2.0][:1000]
+def _wall_cloud(gap_x: float, rng: np.random.Generator, n: int = 300) -> np.ndarray:
+    """n points on a wall along y = 0 from x = -15 to 15 with a 4 m gap centred at gap_x."""
+    x = rng.uniform(-15, 15, size=2 * n)
+    x = x[np.abs(x - gap_x) > 2.0][:n]
     return np.column_stack([x, rng.uniform(-0.5, 0.5, size=len(x))]).astype(np.float32)
 
 
@@ -190,20 +190,26 @@ def test_a_model_trained_on_two_scene_types_follows_the_cloud(tmp_path):
     # below the wall to above it passes through the gap, so the first step's direction depends on the scene only
     rng = np.random.default_rng(0)
     envs = []
-    for e in range(8):
+    for e in range(16):
         gap = -8.0 if e % 2 == 0 else 8.0
         paths = []
-        for _ in range(150):
+        for _ in range(75):
             start = np.array([rng.uniform(-4, 4), rng.uniform(-12, -6)])
             goal = np.array([rng.uniform(-4, 4), rng.uniform(6, 12)])
-            paths.append(np.stack([start, [gap, -1.0], [gap, 1.0], goal]))
+            # waypoints spread over the gap as an expert's are: with every path through the same two points the
+            # sigmas collapse towards sigma_eps, the NLL has no floor, and its noisy gradients drown the scene
+            x = gap + rng.uniform(-1.5, 1.5)
+            paths.append(np.stack([start, [x, -1.0 - rng.uniform(0, 1.5)], [x + rng.uniform(-0.75, 0.75), 1.0 + rng.uniform(0, 1.5)], goal]))
         envs.append(EnvironmentData(e, _wall_cloud(gap, rng), paths))
     dataset = ExpertDataset("point2d", "simple2d", envs, "synthetic")
     # the encoder needs Fourier features of the points: without them its pooled features are those of the
-    # cloud's extreme points, the same in both kinds of scene, and the mixture learns both gaps everywhere
-    config = TrainConfig(kind="mnp", preset="tiny", epochs=120, envs_per_batch=4, tuples_per_env=128, learning_rate=3e-3,
-                         validation_fraction=0.25, patience=1000, point_frequencies=6, threads=1)
+    # cloud's extreme points, the same in both kinds of scene, and the mixture learns both gaps everywhere.
+    # Two components, one per gap: with the tiny preset's four, four of six seeds ended in the NLL's scene-blind
+    # optimum, weight on both gaps in every scene (README, "Does the network use the scene?")
+    config = TrainConfig(kind="mnp", preset="tiny", num_components=2, epochs=240, envs_per_batch=4, tuples_per_env=128,
+                         learning_rate=3e-3, validation_fraction=0.25, patience=1000, point_frequencies=6, threads=1)
     best = train(config, dataset, tmp_path, progress=False)
+    assert (tmp_path / "loss.png").is_file()
     planner = MnpPlanner(load_checkpoint(best), NeuralPlannerOptions())
     spec = get_robot("point2d")
     start, goal = np.array([0.0, -9.0]), np.array([0.0, 9.0])

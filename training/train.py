@@ -350,6 +350,10 @@ def evaluate_probes(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
     return total / max(len(envs), 1)
 
 
+LOSS_PLOT_INTERVAL = 30.0
+"""Seconds between redraws of a run's loss.png while it trains (drawing it takes ~0.2 s); it is drawn again at the end."""
+
+
 def plot_losses(history: list[dict], path: Path, title: str) -> None:
     import matplotlib
 
@@ -426,6 +430,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     atomic_write_text(out_dir / "train.yaml", dump_yaml(config))
     rng = np.random.default_rng([config.seed, start_epoch])
     bar = tqdm(range(start_epoch, config.epochs), desc=f"train {config.kind} {robot.name}", disable=not progress)
+    loss_plot, plot_title, last_plot = out_dir / "loss.png", f"{config.kind} {robot.name} ({dataset.family})", time.perf_counter()
     for epoch in bar:
         if since_best >= config.patience:
             break
@@ -482,9 +487,13 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         if improved:
             save_checkpoint(best_path, model, robot, **{**meta, "history": history, "epoch": epoch, "validation_loss": val_loss})
         save_checkpoint(last_path, model, robot, **state)
-        plot_losses(history, out_dir / "loss.png", f"{config.kind} {robot.name} ({dataset.family})")
+        if time.perf_counter() - last_plot >= LOSS_PLOT_INTERVAL:
+            plot_losses(history, loss_plot, plot_title)
+            last_plot = time.perf_counter()
         bar.set_postfix(train=f"{train_loss:.3f}", val="-" if val_loss is None else f"{val_loss:.3f}")
     bar.close()
+    if history:
+        plot_losses(history, loss_plot, plot_title)
     return best_path
 
 
