@@ -91,7 +91,7 @@ models:
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
     rank_candidates: false
-    weight_temperature: .inf
+    weight_temperature: 1.0
     card: point2d/point2d.md
     uninformed:
       step: 0.33906702517939036

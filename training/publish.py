@@ -269,6 +269,9 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     summary = summarize(load_records(bench_dir / "records.jsonl"))
     history = ckpt.data["history"]
     train_seconds = sum(h["seconds"] for h in history)
+    init_from = ckpt.data["train_config"].get("init_from")
+    stage = f" (a fine-tuning stage from the weights of `{init_from}`, whose own epochs are not counted here)" if init_from else ""
+    best_nll = "-" if ckpt.data.get("validation_loss") is None else f"{ckpt.data['validation_loss']:.3f}"
     lines = [
         f"# Model card: {name}",
         "",
@@ -276,8 +279,8 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"({sum(p.numel() for p in ckpt.model.parameters()):,} parameters, {ckpt.model.config.num_components} mixture components).",
         f"- Data: {digest_summary['environments']} environments x about {digest_summary['paths'] // max(digest_summary['environments'], 1)} "
         f"expert paths ({digest_summary['paths']} paths; the paper used {PAPER_DATA}); dataset digest `{ckpt.data['dataset']['digest'][:12]}`.",
-        f"- Training: {len(history)} epochs, {train_seconds / 60:.1f} min on this machine's CPU; best held-out NLL "
-        f"{min(h['validation'] for h in history if h['validation'] is not None):.3f} per tuple (normalized configuration units).",
+        f"- Training: {len(history)} epochs{stage}, {train_seconds / 60:.1f} min on this machine's CPU; `best.pt` is epoch {ckpt.data['epoch']}, "
+        f"held-out NLL {best_nll} per tuple (normalized configuration units).",
         f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
         f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
         f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best success "

@@ -1,8 +1,8 @@
-# Pilot: the mode objective as a fine-tuning stage. The shipped point2d model (point2d_mnp_train_cspace.yaml, its
-# NLL converged) trained 15 epochs more with the cross-entropy mode objective at 16 points an edge
+# Pilot: the mode objective as a fine-tuning stage. The point2d model shipped until the twenty-first stop
+# (point2d_mnp_train_cspace.yaml, its NLL converged) trained 15 epochs more with the cross-entropy mode objective at 16 points an edge
 # (point2d_mnp_train_modes_cross_entropy_points16.yaml), from a third of the learning rate; the NLL and the
 # encoder's objectives keep their weights; best.pt by the held-out NLL plus the held-out mode objective (epoch 2).
-# `init_from: point2d` is the shipped model while it is point2d_mnp_train_cspace.yaml's run; from that run itself:
+# From that run (the shipped point2d model is now the 4-component one, point2d_mnp_finetune_modes_k4.yaml):
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_cspace.yaml --out runs/point2d_cspace
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_finetune_modes.yaml --init-from runs/point2d_cspace/best.pt --out runs/point2d_finetune_modes
 kind: mnp
@@ -27,4 +27,4 @@ mode_weight: 1.0
 mode_edge_points: 16
 mode_batch: 64
 mode_cross_entropy: true
-init_from: point2d
+init_from: runs/point2d_cspace/best.pt

@@ -1,6 +1,10 @@
-# Pilot: the shipped point2d fine-tuning stage (point2d_mnp_finetune_modes.yaml) on the 4-component model
-# (point2d_mnp_train_cspace_k4.yaml), which puts modes on both sides of more blocks than the 20-component one:
+# The shipped point2d MNP model (since the twenty-first stop): the fine-tuning stage of point2d_mnp_finetune_modes.yaml
+# (15 epochs of the cross-entropy mode objective at 16 points an edge, a third of the learning rate) on the
+# 4-component model of point2d_mnp_train_cspace_k4.yaml, which puts modes on both sides of more blocks than the
+# 20-component one. Run and ship with (the MPNet is the one shipped before, in a run folder of its own):
+#   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_cspace_k4.yaml --out runs/point2d_cspace_k4
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_finetune_modes_k4.yaml --out runs/point2d_finetune_modes_k4
+#   mnp-drake publish --run runs/point2d_finetune_modes_k4 --name point2d --mpnet-run runs/point2d_mpnet --eval-envs 20 --tune-envs 10 --robots-dir robots
 kind: mnp
 preset: small
 epochs: 15

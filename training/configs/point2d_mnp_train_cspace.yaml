@@ -1,4 +1,5 @@
-# The shipped point2d MNP model: the point2d recipe (point2d_mnp_train.yaml) with the encoder's configuration-space
+# The point2d MNP model shipped until the twenty-first stop (now the base of the pilots with fewer components,
+# point2d_mnp_train_cspace_k4.yaml, the shipped one's first stage): the point2d recipe (point2d_mnp_train.yaml) with the encoder's configuration-space
 # objective, as link2, link3 and rigid2d ship it: a head predicts from [Z, configuration] whether the robot collides
 # there, 4096 labelled configurations per environment, uniform in the limits; the planner screens its candidates
 # with the head. Shipped once publish tuned the candidate order by edge checks (README, "The tuner weighs edge
