@@ -1,7 +1,7 @@
 # Pilot: the shipped point2d recipe (point2d_mnp_train_cspace.yaml) with 2 mixture components, not the small preset's 20.
-# In the test's two-scene task, four components for two gaps let the NLL end in a scene-blind mixture (weight on
-# both gaps in every scene) in four of six seeds, two in none of ten: does a small K make the point2d mixture follow
-# the scene and put its modes on both sides of a block?
+# In the test's two-scene task, four components for two gaps let the NLL end in a scene-blind mixture (the same
+# weight on each gap in every scene) in three of six seeds, two components in none of ten: does a small K make the
+# point2d mixture follow the scene and put its modes on both sides of a block?
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_cspace_k2.yaml --out runs/point2d_cspace_k2
 kind: mnp
 preset: small
