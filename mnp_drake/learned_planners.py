@@ -103,7 +103,7 @@ class NeuralPlannerOptions:
         screen_candidates: MNP with a configuration-space head (a model trained with ``cspace_weight``): each
             step edge-checks first the candidates whose edge from the current end and whose straight connection to
             the other tree's end the head predicts collision-free, then those with only the edge predicted free,
-            then the rest, each group in its own order (:func:`screen_order`), so the scene decides which
+            then the rest, each group in its own order (:func:`screen_tiers`), so the scene decides which
             candidates Drake checks first; those of the first group one per call, since each is likely free.
             Drake still checks every edge the planner keeps. False ignores the head (the paper's MNP).
         screen_edge_points: configurations evenly spaced along each segment at which the screen asks the head (on
@@ -208,11 +208,10 @@ class NeuralPlanner(Planner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         raise NotImplementedError
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, CandidateScreen | None]:
         """``n`` candidate next configurations (n, d) in joint units, clipped to the joint limits; ``ranked``:
-        in the order a ranked step tries them (see :meth:`_ranks_candidates`), else as sampled. And how many of
-        the first a screen predicts free, edge and connection (0 without a screen): each of those is checked
-        alone, since it is likely free and checking it in a batch would check edges that are never used."""
+        in the order a ranked step tries them (see :meth:`_ranks_candidates`), else as sampled. And the screen
+        of those candidates (None without one), which the step asks a chunk at a time."""
         raise NotImplementedError
 
     can_rank = False
@@ -244,7 +243,8 @@ class NeuralPlanner(Planner):
         """``n`` next configurations (n, d) from ``current`` toward ``goal`` (d,), as the planner samples them
         (same sigma_scale or dropout), for the cloud (N, wd); joint units, within the joint limits."""
         with torch.inference_mode():
-            return self._sample(self.encode(cloud), np.asarray(current, dtype=float), np.asarray(goal, dtype=float), n)[0]
+            x, screen = self._sample(self.encode(cloud), np.asarray(current, dtype=float), np.asarray(goal, dtype=float), n)
+            return x if screen is None else x[np.argsort(screen.tiers(0, n), kind="stable")]
 
     def obstacle_cloud(self, world: CollisionWorld) -> np.ndarray:
         """A cloud sampled from the world's obstacle geometry (kept while the planner plans in the same world)."""
@@ -362,28 +362,49 @@ class NeuralPlanner(Planner):
 
     def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
         """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is
-        free (those a screen predicts free checked one per Drake call, the rest ``check_batch`` per call); if all
-        collide, the first candidate (Replan repairs that edge later). Counts the steps in
-        ``stats.extra["steps"]`` and those whose candidates all collided in ``stats.extra["blocked_steps"]``."""
+        free; if all collide, the first candidate (Replan repairs that edge later). With a screen, the candidates
+        it predicts free (edge and connection) are checked first, one per Drake call, in the order of
+        :func:`screen_tiers`; the rest ``check_batch`` per call. The screen is asked ``SCREEN_CHUNK`` candidates at
+        a time, so a step whose first predicted-free candidate is free asks it about those alone. Counts the steps
+        in ``stats.extra["steps"]`` and those whose candidates all collided in ``stats.extra["blocked_steps"]``."""
         stats.extra["steps"] = stats.extra.get("steps", 0) + 1
         t = time.perf_counter()
         with torch.inference_mode():
-            candidates, likely_free = self._sample(z, current, target, self.options.max_samples, ranked)
-        if self.uses_network:
-            stats.network_time += time.perf_counter() - t
-            stats.network_calls += 1
+            candidates, screen = self._sample(z, current, target, self.options.max_samples, ranked)
+        self._count_sampler_time(stats, t)
+        n = len(candidates)
+        if screen is not None:
+            tiers = []
+            for lo in range(0, n, SCREEN_CHUNK):
+                t = time.perf_counter()
+                with torch.inference_mode():
+                    tiers.append(screen.tiers(lo, min(lo + SCREEN_CHUNK, n)))
+                self._count_sampler_time(stats, t, call=False)
+                for i in lo + np.flatnonzero(tiers[-1] == 0):
+                    if self._edges_free(world, current[None], candidates[i][None], stats)[0]:
+                        return candidates[i]
+            tier = np.concatenate(tiers)
+            order = np.argsort(tier, kind="stable")
+            rest, fallback = order[int((tier == 0).sum()):], order[0]
         else:
-            stats.extra["sampler_time"] = stats.extra.get("sampler_time", 0.0) + time.perf_counter() - t
+            rest, fallback = np.arange(n), 0
         b = self.options.check_batch
-        starts = list(range(likely_free)) + list(range(likely_free, len(candidates), b))
-        for s, e in zip(starts, starts[1:] + [len(candidates)]):
-            chunk = candidates[s:e]
-            free = self._edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats)
-            hits = np.flatnonzero(free)
+        for s in range(0, len(rest), b):
+            chunk = candidates[rest[s:s + b]]
+            hits = np.flatnonzero(self._edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats))
             if hits.size:
                 return chunk[hits[0]]
         stats.extra["blocked_steps"] = stats.extra.get("blocked_steps", 0) + 1
-        return candidates[0]
+        return candidates[fallback]
+
+    def _count_sampler_time(self, stats: PlanStats, since: float, call: bool = True) -> None:
+        """Add the time since ``since`` to the network's (a network call, where ``call``) or, for a network-free
+        sampler, to ``stats.extra["sampler_time"]``."""
+        if self.uses_network:
+            stats.network_time += time.perf_counter() - since
+            stats.network_calls += int(call)
+        else:
+            stats.extra["sampler_time"] = stats.extra.get("sampler_time", 0.0) + time.perf_counter() - since
 
     def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None, ranked: bool = False) -> tuple[np.ndarray, bool]:
         """Algorithm 1 for a start and goal whose straight segment collides (every caller has checked it: ``plan``
@@ -500,18 +521,23 @@ def _in_joints(robot: RobotSpec, x: np.ndarray) -> np.ndarray:
     return np.clip(robot.denormalize(np.clip(x, -1.0, 1.0)), robot.lower_array, robot.upper_array)
 
 
-def screen_order(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candidates: torch.Tensor, target: torch.Tensor,
-                 edge_points: int) -> tuple[torch.Tensor, int]:
-    """The order (S,) in which a step edge-checks its candidates (S, d), going from ``current`` toward ``target``
-    (d,) (all normalized), by the model's configuration-space head for the latent z (1, Z): first the candidates
-    whose edge from ``current`` and whose straight connection to ``target`` it predicts free (logit <= 0 at
-    ``edge_points`` evenly spaced configurations of the edge, the candidate among them, and at the
-    ``edge_points - 1`` between the candidate and ``target``), then those with only the edge predicted free, then
-    the rest; each group in its given order. And the size of the first group. ``edge_points`` 0: the candidates
-    predicted free first, the rest after."""
+SCREEN_CHUNK = 4
+"""Candidates a step's screen asks the configuration-space head about in one call (:meth:`NeuralPlanner._steer`):
+the order of the candidates does not depend on it, only how much of the head's work a step whose first
+predicted-free candidate is free skips."""
+
+
+def screen_tiers(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candidates: torch.Tensor, target: torch.Tensor,
+                 edge_points: int) -> np.ndarray:
+    """The screen's verdict (S,) on a step's candidates (S, d), going from ``current`` toward ``target`` (d,) (all
+    normalized), by the model's configuration-space head for the latent z (1, Z): 0 where it predicts free the
+    edge from ``current`` and the straight connection to ``target`` (logit <= 0 at ``edge_points`` evenly spaced
+    configurations of the edge, the candidate among them, and at the ``edge_points - 1`` between the candidate
+    and ``target``), 1 where it predicts only the edge free, 2 for the rest. A step checks its candidates tier by
+    tier, each tier in its given order. ``edge_points`` 0: 0 for the candidates predicted free, 2 for the rest."""
     if edge_points == 0:
         blocked = model.cspace(z, candidates[None])[0] > 0
-        return torch.argsort(blocked.to(torch.uint8), stable=True), int((~blocked).sum())
+        return blocked.numpy().astype(np.uint8) * 2
     s = torch.arange(1, edge_points + 1, dtype=candidates.dtype) / edge_points
     edges = current + s[None, :, None] * (candidates - current)[:, None, :]  # (S, P, d), from current
     links = candidates[:, None, :] + s[None, :-1, None] * (target - candidates)[:, None, :]  # to target, its end left out
@@ -519,7 +545,23 @@ def screen_order(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candid
     blocked = model.cspace(z, points.reshape(1, -1, points.shape[-1]))[0].reshape(points.shape[:2]) > 0
     edge_blocked = blocked[:, :edge_points].any(dim=1)
     tier = edge_blocked.to(torch.uint8) * 2 + (~edge_blocked & blocked[:, edge_points:].any(dim=1)).to(torch.uint8)
-    return torch.argsort(tier, stable=True), int((tier == 0).sum())
+    return tier.numpy()
+
+
+@dataclass(frozen=True)
+class CandidateScreen:
+    """A step's candidates (S, d) and what the screen needs to judge them (:func:`screen_tiers`), asked a slice
+    at a time: ``tiers(lo, hi)`` is the verdict on candidates lo..hi-1 (hi - lo,)."""
+
+    model: MNPModel
+    z: torch.Tensor
+    current: torch.Tensor
+    candidates: torch.Tensor
+    target: torch.Tensor
+    edge_points: int
+
+    def tiers(self, lo: int, hi: int) -> np.ndarray:
+        return screen_tiers(self.model, self.z, self.current, self.candidates[lo:hi], self.target, self.edge_points)
 
 
 class _CheckpointPlanner(NeuralPlanner):
@@ -561,7 +603,7 @@ class MnpPlanner(_CheckpointPlanner):
         sigmas (1, K)."""
         return self.model.pnet(z, _normalized(self.robot, current)[None], _normalized(self.robot, goal)[None])
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, CandidateScreen | None]:
         log_w, means, sigmas = self._pnet(z, current, goal)
         x = sample_mixture(temper_weights(log_w, self.options.weight_temperature), means, sigmas * self.options.sigma_scale, n,
                            generator=self._generator)[0]
@@ -569,13 +611,11 @@ class MnpPlanner(_CheckpointPlanner):
             x_in = x.clamp(-1.0, 1.0)
             ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
             x = x[torch.argsort(ll, descending=True)]
-        likely_free = 0
+        x = x.clamp(-1.0, 1.0)
+        screen = None
         if self.screens_candidates:
-            order, likely_free = screen_order(self.model, z, _normalized(self.robot, current), x.clamp(-1.0, 1.0),
-                                              _normalized(self.robot, goal), self.options.screen_edge_points)
-            x = x[order]
-        x = x.numpy()
-        return _in_joints(self.robot, x), likely_free
+            screen = CandidateScreen(self.model, z, _normalized(self.robot, current), x, _normalized(self.robot, goal), self.options.screen_edge_points)
+        return _in_joints(self.robot, x.numpy()), screen
 
     @property
     def screens_candidates(self) -> bool:
@@ -621,13 +661,13 @@ class MPNetPlanner(_CheckpointPlanner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.model.encode(self._resampled(cloud))
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, CandidateScreen | None]:
         cur, gl = _normalized(self.robot, current).expand(n, -1), _normalized(self.robot, goal).expand(n, -1)
         self.model.pnet.train()  # dropout on: MPNet's stochastic sampling
         torch.manual_seed(int(self._rng.integers(2**31)))
         x = self.model.pnet(torch.cat([z.expand(n, -1), cur, gl], dim=1)).numpy()
         self.model.pnet.eval()
-        return _in_joints(self.robot, x), 0
+        return _in_joints(self.robot, x), None
 
     def prediction(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> np.ndarray:
         """The network's deterministic next configuration (dropout off: the mean its MSE training learns) from
@@ -716,19 +756,18 @@ class UninformedPlanner(NeuralPlanner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.screen.enet(cloud) if self.screen is not None else torch.zeros(1, 0)
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, int]:
+    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, CandidateScreen | None]:
         d = self.robot.dim
         centre = self.sampler.centres(self.robot.normalize(current)[None], self.robot.normalize(goal)[None], self.sampler.step)
         noise = torch.randn(n, d, generator=self._generator, dtype=torch.float64).numpy()
         if ranked:  # most likely first under the calibrated spread: nearest the centre
             noise = noise[np.argsort(np.linalg.norm(noise, axis=1))]
         x = np.clip(centre + self.sampler.sigma * self.options.sigma_scale * noise, -1.0, 1.0)
-        likely_free = 0
+        screen = None
         if self.screen is not None:
-            order, likely_free = screen_order(self.screen, z, _normalized(self.robot, current), torch.from_numpy(x.astype(np.float32)),
-                                              _normalized(self.robot, goal), self.options.screen_edge_points)
-            x = x[order.numpy()]
-        return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array), likely_free
+            screen = CandidateScreen(self.screen, z, _normalized(self.robot, current), torch.from_numpy(x.astype(np.float32)),
+                                     _normalized(self.robot, goal), self.options.screen_edge_points)
+        return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array), screen
 
     @classmethod
     def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "UninformedPlanner":

@@ -306,9 +306,10 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     assert len(np.unique(tier)) > 1
     x = screened.sample_next(cloud, current, goal, 40)  # edge and connection predicted free first, then the edge only
     assert np.allclose(x, y[np.argsort(tier, kind="stable")])
-    with torch.inference_mode():  # the first group's size comes with the candidates: the step checks each of those alone
-        _, likely_free = screened.with_options()._sample(screened.encode(cloud), current, goal, 40)
-    assert likely_free == int((tier == 0).sum())
+    with torch.inference_mode():  # the screen comes with the candidates, in sampled order, and gives the same tiers a slice at a time
+        unscreened, screen = screened.with_options()._sample(screened.encode(cloud), current, goal, 40)
+        assert np.allclose(unscreened, y) and np.array_equal(screen.tiers(0, 40), tier)
+        assert np.array_equal(np.concatenate([screen.tiers(lo, min(lo + 8, 40)) for lo in range(0, 40, 8)]), tier)
     sampler = UninformedSampler(**ckpt.data["uninformed"])
     gaussian = UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3), screen=ckpt.model)
     g, g_plain = gaussian.sample_next(cloud, current, goal, 40), UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3)).sample_next(cloud, current, goal, 40)
@@ -323,15 +324,20 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     worst = np.maximum(segment_logit(np.repeat(current[None], 40, axis=0), y_near, 8), segment_logit(y_near, np.repeat(near[None], 40, axis=0), 7))
     with torch.inference_mode():  # the threshold among these candidates' edges and connections, so that some are predicted free on both
         ckpt.model.cspace.mlp[-1].bias -= float(np.median(worst))
-        likely_free = screened.with_options()._sample(screened.encode(cloud), current, near, 40)[1]
+        likely_free = int((screened.with_options()._sample(screened.encode(cloud), current, near, 40)[1].tiers(0, 40) == 0).sum())
     assert 0 < likely_free < 40
+    in_order = screened.with_options().sample_next(cloud, current, near, 40)  # the same seed: the same candidates, fully screened
+    free = world.edges_are_free(np.repeat(current[None], 40, axis=0), in_order)
     calls, check = [], world.edges_are_free
-    world.edges_are_free = lambda a, b: (calls.append(len(a)), check(a, b))[1]
-    with torch.inference_mode():  # the same seed, so the same candidates: the first group one per Drake call, then batches
-        screened.with_options()._steer(world, screened.encode(cloud), current, near, PlanStats())
-    starts = list(range(likely_free)) + list(range(likely_free, 40, screened.options.check_batch))
-    assert calls and calls == list(np.diff(starts + [40]))[: len(calls)]
+    world.edges_are_free = lambda a, b: (calls.append(b.copy()), check(a, b))[1]
+    with torch.inference_mode():  # the first group one per Drake call, then batches, up to the first free one
+        step = screened.with_options()._steer(world, screened.encode(cloud), current, near, PlanStats())
     del world.edges_are_free
+    starts = list(range(likely_free)) + list(range(likely_free, 40, screened.options.check_batch))
+    first_free = int(np.flatnonzero(free)[0]) if free.any() else 39
+    expected = [in_order[s:e] for s, e in zip(starts, starts[1:] + [40]) if s <= first_free]
+    assert len(calls) == len(expected) and all(np.allclose(a, b) for a, b in zip(calls, expected))
+    assert np.allclose(step, in_order[first_free] if free.any() else in_order[0])
     query = family_queries(world, 1, seed=np.random.default_rng(5))[0]
     for planner in (screened, gaussian):  # both with RRT repair: complete
         result = planner.plan(PlanningProblem(world, query.start, query.goal, cloud))
