@@ -44,7 +44,7 @@ class MNPConfig:
             MLP's last hidden layer for (Z, c_t, c_goal), an offset δ (d, normalized)] to the logit that c_t + δ
             is in collision); empty for none. Training only, like the occupancy head. It asks the planning net's
             own features to say where the configuration-space obstacles around c_t are; on link3 it did not
-            make the mixture follow the scene (README, "Does the network use the scene?").
+            make the mixture follow the scene (docs/learning.md).
         cspace_hidden: widths of the configuration-space occupancy head (an MLP from [Z, a configuration (d,
             normalized)] to the logit that the robot collides there); empty for none. Trained beside the NLL, it
             makes Z describe the configuration-space obstacles (the workspace occupancy head makes it describe

@@ -205,8 +205,8 @@ def test_a_model_trained_on_two_scene_types_follows_the_cloud(tmp_path):
     # the encoder needs Fourier features of the points: without them its pooled features are those of the
     # cloud's extreme points, the same in both kinds of scene, and the mixture learns both gaps everywhere.
     # Two components, one per gap: with the tiny preset's four, three of six seeds ended in the NLL's scene-blind
-    # optimum, the same weight on each gap in every scene, and a fourth missed the margin (README, "Does the
-    # network use the scene?")
+    # optimum, the same weight on each gap in every scene, and a fourth missed the margin (docs/learning.md, "Why
+    # the encoder collapses")
     config = TrainConfig(kind="mnp", preset="tiny", num_components=2, epochs=240, envs_per_batch=4, tuples_per_env=128,
                          learning_rate=3e-3, validation_fraction=0.25, patience=1000, point_frequencies=6, threads=1)
     best = train(config, dataset, tmp_path, progress=False)

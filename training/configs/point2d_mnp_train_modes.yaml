@@ -1,4 +1,4 @@
-# Pilot (README, "The multimodality study on 5,000 states"): the shipped point2d recipe (point2d_mnp_train_cspace.yaml)
+# Pilot (docs/learning.md, "The multimodality study on 5,000 states"): the shipped point2d recipe (point2d_mnp_train_cspace.yaml)
 # with the mode objective (mode_weight: the mixture weight on modes whose edge the configuration-space head predicts
 # colliding). Rebuild with:
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_modes.yaml --out runs/point2d_modes

@@ -1,4 +1,4 @@
-# Pilot (README, "The multimodality study on 5,000 states"): the shipped point2d recipe (point2d_mnp_train_cspace.yaml)
+# Pilot (docs/learning.md, "The multimodality study on 5,000 states"): the shipped point2d recipe (point2d_mnp_train_cspace.yaml)
 # at the paper's widths (preset paper: Enet to 1024 channels, Pnet 1024-1024-1024-512-256-32), 25 epochs (43 min on one
 # thread beside other jobs; the held-out NLL still falling). Rebuild with:
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_paper_widths.yaml --out runs/point2d_mnp_paper

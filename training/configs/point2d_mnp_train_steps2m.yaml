@@ -1,4 +1,4 @@
-# Pilot (README, "Does the network use the scene?"): the point2d MNP on data/point2d with the expert paths
+# Pilot (docs/learning.md): the point2d MNP on data/point2d with the expert paths
 # resampled into steps of at most 2 m. Rebuild with:
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_steps2m.yaml --out runs/point2d_mnp_step2
 kind: mnp

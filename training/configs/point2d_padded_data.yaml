@@ -1,4 +1,4 @@
-# Pilot (README, "The multimodality study on 5,000 states"): point2d expert paths planned with a 1 m collision padding
+# Pilot (docs/learning.md, "The multimodality study on 5,000 states"): point2d expert paths planned with a 1 m collision padding
 # (expert_padding), 10 a seen environment, so that the next configurations a network learns keep off the blocks.
 # 14 min on one worker beside training jobs. Rebuild with:
 #   mnp-drake generate --config training/configs/point2d_padded_data.yaml --out runs/point2d_padded
