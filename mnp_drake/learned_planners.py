@@ -365,8 +365,9 @@ class NeuralPlanner(Planner):
         free; if all collide, the first candidate (Replan repairs that edge later). With a screen, the candidates
         it predicts free (edge and connection) are checked first, one per Drake call, in the order of
         :func:`screen_tiers`; the rest ``check_batch`` per call. The screen is asked ``SCREEN_CHUNK`` candidates at
-        a time, so a step whose first predicted-free candidate is free asks it about those alone. Counts the steps
-        in ``stats.extra["steps"]`` and those whose candidates all collided in ``stats.extra["blocked_steps"]``."""
+        a time, so a step whose first predicted-free candidate is free asks the head only about the chunks up to
+        that one. Counts the steps in ``stats.extra["steps"]`` and those whose candidates all collided in
+        ``stats.extra["blocked_steps"]``."""
         stats.extra["steps"] = stats.extra.get("steps", 0) + 1
         t = time.perf_counter()
         with torch.inference_mode():
