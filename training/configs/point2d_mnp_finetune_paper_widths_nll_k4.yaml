@@ -1,0 +1,24 @@
+# Control for point2d_mnp_finetune_paper_widths_modes_k4_weight{1,03,01}.yaml: the same 4 epochs at a third of the
+# learning rate without the mode objective (the NLL and the heads' objectives only). Is it the objective or the
+# further training that lowers the two-sided share?
+#   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_finetune_paper_widths_nll_k4.yaml --init-from runs/point2d_paper_k4_s1/best.pt --seed 1 --out runs/point2d_paper_k4_finetune_nll_s1
+kind: mnp
+preset: paper
+epochs: 4
+envs_per_batch: 8
+tuples_per_env: 64
+learning_rate: 0.0003
+validation_fraction: 0.1
+patience: 4
+blocked_only: true
+point_frequencies: 6
+occupancy_weight: 1.0
+occupancy_points: 2048
+occupancy_batch: 256
+seed: 0
+threads: 1
+cspace_weight: 1.0
+cspace_points: 4096
+cspace_batch: 256
+mode_weight: 0.0
+num_components: 4
