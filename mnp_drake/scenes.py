@@ -207,8 +207,7 @@ def _table(top_z: float = 0.0) -> Obstacle:
 class PandaCubes(SceneFamily):
     """The paper's Panda scenes: a table plane under the robot and 8 cubes of about 7.5 cm, one in each octant
     of the reachable region (x, y in [-0.7, 0.7] m, z in [0.05, 0.85] m), kept 0.25 m from the robot's column.
-    The paper's 10 environments are the seen split; 30 unseen ones, which the learning issue's benchmark asks for
-    (the first 10 of them were the whole unseen split until the twenty-second stop)."""
+    The paper's 10 environments are the seen split; 30 unseen ones (indices 10-39) for a benchmark of 30 x 10."""
 
     name = "panda_cubes"
     robots = ("panda",)
