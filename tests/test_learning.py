@@ -124,6 +124,40 @@ def test_a_fine_tuning_stage_starts_from_its_checkpoint_and_refuses_another_spli
         train(TrainConfig(**stage, init_from="link2"), ds, tmp_path / "robot", progress=False)
 
 
+def test_kept_epochs_are_scored_on_the_held_out_environments_and_the_best_two_sided_within_the_ratio_is_chosen(tiny_data, tiny_checkpoint, tmp_path):
+    import shutil
+
+    from mnp_drake.training.select import EpochScore, choose_epoch, score_epochs, validation_envs
+
+    ds = load_dataset(tiny_data("point2d"))
+    run = tmp_path / "run"
+    train(TrainConfig(preset="tiny", epochs=3, envs_per_batch=2, tuples_per_env=16, validation_fraction=0.34, keep_epochs=True), ds, run, progress=False)
+    kept = sorted(run.glob("epoch_*.pt"))
+    assert [load_checkpoint(p).data["epoch"] for p in kept] == [0, 1, 2]
+    last = load_checkpoint(run / "last.pt").model.state_dict()
+    for name, weight in load_checkpoint(kept[-1]).model.state_dict().items():
+        assert torch.equal(weight, last[name]), name
+    held_out = validation_envs(run, ds)
+    trained_on = {e.env for e in ds.split(0.34, 0)[0].environments}
+    assert held_out and not set(held_out) & trained_on
+    shutil.copy(kept[0], run / "epoch_003.pt")  # epoch 0's weights again: the same states must give the same scores
+    scores = score_epochs(run, ds, tiny_checkpoint("point2d", "mpnet"), states_per_env=8, blocked_states=6, progress=False)
+    assert [s.epoch for s in scores] == [0, 1, 2, 0]
+    assert (scores[3].ratio, scores[3].two_sided, scores[3].heavy) == (scores[0].ratio, scores[0].two_sided, scores[0].heavy)
+    assert all(0.0 <= s.two_sided <= 1.0 and 1.0 <= s.heavy <= 4.0 for s in scores)
+    with pytest.raises(ValueError, match="dataset: .*another dataset"):
+        validation_envs(run, ExpertDataset(ds.robot, ds.family, ds.environments, "0" * 64))
+
+    made = [EpochScore(e, run / f"epoch_{e:03d}.pt", None, ratio, two, 2.0) for e, ratio, two in [(0, 0.5, 0.3), (1, 0.7, 0.9), (2, 0.55, 0.45), (3, 0.6, 0.45)]]
+    assert choose_epoch(made).epoch == 2  # epoch 1 has more two-sided states but too many collisions; 2 ties 3, and is earlier
+    assert choose_epoch(made, max_ratio=0.4).epoch == 0  # none within: the fewest collisions
+    from mnp_drake.training.publish import publish
+
+    for wrong in ("epoch_009.pt", "../run/best.pt"):
+        with pytest.raises(ValueError, match="checkpoint: expected a checkpoint file in"):
+            publish(run, "mine", tmp_path, checkpoint=wrong)
+
+
 def test_an_expert_padding_keeps_the_paths_that_far_from_the_obstacles(tmp_path):
     from dataclasses import replace
 

@@ -98,6 +98,8 @@ def _export(args: argparse.Namespace) -> int:
 
 def _publish_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--run", required=True, help="MNP run folder (its best.pt is shipped)")
+    p.add_argument("--checkpoint", default="best.pt", help="ship this file of the run folder instead of best.pt (an epoch_NNN.pt "
+                   "chosen by scripts/select_epoch.py)")
     p.add_argument("--mpnet-run", help="MPNet run folder to ship beside it")
     p.add_argument("--name", required=True, help="model name in robots/models.yaml (e.g. point2d, panda_mbm); for your own robot, "
                    "the card's name (the model stays in the run folder and records its tuned sampling)")
@@ -126,6 +128,6 @@ def _publish(args: argparse.Namespace) -> int:
     card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
                    options=PublishOptions(eval_envs=args.eval_envs, tune_envs=args.tune_envs, queries=args.queries,
                                           **{k: v for k in ("success_tolerance", "length_tolerance", "cost") if (v := getattr(args, k)) is not None},
-                                          tune_with_repair=args.tune_with_repair))
+                                          tune_with_repair=args.tune_with_repair), checkpoint=args.checkpoint)
     print(card.read_text())
     return 0

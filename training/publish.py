@@ -214,14 +214,18 @@ class PublishOptions:
             raise ValueError(f"length_tolerance: expected a fraction >= 0, got {self.length_tolerance!r}")
 
 
-def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions()) -> Path:
-    """Ship the best checkpoint of ``run`` (and of ``mpnet_run``) as model ``name``; returns the card's path."""
+def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions(),
+            checkpoint: str = "best.pt") -> Path:
+    """Ship ``checkpoint`` of ``run`` (a file in it: ``best.pt``, or an ``epoch_NNN.pt`` that ``training.select`` chose)
+    and the best checkpoint of ``mpnet_run`` as model ``name``; returns the card's path."""
     from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
     from mnp_drake.reports import summarize
     from mnp_drake.scenes import get_family
 
     run = Path(run)
-    best = run / "best.pt"
+    best = run / checkpoint
+    if best.parent != run or not best.is_file():
+        raise ValueError(f"checkpoint: expected a checkpoint file in {run} (such as best.pt), got {checkpoint!r}")
     ckpt = load_checkpoint(best)
     robot = ckpt.robot
     digest_summary = json.loads(ckpt.data["dataset"]["summary"])
@@ -279,7 +283,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"({sum(p.numel() for p in ckpt.model.parameters()):,} parameters, {ckpt.model.config.num_components} mixture components).",
         f"- Data: {digest_summary['environments']} environments x about {digest_summary['paths'] // max(digest_summary['environments'], 1)} "
         f"expert paths ({digest_summary['paths']} paths; the paper used {PAPER_DATA}); dataset digest `{ckpt.data['dataset']['digest'][:12]}`.",
-        f"- Training: {len(history)} epochs{stage}, {train_seconds / 60:.1f} min on this machine's CPU; `best.pt` is epoch {ckpt.data['epoch']}, "
+        f"- Training: {len(history)} epochs{stage}, {train_seconds / 60:.1f} min on this machine's CPU; `{checkpoint}` is epoch {ckpt.data['epoch']}, "
         f"held-out NLL {best_nll} per tuple (normalized configuration units).",
         f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
         f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "

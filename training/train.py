@@ -90,6 +90,8 @@ class TrainConfig:
             the same kind, robot and network sizes; trained on the same dataset, it must have had the same split
             (``validation_fraction`` and ``seed``), so that no held-out environment is trained on. The learning rate
             schedule and the optimizer start afresh. None: random initial weights.
+        keep_epochs: also keep each epoch's weights as ``epoch_NNN.pt``, for a choice of epoch by a measure the
+            loop does not take (``training.select``: the multimodality study on the held-out environments).
         seed: seeds the split, the batches and the initial weights.
         threads: torch CPU threads.
     """
@@ -124,6 +126,7 @@ class TrainConfig:
     mode_batch: int = 64
     mode_cross_entropy: bool = False
     init_from: str | None = None
+    keep_epochs: bool = False
     seed: int = 0
     threads: int = 2
 
@@ -373,6 +376,11 @@ def plot_losses(history: list[dict], path: Path, title: str) -> None:
     plt.close(fig)
 
 
+def epoch_path(out_dir: str | Path, epoch: int) -> Path:
+    """Where a run with ``keep_epochs`` keeps the weights of ``epoch`` (0-based)."""
+    return Path(out_dir) / f"epoch_{epoch:03d}.pt"
+
+
 def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, progress: bool = True) -> Path:
     """Train (or resume) into ``out_dir``; returns the path of ``best.pt``."""
     out_dir = Path(out_dir)
@@ -486,6 +494,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                  "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict()}
         if improved:
             save_checkpoint(best_path, model, robot, **{**meta, "history": history, "epoch": epoch, "validation_loss": val_loss})
+        if config.keep_epochs:
+            save_checkpoint(epoch_path(out_dir, epoch), model, robot, **{**meta, "history": history, "epoch": epoch, "validation_loss": val_loss})
         save_checkpoint(last_path, model, robot, **state)
         if time.perf_counter() - last_plot >= LOSS_PLOT_INTERVAL:
             plot_losses(history, loss_plot, plot_title)
