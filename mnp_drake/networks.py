@@ -260,14 +260,14 @@ class MNPModel(nn.Module):
                occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None,
                probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None,
                cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None,
-               mode_edge_points: int = 0, mode_batch: int = 64, mode_cross_entropy: bool = False) -> MNPLosses:
+               mode_edge_points: int = 0, mode_batch: int = 64, mode_cross_entropy: bool = False, mode_means_only: bool = False) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
         (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
         and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
         and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud. ``mode_edge_points`` > 0
         (with the configuration-space head) adds :meth:`colliding_mode_weight` at that many points an edge, over
         ``mode_batch`` of the B tuples spread evenly through the batch (the head runs at K x points of each),
-        ``mode_cross_entropy`` as there."""
+        ``mode_cross_entropy`` and ``mode_means_only`` as its ``cross_entropy`` and ``means_only``."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
         log_w, means, sigmas = self.pnet.mixture(h)
@@ -280,24 +280,27 @@ class MNPModel(nn.Module):
         if mode_edge_points > 0 and self.cspace is not None:
             pick = torch.arange(0, len(current), max(len(current) // mode_batch, 1))[:mode_batch]
             modes = self.colliding_mode_weight(z_env[env_index[pick]], current[pick], log_w[pick], means[pick], mode_edge_points,
-                                               cross_entropy=mode_cross_entropy).mean()
+                                               cross_entropy=mode_cross_entropy, means_only=mode_means_only).mean()
         return MNPLosses(nll, occupancy, probe, cspace, modes)
 
     def colliding_mode_weight(self, z: torch.Tensor, current: torch.Tensor, log_w: torch.Tensor, means: torch.Tensor,
-                              edge_points: int, *, cross_entropy: bool = False) -> torch.Tensor:
+                              edge_points: int, *, cross_entropy: bool = False, means_only: bool = False) -> torch.Tensor:
         """Σ_k α_k P(edge c_t → μ_k collides) (B,), an edge's probability the head's largest at ``edge_points``
         evenly spaced configurations of it (μ_k among them), with the head's weights and z (B, Z) held fixed:
         its gradient moves the mixture's weight and modes off what the head predicts colliding and leaves the
         head and the encoder to their own objectives. current (B, d) and means (B, K, d) normalized, log_w (B, K).
         ``cross_entropy``: Σ_k α_k (-log P(edge free)) instead, whose gradient does not vanish deep inside an
-        obstacle, so that it moves such modes out rather than only their weight off them."""
+        obstacle, so that it moves such modes out rather than only their weight off them. ``means_only``: the
+        weights α_k held fixed too, so that the gradient moves each colliding mode out of the obstacle (toward the
+        side the head's gradient points to) and leaves the weights to the NLL, which would otherwise gather them on
+        the one mode that is free."""
         s = torch.arange(1, edge_points + 1, dtype=means.dtype) / edge_points
         points = current[:, None, None, :] + s[None, None, :, None] * (means - current[:, None, :])[:, :, None, :]  # (B, K, P, d)
         frozen = {name: p.detach() for name, p in self.cspace.named_parameters()}
         logits = torch.func.functional_call(self.cspace, frozen, (z.detach(), points.reshape(len(z), -1, means.shape[-1])))
         worst = logits.reshape(points.shape[:3]).amax(dim=2)  # (B, K)
         score = nn.functional.softplus(worst) if cross_entropy else torch.sigmoid(worst)
-        return (log_w.exp() * score).sum(dim=1)
+        return ((log_w.detach() if means_only else log_w).exp() * score).sum(dim=1)
 
     def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         z = self.enet(clouds)[env_index]

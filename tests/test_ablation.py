@@ -380,6 +380,12 @@ def test_the_mode_objective_moves_modes_off_what_the_head_predicts_colliding_and
     deep = means.detach().clone().requires_grad_()
     model.colliding_mode_weight(z, current, log_w.detach(), deep, edge_points=8, cross_entropy=True).sum().backward()
     assert deep.grad[0, 0, 0] > 1.0  # -log P(free) still pushes the deep mode out
+    held, moved = log_w.detach().clone().requires_grad_(), means.detach().clone().requires_grad_()
+    fixed = model.colliding_mode_weight(z, current, held, moved, edge_points=8, cross_entropy=True, means_only=True)
+    assert float(fixed.detach()) == pytest.approx(float(model.colliding_mode_weight(z, current, log_w, means, edge_points=8, cross_entropy=True).detach()))
+    fixed.sum().backward()
+    assert held.grad is None  # means_only: the weights are the NLL's alone
+    assert moved.grad[0, 0, 0] > 1.0 and moved.grad[0, 3, 0] > 0  # both colliding modes pushed back across x = 0
     with pytest.raises(ValueError, match="mode_weight"):
         TrainConfig(kind="mnp", mode_weight=1.0)  # without the configuration-space head to ask
 

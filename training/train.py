@@ -82,6 +82,9 @@ class TrainConfig:
         mode_edge_points: configurations of each edge c_t → μ_k at which the mode objective asks the head.
         mode_cross_entropy: score each mode by -log P(its edge is free) under the head rather than by P(it
             collides): the gradient then moves modes that lie deep inside an obstacle, not only their weight.
+        mode_means_only: the mode objective moves the modes alone, not their weights (``means_only`` of
+            :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`): a colliding mode is pushed off the
+            obstacle rather than its weight handed to the free one, which empties one side of a block.
         mode_batch: tuples of each training step the mode objective is taken over (the head runs at K x
             ``mode_edge_points`` configurations of each: at every tuple it would cost several times the rest of
             the step).
@@ -125,6 +128,7 @@ class TrainConfig:
     mode_edge_points: int = 4
     mode_batch: int = 64
     mode_cross_entropy: bool = False
+    mode_means_only: bool = False
     init_from: str | None = None
     keep_epochs: bool = False
     seed: int = 0
@@ -452,7 +456,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 cspace_tensors = _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace") if cspace else (None, None)
                 parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
                                      mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch,
-                                     mode_cross_entropy=config.mode_cross_entropy)
+                                     mode_cross_entropy=config.mode_cross_entropy, mode_means_only=config.mode_means_only)
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
