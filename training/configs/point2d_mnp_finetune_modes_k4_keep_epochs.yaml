@@ -4,6 +4,8 @@
 # from the shipped model for 12 more epochs, every epoch's weights kept (keep_epochs). Run and score with:
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_finetune_modes_k4_keep_epochs.yaml --out runs/point2d_finetune_keep
 #   python scripts/select_epoch.py runs/point2d_finetune_keep --data data/point2d
+# Result (docs/results/epoch_selection/): over the 12 epochs the held-out share falls from 38 % to 28 % at a ratio of
+# 0.52-0.59; no epoch beats the shipped one.
 kind: mnp
 preset: small
 epochs: 12
