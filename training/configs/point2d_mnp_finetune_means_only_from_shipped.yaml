@@ -3,6 +3,7 @@
 # states while the collision ratio stays under 0.6?
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_finetune_means_only_from_shipped.yaml --out runs/point2d_means_only_from_shipped
 #   python scripts/select_epoch.py runs/point2d_means_only_from_shipped --data data/point2d
+# Result (docs/results/epoch_selection/): ratio 0.64-0.67, two-sided 33-46 % held out: no epoch within 0.6.
 kind: mnp
 preset: small
 epochs: 6

@@ -3,6 +3,8 @@
 # are scored epoch by epoch on the held-out environments:
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_finetune_modes_k4_every_epoch.yaml --out runs/point2d_finetune_every_epoch
 #   python scripts/select_epoch.py runs/point2d_finetune_every_epoch --data data/point2d
+# Result (docs/results/epoch_selection/): its epoch 4 is the shipped model bit for bit; held-out ratio 0.52-0.63,
+# two-sided 26-41 %; the chosen epoch 1 gives 0.58 and 35 % on the unseen study (the shipped epoch 4: 0.58, 39 %).
 kind: mnp
 preset: small
 epochs: 15

@@ -7,6 +7,8 @@
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_train_cspace_k4.yaml --out runs/point2d_cspace_k4
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_finetune_modes_means_only_k4.yaml --out runs/point2d_finetune_means_only
 #   python scripts/select_epoch.py runs/point2d_finetune_means_only --data data/point2d
+# Result (docs/results/epoch_selection/): held-out ratio 0.59-0.70, two-sided 27-44 %; the chosen epoch 11 gives 0.61
+# and 29 % on the unseen study. Not shipped.
 kind: mnp
 preset: small
 epochs: 15
