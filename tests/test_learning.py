@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import torch
 
-from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
+from mnp_drake.checkpoint import load_checkpoint, save_checkpoint, update_checkpoint
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture, temper_weights
 from mnp_drake.robot import get_robot
 from mnp_drake.serialization import from_dict, load_yaml, to_dict
@@ -102,6 +102,11 @@ def test_training_resumes_from_last_checkpoint(tiny_data, tmp_path):
         train(TrainConfig(preset="tiny", epochs=5, envs_per_batch=2, tuples_per_env=16, validation_fraction=0.34, seed=1), ds, tmp_path, progress=False)
     train(short, ds, tmp_path, progress=False)  # nothing left to do: the history is kept, not redone
     assert load_checkpoint(tmp_path / "last.pt").data["history"] == first["history"]
+    # a run made before a config field existed resumes, read as that field's default
+    update_checkpoint(tmp_path / "last.pt", train_config={k: v for k, v in first["train_config"].items() if k != "keep_epochs"})
+    train(short, ds, tmp_path, progress=False)
+    with pytest.raises(ValueError, match="another dataset or config"):  # but not where it differs from that default
+        train(TrainConfig(preset="tiny", epochs=3, envs_per_batch=2, tuples_per_env=16, validation_fraction=0.34, keep_epochs=True), ds, tmp_path, progress=False)
 
 
 def test_a_fine_tuning_stage_starts_from_its_checkpoint_and_refuses_another_split_or_size(tiny_data, tiny_checkpoint, tmp_path):

@@ -430,7 +430,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     }
     if last_path.exists():
         previous = load_checkpoint(last_path, robot=robot, kind=config.kind)
-        if previous.data["dataset"]["digest"] != dataset.digest or previous.data["train_config"] != to_dict(config):
+        recorded = {**to_dict(TrainConfig()), **previous.data["train_config"]}  # a field added since: its default then
+        if previous.data["dataset"]["digest"] != dataset.digest or recorded != to_dict(config):
             raise ValueError(f"{last_path}: made from another dataset or config; use a new output folder")
         model.load_state_dict(previous.model.state_dict())
         optimizer.load_state_dict(previous.data["optimizer"])
