@@ -1,6 +1,6 @@
 # The shipped fine-tuning stage on the RRT-Connect base's best checkpoint at epoch 27 of 60, copied while that base
 # trained (point2d_mnp_train_cspace_k4_rrtconnect.yaml; the twenty-third stop had no time to wait for its end):
-# (that best.pt as it stood after epoch 28, its best epoch 27 with held-out NLL -0.301, copied to
+# (that best.pt a few epochs later: epoch 27, held-out NLL -0.301, as init_from records; copied to
 # runs/point2d_rrtconnect_epoch27/best.pt), then:
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_epoch27.yaml --out runs/point2d_rrtconnect_epoch27_finetune
 kind: mnp
