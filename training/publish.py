@@ -223,10 +223,10 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     from mnp_drake.scenes import get_family
 
     run = Path(run)
-    best = run / checkpoint
-    if best.parent != run or not best.is_file():
+    chosen = run / checkpoint
+    if chosen.parent != run or not chosen.is_file():
         raise ValueError(f"checkpoint: expected a checkpoint file in {run} (such as best.pt), got {checkpoint!r}")
-    ckpt = load_checkpoint(best)
+    ckpt = load_checkpoint(chosen)
     robot = ckpt.robot
     digest_summary = json.loads(ckpt.data["dataset"]["summary"])
     family = digest_summary["family"]
@@ -237,16 +237,16 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     registry_path = Path(robots_dir) / "models.yaml"
     entry = ((yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}).get(name) or {} if spec.is_shipped else {}
     rule = _tuning_rule(options, entry)
-    choice = tune_sampling(best, robot, family, tune_envs, options.queries, **rule)
+    choice = tune_sampling(chosen, robot, family, tune_envs, options.queries, **rule)
     if "uninformed" not in ckpt.data:
-        raise ValueError(f"run: {best} records no uninformed calibration; retrain it with this version")
+        raise ValueError(f"run: {chosen} records no uninformed calibration; retrain it with this version")
     from mnp_drake.learned_planners import UninformedSampler
 
     u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]), **rule)
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
         target_dir = Path(robots_dir) / robot
-        shutil.copyfile(best, target_dir / files["mnp"])
+        shutil.copyfile(chosen, target_dir / files["mnp"])
         if mpnet_run is not None:
             files["mpnet"] = f"mpnet_{family}.pt"
             shutil.copyfile(Path(mpnet_run) / "best.pt", target_dir / files["mpnet"])
@@ -259,8 +259,8 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         model_ref, mpnet_ref = name, name
     else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
         target_dir = run
-        update_checkpoint(best, recommended={**choice.recommended(), **u_choice.recommended("uninformed_")})
-        model_ref, mpnet_ref = str(best), str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None
+        update_checkpoint(chosen, recommended={**choice.recommended(), **u_choice.recommended("uninformed_")})
+        model_ref, mpnet_ref = str(chosen), str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None
     planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
     bench_dir = run / "card_benchmark"
     if mpnet_ref is not None and mpnet_ref != model_ref:  # the benchmark takes one model per robot: MPNet's separately
@@ -304,7 +304,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         lines.append(f"| {PLANNERS[p].label} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |")
     from mnp_drake.audit import AuditConfig, audit
 
-    report = audit(str(best), AuditConfig(envs=options.eval_envs, queries=options.queries), progress=False)
+    report = audit(str(chosen), AuditConfig(envs=options.eval_envs, queries=options.queries), progress=False)
     if target_dir != run:
         shutil.copyfile(run / "loss.png", target_dir / f"{name}_loss.png")
     lines += [
@@ -315,7 +315,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"`rank_candidates = {u_choice.rank_candidates}`: " + u_choice.describe() + "). The rows above use each at its tuned sampling.",
         "",
         f"Does the model use the scene? Unseen environments, both samplers at `sigma_scale` 1 "
-        f"(`python scripts/ablation.py {f'robots/{robot}/' + files['mnp'] if spec.is_shipped else best}`):",
+        f"(`python scripts/ablation.py {f'robots/{robot}/' + files['mnp'] if spec.is_shipped else chosen}`):",
         "",
         *[f"- {line}" for line in report.lines()],
         "",

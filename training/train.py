@@ -497,10 +497,11 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         best, since_best = (score, 0) if improved else (best, since_best + 1)
         state = {**meta, "history": history, "epoch": epoch, "best": best, "since_best": since_best,
                  "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict()}
+        snapshot = {**meta, "history": history, "epoch": epoch, "validation_loss": val_loss}
         if improved:
-            save_checkpoint(best_path, model, robot, **{**meta, "history": history, "epoch": epoch, "validation_loss": val_loss})
+            save_checkpoint(best_path, model, robot, **snapshot)
         if config.keep_epochs:
-            save_checkpoint(epoch_path(out_dir, epoch), model, robot, **{**meta, "history": history, "epoch": epoch, "validation_loss": val_loss})
+            save_checkpoint(epoch_path(out_dir, epoch), model, robot, **snapshot)
         save_checkpoint(last_path, model, robot, **state)
         if time.perf_counter() - last_plot >= LOSS_PLOT_INTERVAL:
             plot_losses(history, loss_plot, plot_title)
