@@ -33,7 +33,9 @@ def main() -> int:
         nll = "-" if s.validation_nll is None else f"{s.validation_nll:.3f}"
         mark = " (chosen)" if s is chosen else ""
         print(f"| {s.epoch}{mark} | {nll} | {s.ratio:.2f} | {100 * s.two_sided:.0f} % | {s.heavy:.2f} |")
-    print(f"chosen: {chosen.path} (the most two-sided blocked states at a collision ratio at most {args.max_ratio})")
+    rule = (f"the most two-sided blocked states at a collision ratio at most {args.max_ratio}"
+            if chosen.ratio <= args.max_ratio else f"no epoch within a collision ratio of {args.max_ratio}: the lowest ratio")
+    print(f"chosen: {chosen.path} ({rule})")
     return 0
 
 

@@ -19,6 +19,7 @@ from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint
 from mnp_drake.training.dataset import ExpertDataset
+from mnp_drake.training.train import kept_epoch_paths
 
 logger = logging.getLogger(__name__)
 
@@ -47,7 +48,7 @@ class EpochScore:
 
 def kept_epochs(run_dir: str | Path) -> list[Path]:
     """The ``epoch_NNN.pt`` files of a run, in epoch order."""
-    paths = sorted(Path(run_dir).glob("epoch_[0-9][0-9][0-9].pt"))
+    paths = kept_epoch_paths(run_dir)
     if not paths:
         raise ValueError(f"run_dir: {run_dir} has no epoch_NNN.pt files (train with keep_epochs: true)")
     return paths

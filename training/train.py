@@ -385,6 +385,11 @@ def epoch_path(out_dir: str | Path, epoch: int) -> Path:
     return Path(out_dir) / f"epoch_{epoch:03d}.pt"
 
 
+def kept_epoch_paths(out_dir: str | Path) -> list[Path]:
+    """The files :func:`epoch_path` has written into ``out_dir``, in epoch order."""
+    return sorted(Path(out_dir).glob("epoch_[0-9][0-9][0-9].pt"))
+
+
 def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, progress: bool = True) -> Path:
     """Train (or resume) into ``out_dir``; returns the path of ``best.pt``."""
     out_dir = Path(out_dir)
