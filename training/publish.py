@@ -250,18 +250,20 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         if mpnet_run is not None:
             files["mpnet"] = f"mpnet_{family}.pt"
             shutil.copyfile(Path(mpnet_run) / "best.pt", target_dir / files["mpnet"])
+        elif "mpnet" in entry:  # publishing a new MNP alone keeps the MPNet shipped beside it
+            files["mpnet"] = entry["mpnet"]
         # read again after the minutes of tuning: another publish may have written its model meanwhile
         models = (yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}
         kept = {k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_FIELDS}  # chosen by a benchmark, not here
         models[name] = {"robot": robot, "family": family, **files, **choice.recommended(), "card": f"{robot}/{name}.md",
                         "uninformed": {**ckpt.data["uninformed"], **u_choice.recommended()}, **kept}
         write_registry(registry_path, dict(sorted(models.items())))
-        model_ref, mpnet_ref = name, name
+        model_ref, mpnet_ref = name, name if "mpnet" in files else None
     else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
         target_dir = run
         update_checkpoint(chosen, recommended={**choice.recommended(), **u_choice.recommended("uninformed_")})
         model_ref, mpnet_ref = str(chosen), str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None
-    planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_run is not None else ())
+    planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_ref is not None else ())
     bench_dir = run / "card_benchmark"
     if mpnet_ref is not None and mpnet_ref != model_ref:  # the benchmark takes one model per robot: MPNet's separately
         planners = planners[:4]
