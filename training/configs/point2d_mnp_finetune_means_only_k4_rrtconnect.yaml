@@ -3,6 +3,8 @@
 # a base whose weights are already on both sides may keep them while the objective moves the colliding means off.
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_means_only_k4_rrtconnect.yaml --out runs/point2d_rrtconnect_finetune_means_only
 #   python scripts/select_epoch.py runs/point2d_rrtconnect_finetune_means_only --data data/point2d_rrtconnect
+# Result (docs/learning.md): held-out ratio 0.49-0.54, two-sided 45 % at epoch 0 falling to 11-18 % from epoch 3. Not
+# shipped.
 kind: mnp
 preset: small
 epochs: 15

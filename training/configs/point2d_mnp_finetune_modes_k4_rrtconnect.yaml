@@ -1,7 +1,12 @@
-# The shipped fine-tuning stage (point2d_mnp_finetune_modes_k4.yaml) on point2d_mnp_train_cspace_k4_rrtconnect.yaml's
-# base, every epoch kept for scripts/select_epoch.py:
+# The shipped fine-tuning stage (point2d_mnp_finetune_modes_k4.yaml) on the RRT-Connect base
+# (point2d_mnp_train_cspace_k4_rrtconnect.yaml: early stopping ends it at epoch 39, its best.pt is epoch 27), every
+# epoch kept for scripts/select_epoch.py:
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect.yaml --out runs/point2d_rrtconnect_finetune
+#   python scripts/select_epoch.py runs/point2d_rrtconnect_finetune --data data/point2d_rrtconnect
 #   mnp-drake multimodality --model runs/point2d_rrtconnect_finetune/best.pt --mpnet-model robots/point2d/mpnet_simple2d.pt
+# Result (docs/learning.md; the run read the same checkpoint from a copy): held-out ratio 0.47-0.52 and 34-44 %
+# two-sided over the 15 epochs; best.pt (epoch 7) 0.53 and 30 % on the unseen study. Lighter weights:
+# point2d_mnp_finetune_modes_k4_rrtconnect_w0{1,3,5,7}.yaml.
 kind: mnp
 preset: small
 epochs: 15

@@ -3,6 +3,8 @@
 # push keep more of the base's two-sided modes (68 % at ratio 0.77) while it brings the ratio to 0.6 or below?
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_w05.yaml --out runs/point2d_rrtconnect_finetune_w05
 #   python scripts/select_epoch.py runs/point2d_rrtconnect_finetune_w05 --data data/point2d_rrtconnect
+# Result (docs/learning.md): held-out ratio 0.56-0.59, two-sided 42-52 %; the chosen epoch 0 gives 0.62 and 52 % on the
+# unseen study, but its paths are 1.20x BIT*'s on the paper's table. Not shipped.
 kind: mnp
 preset: small
 epochs: 15

@@ -5,6 +5,8 @@
 # the blocked states stay two-sided?
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_w07.yaml --out runs/point2d_rrtconnect_finetune_w07
 #   python scripts/select_epoch.py runs/point2d_rrtconnect_finetune_w07 --data data/point2d_rrtconnect
+# Result (docs/learning.md): held-out ratio 0.52-0.54, two-sided 42-49 %; the chosen epoch 3 gives 0.58 and 42 % on the
+# unseen study. Not shipped.
 kind: mnp
 preset: small
 epochs: 6
