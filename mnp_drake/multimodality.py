@@ -6,13 +6,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
 if TYPE_CHECKING:
     from mnp_drake.collision import CollisionWorld
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner
+    from mnp_drake.scenes import Obstacle
 
 
 @dataclass(frozen=True)
@@ -243,3 +244,84 @@ def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path,
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return StudyFigure(inside, start, goal, mnp_means, mnp_weights, mpnet_mean)
+
+
+def obstacles_between(path_a: np.ndarray, path_b: np.ndarray, obstacles: Sequence[Obstacle]) -> list[str]:
+    """The obstacles that two 2-D paths with the same ends go round on different sides.
+
+    Args:
+        path_a: (N, >= 2) configurations of one path, its first two coordinates x, y (m).
+        path_b: (M, >= 2) another path from the same start to the same goal.
+        obstacles: the scene's obstacles; their centres' x, y are tested.
+
+    Returns:
+        The names of the obstacles whose centre the closed loop ``path_a`` + reversed ``path_b`` winds round. For
+        collision-free paths every obstacle lies wholly inside or outside that loop, so for a convex obstacle the
+        centre decides it.
+    """
+    a, b = np.asarray(path_a, dtype=float), np.asarray(path_b, dtype=float)
+    if a.ndim != 2 or b.ndim != 2 or a.shape[1] < 2 or b.shape[1] < 2 or len(a) < 2 or len(b) < 2:
+        raise ValueError(f"path_a, path_b: expected (N, >= 2) arrays of at least two configurations, got {a.shape} and {b.shape}")
+    loop = np.concatenate([a[:, :2], b[::-1, :2]])
+    between = []
+    for obstacle in obstacles:
+        v = loop - np.asarray(obstacle.position[:2])
+        angles = np.arctan2(v[:, 1], v[:, 0])
+        turns = (np.diff(np.append(angles, angles[0])) + np.pi) % (2 * np.pi) - np.pi
+        if round(turns.sum() / (2 * np.pi)) != 0:
+            between.append(obstacle.name)
+    return between
+
+
+@dataclass(frozen=True)
+class PathSides:
+    """One query solved by MNP(RRT) and by its network-free ablation, Uninformed(RRT), in the same world.
+
+    Attributes:
+        env: the unseen environment's index.
+        query: the query's index in it.
+        length_ratio: MNP's path length over the ablation's.
+        obstacles_between: the obstacles the two paths go round on different sides (:func:`obstacles_between`).
+    """
+
+    env: int
+    query: int
+    length_ratio: float
+    obstacles_between: tuple[str, ...]
+
+
+def path_sides(model: str, envs: list[int], queries_per_env: int, *, seed: int = 0, time_limit: float = 1.0) -> list[PathSides]:
+    """Plan the benchmark's queries of ``envs`` (its seeds and clouds, ``seed`` as the benchmark's) with MNP(RRT) of
+    ``model`` (a shipped name or a checkpoint path) and with Uninformed(RRT), at their tuned sampling and a
+    ``time_limit`` (s) each, and say where the two go round a block on different sides: does MNP's path take
+    another way round than the network-free sampler's, and what does that cost in length? Queries either planner
+    fails are left out."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.ompl_planners import seed_ompl
+    from mnp_drake.planners import make_planner
+    from mnp_drake.planning import PlanningProblem
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import family_queries
+    from mnp_drake.scenes import get_family
+
+    planners = {}
+    rows = []
+    for env in envs:
+        seed_ompl(int(np.random.SeedSequence([seed, env]).generate_state(1)[0]))
+        for name in ("mnp", "uninformed"):
+            planners[name] = make_planner(name, seed=seed + env, time_limit=time_limit, model=model)
+        robot = planners["mnp"].robot
+        if robot.dim != 2 or robot.workspace_dim != 2:
+            raise ValueError(f"model: the sides of a block are measured for the 2-D point; {model!r} is for {robot.name}")
+        scene = get_family(robot.default_family).make(env)
+        world = make_world(robot, scene)
+        cloud = sample_surface_points(world, seed=np.random.default_rng([seed, env, 1]))
+        for planner in planners.values():
+            planner.encode(cloud)
+        for qi, q in enumerate(family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2]))):
+            problem = PlanningProblem(world, q.start, q.goal, cloud)
+            mnp, uninformed = planners["mnp"].plan(problem), planners["uninformed"].plan(problem)
+            if mnp and uninformed:
+                rows.append(PathSides(env, qi, mnp.length / uninformed.length,
+                                      tuple(obstacles_between(mnp.path, uninformed.path, scene.obstacles))))
+    return rows

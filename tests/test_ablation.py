@@ -66,6 +66,19 @@ def test_uninformed_sampler_fit_recovers_step_and_spread():
         UninformedSampler.fit(current[:0], goal[:0], target[:0])
 
 
+def test_a_tuning_score_with_shortcutting_repeats_in_a_fresh_process(tiny_checkpoint):
+    import subprocess
+    import sys
+
+    # OMPL's shortcut draws on its process-wide generator, which the tuner seeds: two processes score alike
+    script = ("import sys; from pathlib import Path; from mnp_drake.training.publish import sampling_score; "
+              "print(sampling_score(Path(sys.argv[1]), 'point2d', 'simple2d', [0, 1], 3, 2.0, rank_candidates=False, "
+              "planner_options={'shortcut_steps': 50}))")
+    runs = [subprocess.run([sys.executable, "-c", script, str(tiny_checkpoint("point2d"))], capture_output=True, text=True, check=True).stdout
+            for _ in range(2)]
+    assert "SamplingScore(" in runs[0] and runs[0] == runs[1]
+
+
 def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_the_shortest_paths(tiny_checkpoint, tmp_path):
     import shutil
 

@@ -136,6 +136,31 @@ def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, caps
     assert "MNP / MPNet:" in out and "blocked states:" in out
 
 
+def test_paths_round_a_block_on_either_side_are_told_apart_and_the_study_pairs_planned_paths():
+    from mnp_drake.multimodality import obstacles_between, path_sides
+    from mnp_drake.scenes import box_obstacle, get_family
+
+    block, far = box_obstacle("block", (0.0, 0.0, 0.0), (2.0, 2.0, 1.0)), box_obstacle("far", (0.0, 8.0, 0.0), (1.0, 1.0, 1.0))
+    start, goal = [-4.0, 0.0], [4.0, 0.0]
+    over = np.array([start, [-2.0, 3.0], [2.0, 3.0], goal])
+    under = np.array([start, [-2.0, -3.0], [2.0, -3.0], goal])
+    high_over = np.array([start, [-2.0, 4.0], [0.0, 5.0], [2.0, 4.0], goal])
+    round_far = np.array([start, [-2.0, 10.0], [2.0, 10.0], goal])
+    assert obstacles_between(over, under, [block, far]) == ["block"]
+    assert obstacles_between(over, high_over, [block, far]) == []
+    assert obstacles_between(under, round_far, [block, far]) == ["block", "far"]
+    with pytest.raises(ValueError, match="path_a"):
+        obstacles_between(over[:1], under, [block])
+
+    env = get_family("simple2d").indices("unseen")[0]
+    rows = path_sides("point2d", [env], 3, time_limit=1.0)
+    names = {o.name for o in get_family("simple2d").make(env).obstacles}
+    assert rows and all(r.env == env and 0 <= r.query < 3 for r in rows)
+    assert all(r.length_ratio > 0.5 and set(r.obstacles_between) <= names for r in rows)
+    with pytest.raises(ValueError, match="2-D point"):
+        path_sides("link2", [env], 1)
+
+
 def test_the_study_figure_draws_the_mixture_means_and_mpnets_dropout_free_mean(tmp_path):
     from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner

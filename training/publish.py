@@ -98,11 +98,13 @@ def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[
     is what ships."""
     from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
+    from mnp_drake.ompl_planners import seed_ompl
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.queries import family_queries
     from mnp_drake.scenes import get_family
 
+    seed_ompl(seed)  # the shortcut and the repairs draw on OMPL's process-wide generator: seeded, a tuning run repeats
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
     options = NeuralPlannerOptions(replanner=Replanner(replanner), sigma_scale=sigma_scale, weight_temperature=weight_temperature,

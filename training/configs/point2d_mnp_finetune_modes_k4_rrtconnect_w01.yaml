@@ -3,6 +3,7 @@
 # push keep more of the base's two-sided modes (68 % at ratio 0.77) while it brings the ratio to 0.6 or below?
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_w01.yaml --out runs/point2d_rrtconnect_finetune_w01
 #   python scripts/select_epoch.py runs/point2d_rrtconnect_finetune_w01 --data data/point2d_rrtconnect
+# Result (docs/learning.md): held-out ratio 0.70-0.72, two-sided 52-57 %; no epoch within 0.6. Not shipped.
 kind: mnp
 preset: small
 epochs: 15
