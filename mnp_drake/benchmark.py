@@ -13,6 +13,7 @@ import json
 import logging
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from tqdm import tqdm
@@ -20,6 +21,11 @@ from tqdm import tqdm
 from mnp_drake.planners import PLANNERS, planner_record
 from mnp_drake.files import atomic_write_text
 from mnp_drake.processes import run_in_processes
+
+if TYPE_CHECKING:
+    from mnp_drake.collision import CollisionWorld
+    from mnp_drake.queries import Query
+    from mnp_drake.robot import RobotSpec
 
 logger = logging.getLogger(__name__)
 
@@ -101,28 +107,48 @@ def _record(robot: str, split: str, env: int, query: int, planner: str, result) 
     }
 
 
+def seed_environment(seed: int, env: int) -> None:
+    """Seed OMPL's process-wide generator for environment ``env`` of a run seeded ``seed``, as the benchmark does
+    (:func:`~mnp_drake.ompl_planners.seed_ompl`: only a process's first seed takes)."""
+    from mnp_drake.ompl_planners import seed_ompl
+
+    seed_ompl(int(np.random.SeedSequence([seed, env]).generate_state(1)[0]))
+
+
+def family_environment(robot: "RobotSpec", family: str, env: int, queries_per_env: int, *, seed: int = 0,
+                       edge_check: str = "fixed_step") -> tuple["CollisionWorld", np.ndarray, list["Query"]]:
+    """The world, point cloud and queries the benchmark plans in for environment ``env`` of scene ``family``,
+    with OMPL seeded for it (:func:`seed_environment`)."""
+    from mnp_drake.collision import make_world
+    from mnp_drake.pointcloud import sample_surface_points
+    from mnp_drake.queries import family_queries
+    from mnp_drake.scenes import get_family
+
+    seed_environment(seed, env)
+    world = make_world(robot, get_family(family).make(env), edge_check=edge_check)
+    cloud = sample_surface_points(world, seed=np.random.default_rng([seed, env, 1]))
+    return world, cloud, family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2]))
+
+
 def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list[dict]:
     """Plan every query of one environment with every planner (runs in a worker process)."""
     import pydrake  # noqa: F401
 
     logging.getLogger("drake").setLevel(logging.WARNING)
     from mnp_drake.collision import make_world
-    from mnp_drake.ompl_planners import seed_ompl
     from mnp_drake.planners import make_planner
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import family_queries
     from mnp_drake.robot import get_robot
-    from mnp_drake.scenes import get_family
 
     from mnp_drake.serialization import from_dict
 
     config = from_dict(BenchmarkConfig, config_dict)
-    seed_ompl(int(np.random.SeedSequence([config.seed, env]).generate_state(1)[0]))
     spec = get_robot(robot)
     if config.problems is not None:
         from mnp_drake.problems import load_problems
 
+        seed_environment(config.seed, env)
         problem_set = load_problems(config.problems)
         problem_entry = problem_set.problems[env]
         world = make_world(problem_set.robot_spec(), problem_entry.scene, edge_check=config.edge_check)
@@ -131,10 +157,8 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
             cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
         queries = list(problem_entry.queries)
     else:
-        family = get_family(config.family or spec.default_family)
-        world = make_world(spec, family.make(env), edge_check=config.edge_check)
-        cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
-        queries = family_queries(world, config.queries_per_env, seed=np.random.default_rng([config.seed, env, 2]))
+        world, cloud, queries = family_environment(spec, config.family or spec.default_family, env, config.queries_per_env,
+                                                   seed=config.seed, edge_check=config.edge_check)
     models = dict(config.models)
     planners = {}
     for name in config.planners:

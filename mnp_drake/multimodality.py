@@ -296,32 +296,23 @@ def path_sides(model: str, envs: list[int], queries_per_env: int, *, seed: int =
     ``time_limit`` (s) each, and say where the two go round a block on different sides: does MNP's path take
     another way round than the network-free sampler's, and what does that cost in length? Queries either planner
     fails are left out."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.ompl_planners import seed_ompl
+    from mnp_drake.benchmark import family_environment
     from mnp_drake.planners import make_planner
     from mnp_drake.planning import PlanningProblem
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import family_queries
-    from mnp_drake.scenes import get_family
 
-    planners = {}
     rows = []
     for env in envs:
-        seed_ompl(int(np.random.SeedSequence([seed, env]).generate_state(1)[0]))
-        for name in ("mnp", "uninformed"):
-            planners[name] = make_planner(name, seed=seed + env, time_limit=time_limit, model=model)
+        planners = {name: make_planner(name, seed=seed + env, time_limit=time_limit, model=model) for name in ("mnp", "uninformed")}
         robot = planners["mnp"].robot
         if robot.dim != 2 or robot.workspace_dim != 2:
             raise ValueError(f"model: the sides of a block are measured for the 2-D point; {model!r} is for {robot.name}")
-        scene = get_family(robot.default_family).make(env)
-        world = make_world(robot, scene)
-        cloud = sample_surface_points(world, seed=np.random.default_rng([seed, env, 1]))
+        world, cloud, queries = family_environment(robot, robot.default_family, env, queries_per_env, seed=seed)
         for planner in planners.values():
             planner.encode(cloud)
-        for qi, q in enumerate(family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2]))):
+        for qi, q in enumerate(queries):
             problem = PlanningProblem(world, q.start, q.goal, cloud)
             mnp, uninformed = planners["mnp"].plan(problem), planners["uninformed"].plan(problem)
             if mnp and uninformed:
                 rows.append(PathSides(env, qi, mnp.length / uninformed.length,
-                                      tuple(obstacles_between(mnp.path, uninformed.path, scene.obstacles))))
+                                      tuple(obstacles_between(mnp.path, uninformed.path, world.scene.obstacles))))
     return rows
