@@ -106,6 +106,16 @@ class NeuralPlannerOptions:
             then the rest, each group in its own order (:func:`screen_tiers`), so the scene decides which
             candidates Drake checks first; those of the first group one per call, since each is likely free.
             Drake still checks every edge the planner keeps. False ignores the head (the paper's MNP).
+        shortest_of: each step edge-checks the candidates the screen predicts connect (edge and connection free,
+            the first group above) this many per Drake call, and wherever a call finds several candidates free it
+            keeps the one with the shortest current -> candidate -> the other tree's end (joint units) instead of
+            the first: where the mixture puts candidates on both sides of a block, the step takes the shorter way
+            round that it sees, at the price of the checks after the first free one. 1 keeps the first free
+            candidate (the paper's rule).
+        clipped_last: each step tries the candidates it sampled outside the joint limits (clipped onto them) after
+            those inside, each group in its own order. A wide sampling clips many candidates onto the limits,
+            where they pile up free of obstacles and make long steps to the edge of the space; a clipped candidate
+            is not a sample of the mixture. False: in sampled order (the first version).
         screen_edge_points: configurations evenly spaced along each segment at which the screen asks the head (on
             the edge its far end, the candidate, is one of them; on the connection the other tree's end is not); a
             segment is predicted free when all are. 0 asks only about the candidate configurations themselves (the
@@ -139,6 +149,8 @@ class NeuralPlannerOptions:
     rank_candidates: bool = True
     sampled_passes: int = 1
     screen_candidates: bool = True
+    shortest_of: int = 1
+    clipped_last: bool = False
     screen_edge_points: int = 8
     repair_roots: int = 1
     shortcut_steps: int = 0
@@ -148,7 +160,7 @@ class NeuralPlannerOptions:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "replanner", Replanner(self.replanner))
-        for name in ("max_iterations", "max_samples", "check_batch", "torch_threads", "repair_roots", "sampled_passes"):
+        for name in ("max_iterations", "max_samples", "check_batch", "torch_threads", "repair_roots", "sampled_passes", "shortest_of"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         for name in ("screen_edge_points", "shortcut_steps"):
@@ -363,40 +375,52 @@ class NeuralPlanner(Planner):
     def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
         """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is
         free; if all collide, the first candidate (Replan repairs that edge later). With a screen, the candidates
-        it predicts free (edge and connection) are checked first, one per Drake call, in the order of
-        :func:`screen_tiers`; the rest ``check_batch`` per call. The screen is asked ``SCREEN_CHUNK`` candidates at
-        a time, so a step whose first predicted-free candidate is free asks the head only about the chunks up to
-        that one. Counts the steps in ``stats.extra["steps"]`` and those whose candidates all collided in
-        ``stats.extra["blocked_steps"]``."""
+        it predicts free (edge and connection) are checked first, ``shortest_of`` per Drake call, in the order of
+        :func:`screen_tiers`; the rest ``check_batch`` per call. Where a call finds several free, the step keeps the
+        one with the shortest current -> candidate -> ``target`` (with ``shortest_of`` 1, the first). The screen
+        is asked ``SCREEN_CHUNK`` candidates at a time, so a step whose first predicted-free candidates are free
+        asks the head only about the chunks up to those. Counts the steps in ``stats.extra["steps"]`` and those
+        whose candidates all collided in ``stats.extra["blocked_steps"]``."""
         stats.extra["steps"] = stats.extra.get("steps", 0) + 1
         t = time.perf_counter()
         with torch.inference_mode():
             candidates, screen = self._sample(z, current, target, self.options.max_samples, ranked)
         self._count_sampler_time(stats, t)
-        n = len(candidates)
-        if screen is not None:
-            tiers = []
+        n, k = len(candidates), self.options.shortest_of
+        if screen is None:
+            tier = np.zeros(n, dtype=np.uint8)
+        else:
+            tiers, pending = [], np.zeros(0, dtype=int)  # predicted to connect, not yet checked
             for lo in range(0, n, SCREEN_CHUNK):
                 t = time.perf_counter()
                 with torch.inference_mode():
                     tiers.append(screen.tiers(lo, min(lo + SCREEN_CHUNK, n)))
                 self._count_sampler_time(stats, t, call=False)
-                for i in lo + np.flatnonzero(tiers[-1] == 0):
-                    if self._edges_free(world, current[None], candidates[i][None], stats)[0]:
-                        return candidates[i]
+                pending = np.concatenate([pending, lo + np.flatnonzero(tiers[-1] == 0)])
+                while len(pending) >= k or (len(pending) and lo + SCREEN_CHUNK >= n):
+                    found = self._free_candidate(world, current, candidates[pending[:k]], target, stats)
+                    if found is not None:
+                        return found
+                    pending = pending[k:]
             tier = np.concatenate(tiers)
-            order = np.argsort(tier, kind="stable")
-            rest, fallback = order[int((tier == 0).sum()):], order[0]
-        else:
-            rest, fallback = np.arange(n), 0
-        b = self.options.check_batch
-        for s in range(0, len(rest), b):
-            chunk = candidates[rest[s:s + b]]
-            hits = np.flatnonzero(self._edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats))
-            if hits.size:
-                return chunk[hits[0]]
+        order = np.argsort(tier, kind="stable")
+        rest = order[int((tier == 0).sum()) if screen is not None else 0:]
+        for s in range(0, len(rest), self.options.check_batch):
+            found = self._free_candidate(world, current, candidates[rest[s:s + self.options.check_batch]], target, stats)
+            if found is not None:
+                return found
         stats.extra["blocked_steps"] = stats.extra.get("blocked_steps", 0) + 1
-        return candidates[fallback]
+        return candidates[order[0]]
+
+    def _free_candidate(self, world: CollisionWorld, current: np.ndarray, chunk: np.ndarray, target: np.ndarray, stats: PlanStats) -> np.ndarray | None:
+        """Edge-check ``chunk`` (S, d) from ``current`` in one Drake call: of the free candidates the first, or with
+        ``shortest_of`` > 1 the one with the shortest current -> candidate -> ``target``; None if all collide."""
+        hits = np.flatnonzero(self._edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats))
+        if not hits.size:
+            return None
+        if self.options.shortest_of == 1:
+            return chunk[hits[0]]
+        return chunk[hits[np.argmin(_via_length(current, chunk[hits], target))]]
 
     def _count_sampler_time(self, stats: PlanStats, since: float, call: bool = True) -> None:
         """Add the time since ``since`` to the network's (a network call, where ``call``) or, for a network-free
@@ -512,6 +536,17 @@ def roots_along(run: np.ndarray, spacing: float, limit: int) -> tuple[np.ndarray
     return np.stack(points)[keep], np.asarray(follows)[keep]
 
 
+def _inside_first(x: np.ndarray) -> np.ndarray:
+    """The order (S,) that puts candidates (S, d) in normalized units inside the joint limits ([-1, 1]) before
+    those outside, each group in its given order."""
+    return np.argsort((np.abs(x) > 1.0).any(axis=1), kind="stable")
+
+
+def _via_length(current: np.ndarray, candidates: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """The lengths (S,) of current -> each candidate (S, d) -> target (joint units)."""
+    return np.linalg.norm(candidates - current, axis=1) + np.linalg.norm(target - candidates, axis=1)
+
+
 def _normalized(robot: RobotSpec, q: np.ndarray) -> torch.Tensor:
     """A configuration (d,) in joint units as a float32 tensor (d,) in normalized units."""
     return torch.from_numpy(robot.normalize(np.asarray(q, dtype=float)).astype(np.float32))
@@ -612,6 +647,8 @@ class MnpPlanner(_CheckpointPlanner):
             x_in = x.clamp(-1.0, 1.0)
             ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
             x = x[torch.argsort(ll, descending=True)]
+        if self.options.clipped_last:
+            x = x[_inside_first(x.numpy())]
         x = x.clamp(-1.0, 1.0)
         screen = None
         if self.screens_candidates:
@@ -763,7 +800,10 @@ class UninformedPlanner(NeuralPlanner):
         noise = torch.randn(n, d, generator=self._generator, dtype=torch.float64).numpy()
         if ranked:  # most likely first under the calibrated spread: nearest the centre
             noise = noise[np.argsort(np.linalg.norm(noise, axis=1))]
-        x = np.clip(centre + self.sampler.sigma * self.options.sigma_scale * noise, -1.0, 1.0)
+        x = centre + self.sampler.sigma * self.options.sigma_scale * noise
+        if self.options.clipped_last:
+            x = x[_inside_first(x)]
+        x = np.clip(x, -1.0, 1.0)
         screen = None
         if self.screen is not None:
             screen = CandidateScreen(self.screen, z, _normalized(self.robot, current), torch.from_numpy(x.astype(np.float32)),

@@ -59,16 +59,21 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
     return replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()}) if found else options
 
 
-PLANNER_FIELDS = ("replanner", "shortcut_steps", "sampled_passes", "check_batch")
+PLANNER_FIELDS = ("replanner", "shortcut_steps", "sampled_passes", "check_batch", "shortest_of", "clipped_last")
 """The online planner's options a shipped model's entry may recommend, for MNP and its ablation alike (chosen by a
 benchmark, not by ``publish``): the repair (``lbkpiece`` for the Panda, which solved the most MotionBenchMaker
-problems), the shortcutting after it, the sampled passes before it, and the candidates checked per Drake call
-(1 for the Panda, whose edge checks cost milliseconds each on one thread)."""
+problems), the shortcutting after it, the sampled passes before it, the candidates checked per Drake call
+(1 for the Panda, whose edge checks cost milliseconds each on one thread), and how a step chooses among its free
+candidates (``shortest_of``, ``clipped_last``)."""
+
+_PLANNER_FLAGS = ("clipped_last",)
+"""The :data:`PLANNER_FIELDS` that are true or false; ``replanner`` is a name, the rest are counts."""
 
 
 def recommended_planner_options(name: str | Path) -> dict:
     """The :data:`PLANNER_FIELDS` a shipped model's entry in ``models.yaml`` sets; empty for a checkpoint path.
-    ValueError for a count (every field but ``replanner``) that is not an integer (the options check the range)."""
+    ValueError for a count (every field but ``replanner`` and the flags) that is not an integer (the options check
+    the range), or a flag (``clipped_last``) that is not true or false."""
     model = shipped_model_name(name)
     return planner_fields(pretrained_models()[model], model) if model else {}
 
@@ -78,7 +83,10 @@ def planner_fields(entry: dict, model: str = "the model") -> dict:
     :func:`recommended_planner_options` checks them."""
     found = {k: entry[k] for k in PLANNER_FIELDS if k in entry}
     for field_name, value in found.items():
-        if field_name != "replanner" and (isinstance(value, bool) or not isinstance(value, int)):
+        if field_name in _PLANNER_FLAGS:
+            if not isinstance(value, bool):
+                raise ValueError(f"{field_name}: expected true or false in {model}'s entry of models.yaml, got {value!r}")
+        elif field_name != "replanner" and (isinstance(value, bool) or not isinstance(value, int)):
             raise ValueError(f"{field_name}: expected an integer in {model}'s entry of models.yaml, got {value!r}")
     return found
 

@@ -1,10 +1,10 @@
 """How should an MNP model sample its candidates? Its shipped sampling, with the other candidate order (ranked or
-sampled), with the other mixture weights (equal or learned), the learned mixture as it is, and its network-free
-ablation, on the same unseen queries with RRT repair (not a test). Where the model has a configuration-space head,
+sampled), with the other mixture weights (equal or learned), with the two rules that choose among a step's
+free candidates (``clipped_last``, ``shortest_of``), the learned mixture as it is, and its network-free ablation, on the same unseen queries with RRT repair (not a test). Where the model has a configuration-space head,
 also its shipped sampling with the screen asking only about the candidates (``screen_edge_points`` 0) and without
 the screen, and the ablation screened by the head:
 
-    python scripts/sampling_study.py point2d [--envs 10] [--queries 10] [--replanner rrt] [--time-limit 1]
+    python scripts/sampling_study.py point2d [--envs 10] [--queries 10] [--replanner rrt] [--time-limit 1] [--planner-options]
 
 ``MODEL`` is a shipped model name (its ``robots/models.yaml`` entry gives the tuned spreads) or a published
 checkpoint. Prints a Markdown table.
@@ -20,7 +20,7 @@ import pydrake  # noqa: F401  (pydrake sets the "drake" logger's level on import
 
 from mnp_drake.audit import SamplingVariant, compare_sampling
 from mnp_drake.learned_planners import NeuralPlannerOptions, Replanner
-from mnp_drake.models import load_pretrained, recommended_options
+from mnp_drake.models import load_pretrained, recommended_options, recommended_planner_options
 
 
 def main() -> None:
@@ -31,12 +31,15 @@ def main() -> None:
     parser.add_argument("--replanner", default="rrt", choices=[r.value for r in Replanner], help="repair (default rrt)")
     parser.add_argument("--time-limit", type=float, default=1.0, help="budget per query in seconds (default 1)")
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    parser.add_argument("--planner-options", action="store_true",
+                        help="every variant also with the planner options robots/models.yaml recommends for the model "
+                             "(shortcutting, sampled passes, ...; default: the planner's defaults)")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
     tuned = recommended_options(args.model, NeuralPlannerOptions())
     u_tuned = recommended_options(args.model, NeuralPlannerOptions(), kind="uninformed")
     order = {True: "ranked", False: "sampled order"}
-    base = {"replanner": args.replanner, "time_limit": args.time_limit}
+    base = {**(recommended_planner_options(args.model) if args.planner_options else {}), "replanner": args.replanner, "time_limit": args.time_limit}
     shipped = {**base, "sigma_scale": tuned.sigma_scale, "weight_temperature": tuned.weight_temperature, "rank_candidates": tuned.rank_candidates}
     uninformed = {**base, "sigma_scale": u_tuned.sigma_scale, "rank_candidates": u_tuned.rank_candidates}
     u_label = f"Uninformed (sigma_scale {u_tuned.sigma_scale:g}, {order[u_tuned.rank_candidates]})"
@@ -47,6 +50,9 @@ def main() -> None:
         SamplingVariant("MNP, shipped, learned weights (weight_temperature 1)" if math.isinf(tuned.weight_temperature)
                         else "MNP, shipped, equal weights (weight_temperature inf)",
                         {**shipped, "weight_temperature": 1.0 if math.isinf(tuned.weight_temperature) else math.inf}),
+        SamplingVariant("MNP, shipped, candidates beyond the joint limits last (clipped_last)", {**shipped, "clipped_last": True}),
+        SamplingVariant("MNP, shipped, the shorter of two free candidates (shortest_of 2, clipped_last)",
+                        {**shipped, "clipped_last": True, "shortest_of": 2}),
         SamplingVariant("MNP, the learned mixture as it is (sigma_scale 1)", {**base, "sigma_scale": 1.0}),
         SamplingVariant(u_label, uninformed, uninformed=True),
     ]

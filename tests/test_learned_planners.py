@@ -223,3 +223,54 @@ def test_every_shipped_model_loads():
 
     with pytest.raises(ValueError, match="check_batch"):
         planner_fields({"check_batch": 1.5}, "panda_cubes")
+
+
+def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
+    from mnp_drake.learned_planners import UninformedPlanner, UninformedSampler, _via_length
+    from mnp_drake.planning import PlanStats
+
+    world = unseen_world("point2d")
+    robot = get_robot("point2d")
+    no_cloud = np.zeros((0, 2))
+    # a spread of half the normalized box: many candidates fall beyond the joint limits and are clipped onto them
+    first = UninformedPlanner(robot, UninformedSampler(step=0.3, sigma=0.5), NeuralPlannerOptions(check_batch=40), world=world)
+    shortest, clipped_last = first.with_options(shortest_of=2), first.with_options(clipped_last=True)
+    z = first.encode(no_cloud)
+    chose_differently = reordered = 0
+    for i, q in enumerate(sample_queries(world, 6, seed=3)):
+        # fresh planners with one seed draw the same candidates
+        drawn = first.with_options(seed=i).sample_next(no_cloud, q.start, q.goal, 40)
+        free = world.edges_are_free(np.repeat(q.start[None], 40, axis=0), drawn)
+        assert free.any()
+        a = first.with_options(seed=i)._steer(world, z, q.start, q.goal, PlanStats())
+        b = shortest.with_options(seed=i)._steer(world, z, q.start, q.goal, PlanStats())
+        np.testing.assert_array_equal(a, drawn[np.flatnonzero(free)[0]])  # the paper's rule: the first free one
+        assert _via_length(q.start, b[None], q.goal)[0] == pytest.approx(_via_length(q.start, drawn[free], q.goal).min())
+        chose_differently += not np.array_equal(a, b)
+
+        ordered = clipped_last.with_options(seed=i).sample_next(no_cloud, q.start, q.goal, 40)
+        on_limits = np.isclose(np.abs(robot.normalize(ordered)), 1.0).any(axis=1)
+        assert on_limits.any() and not on_limits.all()
+        assert not (on_limits[:-1] & ~on_limits[1:]).any()  # no candidate on the limits before one inside them
+        assert sorted(map(tuple, ordered)) == sorted(map(tuple, drawn))  # the same draws, reordered
+        reordered += not np.array_equal(ordered, drawn)
+    assert chose_differently >= 1 and reordered >= 1
+
+    import torch
+
+    torch.manual_seed(0)  # MNP with a screen (an untrained head): its predicted-connecting candidates checked in pairs
+    model = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=20.0, cspace_hidden=(16,))).eval()
+    ckpt = Checkpoint("mnp", "point2d", model, robot.lower_array, robot.upper_array, {})
+    planner = MnpPlanner(ckpt, NeuralPlannerOptions(time_limit=10.0, seed=1, sigma_scale=2.0, shortest_of=2, clipped_last=True), world=world)
+    assert planner.screens_candidates
+    fine = recheck_world(world)
+    for q in sample_queries(world, 2, seed=4):
+        result = planner.plan(q.start, q.goal)
+        assert result and is_feasible(fine, result.path)
+        assert np.array_equal(result.path[0], q.start) and np.array_equal(result.path[-1], q.goal)
+    with pytest.raises(ValueError, match="shortest_of"):
+        NeuralPlannerOptions(shortest_of=0)
+    from mnp_drake.models import planner_fields
+
+    with pytest.raises(ValueError, match="clipped_last"):
+        planner_fields({"clipped_last": 1}, "point2d")
