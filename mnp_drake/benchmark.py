@@ -100,6 +100,7 @@ def _record(robot: str, split: str, env: int, query: int, planner: str, result) 
         "length": result.length if result else None, "waypoints": None if result.path is None else len(result.path),
         "network_calls": s.network_calls, "network_time": s.network_time, "encoder_time": s.extra.get("encoder_time"),
         "collision_checks": s.collision_checks, "edge_checks": s.edge_checks, "config_checks": s.config_checks,
+        "shortcut_edge_checks": s.extra.get("shortcut_edge_checks"),
         "configurations": s.configurations,
         "collision_time": s.collision_time,
         "replanned_segments": s.replanned_segments, "replan_time": s.replan_time,

@@ -290,7 +290,7 @@ class NeuralPlanner(Planner):
 
     def _plan(self, problem: PlanningProblem, budget: _Budget) -> PlanResult:
         self._check_world(problem.world)
-        stats = PlanStats()
+        stats = PlanStats(extra={"shortcut_edge_checks": 0})
         world = problem.world
         torch.set_num_threads(self.options.torch_threads)
         failure = problem.endpoint_failure(self.name, stats, budget.elapsed())
@@ -364,13 +364,16 @@ class NeuralPlanner(Planner):
 
     def _shortcut(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: _Budget) -> np.ndarray:
         """A feasible ``path`` shortened by ``options.shortcut_steps`` of OMPL's shortcutting where the budget
-        allows and Drake re-checks the result free; else ``path``."""
+        allows and Drake re-checks the result free; else ``path``. The edge checks it spends, the re-check
+        included, are ``stats.extra["shortcut_edge_checks"]``."""
         if self.options.shortcut_steps < 1 or budget.left() <= 0:
             return path
+        before = stats.edge_checks
         shorter = shortcut(world, path, self.options.shortcut_steps, stats)  # its Drake checks count their own time
-        if np.array_equal(shorter, path):
-            return path
-        return shorter if self._feasible(world, shorter, stats) else path
+        if not np.array_equal(shorter, path) and not self._feasible(world, shorter, stats):
+            shorter = path
+        stats.extra["shortcut_edge_checks"] = stats.edge_checks - before
+        return shorter
 
     def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
         """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is

@@ -22,7 +22,9 @@ def summarize(records: list[dict]) -> dict:
     """(robot, split, planner) → success rate, mean and median time, median time to the first solution (the
     OMPL planners' search before their simplification or further optimization; NaN where a planner does not
     record it), mean length relative to BIT* (on the queries both solved; BIT*(10%) where the run has no plain
-    BIT*), the mean and median edge checks a query and the mean configurations Drake checked a query (along the
+    BIT*), the mean and median edge checks a query, the mean edge checks a query before the shortcutting (the
+    online planner's search, PathSimplify and repairs: NaN for planners that do not record their shortcutting's
+    checks, OMPL's among them) and the mean configurations Drake checked a query (along the
     edges at the edge step, and alone), solved or not (NaN where no record counts them). Queries
     whose start or goal is in collision (possible in problem files) are counted apart as
     ``invalid``, not as failures."""
@@ -39,6 +41,7 @@ def summarize(records: list[dict]) -> dict:
         rel = [r["length"] / bit[(r["robot"], r["split"], r["env"], r["query"])] for r in solved
                if (r["robot"], r["split"], r["env"], r["query"]) in bit]
         checks = [r["edge_checks"] for r in rs if r.get("edge_checks") is not None]
+        searched = [r["edge_checks"] - r["shortcut_edge_checks"] for r in rs if r.get("shortcut_edge_checks") is not None]
         configurations = [r["configurations"] for r in rs if r.get("configurations") is not None]
         table[key] = {
             "runs": len(rs),
@@ -50,6 +53,7 @@ def summarize(records: list[dict]) -> dict:
             "relative_length": float(np.mean(rel)) if rel else float("nan"),
             "mean_edge_checks": float(np.mean(checks)) if checks else float("nan"),
             "median_edge_checks": float(np.median(checks)) if checks else float("nan"),
+            "mean_edge_checks_before_shortcut": float(np.mean(searched)) if searched else float("nan"),
             "mean_configurations": float(np.mean(configurations)) if configurations else float("nan"),
         }
     return table
@@ -78,6 +82,8 @@ def markdown_tables(records: list[dict]) -> str:
             ("relative_length", "Mean path length relative to BIT*", "{:.3f}"),
             ("mean_edge_checks", "Mean edge checks a query (solved or not)", "{:.1f}"),
             ("median_edge_checks", "Median edge checks a query (solved or not)", "{:.1f}"),
+            ("mean_edge_checks_before_shortcut", "Mean edge checks a query before the shortcutting (solved or not; the "
+             "planners of this project's online planner)", "{:.1f}"),
             ("mean_configurations", "Mean configurations Drake checked a query, along edges and alone (solved or not)", "{:.0f}"),
         ):
             out.append(f"### {title}: {split} environments\n")

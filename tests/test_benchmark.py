@@ -120,6 +120,9 @@ def test_markdown_tables_shape():
         r["edge_checks"] = n
     mean = markdown_tables(recs).split("### Mean edge checks a query")[1].split("###")[0]
     assert "| point2d | 30.0 | 35.0 |" in mean  # MNP: (10 + 50) / 2 over its solved and failed query
+    recs[0]["shortcut_edge_checks"], recs[3]["shortcut_edge_checks"] = 6, 0  # MNP's; OMPL's planners record none
+    searched = markdown_tables(recs).split("### Mean edge checks a query before the shortcutting")[1].split("###")[0]
+    assert "| point2d | 27.0 | - |" in searched  # (10 - 6 + 50 - 0) / 2
 
 
 def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, capsys):

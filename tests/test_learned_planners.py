@@ -92,6 +92,9 @@ def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_che
         if b:
             assert np.array_equal(b.path[0], q.start) and np.array_equal(b.path[-1], q.goal) and is_feasible(fine, b.path)
             assert b.length <= a.length + 1e-9 and b.stats.edge_checks >= a.stats.edge_checks
+            # the shortcutting's own checks are all the two runs differ by
+            assert a.stats.extra["shortcut_edge_checks"] == 0
+            assert b.stats.extra["shortcut_edge_checks"] == b.stats.edge_checks - a.stats.edge_checks > 0
             compared += 1
     assert compared >= 1
     with pytest.raises(ValueError, match="shortcut_steps"):

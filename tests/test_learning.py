@@ -161,6 +161,8 @@ def test_kept_epochs_are_scored_on_the_held_out_environments_and_the_best_two_si
     for wrong in ("epoch_009.pt", "../run/best.pt"):
         with pytest.raises(ValueError, match="checkpoint: expected a checkpoint file in"):
             publish(run, "mine", tmp_path, checkpoint=wrong)
+    with pytest.raises(ValueError, match="robots_dir: a shipped robot's card"):  # its card would measure the installed model
+        publish(run, "mine", tmp_path)
 
 
 def test_an_expert_padding_keeps_the_paths_that_far_from_the_obstacles(tmp_path):

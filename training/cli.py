@@ -103,7 +103,7 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--mpnet-run", help="MPNet run folder to ship beside it")
     p.add_argument("--name", required=True, help="model name in robots/models.yaml (e.g. point2d, panda_mbm); for your own robot, "
                    "the card's name (the model stays in the run folder and records its tuned sampling)")
-    p.add_argument("--robots-dir", help="shipped robots: the robots/ folder to write into (default: the installed package's)")
+    p.add_argument("--robots-dir", help="shipped robots: the robots/ folder to write into (default and only choice for a shipped robot: the installed package's, whose models the card measures)")
     p.add_argument("--eval-envs", type=int, default=10, help="unseen environments for the model card")
     p.add_argument("--tune-envs", type=int, default=5, help="seen environments the sampling (spread, weights, order) is tuned on")
     p.add_argument("--queries", type=int, default=10, help="queries per environment, for tuning and for the card")

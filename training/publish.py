@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import enum
+import importlib.resources
 import json
 import logging
 import math
@@ -236,6 +237,11 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     t0 = time.perf_counter()
     tune_envs = list(fam.indices("seen"))[: options.tune_envs]
     spec = get_robot(robot)
+    if spec.is_shipped:
+        installed = Path(str(importlib.resources.files("mnp_drake.robots"))).resolve()
+        if Path(robots_dir).resolve() != installed:  # the card's benchmark loads the model by name, from there
+            raise ValueError(f"robots_dir: a shipped robot's card is measured on the model loaded by name, which reads the "
+                             f"installed package's robots folder ({installed}); publish {name!r} there, not into {robots_dir}")
     registry_path = Path(robots_dir) / "models.yaml"
     entry = ((yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}).get(name) or {} if spec.is_shipped else {}
     rule = _tuning_rule(options, entry)
