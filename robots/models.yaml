@@ -105,8 +105,8 @@ models:
     family: complex3d
     mnp: mnp_complex3d.pt
     mpnet: mpnet_complex3d.pt
-    sigma_scale: 1.0
-    rank_candidates: true
+    sigma_scale: 2.0
+    rank_candidates: false
     weight_temperature: .inf
     card: point3d/point3d.md
     uninformed:
@@ -121,8 +121,8 @@ models:
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
-    rank_candidates: true
-    weight_temperature: 1.0
+    rank_candidates: false
+    weight_temperature: .inf
     card: rigid2d/rigid2d.md
     uninformed:
       step: 0.22118094089704032
