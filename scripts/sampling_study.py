@@ -1,6 +1,7 @@
 """How should an MNP model sample its candidates? Its shipped sampling, with the other candidate order (ranked or
 sampled), with the other mixture weights (equal or learned), with the two rules that choose among a step's
-free candidates (``clipped_last``, ``shortest_of``), the learned mixture as it is, and its network-free ablation, on the same unseen queries with RRT repair (not a test). Where the model has a configuration-space head,
+free candidates (``clipped_last``, ``shortest_of``), the learned mixture as it is, and its network-free ablation,
+on the same unseen queries with RRT repair (not a test). Where the model has a configuration-space head,
 also its shipped sampling with the screen asking only about the candidates (``screen_edge_points`` 0) and without
 the screen, and the ablation screened by the head:
 
