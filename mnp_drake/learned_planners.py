@@ -651,7 +651,7 @@ class MnpPlanner(_CheckpointPlanner):
             ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
             x = x[torch.argsort(ll, descending=True)]
         if self.options.clipped_last:
-            x = x[_inside_first(x.numpy())]
+            x = x[torch.from_numpy(_inside_first(x.numpy()))]
         x = x.clamp(-1.0, 1.0)
         screen = None
         if self.screens_candidates:
