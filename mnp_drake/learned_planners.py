@@ -390,8 +390,8 @@ class NeuralPlanner(Planner):
             candidates, screen = self._sample(z, current, target, self.options.max_samples, ranked)
         self._count_sampler_time(stats, t)
         n, k = len(candidates), self.options.shortest_of
-        if screen is None:
-            tier = np.zeros(n, dtype=np.uint8)
+        if screen is None:  # nothing is predicted free: every candidate goes in check_batch chunks, in sampled order
+            tier = np.full(n, 2, dtype=np.uint8)
         else:
             tiers, pending = [], np.zeros(0, dtype=int)  # predicted to connect, not yet checked
             for lo in range(0, n, SCREEN_CHUNK):
@@ -407,7 +407,7 @@ class NeuralPlanner(Planner):
                     pending = pending[k:]
             tier = np.concatenate(tiers)
         order = np.argsort(tier, kind="stable")
-        rest = order[int((tier == 0).sum()) if screen is not None else 0:]
+        rest = order[int((tier == 0).sum()):]  # those predicted to connect were checked above
         for s in range(0, len(rest), self.options.check_batch):
             found = self._free_candidate(world, current, candidates[rest[s:s + self.options.check_batch]], target, stats)
             if found is not None:
