@@ -91,6 +91,12 @@ def planner_fields(entry: dict, model: str = "the model") -> dict:
     return found
 
 
+def installed_robots_dir() -> Path:
+    """The installed package's ``robots/`` folder on disk, whose ``models.yaml`` the shipped models are loaded from
+    by name (where ``publish`` writes a shipped robot's model)."""
+    return Path(str(importlib.resources.files("mnp_drake.robots")))
+
+
 def pretrained_models() -> dict[str, dict]:
     """The shipped models, from ``robots/models.yaml``: name → {robot, family, mnp, mpnet} (files in robots/)."""
     text = (importlib.resources.files("mnp_drake.robots") / "models.yaml").read_text()

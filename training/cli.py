@@ -119,12 +119,12 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
 
 @command("publish", "tune a trained model's sampling (spread, weights, candidate order), evaluate it against its ablation, write its card (and ship it into robots/ for a shipped robot)", _publish_args)
 def _publish(args: argparse.Namespace) -> int:
-    from importlib.resources import files
     from pathlib import Path
 
+    from mnp_drake.models import installed_robots_dir
     from mnp_drake.training.publish import PublishOptions, publish
 
-    robots_dir = Path(args.robots_dir) if args.robots_dir else Path(str(files("mnp_drake.robots")))
+    robots_dir = Path(args.robots_dir) if args.robots_dir else installed_robots_dir()
     card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
                    options=PublishOptions(eval_envs=args.eval_envs, tune_envs=args.tune_envs, queries=args.queries,
                                           **{k: v for k in ("success_tolerance", "length_tolerance", "cost") if (v := getattr(args, k)) is not None},

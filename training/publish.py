@@ -7,7 +7,6 @@
 from __future__ import annotations
 
 import enum
-import importlib.resources
 import json
 import logging
 import math
@@ -21,7 +20,7 @@ import yaml
 
 from mnp_drake.checkpoint import load_checkpoint, update_checkpoint
 from mnp_drake.files import atomic_write_text
-from mnp_drake.models import PLANNER_FIELDS, planner_fields
+from mnp_drake.models import PLANNER_FIELDS, installed_robots_dir, planner_fields
 from mnp_drake.robot import get_robot
 
 logger = logging.getLogger(__name__)
@@ -238,7 +237,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     tune_envs = list(fam.indices("seen"))[: options.tune_envs]
     spec = get_robot(robot)
     if spec.is_shipped:
-        installed = Path(str(importlib.resources.files("mnp_drake.robots"))).resolve()
+        installed = installed_robots_dir().resolve()
         if Path(robots_dir).resolve() != installed:  # the card's benchmark loads the model by name, from there
             raise ValueError(f"robots_dir: a shipped robot's card is measured on the model loaded by name, which reads the "
                              f"installed package's robots folder ({installed}); publish {name!r} there, not into {robots_dir}")
