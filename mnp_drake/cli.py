@@ -465,8 +465,8 @@ def _multimodality(args: argparse.Namespace) -> int:
         print(f"MNP's planner, its first try (the first of {mnp.options.max_samples} samples in the order of its configuration-space "
               f"screen): collision rate {100 * rates.screened:.1f}%, {rates.screened / (rates.mpnet or np.nan):.2f} of MPNet's")
     lo, hi = rates.ratio_interval()
-    print(f"MNP / MPNet: {rates.ratio:.2f} (95% interval over environments {lo:.2f}-{hi:.2f}; the paper: 0.48, the target: at most 0.6)")
-    print(f"MNP in {args.blocked_states} blocked states: {heavy:.2f} components with weight > 0.1; in {100 * two_sided:.0f}% of them "
+    print(f"MNP / MPNet: {rates.ratio:.3f} (95% interval over environments {lo:.3f}-{hi:.3f}; the paper: 0.48, the target: at most 0.6)")
+    print(f"MNP in {args.blocked_states} blocked states: {heavy:.2f} components with weight > 0.1; in {100 * two_sided:.1f}% of them "
           f"two of weight >= 0.1 on different sides of the block (the target: at least half)")
     print(f"wrote {args.png}")
     return 0

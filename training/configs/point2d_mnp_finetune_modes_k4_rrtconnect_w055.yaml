@@ -1,0 +1,30 @@
+# The shipped fine-tuning stage on the RRT-Connect base (point2d_mnp_train_cspace_k4_rrtconnect.yaml, which stops
+# early at epoch 39 with its best at epoch 27) with the mode objective at 0.55 of the shipped weight, for 6 epochs:
+# between weight 0.5 (unseen 0.62 and 52 %) and 0.6 (0.58 and 41 %), where the frontier crosses an unseen ratio of 0.6.
+#   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_w055.yaml --out runs/point2d_rrtconnect_finetune_w055
+#   python scripts/select_epoch.py runs/point2d_rrtconnect_finetune_w055 --data data/point2d_rrtconnect
+kind: mnp
+preset: small
+epochs: 6
+envs_per_batch: 8
+tuples_per_env: 64
+learning_rate: 0.0003
+validation_fraction: 0.1
+patience: 15
+blocked_only: true
+point_frequencies: 6
+occupancy_weight: 1.0
+occupancy_points: 2048
+occupancy_batch: 256
+seed: 0
+threads: 1
+cspace_weight: 1.0
+cspace_points: 4096
+cspace_batch: 256
+mode_weight: 0.55
+mode_edge_points: 16
+mode_batch: 64
+mode_cross_entropy: true
+init_from: runs/point2d_rrtconnect_cspace_k4/best.pt
+num_components: 4
+keep_epochs: true
