@@ -137,6 +137,22 @@ def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, caps
     rates = [float(line.split("rate ")[1].split("%")[0]) for line in out.splitlines() if "collision rate" in line]
     assert len(rates) == 2 and all(0.0 <= r <= 100.0 for r in rates)
     assert "MNP / MPNet:" in out and "blocked states:" in out
+    assert "different datasets" not in out  # both tiny models were trained on the same tiny dataset
+
+
+def test_multimodality_command_notes_an_mpnet_trained_on_other_paths(tiny_checkpoint, tmp_path, capsys):
+    import shutil
+
+    from mnp_drake.checkpoint import load_checkpoint, update_checkpoint
+    from mnp_drake.cli import main
+
+    mpnet = tmp_path / "mpnet.pt"
+    shutil.copy(tiny_checkpoint("point2d", "mpnet"), mpnet)
+    update_checkpoint(mpnet, dataset={**load_checkpoint(mpnet).data["dataset"], "digest": "0" * 64})
+    argv = ["multimodality", "--model", str(tiny_checkpoint("point2d")), "--mpnet-model", str(mpnet),
+            "--png", str(tmp_path / "mm.png"), "--envs", "1", "--states", "2", "--blocked-states", "2"]
+    assert main(argv) == 0
+    assert "trained on different datasets" in capsys.readouterr().out
 
 
 def test_paths_round_a_block_on_either_side_are_told_apart_and_the_study_pairs_planned_paths():
