@@ -1,0 +1,14 @@
+# MPNet trained as the shipped point2d MPNet, on data/point2d_rrtconnect (RRT-Connect's 900 x 40 paths): the MPNet
+# the multimodality study compares a model trained on that data against. Rebuild with:
+#   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mpnet_train_rrtconnect.yaml --out runs/point2d_rrtconnect_mpnet
+kind: mpnet
+preset: small
+epochs: 20
+envs_per_batch: 8
+tuples_per_env: 64
+learning_rate: 0.001
+validation_fraction: 0.1
+patience: 6
+blocked_only: true
+seed: 0
+threads: 1
