@@ -3,6 +3,9 @@
 # between weight 0.5 (unseen 0.62 and 52 %) and 0.6 (0.58 and 41 %), where the frontier crosses an unseen ratio of 0.6.
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_w055.yaml --out runs/point2d_rrtconnect_finetune_w055
 #   python scripts/select_epoch.py runs/point2d_rrtconnect_finetune_w055 --data data/point2d_rrtconnect
+# Result (docs/learning.md): held-out ratio 0.56-0.57, two-sided 44-51 %; the chosen epoch 0 gives 0.58-0.60 and 51-53 %
+# on the unseen study (1000 blocked states, three seeds) against the shipped MPNet, but 0.63-0.64 against an MPNet
+# trained on the same RRT-Connect paths (point2d_mpnet_train_rrtconnect.yaml). Not shipped.
 kind: mnp
 preset: small
 epochs: 6

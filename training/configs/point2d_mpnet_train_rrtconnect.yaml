@@ -1,6 +1,7 @@
 # MPNet trained as the shipped point2d MPNet, on data/point2d_rrtconnect (RRT-Connect's 900 x 40 paths): the MPNet
 # the multimodality study compares a model trained on that data against. Rebuild with:
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mpnet_train_rrtconnect.yaml --out runs/point2d_rrtconnect_mpnet
+# Result: 55.8 % of its next configurations collide on the unseen study's states (the shipped MPNet: 59.5 %). Not shipped.
 kind: mpnet
 preset: small
 epochs: 20
