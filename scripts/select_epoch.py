@@ -17,7 +17,8 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", help="a training run folder with epoch_NNN.pt files (keep_epochs: true)")
     parser.add_argument("--data", required=True, help="the dataset folder the run was trained on")
-    parser.add_argument("--mpnet-model", default="point2d", help="the MPNet the collision ratio is taken against (default: the shipped one)")
+    parser.add_argument("--mpnet-model", default="point2d", help="the MPNet the collision ratio is taken against (default: the shipped one, trained on data/point2d; "
+                             "for a run on other data pass an MPNet trained on it, as the paper compares the two)")
     parser.add_argument("--states", type=int, default=50, help="states per held-out environment for the collision rates")
     parser.add_argument("--blocked-states", type=int, default=200, help="blocked states for the two-sided share")
     parser.add_argument("--max-ratio", type=float, default=0.6, help="the collision ratio an epoch must keep to be chosen")

@@ -129,8 +129,11 @@ def test_a_fine_tuning_stage_starts_from_its_checkpoint_and_refuses_another_spli
         train(TrainConfig(**stage, init_from="link2"), ds, tmp_path / "robot", progress=False)
 
 
-def test_kept_epochs_are_scored_on_the_held_out_environments_and_the_best_two_sided_within_the_ratio_is_chosen(tiny_data, tiny_checkpoint, tmp_path):
+def test_kept_epochs_are_scored_on_the_held_out_environments_and_the_best_two_sided_within_the_ratio_is_chosen(tiny_data, tiny_checkpoint, tmp_path, caplog):
+    import logging
     import shutil
+
+    from mnp_drake.checkpoint import update_checkpoint
 
     from mnp_drake.training.select import EpochScore, choose_epoch, score_epochs, validation_envs
 
@@ -146,12 +149,20 @@ def test_kept_epochs_are_scored_on_the_held_out_environments_and_the_best_two_si
     trained_on = {e.env for e in ds.split(0.34, 0)[0].environments}
     assert held_out and not set(held_out) & trained_on
     shutil.copy(kept[0], run / "epoch_003.pt")  # epoch 0's weights again: the same states must give the same scores
-    scores = score_epochs(run, ds, tiny_checkpoint("point2d", "mpnet"), states_per_env=8, blocked_states=6, progress=False)
+    with caplog.at_level(logging.WARNING, logger="mnp_drake.training.select"):
+        scores = score_epochs(run, ds, tiny_checkpoint("point2d", "mpnet"), states_per_env=8, blocked_states=6, progress=False)
+    assert "another dataset" not in caplog.text  # the MPNet was trained on this run's data
     assert [s.epoch for s in scores] == [0, 1, 2, 0]
     assert (scores[3].ratio, scores[3].two_sided, scores[3].heavy) == (scores[0].ratio, scores[0].two_sided, scores[0].heavy)
     assert all(0.0 <= s.two_sided <= 1.0 and 1.0 <= s.heavy <= 4.0 for s in scores)
     with pytest.raises(ValueError, match="dataset: .*another dataset"):
         validation_envs(run, ExpertDataset(ds.robot, ds.family, ds.environments, "0" * 64))
+    other_mpnet = tmp_path / "mpnet.pt"
+    shutil.copy(tiny_checkpoint("point2d", "mpnet"), other_mpnet)
+    update_checkpoint(other_mpnet, dataset={**load_checkpoint(other_mpnet).data["dataset"], "digest": "0" * 64})
+    with caplog.at_level(logging.WARNING, logger="mnp_drake.training.select"):
+        score_epochs(run, ds, other_mpnet, states_per_env=2, blocked_states=2, progress=False)
+    assert "mpnet_model: trained on another dataset" in caplog.text
 
     made = [EpochScore(e, run / f"epoch_{e:03d}.pt", None, ratio, two, 2.0) for e, ratio, two in [(0, 0.5, 0.3), (1, 0.7, 0.9), (2, 0.55, 0.45), (3, 0.6, 0.45)]]
     assert choose_epoch(made).epoch == 2  # epoch 1 has more two-sided states but too many collisions; 2 ties 3, and is earlier

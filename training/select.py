@@ -77,6 +77,9 @@ def score_epochs(run_dir: str | Path, dataset: ExpertDataset, mpnet_model: str |
     envs = validation_envs(run_dir, dataset)
     worlds, clouds = study_worlds("point2d", envs, seed)
     mpnet = MPNetPlanner.from_pretrained(mpnet_model, None, NeuralPlannerOptions(seed=seed, replanner=Replanner.NEURAL))
+    if mpnet.checkpoint.data.get("dataset", {}).get("digest") != dataset.digest:
+        logger.warning("mpnet_model: trained on another dataset than this run's; the paper compares MNP with an MPNet "
+                       "trained on the same expert paths")
     scores = []
     for path in tqdm(kept_epochs(run_dir), desc="score epochs", disable=not progress):
         mnp = MnpPlanner.from_pretrained(path, None, NeuralPlannerOptions(seed=seed, sigma_scale=1.0))
