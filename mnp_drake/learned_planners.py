@@ -119,7 +119,7 @@ class NeuralPlannerOptions:
         screen_edge_points: configurations evenly spaced along each segment at which the screen asks the head (on
             the edge its far end, the candidate, is one of them; on the connection the other tree's end is not); a
             segment is predicted free when all are. 0 asks only about the candidate configurations themselves (the
-            first version of the screen).
+            first version of the screen). A shipped model's entry in ``robots/models.yaml`` may set it (rigid2d: 4).
         repair_roots: RRT and RRT-Connect repairs of a path with a single colliding segment grow their trees from up
             to this many free configurations of the path on each side of it (its waypoints and points one planner
             range apart along its free segments: :meth:`OmplPlanner.connect

@@ -59,12 +59,13 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
     return replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()}) if found else options
 
 
-PLANNER_FIELDS = ("replanner", "shortcut_steps", "sampled_passes", "check_batch", "shortest_of", "clipped_last")
+PLANNER_FIELDS = ("replanner", "shortcut_steps", "sampled_passes", "check_batch", "shortest_of", "clipped_last", "screen_edge_points")
 """The online planner's options a shipped model's entry may recommend, for MNP and its ablation alike (chosen by a
 benchmark, not by ``publish``): the repair (``lbkpiece`` for the Panda, which solved the most MotionBenchMaker
 problems), the shortcutting after it, the sampled passes before it, the candidates checked per Drake call
-(1 for the Panda, whose edge checks cost milliseconds each on one thread), and how a step chooses among its free
-candidates (``shortest_of``, ``clipped_last``)."""
+(1 for the Panda, whose edge checks cost milliseconds each on one thread), how a step chooses among its free
+candidates (``shortest_of``, ``clipped_last``), and at how many configurations of each segment the screen asks the
+configuration-space head (``screen_edge_points``)."""
 
 _PLANNER_FLAGS = ("clipped_last",)
 """The :data:`PLANNER_FIELDS` that are true or false; ``replanner`` is a name, the rest are counts."""

@@ -7,6 +7,10 @@
 # `shortcut_steps` (optional, default 0): OMPL's shortcutting after MNP's and its ablation's PathSimplify (README,
 # the paper's table). `sampled_passes` (optional, default 1): bidirectional passes in sampled order before giving up
 # or repairing (a ranked sampling gets a ranked pass first). publish keeps both.
+# `shortest_of` and `clipped_last` (optional, default 1 and false): how a step chooses among its free candidates.
+# `screen_edge_points` (optional, default 8): configurations of each segment at which the screen asks the model's
+# configuration-space head; rigid2d's 4 gave shorter paths, fewer edge checks and less time on 1000 unseen queries
+# (README, the paper's table). publish keeps these three.
 # `sigma_scale`, `weight_temperature` (optional, default 1) and `rank_candidates` (optional, default true): MNP's
 # sampling, tuned by publish on seen environments (the fewest edge checks within a point of the best success and
 # 10 % of the shortest paths);
@@ -130,3 +134,4 @@ models:
       sigma_scale: 2.0
       rank_candidates: true
     shortcut_steps: 50
+    screen_edge_points: 4

@@ -226,6 +226,8 @@ def test_every_shipped_model_loads():
 
     with pytest.raises(ValueError, match="check_batch"):
         planner_fields({"check_batch": 1.5}, "panda_cubes")
+    with pytest.raises(ValueError, match="screen_edge_points: expected an integer"):
+        planner_fields({"screen_edge_points": "4"}, "rigid2d")
 
 
 def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
