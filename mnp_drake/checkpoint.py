@@ -38,6 +38,11 @@ class Checkpoint:
     upper: np.ndarray
     data: dict[str, Any]
 
+    @property
+    def dataset_digest(self) -> str | None:
+        """The digest of the dataset the model was trained on (None where the checkpoint records none)."""
+        return self.data.get("dataset", {}).get("digest")
+
 
 def model_kind(model: torch.nn.Module) -> str:
     for kind, (_, cls) in _KINDS.items():

@@ -444,7 +444,7 @@ def _multimodality(args: argparse.Namespace) -> int:
     mpnet = MPNetPlanner.from_pretrained(args.mpnet_model or args.model, None, NeuralPlannerOptions(seed=args.seed, replanner=Replanner.NEURAL))
     if mnp.robot.name != "point2d":
         raise ValueError(f"--model: the study is on the 2-D point; {args.model!r} is a {mnp.robot.name} model")
-    digests = [planner.checkpoint.data.get("dataset", {}).get("digest") for planner in (mnp, mpnet)]
+    digests = [mnp.checkpoint.dataset_digest, mpnet.checkpoint.dataset_digest]
     if digests[0] != digests[1]:
         print(f"note: MNP and MPNet were trained on different datasets (digests {str(digests[0])[:12]} and {str(digests[1])[:12]}); "
               "the paper compares the two trained on the same expert paths")

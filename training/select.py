@@ -58,7 +58,7 @@ def validation_envs(run_dir: str | Path, dataset: ExpertDataset) -> list[int]:
     """The family indices of the environments the run held out (its config's ``validation_fraction`` and
     ``seed``); raises ValueError when the run was trained on another dataset."""
     first = load_checkpoint(kept_epochs(run_dir)[0])
-    if first.data.get("dataset", {}).get("digest") != dataset.digest:
+    if first.dataset_digest != dataset.digest:
         raise ValueError(f"dataset: {run_dir} was trained on another dataset (digest {first.data.get('dataset', {}).get('digest')}, "
                          f"this one {dataset.digest})")
     config = first.data["train_config"]
@@ -77,7 +77,7 @@ def score_epochs(run_dir: str | Path, dataset: ExpertDataset, mpnet_model: str |
     envs = validation_envs(run_dir, dataset)
     worlds, clouds = study_worlds("point2d", envs, seed)
     mpnet = MPNetPlanner.from_pretrained(mpnet_model, None, NeuralPlannerOptions(seed=seed, replanner=Replanner.NEURAL))
-    if mpnet.checkpoint.data.get("dataset", {}).get("digest") != dataset.digest:
+    if mpnet.checkpoint.dataset_digest != dataset.digest:
         logger.warning("mpnet_model: trained on another dataset than this run's; the paper compares MNP with an MPNet "
                        "trained on the same expert paths")
     scores = []

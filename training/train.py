@@ -184,13 +184,13 @@ def _initial_weights(config: TrainConfig, model: torch.nn.Module, robot: RobotSp
     if differ:
         raise ValueError(f"init_from: {config.init_from} has other network sizes than this config builds ({', '.join(differ)})")
     trained = start.data.get("train_config", {})
-    same_data = start.data.get("dataset", {}).get("digest") == dataset.digest
+    same_data = start.dataset_digest == dataset.digest
     if same_data and (trained.get("validation_fraction"), trained.get("seed")) != (config.validation_fraction, config.seed):
         raise ValueError(f"init_from: {config.init_from} was trained on this dataset with another split (validation_fraction "
                          f"{trained.get('validation_fraction')}, seed {trained.get('seed')}); its training environments "
                          f"would be held out here")
     model.load_state_dict(start.model.state_dict())
-    return {"source": str(config.init_from), "dataset_digest": start.data.get("dataset", {}).get("digest"),
+    return {"source": str(config.init_from), "dataset_digest": start.dataset_digest,
             "epoch": start.data.get("epoch"), "validation_loss": start.data.get("validation_loss")}
 
 
@@ -285,7 +285,7 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
     asks about, whatever tuples the model was trained on)."""
     ckpt = load_pretrained(checkpoint, "mnp")
     model, config = ckpt.model.eval(), ckpt.data["train_config"]
-    if ckpt.data["dataset"]["digest"] != dataset.digest:
+    if ckpt.dataset_digest != dataset.digest:
         raise ValueError(f"dataset: {checkpoint} was trained on another dataset (digest {ckpt.data['dataset']['digest'][:12]})")
     robot = get_robot(dataset.robot)
     _, held_out = dataset.split(config["validation_fraction"], config["seed"])
@@ -436,7 +436,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     if last_path.exists():
         previous = load_checkpoint(last_path, robot=robot, kind=config.kind)
         recorded = {**to_dict(TrainConfig()), **previous.data["train_config"]}  # a field added since: its default then
-        if previous.data["dataset"]["digest"] != dataset.digest or recorded != to_dict(config):
+        if previous.dataset_digest != dataset.digest or recorded != to_dict(config):
             raise ValueError(f"{last_path}: made from another dataset or config; use a new output folder")
         model.load_state_dict(previous.model.state_dict())
         optimizer.load_state_dict(previous.data["optimizer"])
