@@ -11,7 +11,7 @@ from typing import TypeVar
 import yaml
 
 from mnp_drake.checkpoint import Checkpoint, load_checkpoint
-from mnp_drake.robot import RobotSpec, available_robots, get_robot
+from mnp_drake.robot import RobotSpec, available_robots, get_robot, robots_root
 
 OptionsT = TypeVar("OptionsT")
 
@@ -95,12 +95,12 @@ def planner_fields(entry: dict, model: str = "the model") -> dict:
 def installed_robots_dir() -> Path:
     """The installed package's ``robots/`` folder on disk, whose ``models.yaml`` the shipped models are loaded from
     by name (where ``publish`` writes a shipped robot's model)."""
-    return Path(str(importlib.resources.files("mnp_drake.robots")))
+    return Path(str(robots_root()))
 
 
 def pretrained_models() -> dict[str, dict]:
     """The shipped models, from ``robots/models.yaml``: name → {robot, family, mnp, mpnet} (files in robots/)."""
-    text = (importlib.resources.files("mnp_drake.robots") / "models.yaml").read_text()
+    text = (robots_root() / "models.yaml").read_text()
     return yaml.safe_load(text)["models"]
 
 
@@ -116,7 +116,7 @@ def load_pretrained(name: str | Path, kind: str) -> Checkpoint:
     entry = models[key]
     if kind not in entry:
         raise ValueError(f"name: the shipped model {key!r} has no {kind} network")
-    resource = importlib.resources.files("mnp_drake.robots") / entry["robot"] / entry[kind]
+    resource = robots_root() / entry["robot"] / entry[kind]
     with importlib.resources.as_file(resource) as path:
         return load_checkpoint(path, robot=get_robot(entry["robot"]), kind=kind)
 

@@ -236,13 +236,14 @@ def _weld_joint(plant: MultibodyPlant, joint: Joint, position: float) -> None:
     plant.WeldFrames(parent.body_frame(), child.body_frame(), X_PF @ X_FM @ X_CM.inverse())
 
 
-def _robots_root() -> importlib.resources.abc.Traversable:
+def robots_root() -> importlib.resources.abc.Traversable:
+    """The installed package's ``robots/`` folder (the shipped robots' folders and ``models.yaml``)."""
     return importlib.resources.files("mnp_drake.robots")
 
 
 def available_robots() -> tuple[str, ...]:
     """Names of the robots shipped in ``robots/`` (each a folder with a ``spec.yaml``)."""
-    return tuple(sorted(p.name for p in _robots_root().iterdir() if p.is_dir() and (p / "spec.yaml").is_file()))
+    return tuple(sorted(p.name for p in robots_root().iterdir() if p.is_dir() and (p / "spec.yaml").is_file()))
 
 
 def _as_float_tuple(values: object, n: int, field: str) -> tuple[float, ...]:
@@ -483,7 +484,7 @@ def get_robot(reference: str) -> RobotSpec:
     module docstring); ValueError listing the shipped robots for anything else."""
     reference = str(reference)
     if reference in available_robots():
-        with importlib.resources.as_file(_robots_root() / reference / "spec.yaml") as spec_path:
+        with importlib.resources.as_file(robots_root() / reference / "spec.yaml") as spec_path:
             return load_spec_file(spec_path, reference=reference)
     if reference.startswith("{"):
         try:

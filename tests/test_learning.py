@@ -134,7 +134,6 @@ def test_kept_epochs_are_scored_on_the_held_out_environments_and_the_best_two_si
     import shutil
 
     from mnp_drake.checkpoint import update_checkpoint
-
     from mnp_drake.training.select import EpochScore, choose_epoch, score_epochs, validation_envs
 
     ds = load_dataset(tiny_data("point2d"))
