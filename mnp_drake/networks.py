@@ -190,6 +190,21 @@ def sample_mixture(log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tenso
     return mu + sd * noise
 
 
+def relaxed_winner_takes_all(means: torch.Tensor, target: torch.Tensor, epsilon: float = 0.05) -> torch.Tensor:
+    """The relaxed winner-takes-all loss of multiple-hypothesis prediction (Rupprecht et al., ICCV 2017): the mean
+    over B tuples of (1 - ε) ||μ_k* - y||² for the mean nearest the target plus ε/(K - 1) Σ ||μ_k - y||² for the
+    others, means (B, K, d) and target (B, d) normalized. It moves each mode toward the targets it is nearest to,
+    so that modes spread over the targets' modes rather than nest around their average, as NLL-trained mixtures
+    can (Makansi et al., CVPR 2019)."""
+    k = means.shape[1]
+    sq = ((means - target[:, None, :]) ** 2).sum(dim=-1)  # (B, K)
+    if k == 1:
+        return sq.mean()
+    nearest = nn.functional.one_hot(sq.argmin(dim=1), k).to(sq.dtype)
+    weights = (1.0 - epsilon) * nearest + epsilon / (k - 1) * (1.0 - nearest)
+    return (weights * sq).sum(dim=1).mean()
+
+
 class OccupancyHead(nn.Module):
     """``forward(z, points)``: z (E, Z), points (E, M, wd) in metres → logits (E, M) that each point lies
     inside an obstacle."""
@@ -239,6 +254,7 @@ class MNPLosses(NamedTuple):
     probe: torch.Tensor | None = None
     cspace: torch.Tensor | None = None
     modes: torch.Tensor | None = None
+    wta: torch.Tensor | None = None
 
 
 class MNPModel(nn.Module):
@@ -260,14 +276,16 @@ class MNPModel(nn.Module):
                occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None,
                probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None,
                cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None,
-               mode_edge_points: int = 0, mode_batch: int = 64, mode_cross_entropy: bool = False, mode_means_only: bool = False) -> MNPLosses:
+               mode_edge_points: int = 0, mode_batch: int = 64, mode_cross_entropy: bool = False, mode_means_only: bool = False,
+               wta: bool = False) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
         (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
         and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
         and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud. ``mode_edge_points`` > 0
         (with the configuration-space head) adds :meth:`colliding_mode_weight` at that many points an edge, over
         ``mode_batch`` of the B tuples spread evenly through the batch (the head runs at K x points of each),
-        ``mode_cross_entropy`` and ``mode_means_only`` as its ``cross_entropy`` and ``means_only``."""
+        ``mode_cross_entropy`` and ``mode_means_only`` as its ``cross_entropy`` and ``means_only``. ``wta`` adds
+        :func:`relaxed_winner_takes_all` of the means."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
         log_w, means, sigmas = self.pnet.mixture(h)
@@ -281,7 +299,7 @@ class MNPModel(nn.Module):
             pick = torch.arange(0, len(current), max(len(current) // mode_batch, 1))[:mode_batch]
             modes = self.colliding_mode_weight(z_env[env_index[pick]], current[pick], log_w[pick], means[pick], mode_edge_points,
                                                cross_entropy=mode_cross_entropy, means_only=mode_means_only).mean()
-        return MNPLosses(nll, occupancy, probe, cspace, modes)
+        return MNPLosses(nll, occupancy, probe, cspace, modes, relaxed_winner_takes_all(means, target) if wta else None)
 
     def colliding_mode_weight(self, z: torch.Tensor, current: torch.Tensor, log_w: torch.Tensor, means: torch.Tensor,
                               edge_points: int, *, cross_entropy: bool = False, means_only: bool = False) -> torch.Tensor:

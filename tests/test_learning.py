@@ -10,7 +10,8 @@ import pytest
 import torch
 
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint, update_checkpoint
-from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, sample_mixture, temper_weights
+from mnp_drake.networks import (MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config, relaxed_winner_takes_all, sample_mixture,
+                                temper_weights)
 from mnp_drake.robot import get_robot
 from mnp_drake.serialization import from_dict, load_yaml, to_dict
 from mnp_drake.training.dataset import EnvironmentData, ExpertDataset, load_dataset, make_tuples, merge_datasets, validate_dataset
@@ -341,6 +342,23 @@ def test_mdn_keeps_both_modes_mse_averages_them():
     mse = MPNetModel(mpnet_config("tiny", dim=2, workspace_dim=2, num_points=64, cloud_scale=1.0, dropout=0.0))
     pred = _fit(mse)[0].detach().numpy()
     np.testing.assert_allclose(pred, [0.0, 0.0], atol=0.08)  # the average: inside the obstacle
+
+
+def test_relaxed_winner_takes_all_spreads_nested_means_over_the_target_modes():
+    gen = torch.Generator().manual_seed(0)
+    targets = torch.cat([torch.tensor([[0.0, 0.4]]).repeat(256, 1), torch.tensor([[0.0, -0.4]]).repeat(256, 1)])
+    targets = targets + 0.02 * torch.randn(targets.shape, generator=gen)
+    fitted = {}
+    for epsilon in (0.05, 0.5):  # 0.5 with two means: each pulled equally by every target, their plain average
+        means = (torch.tensor([[[0.0, 0.01], [0.0, -0.01]]]) + 0.001 * torch.randn(1, 2, 2, generator=gen)).requires_grad_()
+        opt = torch.optim.SGD([means], lr=0.2)
+        for _ in range(300):
+            opt.zero_grad()
+            relaxed_winner_takes_all(means.expand(len(targets), -1, -1), targets, epsilon).backward()
+            opt.step()
+        fitted[epsilon] = means[0].detach().numpy()
+    np.testing.assert_allclose(np.sort(fitted[0.05][:, 1]), [-0.4, 0.4], atol=0.05)  # one mean on each mode
+    np.testing.assert_allclose(fitted[0.5], 0.0, atol=0.02)  # both in the gap between them
 
 
 def test_weight_temperature_gives_minor_modes_their_share():

@@ -85,6 +85,9 @@ class TrainConfig:
         mode_means_only: the mode objective moves the modes alone, not their weights (``means_only`` of
             :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`): a colliding mode is pushed off the
             obstacle rather than its weight handed to the free one, which empties one side of a block.
+        wta_weight: MNP: weight of the relaxed winner-takes-all loss of the mixture's means
+            (:func:`~mnp_drake.networks.relaxed_winner_takes_all`, squared normalized units), which pulls the mean
+            nearest each target toward it; 0 for none.
         mode_batch: tuples of each training step the mode objective is taken over (the head runs at K x
             ``mode_edge_points`` configurations of each: at every tuple it would cost several times the rest of
             the step).
@@ -129,6 +132,7 @@ class TrainConfig:
     mode_batch: int = 64
     mode_cross_entropy: bool = False
     mode_means_only: bool = False
+    wta_weight: float = 0.0
     init_from: str | None = None
     keep_epochs: bool = False
     seed: int = 0
@@ -149,6 +153,8 @@ class TrainConfig:
         for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch", "mode_edge_points", "mode_batch"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+        if self.wta_weight < 0 or (self.wta_weight > 0 and self.kind != "mnp"):
+            raise ValueError(f"wta_weight: expected a weight >= 0, and 0 for mpnet; got {self.wta_weight} for {self.kind}")
         if not 0 <= self.validation_fraction < 1:
             raise ValueError(f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}")
 
@@ -453,16 +459,17 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         if since_best >= config.patience:
             break
         model.train()
-        t0, running, running_occ, running_probe, running_cspace, running_modes = time.perf_counter(), 0.0, 0.0, 0.0, 0.0, 0.0
+        t0, running, running_occ, running_probe, running_cspace, running_modes, running_wta = time.perf_counter(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
         for _ in range(steps_per_epoch):
             chosen = rng.choice(len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False)
             batch_tensors, probe_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng, probes)
-            if occupancy or probes or cspace:
+            if occupancy or probes or cspace or config.wta_weight > 0:
                 occ_tensors = _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy") if occupancy else (None, None)
                 cspace_tensors = _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace") if cspace else (None, None)
                 parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
                                      mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch,
-                                     mode_cross_entropy=config.mode_cross_entropy, mode_means_only=config.mode_means_only)
+                                     mode_cross_entropy=config.mode_cross_entropy, mode_means_only=config.mode_means_only,
+                                     wta=config.wta_weight > 0)
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
@@ -476,6 +483,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 if modes:
                     total = total + config.mode_weight * parts.modes
                     running_modes += parts.modes.item()
+                if config.wta_weight > 0:
+                    total = total + config.wta_weight * parts.wta
+                    running_wta += parts.wta.item()
             else:
                 loss = total = model.loss(*batch_tensors)
             optimizer.zero_grad()
@@ -495,7 +505,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                         "cspace_bce": running_cspace / steps_per_epoch if cspace else None,
                         "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace") if cspace and val_envs else None,
                         "colliding_mode_weight": running_modes / steps_per_epoch if modes else None,
-                        "validation_colliding_mode_weight": val_modes})
+                        "validation_colliding_mode_weight": val_modes,
+                        "wta": running_wta / steps_per_epoch if config.wta_weight > 0 else None})
         # the planning net's objective on held-out environments picks best.pt (and counts patience)
         score = (val_loss if val_loss is not None else train_loss) + (config.mode_weight * val_modes if val_modes is not None else 0.0)
         improved = score < best
