@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
+from mnp_drake.queries import blocked_state
+
 if TYPE_CHECKING:
     from mnp_drake.collision import CollisionWorld
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner
@@ -127,20 +129,6 @@ def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, env
                 first = screening.sample_next(cloud, q.start, q.goal, mnp.options.max_samples)[0]
                 hits[i, 2] += not world.edge_is_free(q.start, first)
     return CollisionRates(hits[:, 0], hits[:, 1], states, mode_weight, hits[:, 2] if screening is not None else None, hits[:, 3:])
-
-
-def blocked_state(world: CollisionWorld, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0) -> tuple[np.ndarray, np.ndarray] | None:
-    """A free c_t ``gap`` in front of one face of a block and a free goal ``behind`` past the opposite face,
-    the straight line between them through the block (two routes around it), or None."""
-    for obstacle in rng.permutation(list(world.scene.obstacles)):
-        centre, half = np.array(obstacle.position[:2]), np.array(obstacle.size[:2]) / 2
-        for axis in rng.permutation(2):
-            for sign in rng.permutation([-1.0, 1.0]):
-                e = np.eye(2)[axis] * sign
-                start, goal = centre - e * (half[axis] + gap), centre + e * (half[axis] + behind)
-                if np.all(np.abs(np.concatenate([start, goal])) < 19.5) and world.are_free(np.stack([start, goal])).all():
-                    return start, goal
-    return None
 
 
 def blocked_state_modes(mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:

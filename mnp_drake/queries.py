@@ -187,6 +187,59 @@ def grasp_queries(world: CollisionWorld, num_queries: int, seed: int | np.random
     return queries
 
 
+def blocked_state(world: CollisionWorld, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0, margin: float = 0.5) -> tuple[np.ndarray, np.ndarray] | None:
+    """For the 2-D point robot (configuration (x, y), metres) among box obstacles: a free c_t ``gap`` in front of one
+    face of a block and a free goal ``behind`` past the opposite face, both at least ``margin`` inside the joint
+    limits, the straight line between them through the block (two routes around it), or None. Blocks, axes and
+    faces are tried in ``rng``'s order."""
+    _check_point_robot(world)
+    lower, upper = world.robot.lower_array + margin, world.robot.upper_array - margin
+    for obstacle in rng.permutation(list(world.scene.obstacles)):
+        centre, half = np.array(obstacle.position[:2]), np.array(obstacle.size[:2]) / 2
+        for axis in rng.permutation(2):
+            for sign in rng.permutation([-1.0, 1.0]):
+                e = np.eye(2)[axis] * sign
+                start, goal = centre - e * (half[axis] + gap), centre + e * (half[axis] + behind)
+                ends = np.stack([start, goal])
+                if np.all((ends > lower) & (ends < upper)) and world.are_free(ends).all():
+                    return start, goal
+    return None
+
+
+def _check_point_robot(world: CollisionWorld) -> None:
+    if world.robot.joint_names != ("x", "y") or world.robot.workspace_dim != 2:
+        raise ValueError(f"world: blocked states need the 2-D point robot (joints x, y), got {world.robot.name} with joints {world.robot.joint_names}")
+    if world.scene is None or not all(o.kind is ShapeKind.BOX for o in world.scene.obstacles):
+        raise ValueError("world: blocked states need a scene of box obstacles")
+
+
+BLOCKED_GAP = (0.5, 3.0)
+"""Range (m) of :func:`blocked_queries`' distance from the start to the block's face, drawn uniformly."""
+
+BLOCKED_BEHIND = (2.0, 8.0)
+"""Range (m) of :func:`blocked_queries`' distance from the block's far face to the goal, drawn uniformly."""
+
+
+def blocked_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 1000) -> list[Query]:
+    """Queries of the 2-D point robot straight through a block: the start in front of one face of a random block, the
+    goal behind the opposite face (:func:`blocked_state`, its gap and distance behind drawn from
+    :data:`BLOCKED_GAP` and :data:`BLOCKED_BEHIND`), so that two routes around the block are about as short. An
+    expert that does not converge goes round either side, so these paths show a network both ways round a block
+    from the same kind of state. ValueError where ``max_attempts`` draws find fewer than ``num_queries``."""
+    _check_point_robot(world)
+    rng = np.random.default_rng(seed)
+    queries: list[Query] = []
+    for _ in range(max_attempts):
+        if len(queries) == num_queries:
+            return queries
+        state = blocked_state(world, rng, gap=float(rng.uniform(*BLOCKED_GAP)), behind=float(rng.uniform(*BLOCKED_BEHIND)))
+        if state is not None:
+            queries.append(Query(*state))
+    if len(queries) < num_queries:
+        raise ValueError(f"world: found {len(queries)} of {num_queries} blocked queries in {max_attempts} attempts")
+    return queries
+
+
 FAMILY_QUERIES = {"panda_mbm": grasp_queries}
 """Query samplers of the scene families whose queries are not uniform (family name -> sampler)."""
 
@@ -204,3 +257,8 @@ def family_queries(world: CollisionWorld, num_queries: int, seed: int | np.rando
     except ValueError as exc:
         logger.info("%s: %s; uniform queries instead", world.scene.name, exc)
         return sample_queries(world, num_queries, rng)
+
+
+QUERY_SAMPLERS = {"family": family_queries, "blocked": blocked_queries}
+"""The query samplers an expert-data job may draw from, by the name its config gives (``GenerateConfig.queries``):
+each takes (world, num_queries, seed) and returns that many queries."""

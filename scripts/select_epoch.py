@@ -9,14 +9,14 @@ from __future__ import annotations
 import argparse
 import logging
 
-from mnp_drake.training.dataset import load_dataset
+from mnp_drake.training.dataset import load_datasets
 from mnp_drake.training.select import choose_epoch, score_epochs
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", help="a training run folder with epoch_NNN.pt files (keep_epochs: true)")
-    parser.add_argument("--data", required=True, help="the dataset folder the run was trained on")
+    parser.add_argument("--data", required=True, nargs="+", help="the dataset folder(s) the run was trained on (several: merged, as train merges them)")
     parser.add_argument("--mpnet-model", default="point2d", help="the MPNet the collision ratio is taken against (default: the shipped one, trained on data/point2d; "
                              "for a run on other data pass an MPNet trained on it, as the paper compares the two)")
     parser.add_argument("--states", type=int, default=50, help="states per held-out environment for the collision rates")
@@ -25,7 +25,7 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     logging.basicConfig(level=logging.WARNING)
-    scores = score_epochs(args.run, load_dataset(args.data), args.mpnet_model, states_per_env=args.states,
+    scores = score_epochs(args.run, load_datasets(args.data), args.mpnet_model, states_per_env=args.states,
                           blocked_states=args.blocked_states, seed=args.seed)
     chosen = choose_epoch(scores, args.max_ratio)
     print("| epoch | held-out NLL | collision ratio | two-sided | heavy components |")

@@ -176,3 +176,29 @@ def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
             assert abs(pointing[2]) < 0.05
         solved += 1
     assert solved >= 3 and boxes >= 1 and family.split(0) == "seen" and family.split(450) == "unseen"
+
+
+def test_blocked_queries_go_straight_through_a_block_and_refuse_other_robots():
+    from mnp_drake.queries import BLOCKED_BEHIND, BLOCKED_GAP, blocked_queries
+
+    family = FAMILIES["simple2d"]
+    world = make_world(get_robot("point2d"), family.make(3))
+    queries = blocked_queries(world, 12, seed=0)
+    assert len(queries) == 12
+    ends = np.array([[q.start, q.goal] for q in queries])  # (12, 2, 2)
+    assert world.are_free(ends.reshape(-1, 2)).all()
+    assert not world.edges_are_free(ends[:, 0], ends[:, 1]).any()  # each straight line is blocked
+    span = np.linalg.norm(ends[:, 1] - ends[:, 0], axis=1)
+    sizes = [min(o.size[:2]) for o in world.scene.obstacles]
+    assert np.all(span >= BLOCKED_GAP[0] + BLOCKED_BEHIND[0] + min(sizes) - 1e-9)
+    assert [q.start.tolist() for q in blocked_queries(world, 12, seed=0)] == [q.start.tolist() for q in queries]
+    with pytest.raises(ValueError, match="2-D point robot"):
+        blocked_queries(make_world(get_robot("link2"), family.make(3)), 2)
+
+
+def test_an_expert_job_names_its_query_sampler():
+    from mnp_drake.training.generate import GenerateConfig
+
+    assert GenerateConfig(robot="point2d", family="simple2d", queries="blocked").queries == "blocked"
+    with pytest.raises(ValueError, match="queries: expected one of"):
+        GenerateConfig(robot="point2d", family="simple2d", queries="corners")

@@ -77,6 +77,9 @@ class GenerateConfig:
         query_batch: queries drawn at a time from the family's sampler, used in turn (a dropped query is replaced
             by the next one); one per draw (1) is how the first datasets were made, and a larger batch saves
             most of the sampler's rejected work (uniform queries check their straight edges in a batch).
+        queries: the query sampler, a name in :data:`~mnp_drake.queries.QUERY_SAMPLERS`: ``family`` (the scene
+            family's queries: uniform, or grasp goals for ``panda_mbm``) or ``blocked`` (the 2-D point straight
+            through a block, :func:`~mnp_drake.queries.blocked_queries`).
         expert_padding: collision padding (m) the expert plans with, in place of the robot's
             ``env_collision_padding``: a larger one keeps its paths (and the queries' ends) that far from the
             obstacles, so the next configurations a network learns do not graze them. None: the robot's. The clouds
@@ -101,6 +104,7 @@ class GenerateConfig:
     seed: int = 0
     workers: int = 2
     query_batch: int = 1
+    queries: str = "family"
     expert_padding: float | None = None
 
     def __post_init__(self) -> None:
@@ -123,6 +127,10 @@ class GenerateConfig:
             raise ValueError("time_limit must be positive and max_ratio at least 1")
         if not (np.isfinite(self.simplify_time) and self.simplify_time >= 0):
             raise ValueError(f"simplify_time: expected seconds >= 0, got {self.simplify_time!r}")
+        from mnp_drake.queries import QUERY_SAMPLERS
+
+        if self.queries not in QUERY_SAMPLERS:
+            raise ValueError(f"queries: expected one of {sorted(QUERY_SAMPLERS)}, got {self.queries!r}")
         if self.expert_padding is not None and not (np.isfinite(self.expert_padding) and self.expert_padding >= 0):
             raise ValueError(f"expert_padding: expected a padding >= 0 in metres (or none), got {self.expert_padding!r}")
 
@@ -189,7 +197,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
     from mnp_drake.collision import make_world
     from mnp_drake.ompl_planners import seed_ompl
     from mnp_drake.planning import PlanningProblem
-    from mnp_drake.queries import family_queries
+    from mnp_drake.queries import QUERY_SAMPLERS
     from mnp_drake.scenes import get_family
 
     config = from_dict(GenerateConfig, config_dict)
@@ -209,7 +217,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
         kept, pending = 0, []
         while kept < config.paths_per_env:
             if not pending:
-                pending = family_queries(world, config.query_batch, rng)[::-1]
+                pending = QUERY_SAMPLERS[config.queries](world, config.query_batch, rng)[::-1]
             query = pending.pop()
             problem = PlanningProblem(world, query.start, query.goal)
             results = [planner.plan(problem) for _ in range(config.runs)]
