@@ -93,6 +93,24 @@ def test_tiny_model_trains_and_validation_loss_goes_down(tiny_data, tmp_path):
         cloud_swap_nll(best, ExpertDataset(ds.robot, ds.family, ds.environments, "other"))
 
 
+def test_the_winner_takes_all_weight_brings_the_nearest_mean_to_the_targets(tiny_data, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    spec = get_robot("point2d")
+    tuples = make_tuples(ds, spec.lower_array, spec.upper_array)
+    base = dict(kind="mnp", preset="tiny", epochs=6, envs_per_batch=2, tuples_per_env=64, learning_rate=3e-3, validation_fraction=0.34, patience=50)
+    nearest = {}
+    for weight in (0.0, 50.0):
+        best = train(TrainConfig(**base, wta_weight=weight), ds, tmp_path / str(weight), progress=False)
+        ckpt = load_checkpoint(tmp_path / str(weight) / "last.pt")
+        assert (ckpt.data["history"][-1]["wta"] is None) == (weight == 0) and best.exists()
+        with torch.no_grad():
+            loss = [relaxed_winner_takes_all(ckpt.model.eval()(torch.from_numpy(t.cloud[None]), torch.zeros(len(t.current), dtype=torch.long),
+                                                               torch.from_numpy(t.current), torch.from_numpy(t.goal))[1], torch.from_numpy(t.target), 0.0)
+                    for t in tuples]
+        nearest[weight] = float(torch.stack(loss).mean())
+    assert nearest[50.0] < 0.9 * nearest[0.0]  # without the term wired in, the two runs are the same
+
+
 def test_training_resumes_from_last_checkpoint(tiny_data, tmp_path):
     ds = load_dataset(tiny_data("point2d"))
     short = TrainConfig(preset="tiny", epochs=3, envs_per_batch=2, tuples_per_env=16, validation_fraction=0.34)
