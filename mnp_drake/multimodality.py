@@ -6,15 +6,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, Iterator, Sequence
 
 import numpy as np
 
+from mnp_drake.planning import PlanningProblem
 from mnp_drake.queries import blocked_state
 
 if TYPE_CHECKING:
     from mnp_drake.collision import CollisionWorld
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner
+    from mnp_drake.planning import Planner
     from mnp_drake.scenes import Obstacle
 
 
@@ -131,14 +133,14 @@ def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, env
     return CollisionRates(hits[:, 0], hits[:, 1], states, mode_weight, hits[:, 2] if screening is not None else None, hits[:, 3:])
 
 
-def blocked_state_modes(mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:
-    """For blocked states of the 2-D point (c_t in front of a block, the goal behind it: :func:`blocked_state`)
-    in ``worlds`` with their ``clouds``: the mean number of mixture components with weight > 0.1, and the share
-    of states with two components of weight >= 0.1 whose means lie on different sides of the line c_t → goal."""
+def study_blocked_states(worlds: list[CollisionWorld], n_states: int, seed: int = 0) -> Iterator[tuple[int, np.ndarray, np.ndarray]]:
+    """The study's ``n_states`` blocked states of the 2-D point (c_t in front of a block, the goal behind it:
+    :func:`~mnp_drake.queries.blocked_state`) in ``worlds``, each as (world index, c_t, goal), the same ones for
+    the same ``seed``."""
     rng = np.random.default_rng(seed)
-    heavy, two_sided = [], []
     candidates = list(range(len(worlds)))
-    while len(heavy) < n_states:
+    drawn = 0
+    while drawn < n_states:
         if not candidates:
             raise ValueError("worlds: none has a block with free space in front of and behind it")
         k = candidates[int(rng.integers(len(candidates)))]
@@ -146,15 +148,47 @@ def blocked_state_modes(mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: l
         if state is None:  # blocked_state tried every face of every block there
             candidates.remove(k)
             continue
-        start, goal = state
+        drawn += 1
+        yield k, state[0], state[1]
+
+
+def _offsets(start: np.ndarray, goal: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """The signed distance (m; positive on the left) of each of ``points`` (N, 2) from the line start → goal."""
+    d = (goal - start) / np.linalg.norm(goal - start)
+    return d[0] * (points[:, 1] - start[1]) - d[1] * (points[:, 0] - start[0])
+
+
+def blocked_state_modes(mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:
+    """For the study's blocked states (:func:`study_blocked_states`) in ``worlds`` with their ``clouds``: the mean
+    number of mixture components with weight > 0.1, and the share of states with two components of weight >= 0.1
+    whose means lie on different sides of the line c_t → goal."""
+    heavy, two_sided = [], []
+    for k, start, goal in study_blocked_states(worlds, n_states, seed):
         w, mu, _ = mnp.mixture(clouds[k], start, goal)
-        means = mnp.robot.denormalize(mu)
-        d = (goal - start) / np.linalg.norm(goal - start)
-        side = np.sign(d[0] * (means[:, 1] - start[1]) - d[1] * (means[:, 0] - start[0]))
+        side = np.sign(_offsets(start, goal, mnp.robot.denormalize(mu)))
         heavy.append(int((w > 0.1).sum()))
         strong = w >= 0.1
         two_sided.append(bool((side[strong] > 0).any() and (side[strong] < 0).any()))
     return float(np.mean(heavy)), float(np.mean(two_sided))
+
+
+def expert_sides(planner: Planner, worlds: list[CollisionWorld], n_states: int, runs: int, seed: int = 0) -> np.ndarray:
+    """How the expert goes round the study's blocked states (:func:`study_blocked_states`): ``planner`` (an
+    expert of the data, seeded by the caller) plans each state ``runs`` times; per state, the share of its solved
+    runs that go round the side fewer of them took (n_states,), 0 where every run took one side (NaN where none
+    solved). A run's side is that of its waypoint furthest from the line c_t → goal. The share of states where it is
+    at least 1 / ``runs`` is how often the expert itself is two-sided there."""
+    shares = []
+    for k, start, goal in study_blocked_states(worlds, n_states, seed):
+        sides = []
+        for _ in range(runs):
+            result = planner.plan(PlanningProblem(worlds[k], start, goal))
+            if result and len(result.path) > 2:
+                offset = _offsets(start, goal, result.path[1:-1])
+                sides.append(np.sign(offset[np.argmax(np.abs(offset))]))
+        sides_arr = np.array(sides)
+        shares.append(min(np.mean(sides_arr > 0), np.mean(sides_arr < 0)) if len(sides_arr) else np.nan)
+    return np.array(shares)
 
 
 @dataclass(frozen=True)

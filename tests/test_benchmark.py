@@ -140,6 +140,23 @@ def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, caps
     assert "different datasets" not in out  # both tiny models were trained on the same tiny dataset
 
 
+def test_the_expert_goes_both_ways_round_a_lone_block_and_one_way_where_a_side_is_closed():
+    from mnp_drake.collision import make_world
+    from mnp_drake.multimodality import expert_sides, study_blocked_states
+    from mnp_drake.scenes import Scene, box_obstacle
+    from mnp_drake.training.generate import GenerateConfig
+
+    expert = GenerateConfig(robot="point2d", family="simple2d", planner="rrtconnect", convergence=None).expert()
+    lone = make_world("point2d", Scene((box_obstacle("block", (0.0, 0.0, 0.0), (4.0, 4.0, 2.0)),)))
+    against_the_limit = make_world("point2d", Scene((box_obstacle("block", (0.0, 17.5, 0.0), (4.0, 5.0, 2.0)),)))  # y 15-20: no way above it
+    states = list(study_blocked_states([lone, against_the_limit], 6, seed=1))
+    assert [k for k, *_ in states] == [k for k, *_ in study_blocked_states([lone, against_the_limit], 6, seed=1)]
+    assert {k for k, *_ in states} == {0, 1}
+    shares = {k: expert_sides(expert, [world], 3, 8, seed=2) for k, world in enumerate((lone, against_the_limit))}
+    assert shares[0].shape == (3,) and np.all((shares[0] > 0) & (shares[0] <= 0.5))  # symmetric: both ways
+    np.testing.assert_array_equal(shares[1], 0.0)  # only below it
+
+
 def test_multimodality_command_notes_an_mpnet_trained_on_other_paths(tiny_checkpoint, tmp_path, capsys):
     import shutil
 
