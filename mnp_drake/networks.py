@@ -277,14 +277,15 @@ class MNPModel(nn.Module):
                probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None,
                cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None,
                mode_edge_points: int = 0, mode_batch: int = 64, mode_cross_entropy: bool = False, mode_means_only: bool = False,
-               wta: bool = False) -> MNPLosses:
+               mode_keep_sides: bool = False, wta: bool = False) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
         (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
         and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
         and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud. ``mode_edge_points`` > 0
         (with the configuration-space head) adds :meth:`colliding_mode_weight` at that many points an edge, over
         ``mode_batch`` of the B tuples spread evenly through the batch (the head runs at K x points of each),
-        ``mode_cross_entropy`` and ``mode_means_only`` as its ``cross_entropy`` and ``means_only``. ``wta`` adds
+        ``mode_cross_entropy`` and ``mode_means_only`` as its ``cross_entropy`` and ``means_only``, and
+        ``mode_keep_sides`` passes it each tuple's goal (each side's weight held). ``wta`` adds
         :func:`relaxed_winner_takes_all` of the means."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
@@ -298,11 +299,13 @@ class MNPModel(nn.Module):
         if mode_edge_points > 0 and self.cspace is not None:
             pick = torch.arange(0, len(current), max(len(current) // mode_batch, 1))[:mode_batch]
             modes = self.colliding_mode_weight(z_env[env_index[pick]], current[pick], log_w[pick], means[pick], mode_edge_points,
-                                               cross_entropy=mode_cross_entropy, means_only=mode_means_only).mean()
+                                               cross_entropy=mode_cross_entropy, means_only=mode_means_only,
+                                               goal=goal[pick] if mode_keep_sides else None).mean()
         return MNPLosses(nll, occupancy, probe, cspace, modes, relaxed_winner_takes_all(means, target) if wta else None)
 
     def colliding_mode_weight(self, z: torch.Tensor, current: torch.Tensor, log_w: torch.Tensor, means: torch.Tensor,
-                              edge_points: int, *, cross_entropy: bool = False, means_only: bool = False) -> torch.Tensor:
+                              edge_points: int, *, cross_entropy: bool = False, means_only: bool = False,
+                              goal: torch.Tensor | None = None) -> torch.Tensor:
         """Σ_k α_k P(edge c_t → μ_k collides) (B,), an edge's probability the head's largest at ``edge_points``
         evenly spaced configurations of it (μ_k among them), with the head's weights and z (B, Z) held fixed:
         its gradient moves the mixture's weight and modes off what the head predicts colliding and leaves the
@@ -311,14 +314,26 @@ class MNPModel(nn.Module):
         obstacle, so that it moves such modes out rather than only their weight off them. ``means_only``: the
         weights α_k held fixed too, so that the gradient moves each colliding mode out of the obstacle (toward the
         side the head's gradient points to) and leaves the weights to the NLL, which would otherwise gather them on
-        the one mode that is free."""
+        the one mode that is free. ``goal`` (B, 2), for a planar configuration space: each side's total weight
+        (the modes left and right of the line c_t → goal) enters detached, so the objective may move weight
+        between the modes of one side but gives no gradient that moves it from one side to the other; a mode
+        clipping a block is then pushed out of it (or its weight handed to its side's other modes) rather than its
+        side emptied."""
         s = torch.arange(1, edge_points + 1, dtype=means.dtype) / edge_points
         points = current[:, None, None, :] + s[None, None, :, None] * (means - current[:, None, :])[:, :, None, :]  # (B, K, P, d)
         frozen = {name: p.detach() for name, p in self.cspace.named_parameters()}
         logits = torch.func.functional_call(self.cspace, frozen, (z.detach(), points.reshape(len(z), -1, means.shape[-1])))
         worst = logits.reshape(points.shape[:3]).amax(dim=2)  # (B, K)
         score = nn.functional.softplus(worst) if cross_entropy else torch.sigmoid(worst)
-        return ((log_w.detach() if means_only else log_w).exp() * score).sum(dim=1)
+        w = (log_w.detach() if means_only else log_w).exp()
+        if goal is not None:
+            if means.shape[-1] != 2:
+                raise ValueError(f"goal: the sides of the line c_t -> goal need a planar configuration space, got dimension {means.shape[-1]}")
+            d, offset = goal - current, means - current[:, None, :]
+            left = (d[:, None, 0] * offset[..., 1] - d[:, None, 1] * offset[..., 0]) >= 0  # (B, K)
+            side_total = torch.where(left, (w * left).sum(dim=1, keepdim=True), (w * ~left).sum(dim=1, keepdim=True))
+            w = w / side_total * side_total.detach()
+        return (w * score).sum(dim=1)
 
     def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         z = self.enet(clouds)[env_index]

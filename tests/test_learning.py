@@ -379,6 +379,35 @@ def test_relaxed_winner_takes_all_spreads_nested_means_over_the_target_modes():
     np.testing.assert_allclose(fitted[0.5], 0.0, atol=0.02)  # both in the gap between them
 
 
+def test_the_mode_objective_that_keeps_sides_gives_no_gradient_across_the_line():
+    model = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=1.0, num_components=4, cspace_hidden=(16,))).double()
+
+    class AboveLine(torch.nn.Module):  # a head that predicts collision where y > 0.3
+        def forward(self, z: torch.Tensor, configs: torch.Tensor) -> torch.Tensor:
+            return 20.0 * (configs[..., 1] - 0.3)
+
+    model.cspace = AboveLine()
+    z = torch.zeros(1, model.config.latent_dim, dtype=torch.float64)
+    current, goal = torch.tensor([[0.0, 0.0]], dtype=torch.float64), torch.tensor([[0.5, 0.0]], dtype=torch.float64)
+    means = torch.tensor([[[0.3, 0.2], [0.2, 0.4], [0.3, -0.2], [0.1, -0.3]]], dtype=torch.float64)  # two left of c_t -> goal (the second colliding), two right
+    left = means[0, :, 1] > 0
+    grads = {}
+    for keep in (False, True):
+        log_w = torch.log(torch.tensor([[0.4, 0.1, 0.3, 0.2]], dtype=torch.float64)).requires_grad_()
+        value = model.colliding_mode_weight(z, current, log_w, means, 8, cross_entropy=True, goal=goal if keep else None).sum()
+        value.backward()
+        grads[keep] = (float(value.detach()), log_w.grad[0])
+    assert grads[True][0] == pytest.approx(grads[False][0])  # the same objective
+    # raising every log weight on one side (each side's own split unchanged) moves weight across the line:
+    # the plain objective is pushed by it, the kept one not at all, and still moves weight within the left side
+    assert abs(float(grads[False][1][left].sum())) > 1e-2
+    assert abs(float(grads[True][1][left].sum())) < 1e-12 and float(grads[True][1][1]) > 1e-2
+    with pytest.raises(ValueError, match="planar"):
+        model3 = MNPModel(mnp_config("tiny", dim=3, workspace_dim=3, cloud_scale=1.0, num_components=2, cspace_hidden=(8,)))
+        model3.colliding_mode_weight(torch.randn(1, model3.config.latent_dim), torch.zeros(1, 3), torch.zeros(1, 2), torch.zeros(1, 2, 3), 4,
+                                     goal=torch.ones(1, 3))
+
+
 def test_weight_temperature_gives_minor_modes_their_share():
     log_w = torch.log(torch.tensor([[0.96, 0.04]]))
     means = torch.tensor([[[-1.0, 0.0], [1.0, 0.0]]])

@@ -85,6 +85,10 @@ class TrainConfig:
         mode_means_only: the mode objective moves the modes alone, not their weights (``means_only`` of
             :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`): a colliding mode is pushed off the
             obstacle rather than its weight handed to the free one, which empties one side of a block.
+        mode_keep_sides: for a planar configuration space, the mode objective may move weight between the modes on
+            one side of the line c_t → goal but gives no gradient across it (``goal`` of
+            :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`): a mode clipping a block is pushed out
+            rather than its side emptied; the NLL still moves weight as it will.
         wta_weight: MNP: weight of the relaxed winner-takes-all loss of the mixture's means
             (:func:`~mnp_drake.networks.relaxed_winner_takes_all`, squared normalized units), which pulls the mean
             nearest each target toward it; 0 for none.
@@ -132,6 +136,7 @@ class TrainConfig:
     mode_batch: int = 64
     mode_cross_entropy: bool = False
     mode_means_only: bool = False
+    mode_keep_sides: bool = False
     wta_weight: float = 0.0
     init_from: str | None = None
     keep_epochs: bool = False
@@ -153,6 +158,8 @@ class TrainConfig:
         for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch", "mode_edge_points", "mode_batch"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
+        if self.mode_keep_sides and self.mode_weight == 0:
+            raise ValueError("mode_keep_sides: expected a mode objective to keep the sides of (mode_weight > 0)")
         if self.wta_weight < 0 or (self.wta_weight > 0 and self.kind != "mnp"):
             raise ValueError(f"wta_weight: expected a weight >= 0, and 0 for mpnet; got {self.wta_weight} for {self.kind}")
         if not 0 <= self.validation_fraction < 1:
@@ -469,7 +476,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
                                      mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch,
                                      mode_cross_entropy=config.mode_cross_entropy, mode_means_only=config.mode_means_only,
-                                     wta=config.wta_weight > 0)
+                                     mode_keep_sides=config.mode_keep_sides, wta=config.wta_weight > 0)
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
