@@ -4,7 +4,8 @@
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w055.yaml --out RUN
 #   python scripts/select_epoch.py RUN --data data/point2d_rrtconnect --mpnet-model MPNET   (MPNET: point2d_mpnet_train_rrtconnect.yaml)
 # Result (docs/learning.md, the twenty-seventh stop): 6.3 min beside another run; held out, ratio 0.63-0.65 and 50-54 %
-# two-sided, against 0.62-0.64 and 44-51 % without keeping the sides. Not shipped.
+# two-sided, against 0.62-0.64 and 44-51 % without keeping the sides; the chosen epoch 1 on the unseen study (1000
+# blocked states) 0.638 (0.609-0.671) and 53.4 %, as without keeping them (0.640 and 52.3 %). Not shipped.
 kind: mnp
 preset: small
 epochs: 6

@@ -2,6 +2,10 @@
 # weights 0.55 and 1, 6 epochs from the RRT-Connect base:
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml --out RUN
 #   python scripts/select_epoch.py RUN --data data/point2d_rrtconnect --mpnet-model MPNET   (MPNET: point2d_mpnet_train_rrtconnect.yaml)
+# Result (docs/learning.md, the twenty-seventh stop): 5.9 min beside another job; held out, ratio 0.58-0.60 and 48-52 %;
+# the chosen epoch 1 on the unseen study (1000 blocked states) 0.599 (0.570-0.633) and 50.5 %, over three seeds
+# 0.573-0.608 and 50.5-52.9 %: both halves at the point estimate. Not yet evaluated as a planner, not shipped
+# (docs/results/point2d_rrtconnect_keep_sides_w075_candidate/).
 kind: mnp
 preset: small
 epochs: 6
