@@ -4,8 +4,8 @@
 #   python scripts/select_epoch.py RUN --data data/point2d_rrtconnect --mpnet-model MPNET   (MPNET: point2d_mpnet_train_rrtconnect.yaml)
 # Result (docs/learning.md, the twenty-seventh stop): 5.9 min beside another job; held out, ratio 0.58-0.60 and 48-52 %;
 # the chosen epoch 1 on the unseen study (1000 blocked states) 0.599 (0.570-0.633) and 50.5 %, over three seeds
-# 0.573-0.608 and 50.5-52.9 %: both halves at the point estimate. Not yet evaluated as a planner, not shipped
-# (docs/results/point2d_rrtconnect_keep_sides_w075_candidate/).
+# 0.573-0.608 and 50.5-52.9 %: both halves at the point estimate. As a planner: cloud swap 15.5 points, paths 1.097x
+# BIT*'s, MNP(Origin) 0.983. Not shipped yet (docs/results/point2d_rrtconnect_keep_sides_w075_candidate/).
 kind: mnp
 preset: small
 epochs: 6
