@@ -226,13 +226,12 @@ def blocked_queries(world: CollisionWorld, num_queries: int, seed: int | np.rand
     :data:`BLOCKED_GAP` and :data:`BLOCKED_BEHIND`), so that two routes around the block are about as short. An
     expert that does not converge goes round either side, so these paths show a network both ways round a block
     from the same kind of state. ValueError where ``max_attempts`` draws find fewer than ``num_queries``."""
-    _check_point_robot(world)
     rng = np.random.default_rng(seed)
     queries: list[Query] = []
     for _ in range(max_attempts):
         if len(queries) == num_queries:
-            return queries
-        state = blocked_state(world, rng, gap=float(rng.uniform(*BLOCKED_GAP)), behind=float(rng.uniform(*BLOCKED_BEHIND)))
+            break
+        state = blocked_state(world, rng, gap=float(rng.uniform(*BLOCKED_GAP)), behind=float(rng.uniform(*BLOCKED_BEHIND)))  # checks the robot
         if state is not None:
             queries.append(Query(*state))
     if len(queries) < num_queries:

@@ -419,6 +419,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     probes = config.kind == "mnp" and config.probe_weight > 0
     cspace = config.kind == "mnp" and config.cspace_weight > 0
     modes = cspace and config.mode_weight > 0
+    wta = config.wta_weight > 0
     label_environments(train_envs + val_envs, robot.name, dataset.family, seed=config.seed,
                        occupancy_points=config.occupancy_points if occupancy else 0,
                        probes_per_tuple=config.probe_per_tuple if probes else 0,
@@ -470,13 +471,13 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         for _ in range(steps_per_epoch):
             chosen = rng.choice(len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False)
             batch_tensors, probe_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng, probes)
-            if occupancy or probes or cspace or config.wta_weight > 0:
+            if occupancy or probes or cspace or wta:
                 occ_tensors = _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy") if occupancy else (None, None)
                 cspace_tensors = _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace") if cspace else (None, None)
                 parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
                                      mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch,
                                      mode_cross_entropy=config.mode_cross_entropy, mode_means_only=config.mode_means_only,
-                                     mode_keep_sides=config.mode_keep_sides, wta=config.wta_weight > 0)
+                                     mode_keep_sides=config.mode_keep_sides, wta=wta)
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
@@ -490,7 +491,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 if modes:
                     total = total + config.mode_weight * parts.modes
                     running_modes += parts.modes.item()
-                if config.wta_weight > 0:
+                if wta:
                     total = total + config.wta_weight * parts.wta
                     running_wta += parts.wta.item()
             else:
@@ -513,7 +514,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                         "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace") if cspace and val_envs else None,
                         "colliding_mode_weight": running_modes / steps_per_epoch if modes else None,
                         "validation_colliding_mode_weight": val_modes,
-                        "wta": running_wta / steps_per_epoch if config.wta_weight > 0 else None})
+                        "wta": running_wta / steps_per_epoch if wta else None})
         # the planning net's objective on held-out environments picks best.pt (and counts patience)
         score = (val_loss if val_loss is not None else train_loss) + (config.mode_weight * val_modes if val_modes is not None else 0.0)
         improved = score < best
