@@ -428,7 +428,9 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
                    help="unseen simple2d environments for the collision rates and the blocked states (default 100: on 10, "
                         "the ratio of two rates near 10 %% moves by about 0.1 from one set of states to another)")
     p.add_argument("--states", type=int, default=50, help="states per environment")
-    p.add_argument("--blocked-states", type=int, default=200, help="blocked states for the count of MNP's modes round the block")
+    p.add_argument("--blocked-states", type=int, default=1000,
+                   help="blocked states for the count of MNP's modes round the block (default 1000: a share near half "
+                        "counted on 200 has a standard error of 3.5 points, on 1000 of 1.6)")
     p.add_argument("--sigma-scale", type=float, default=1.0,
                    help="MNP's sampling spread (1: the mixture as trained; the shipped planners use models.yaml's)")
     p.add_argument("--seed", type=int, default=0, help="seeds the states and the samplers")

@@ -7,7 +7,8 @@
 # `shortcut_steps` (optional, default 0): OMPL's shortcutting after MNP's and its ablation's PathSimplify (README,
 # the paper's table). `sampled_passes` (optional, default 1): bidirectional passes in sampled order before giving up
 # or repairing (a ranked sampling gets a ranked pass first). publish keeps both.
-# `shortest_of` and `clipped_last` (optional, default 1 and false): how a step chooses among its free candidates.
+# `shortest_of` and `clipped_last` (optional, default 1 and false): how a step chooses among its free candidates;
+# point2d's model, trained on RRT-Connect's paths, sets 2 and true, which keep its paths within 1.10x BIT*'s.
 # `screen_edge_points` (optional, default 8): configurations of each segment at which the screen asks the model's
 # configuration-space head; rigid2d's 4 gave shorter paths, fewer edge checks and less time on 1000 unseen queries
 # (README, the paper's table). publish keeps these three.
@@ -95,15 +96,17 @@ models:
     mpnet: mpnet_simple2d.pt
     sigma_scale: 2.0
     rank_candidates: false
-    weight_temperature: 1.0
+    weight_temperature: .inf
     card: point2d/point2d.md
     uninformed:
-      step: 0.33906702517939036
-      sigma: 0.2692984917819191
-      sigma_scale: 2.0
+      step: 0.3901749945523021
+      sigma: 0.3072230264472392
+      sigma_scale: 1.0
       rank_candidates: true
     shortcut_steps: 50
     sampled_passes: 2
+    shortest_of: 2
+    clipped_last: true
   point3d:
     robot: point3d
     family: complex3d
