@@ -1,4 +1,4 @@
-# The shipped point2d MNP model (since the twenty-first stop): the fine-tuning stage of point2d_mnp_finetune_modes.yaml
+# The shipped point2d MNP model from the twenty-first to the twenty-seventh stop: the fine-tuning stage of point2d_mnp_finetune_modes.yaml
 # (15 epochs of the cross-entropy mode objective at 16 points an edge, a third of the learning rate) on the
 # 4-component model of point2d_mnp_train_cspace_k4.yaml, which puts modes on both sides of more blocks than the
 # 20-component one. Run and ship with (the MPNet is the one shipped before, in a run folder of its own):

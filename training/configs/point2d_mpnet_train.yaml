@@ -1,4 +1,4 @@
-# Training of the shipped point2d MPNet model on data/point2d (the same 900 x 40 expert paths and the same
+# Training of the point2d MPNet shipped until the twenty-eighth stop, on data/point2d (the same 900 x 40 expert paths and the same
 # blocked-state tuples as MNP). Rebuild with:
 #   mnp-drake train --data data/point2d --config training/configs/point2d_mpnet_train.yaml --out runs/point2d_mpnet
 kind: mpnet

@@ -3,6 +3,8 @@
 # put heavy modes on both sides of 72 % of the study's blocked states against BIT*'s 42 % (docs/learning.md, the
 # twenty-third stop); this is the data to test that at full scale. Rebuild or resume with:
 #   mnp-drake generate --config training/configs/point2d_rrtconnect_data.yaml --out data/point2d_rrtconnect
+# The shipped point2d model's data and base since the twenty-eighth stop (its stage:
+# point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml).
 robot: point2d
 family: simple2d
 env_start: 0
