@@ -148,6 +148,23 @@ def test_a_fine_tuning_stage_starts_from_its_checkpoint_and_refuses_another_spli
         train(TrainConfig(**stage, init_from="link2"), ds, tmp_path / "robot", progress=False)
 
 
+def test_a_stage_repeated_with_another_seed_keeps_its_bases_split_by_split_seed(tiny_data, tiny_checkpoint, tmp_path):
+    from mnp_drake.training.select import validation_envs
+
+    ds = load_dataset(tiny_data("point2d"))
+    start = str(tiny_checkpoint("point2d"))
+    stage = dict(preset="tiny", epochs=1, envs_per_batch=2, tuples_per_env=16, learning_rate=1e-3, validation_fraction=0.34,
+                 keep_epochs=True, init_from=start)
+    assert ds.split(0.34, 0)[1].environments[0].env != ds.split(0.34, 1)[1].environments[0].env  # seed 1 alone splits otherwise
+    with pytest.raises(ValueError, match="init_from: .*another split.*split_seed: 0"):
+        train(TrainConfig(**stage, seed=1), ds, tmp_path / "refused", progress=False)
+    base = load_checkpoint(train(TrainConfig(**stage), ds, tmp_path / "seed0", progress=False)).model.state_dict()
+    again = load_checkpoint(train(TrainConfig(**stage, seed=1, split_seed=0), ds, tmp_path / "seed1", progress=False))
+    assert validation_envs(tmp_path / "seed1", ds) == validation_envs(tmp_path / "seed0", ds) == [ds.split(0.34, 0)[1].environments[0].env]
+    assert again.data["train_config"]["seed"] == 1 and again.data["train_config"]["split_seed"] == 0
+    assert any(not torch.allclose(weight, base[name]) for name, weight in again.model.state_dict().items())  # its own batches
+
+
 def test_kept_epochs_are_scored_on_the_held_out_environments_and_the_best_two_sided_within_the_ratio_is_chosen(tiny_data, tiny_checkpoint, tmp_path, caplog):
     import logging
     import shutil

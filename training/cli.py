@@ -65,7 +65,8 @@ def _train_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--kind", choices=["mnp", "mpnet"], help="MNP (mixture density, NLL) or MPNet (MSE)")
     p.add_argument("--preset", choices=["paper", "small", "tiny"], help="network size")
     p.add_argument("--epochs", type=int, help="training epochs")
-    p.add_argument("--seed", type=int, help="seeds initialisation and batches")
+    p.add_argument("--seed", type=int, help="seeds initialisation and batches (and the split, unless --split-seed)")
+    p.add_argument("--split-seed", type=int, help="seeds the split into training and held-out environments (default: --seed)")
     p.add_argument("--init-from", help="start from this model's weights (a checkpoint or a shipped model's name): a fine-tuning stage")
 
 
@@ -76,7 +77,7 @@ def _train(args: argparse.Namespace) -> int:
     from mnp_drake.training.train import TrainConfig, train
 
     base = to_dict(load_yaml(TrainConfig, args.config)) if args.config else {}
-    base.update({k: getattr(args, k) for k in ("kind", "preset", "epochs", "seed", "init_from") if getattr(args, k) is not None})
+    base.update({k: getattr(args, k) for k in ("kind", "preset", "epochs", "seed", "split_seed", "init_from") if getattr(args, k) is not None})
     config = from_dict(TrainConfig, base, "train config")
     best = train(config, load_datasets(args.data), args.out)
     print(f"best checkpoint: {best}")

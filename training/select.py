@@ -19,7 +19,7 @@ from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint
 from mnp_drake.training.dataset import ExpertDataset
-from mnp_drake.training.train import kept_epoch_paths
+from mnp_drake.training.train import kept_epoch_paths, split_seed
 
 logger = logging.getLogger(__name__)
 
@@ -56,13 +56,13 @@ def kept_epochs(run_dir: str | Path) -> list[Path]:
 
 def validation_envs(run_dir: str | Path, dataset: ExpertDataset) -> list[int]:
     """The family indices of the environments the run held out (its config's ``validation_fraction`` and
-    ``seed``); raises ValueError when the run was trained on another dataset."""
+    split seed); raises ValueError when the run was trained on another dataset."""
     first = load_checkpoint(kept_epochs(run_dir)[0])
     if first.dataset_digest != dataset.digest:
         raise ValueError(f"dataset: {run_dir} was trained on another dataset (digest {first.data.get('dataset', {}).get('digest')}, "
                          f"this one {dataset.digest})")
     config = first.data["train_config"]
-    return [e.env for e in dataset.split(config["validation_fraction"], config["seed"])[1].environments]
+    return [e.env for e in dataset.split(config["validation_fraction"], split_seed(config))[1].environments]
 
 
 def score_epochs(run_dir: str | Path, dataset: ExpertDataset, mpnet_model: str | Path, *, states_per_env: int = 50,

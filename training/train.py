@@ -102,7 +102,9 @@ class TrainConfig:
             schedule and the optimizer start afresh. None: random initial weights.
         keep_epochs: also keep each epoch's weights as ``epoch_NNN.pt``, for a choice of epoch by a measure the
             loop does not take (``training.select``: the multimodality study on the held-out environments).
-        seed: seeds the split, the batches and the initial weights.
+        seed: seeds the batches and the initial weights, and the split unless ``split_seed`` is set.
+        split_seed: seeds the split into training and held-out environments instead of ``seed``, so that a
+            fine-tuning stage can be repeated with another ``seed`` on its base's split. None: ``seed``.
         threads: torch CPU threads.
     """
 
@@ -141,7 +143,13 @@ class TrainConfig:
     init_from: str | None = None
     keep_epochs: bool = False
     seed: int = 0
+    split_seed: int | None = None
     threads: int = 2
+
+    @property
+    def held_out_seed(self) -> int:
+        """The seed of the split into training and held-out environments."""
+        return split_seed(to_dict(self))
 
     def __post_init__(self) -> None:
         if self.kind not in ("mnp", "mpnet"):
@@ -164,6 +172,13 @@ class TrainConfig:
             raise ValueError(f"wta_weight: expected a weight >= 0, and 0 for mpnet; got {self.wta_weight} for {self.kind}")
         if not 0 <= self.validation_fraction < 1:
             raise ValueError(f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}")
+
+
+def split_seed(config: dict) -> int:
+    """The split seed of a training config as a checkpoint records it (``train_config``): ``split_seed``, or
+    ``seed`` where that is unset or the config predates it."""
+    chosen = config.get("split_seed")
+    return int(config["seed"] if chosen is None else chosen)
 
 
 def build_model(config: TrainConfig, robot: RobotSpec, num_points: int) -> torch.nn.Module:
@@ -198,10 +213,10 @@ def _initial_weights(config: TrainConfig, model: torch.nn.Module, robot: RobotSp
         raise ValueError(f"init_from: {config.init_from} has other network sizes than this config builds ({', '.join(differ)})")
     trained = start.data.get("train_config", {})
     same_data = start.dataset_digest == dataset.digest
-    if same_data and (trained.get("validation_fraction"), trained.get("seed")) != (config.validation_fraction, config.seed):
+    if same_data and (trained.get("validation_fraction"), split_seed(trained)) != (config.validation_fraction, config.held_out_seed):
         raise ValueError(f"init_from: {config.init_from} was trained on this dataset with another split (validation_fraction "
-                         f"{trained.get('validation_fraction')}, seed {trained.get('seed')}); its training environments "
-                         f"would be held out here")
+                         f"{trained.get('validation_fraction')}, split seed {split_seed(trained)}); its training environments "
+                         f"would be held out here (set split_seed: {split_seed(trained)} to repeat it with another seed)")
     model.load_state_dict(start.model.state_dict())
     return {"source": str(config.init_from), "dataset_digest": start.dataset_digest,
             "epoch": start.data.get("epoch"), "validation_loss": start.data.get("validation_loss")}
@@ -301,7 +316,7 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
     if ckpt.dataset_digest != dataset.digest:
         raise ValueError(f"dataset: {checkpoint} was trained on another dataset (digest {ckpt.data['dataset']['digest'][:12]})")
     robot = get_robot(dataset.robot)
-    _, held_out = dataset.split(config["validation_fraction"], config["seed"])
+    _, held_out = dataset.split(config["validation_fraction"], split_seed(config))
     envs = make_tuples(held_out, robot.lower_array, robot.upper_array, max_step=config.get("max_step"), blocked_only=True)[:max_envs]
     order = [e.env for e in dataset.environments]
     if not envs or len(order) < 2:
@@ -409,7 +424,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     out_dir.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(config.threads)
     robot = get_robot(dataset.robot)
-    train_set, val_set = dataset.split(config.validation_fraction, config.seed)
+    train_set, val_set = dataset.split(config.validation_fraction, config.held_out_seed)
     lower, upper = robot.lower_array, robot.upper_array
     train_envs = make_tuples(train_set, lower, upper, max_step=config.max_step, blocked_only=config.blocked_only)
     val_envs = make_tuples(val_set, lower, upper, max_step=config.max_step, blocked_only=config.blocked_only)
