@@ -17,7 +17,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", help="a training run folder with epoch_NNN.pt files (keep_epochs: true)")
     parser.add_argument("--data", required=True, nargs="+", help="the dataset folder(s) the run was trained on (several: merged, as train merges them)")
-    parser.add_argument("--mpnet-model", default="point2d", help="the MPNet the collision ratio is taken against (default: the shipped one, trained on data/point2d; "
+    parser.add_argument("--mpnet-model", default="point2d", help="the MPNet the collision ratio is taken against (default: the shipped one, trained on data/point2d_rrtconnect; "
                              "for a run on other data pass an MPNet trained on it, as the paper compares the two)")
     parser.add_argument("--states", type=int, default=50, help="states per held-out environment for the collision rates")
     parser.add_argument("--blocked-states", type=int, default=200, help="blocked states for the two-sided share")

@@ -98,7 +98,7 @@ class TrainConfig:
         init_from: start from the weights of this model (a checkpoint path or a shipped model's name) instead of
             random ones: a fine-tuning stage, such as the mode objective once the NLL has converged. It must be of
             the same kind, robot and network sizes; trained on the same dataset, it must have had the same split
-            (``validation_fraction`` and ``seed``), so that no held-out environment is trained on. The learning rate
+            (``validation_fraction`` and split seed), so that no held-out environment is trained on. The learning rate
             schedule and the optimizer start afresh. None: random initial weights.
         keep_epochs: also keep each epoch's weights as ``epoch_NNN.pt``, for a choice of epoch by a measure the
             loop does not take (``training.select``: the multimodality study on the held-out environments).

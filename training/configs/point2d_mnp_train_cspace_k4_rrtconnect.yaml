@@ -1,5 +1,5 @@
 # The shipped point2d base recipe (point2d_mnp_train_cspace_k4.yaml) on the RRT-Connect data of the whole seen split
-# (point2d_rrtconnect_data.yaml), then the shipped fine-tuning stage (point2d_mnp_finetune_modes_k4_rrtconnect.yaml):
+# (point2d_rrtconnect_data.yaml), then the fine-tuning recipe shipped at the time (point2d_mnp_finetune_modes_k4_rrtconnect.yaml):
 # does the expert that does not converge give the mixture both sides of a block at full scale (docs/learning.md)?
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_train_cspace_k4_rrtconnect.yaml --out runs/point2d_rrtconnect_cspace_k4
 # The shipped point2d model's data and base since the twenty-eighth stop (its stage:
