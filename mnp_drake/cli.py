@@ -422,7 +422,7 @@ def _import_mbm(args: argparse.Namespace) -> int:
 
 def _multimodality_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", default="point2d", help="shipped point2d model name or MNP checkpoint (.pt)")
-    p.add_argument("--mpnet-model", help="MPNet checkpoint (.pt); default: the shipped model's MPNet")
+    p.add_argument("--mpnet-model", help="MPNet checkpoint (.pt); default: the shipped model's MPNet (needed for a --model checkpoint)")
     p.add_argument("--png", default="multimodality.png", help="where to write the scatter of next-configuration samples")
     p.add_argument("--envs", type=int, default=100,
                    help="unseen simple2d environments for the collision rates and the blocked states (default 100: on 10, "
@@ -439,9 +439,13 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
 @command("multimodality", "the paper's multimodality study: MNP vs MPNet next-configuration samples and collision rates", _multimodality_args)
 def _multimodality(args: argparse.Namespace) -> int:
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
+    from mnp_drake.models import shipped_model_name
     from mnp_drake.multimodality import blocked_state_modes, multimodality_figure, next_configuration_collision_rates, study_worlds
     from mnp_drake.scenes import get_family
 
+    if args.mpnet_model is None and shipped_model_name(args.model) is None:
+        raise ValueError(f"--mpnet-model: {args.model!r} is a checkpoint, not a shipped model with an MPNet beside it; "
+                         "pass the MPNet checkpoint trained on the same expert paths")
     mnp = MnpPlanner.from_pretrained(args.model, None, NeuralPlannerOptions(seed=args.seed, sigma_scale=args.sigma_scale))
     mpnet = MPNetPlanner.from_pretrained(args.mpnet_model or args.model, None, NeuralPlannerOptions(seed=args.seed, replanner=Replanner.NEURAL))
     if mnp.robot.name != "point2d":

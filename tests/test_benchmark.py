@@ -170,6 +170,10 @@ def test_multimodality_command_notes_an_mpnet_trained_on_other_paths(tiny_checkp
             "--png", str(tmp_path / "mm.png"), "--envs", "1", "--states", "2", "--blocked-states", "2"]
     assert main(argv) == 0
     assert "trained on different datasets" in capsys.readouterr().out
+    # a checkpoint has no MPNet beside it: the command asks for one instead of loading the MNP file as an MPNet
+    assert main(argv[:3] + argv[5:]) == 2
+    err = capsys.readouterr().err
+    assert "--mpnet-model:" in err and "Traceback" not in err
 
 
 def test_paths_round_a_block_on_either_side_are_told_apart_and_the_study_pairs_planned_paths():
