@@ -277,7 +277,7 @@ class MNPModel(nn.Module):
                probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None,
                cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None,
                mode_edge_points: int = 0, mode_batch: int = 64, mode_cross_entropy: bool = False, mode_means_only: bool = False,
-               mode_keep_sides: bool = False, wta: bool = False) -> MNPLosses:
+               mode_keep_sides: bool = False, mode_sigma_points: bool = False, wta: bool = False) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
         (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
         and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
@@ -285,7 +285,8 @@ class MNPModel(nn.Module):
         (with the configuration-space head) adds :meth:`colliding_mode_weight` at that many points an edge, over
         ``mode_batch`` of the B tuples spread evenly through the batch (the head runs at K x points of each),
         ``mode_cross_entropy`` and ``mode_means_only`` as its ``cross_entropy`` and ``means_only``, and
-        ``mode_keep_sides`` passes it each tuple's goal (each side's weight held). ``wta`` adds
+        ``mode_keep_sides`` passes it each tuple's goal (each side's weight held) and ``mode_sigma_points`` each
+        mode's sigma (its samples' spread scored too). ``wta`` adds
         :func:`relaxed_winner_takes_all` of the means."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
@@ -300,12 +301,13 @@ class MNPModel(nn.Module):
             pick = torch.arange(0, len(current), max(len(current) // mode_batch, 1))[:mode_batch]
             modes = self.colliding_mode_weight(z_env[env_index[pick]], current[pick], log_w[pick], means[pick], mode_edge_points,
                                                cross_entropy=mode_cross_entropy, means_only=mode_means_only,
-                                               goal=goal[pick] if mode_keep_sides else None).mean()
+                                               goal=goal[pick] if mode_keep_sides else None,
+                                               sigmas=sigmas[pick] if mode_sigma_points else None).mean()
         return MNPLosses(nll, occupancy, probe, cspace, modes, relaxed_winner_takes_all(means, target) if wta else None)
 
     def colliding_mode_weight(self, z: torch.Tensor, current: torch.Tensor, log_w: torch.Tensor, means: torch.Tensor,
                               edge_points: int, *, cross_entropy: bool = False, means_only: bool = False,
-                              goal: torch.Tensor | None = None) -> torch.Tensor:
+                              goal: torch.Tensor | None = None, sigmas: torch.Tensor | None = None) -> torch.Tensor:
         """Σ_k α_k P(edge c_t → μ_k collides) (B,), an edge's probability the head's largest at ``edge_points``
         evenly spaced configurations of it (μ_k among them), with the head's weights and z (B, Z) held fixed:
         its gradient moves the mixture's weight and modes off what the head predicts colliding and leaves the
@@ -318,13 +320,21 @@ class MNPModel(nn.Module):
         (the modes left and right of the line c_t → goal) enters detached, so the objective may move weight
         between the modes of one side but gives no gradient that moves it from one side to the other; a mode
         clipping a block is then pushed out of it (or its weight handed to its side's other modes) rather than its
-        side emptied."""
+        side emptied. ``sigmas`` (B, K): each mode is scored by the mean of its edges' scores to μ_k and to the 2d
+        points μ_k ± σ_k e_i (the unscented transform's points at one sigma), so that the objective follows the
+        collisions of the mixture's samples rather than of its means alone, and its gradient also narrows a spread
+        that reaches into an obstacle."""
+        dim = means.shape[-1]
+        ends = means[:, :, None, :]  # (B, K, S, d): S = 1, or 2d + 1 with the sigma points
+        if sigmas is not None:
+            eye = torch.eye(dim, dtype=means.dtype)
+            ends = ends + sigmas[:, :, None, None] * torch.cat([torch.zeros(1, dim, dtype=means.dtype), eye, -eye])[None, None]
         s = torch.arange(1, edge_points + 1, dtype=means.dtype) / edge_points
-        points = current[:, None, None, :] + s[None, None, :, None] * (means - current[:, None, :])[:, :, None, :]  # (B, K, P, d)
+        points = current[:, None, None, None, :] + s[:, None] * (ends - current[:, None, None, :])[:, :, :, None, :]  # (B, K, S, P, d)
         frozen = {name: p.detach() for name, p in self.cspace.named_parameters()}
-        logits = torch.func.functional_call(self.cspace, frozen, (z.detach(), points.reshape(len(z), -1, means.shape[-1])))
-        worst = logits.reshape(points.shape[:3]).amax(dim=2)  # (B, K)
-        score = nn.functional.softplus(worst) if cross_entropy else torch.sigmoid(worst)
+        logits = torch.func.functional_call(self.cspace, frozen, (z.detach(), points.reshape(len(z), -1, dim)))
+        worst = logits.reshape(points.shape[:4]).amax(dim=3)  # (B, K, S)
+        score = (nn.functional.softplus(worst) if cross_entropy else torch.sigmoid(worst)).mean(dim=2)  # (B, K)
         w = (log_w.detach() if means_only else log_w).exp()
         if goal is not None:
             if means.shape[-1] != 2:

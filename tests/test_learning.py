@@ -425,6 +425,30 @@ def test_the_mode_objective_that_keeps_sides_gives_no_gradient_across_the_line()
                                      goal=torch.ones(1, 3))
 
 
+def test_the_mode_objective_at_the_sigma_points_scores_a_spread_that_reaches_into_an_obstacle():
+    model = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=1.0, num_components=2, cspace_hidden=(16,))).double()
+
+    class AboveLine(torch.nn.Module):  # a head that predicts collision where y > 0.3
+        def forward(self, z: torch.Tensor, configs: torch.Tensor) -> torch.Tensor:
+            return 20.0 * (configs[..., 1] - 0.3)
+
+    model.cspace = AboveLine()
+    z = torch.zeros(1, model.config.latent_dim, dtype=torch.float64)
+    current = torch.tensor([[0.0, 0.0]], dtype=torch.float64)
+    means = torch.tensor([[[0.3, 0.1], [0.3, -0.2]]], dtype=torch.float64)  # both means and their edges free
+    log_w = torch.log(torch.tensor([[0.5, 0.5]], dtype=torch.float64))
+    sigmas = torch.tensor([[0.3, 0.05]], dtype=torch.float64, requires_grad=True)  # the first mode's spread reaches y = 0.4
+    means_alone = float(model.colliding_mode_weight(z, current, log_w, means, 8))
+    value = model.colliding_mode_weight(z, current, log_w, means, 8, sigmas=sigmas).sum()
+    value.backward()
+    assert means_alone < 0.02  # scored by its means, the mixture looks free
+    # the first mode's point at mu + sigma e_y (y = 0.4) collides: one of its five points, half the weight
+    assert float(value.detach()) == pytest.approx(0.5 / 5, abs=0.02)
+    assert float(sigmas.grad[0, 0]) > 0.1 and abs(float(sigmas.grad[0, 1])) < 1e-3  # narrowing the wide spread lowers it
+    narrow = model.colliding_mode_weight(z, current, log_w, means, 8, sigmas=torch.full((1, 2), 1e-9, dtype=torch.float64))
+    assert float(narrow) == pytest.approx(means_alone, abs=1e-6)  # no spread: the means' objective
+
+
 def test_weight_temperature_gives_minor_modes_their_share():
     log_w = torch.log(torch.tensor([[0.96, 0.04]]))
     means = torch.tensor([[[-1.0, 0.0], [1.0, 0.0]]])

@@ -89,6 +89,10 @@ class TrainConfig:
             one side of the line c_t → goal but gives no gradient across it (``goal`` of
             :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`): a mode clipping a block is pushed out
             rather than its side emptied; the NLL still moves weight as it will.
+        mode_sigma_points: the mode objective scores each mode by its edges to μ_k and to μ_k ± σ_k along each
+            axis (``sigmas`` of :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`), which follows the
+            collisions of the mixture's samples, not of its means alone, and narrows a spread that reaches into an
+            obstacle; the head runs at 2d + 1 times the points.
         wta_weight: MNP: weight of the relaxed winner-takes-all loss of the mixture's means
             (:func:`~mnp_drake.networks.relaxed_winner_takes_all`, squared normalized units), which pulls the mean
             nearest each target toward it; 0 for none.
@@ -139,6 +143,7 @@ class TrainConfig:
     mode_cross_entropy: bool = False
     mode_means_only: bool = False
     mode_keep_sides: bool = False
+    mode_sigma_points: bool = False
     wta_weight: float = 0.0
     init_from: str | None = None
     keep_epochs: bool = False
@@ -168,6 +173,8 @@ class TrainConfig:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if self.mode_keep_sides and self.mode_weight == 0:
             raise ValueError("mode_keep_sides: expected a mode objective to keep the sides of (mode_weight > 0)")
+        if self.mode_sigma_points and self.mode_weight == 0:
+            raise ValueError("mode_sigma_points: expected a mode objective to score the sigma points in (mode_weight > 0)")
         if self.wta_weight < 0 or (self.wta_weight > 0 and self.kind != "mnp"):
             raise ValueError(f"wta_weight: expected a weight >= 0, and 0 for mpnet; got {self.wta_weight} for {self.kind}")
         if not 0 <= self.validation_fraction < 1:
@@ -357,17 +364,20 @@ def evaluate_scene_head(model: MNPModel, envs: list[EnvironmentTuples], kind: st
 
 
 @torch.no_grad()
-def evaluate_modes(model: MNPModel, envs: list[EnvironmentTuples], edge_points: int, cross_entropy: bool, per_env: int = 32) -> float:
+def evaluate_modes(model: MNPModel, envs: list[EnvironmentTuples], edge_points: int, cross_entropy: bool, per_env: int = 32,
+                   sigma_points: bool = False) -> float:
     """Mean mode objective (:meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`) over ``per_env`` tuples of
-    each of ``envs``, evenly spaced through its tuples (the same ones every call; eval mode)."""
+    each of ``envs``, evenly spaced through its tuples (the same ones every call; eval mode); ``sigma_points``
+    scores each mode's sigma points too, as ``TrainConfig.mode_sigma_points``."""
     model.eval()
     total, count = 0.0, 0
     for t in envs:
         pick = np.unique(np.linspace(0, len(t.current) - 1, per_env).round().astype(int))
         cur, goal = torch.from_numpy(t.current[pick]), torch.from_numpy(t.goal[pick])
         z = model.enet(torch.from_numpy(t.cloud[None])).expand(len(pick), -1)
-        log_w, means, _ = model.pnet.mixture(model.pnet.features(z, cur, goal))
-        total += float(model.colliding_mode_weight(z, cur, log_w, means, edge_points, cross_entropy=cross_entropy).sum())
+        log_w, means, sigmas = model.pnet.mixture(model.pnet.features(z, cur, goal))
+        total += float(model.colliding_mode_weight(z, cur, log_w, means, edge_points, cross_entropy=cross_entropy,
+                                                   sigmas=sigmas if sigma_points else None).sum())
         count += len(pick)
     return total / max(count, 1)
 
@@ -492,7 +502,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
                                      mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch,
                                      mode_cross_entropy=config.mode_cross_entropy, mode_means_only=config.mode_means_only,
-                                     mode_keep_sides=config.mode_keep_sides, wta=wta)
+                                     mode_keep_sides=config.mode_keep_sides, mode_sigma_points=config.mode_sigma_points, wta=wta)
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
@@ -518,7 +528,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
             running += loss.item()
         train_loss = running / steps_per_epoch
         val_loss = evaluate(model, val_envs) if val_envs else None
-        val_modes = evaluate_modes(model, val_envs, config.mode_edge_points, config.mode_cross_entropy) if modes and val_envs else None
+        val_modes = (evaluate_modes(model, val_envs, config.mode_edge_points, config.mode_cross_entropy, sigma_points=config.mode_sigma_points)
+                     if modes and val_envs else None)
         seconds = time.perf_counter() - t0
         history.append({"epoch": epoch, "train": train_loss, "validation": val_loss, "seconds": seconds, "samples_per_second": steps_per_epoch * batch / seconds,
                         "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
