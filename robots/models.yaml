@@ -94,9 +94,9 @@ models:
     family: simple2d
     mnp: mnp_simple2d.pt
     mpnet: mpnet_simple2d.pt
-    sigma_scale: 2.0
+    sigma_scale: 1.5
     rank_candidates: false
-    weight_temperature: .inf
+    weight_temperature: 1.0
     card: point2d/point2d.md
     uninformed:
       step: 0.3901749945523021

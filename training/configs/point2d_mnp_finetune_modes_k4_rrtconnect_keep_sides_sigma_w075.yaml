@@ -1,8 +1,10 @@
-# The shipped point2d stage (point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml) with the mode objective
+# The keep-sides stage (point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml) with the mode objective
 # scored at each mode's sigma points too (mode_sigma_points): the study counts the collisions of the mixture's
 # samples, and a free mean with a wide spread near a block collides there while the means-only objective sees none.
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_sigma_w075.yaml --out RUN
 #   python scripts/select_epoch.py RUN --data data/point2d_rrtconnect --blocked-states 1000
+# Result (docs/learning.md, the twenty-eighth stop): held out 0.62-0.64 and 50-54 %, the sides kept in every epoch
+# (the stage without the sigma points falls to 42-44 % by epoch 5); weight 1 (..._sigma_w1.yaml) ships.
 kind: mnp
 preset: small
 epochs: 6

@@ -1,8 +1,15 @@
-# The shipped point2d stage (point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml) at mode weight 1, with the mode objective
+# The keep-sides stage (point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml) at mode weight 1, with the mode objective
 # scored at each mode's sigma points too (mode_sigma_points): the study counts the collisions of the mixture's
 # samples, and a free mean with a wide spread near a block collides there while the means-only objective sees none.
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_sigma_w1.yaml --out RUN
 #   python scripts/select_epoch.py RUN --data data/point2d_rrtconnect --blocked-states 1000
+# Result (docs/learning.md, the twenty-eighth stop): held out 0.57-0.58 and 50-53 % in every epoch; the chosen epoch 1
+# on the unseen study 0.582 (0.555-0.615) and 55.4 %; trained again at --seed 1 and --seed 2 (--split-seed 0), each
+# chosen held out, 0.579 and 52.4 %, 0.593 and 52.9 %: both halves in every training. The shipped point2d model since
+# the twenty-eighth stop (the whole recipe: point2d_rrtconnect_data.yaml, point2d_mnp_train_cspace_k4_rrtconnect.yaml,
+# this stage, point2d_mpnet_train_rrtconnect.yaml; the point2d entry of robots/models.yaml sets shortest_of 2 and
+# clipped_last), published with:
+#   mnp-drake publish --run RUN --checkpoint epoch_001.pt --name point2d --tune-envs 10 --eval-envs 20 --length-tolerance 0.1
 kind: mnp
 preset: small
 epochs: 6

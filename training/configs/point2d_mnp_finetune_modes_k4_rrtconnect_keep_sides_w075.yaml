@@ -5,10 +5,11 @@
 # Result (docs/learning.md, the twenty-seventh stop): 5.9 min beside another job; held out, ratio 0.58-0.60 and 48-52 %;
 # the chosen epoch 1 on the unseen study (1000 blocked states) 0.599 (0.570-0.633) and 50.5 %, over three seeds
 # 0.573-0.608 and 50.5-52.9 %: both halves at the point estimate. As a planner: cloud swap 15.5 points, paths 1.097x
-# BIT*'s, MNP(Origin) 0.983. Shipped as robots/point2d since the twenty-eighth stop, with the MPNet of the same paths:
+# BIT*'s, MNP(Origin) 0.983. Shipped as robots/point2d early in the twenty-eighth stop, with the MPNet of the same
+# paths, and replaced the same stop by point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_sigma_w1.yaml; it was
+# published with:
 #   mnp-drake publish --run RUN --checkpoint epoch_001.pt --name point2d --mpnet-run MPNET_RUN --tune-envs 10 --eval-envs 20 --length-tolerance 0.1
-# (the whole recipe: point2d_rrtconnect_data.yaml, point2d_mnp_train_cspace_k4_rrtconnect.yaml, this stage,
-# point2d_mpnet_train_rrtconnect.yaml; the point2d entry of robots/models.yaml sets shortest_of 2 and clipped_last).
+# Trained again at --seed 1 and --seed 2 (--split-seed 0), it gives 0.622/44.0 % and 0.640/49.7 % on the unseen study.
 kind: mnp
 preset: small
 epochs: 6

@@ -3,7 +3,7 @@
 # does the expert that does not converge give the mixture both sides of a block at full scale (docs/learning.md)?
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mnp_train_cspace_k4_rrtconnect.yaml --out runs/point2d_rrtconnect_cspace_k4
 # The shipped point2d model's data and base since the twenty-eighth stop (its stage:
-# point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml).
+# point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_sigma_w1.yaml).
 kind: mnp
 preset: small
 epochs: 60

@@ -3,7 +3,7 @@
 #   mnp-drake train --data data/point2d_rrtconnect --config training/configs/point2d_mpnet_train_rrtconnect.yaml --out runs/point2d_rrtconnect_mpnet
 # Result: 55.8 % of its next configurations collide on the unseen study's states (the MPNet from BIT*'s paths: 59.5 %).
 # Shipped as robots/point2d/mpnet_simple2d.pt since the twenty-eighth stop, beside the model of
-# point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml.
+# point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_sigma_w1.yaml.
 kind: mpnet
 preset: small
 epochs: 20

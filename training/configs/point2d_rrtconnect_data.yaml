@@ -4,7 +4,7 @@
 # twenty-third stop); this is the data to test that at full scale. Rebuild or resume with:
 #   mnp-drake generate --config training/configs/point2d_rrtconnect_data.yaml --out data/point2d_rrtconnect
 # The shipped point2d model's data and base since the twenty-eighth stop (its stage:
-# point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_w075.yaml).
+# point2d_mnp_finetune_modes_k4_rrtconnect_keep_sides_sigma_w1.yaml).
 robot: point2d
 family: simple2d
 env_start: 0
