@@ -421,3 +421,21 @@ def test_the_mode_objective_trains_and_is_recorded(tiny_data, tmp_path):
     label_environments(envs, ds.robot, ds.family, seed=config.seed, cspace_points=config.cspace_points)
     recorded = history[best.data["epoch"]]["validation_colliding_mode_weight"]
     assert evaluate_modes(best.model, envs, config.mode_edge_points, config.mode_cross_entropy) == pytest.approx(recorded, rel=1e-5)
+
+
+def test_the_mode_objective_at_the_sigma_points_is_what_trains_and_is_recorded(tiny_data, tmp_path):
+    ds = load_dataset(tiny_data("point2d"))
+    base = dict(kind="mnp", preset="tiny", epochs=1, envs_per_batch=2, tuples_per_env=32, learning_rate=3e-3, validation_fraction=0.34,
+                cspace_weight=1.0, cspace_points=128, cspace_batch=32, mode_weight=1.0, mode_batch=16, threads=1)
+    runs = {sigma: load_checkpoint(train(TrainConfig(**base, mode_sigma_points=sigma), ds, tmp_path / str(sigma), progress=False))
+            for sigma in (False, True)}
+    plain, spread = (runs[s].model.state_dict() for s in (False, True))
+    assert any(not torch.allclose(plain[name], spread[name]) for name in plain)  # the same seed and batches: the objective differs
+    spec = get_robot("point2d")
+    envs = make_tuples(ds.split(0.34, 0)[1], spec.lower_array, spec.upper_array)
+    label_environments(envs, ds.robot, ds.family, seed=0, cspace_points=128)
+    recorded = runs[True].data["history"][0]["validation_colliding_mode_weight"]
+    trained = runs[True].data["train_config"]
+    scored = {s: evaluate_modes(runs[True].model, envs, trained["mode_edge_points"], trained["mode_cross_entropy"], sigma_points=s)
+              for s in (False, True)}
+    assert scored[True] == pytest.approx(recorded, rel=1e-5) and scored[False] != pytest.approx(recorded, rel=1e-3)

@@ -154,7 +154,7 @@ class TrainConfig:
     @property
     def held_out_seed(self) -> int:
         """The seed of the split into training and held-out environments."""
-        return split_seed(to_dict(self))
+        return self.seed if self.split_seed is None else self.split_seed
 
     def __post_init__(self) -> None:
         if self.kind not in ("mnp", "mpnet"):
