@@ -22,7 +22,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("config", help="a 2-D point GenerateConfig YAML (training/configs/point2d*_data.yaml): its expert")
     parser.add_argument("--envs", type=int, default=100, help="the study's unseen environments (default 100, as the study)")
-    parser.add_argument("--states", type=int, default=200, help="the study's blocked states (default 200, as the CLI)")
+    parser.add_argument("--states", type=int, default=200, help="the study's first blocked states (default 200, the multimodality CLI's count until it took 1000)")
     parser.add_argument("--runs", type=int, default=10, help="expert runs a state (default 10)")
     parser.add_argument("--seed", type=int, default=0, help="the study's seed, and OMPL's")
     args = parser.parse_args()

@@ -396,15 +396,22 @@ def test_relaxed_winner_takes_all_spreads_nested_means_over_the_target_modes():
     np.testing.assert_allclose(fitted[0.5], 0.0, atol=0.02)  # both in the gap between them
 
 
+class _AboveLine(torch.nn.Module):
+    """A configuration-space head that predicts collision where y > 0.3."""
+
+    def forward(self, z: torch.Tensor, configs: torch.Tensor) -> torch.Tensor:
+        return 20.0 * (configs[..., 1] - 0.3)
+
+
+def _planar_model_colliding_above_the_line(num_components: int) -> tuple[MNPModel, torch.Tensor]:
+    """A tiny 2-D MNP (float64) whose head is :class:`_AboveLine`, and a latent z (1, Z) for it."""
+    model = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=1.0, num_components=num_components, cspace_hidden=(16,))).double()
+    model.cspace = _AboveLine()
+    return model, torch.zeros(1, model.config.latent_dim, dtype=torch.float64)
+
+
 def test_the_mode_objective_that_keeps_sides_gives_no_gradient_across_the_line():
-    model = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=1.0, num_components=4, cspace_hidden=(16,))).double()
-
-    class AboveLine(torch.nn.Module):  # a head that predicts collision where y > 0.3
-        def forward(self, z: torch.Tensor, configs: torch.Tensor) -> torch.Tensor:
-            return 20.0 * (configs[..., 1] - 0.3)
-
-    model.cspace = AboveLine()
-    z = torch.zeros(1, model.config.latent_dim, dtype=torch.float64)
+    model, z = _planar_model_colliding_above_the_line(4)
     current, goal = torch.tensor([[0.0, 0.0]], dtype=torch.float64), torch.tensor([[0.5, 0.0]], dtype=torch.float64)
     means = torch.tensor([[[0.3, 0.2], [0.2, 0.4], [0.3, -0.2], [0.1, -0.3]]], dtype=torch.float64)  # two left of c_t -> goal (the second colliding), two right
     left = means[0, :, 1] > 0
@@ -426,14 +433,7 @@ def test_the_mode_objective_that_keeps_sides_gives_no_gradient_across_the_line()
 
 
 def test_the_mode_objective_at_the_sigma_points_scores_a_spread_that_reaches_into_an_obstacle():
-    model = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=1.0, num_components=2, cspace_hidden=(16,))).double()
-
-    class AboveLine(torch.nn.Module):  # a head that predicts collision where y > 0.3
-        def forward(self, z: torch.Tensor, configs: torch.Tensor) -> torch.Tensor:
-            return 20.0 * (configs[..., 1] - 0.3)
-
-    model.cspace = AboveLine()
-    z = torch.zeros(1, model.config.latent_dim, dtype=torch.float64)
+    model, z = _planar_model_colliding_above_the_line(2)
     current = torch.tensor([[0.0, 0.0]], dtype=torch.float64)
     means = torch.tensor([[[0.3, 0.1], [0.3, -0.2]]], dtype=torch.float64)  # both means and their edges free
     log_w = torch.log(torch.tensor([[0.5, 0.5]], dtype=torch.float64))
