@@ -50,7 +50,8 @@ class BenchmarkConfig:
         baseline_time_limit: budget of an OMPL planner per query (s).
         threshold_factor: IRRT* and BIT* stop within this factor of MNP(RRT)'s length.
         models: (robot name, model) pairs: a shipped model name or checkpoint path for robots whose model is not
-            the default (a user's robot has none: its learned planners need one).
+            the default, the model shipped for the robot in ``family`` where there is one, else the robot's (a
+            user's robot has none: its learned planners need one).
         family: the scene family of every robot (a built-in name or a family file); None: each robot's default.
         problems: a problem file (JSON, see mnp_drake.problems) to plan instead of the families: its robot
             replaces ``robots``, each of its problems is one "environment", reported under the split
@@ -137,6 +138,7 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
 
     logging.getLogger("drake").setLevel(logging.WARNING)
     from mnp_drake.collision import make_world
+    from mnp_drake.models import family_model
     from mnp_drake.planners import make_planner
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
@@ -161,11 +163,12 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
         world, cloud, queries = family_environment(spec, config.family or spec.default_family, env, config.queries_per_env,
                                                    seed=config.seed, edge_check=config.edge_check)
     models = dict(config.models)
+    default_model = (config.problems is None and family_model(spec.name, config.family)) or robot
     planners = {}
     for name in config.planners:
         record = PLANNERS[name]
         limit = config.learned_time_limit if record.learned else config.baseline_time_limit
-        planners[name] = make_planner(name, seed=config.seed + env, time_limit=limit, model=models.get(spec.name, robot) if record.learned else None)
+        planners[name] = make_planner(name, seed=config.seed + env, time_limit=limit, model=models.get(spec.name, default_model) if record.learned else None)
         if record.learned:
             planners[name].encode(cloud)  # the first encoding warms torch up; every query then reuses it
     order = sorted(config.planners, key=lambda n: n != "mnp")  # MNP(RRT) first: its length sets the threshold

@@ -97,9 +97,12 @@ class NeuralPlannerOptions:
             which explores more widely. False: the paper's rule only, which needs fewer edge checks (the shipped
             models carry the order ``publish`` tuned, robots/models.yaml).
         sampled_passes: bidirectional passes in sampled order (each with fresh trees, of ``max_iterations`` steps)
-            until the trees connect: after the ranked pass where the candidates are ranked, else from the start.
-            1 is the paper's single pass; a ranked sampling then gets two passes in all, a sampled one one, so a
-            shipped model in sampled order may recommend 2 (``robots/models.yaml``).
+            until one gives a free path after PathSimplify (trees that connect through a step whose candidates all
+            collided do not count), while the budget lasts: after the ranked pass where the candidates are ranked,
+            else from the start. The number of passes is ``stats.extra["passes"]``. 1 is the paper's single pass; a
+            ranked sampling then gets two passes in all, a sampled one one, so a shipped model in sampled order may
+            recommend more (``robots/models.yaml``: point2d and link2 2, panda_mbm 10, which lets MNP(Origin) spend
+            its budget on the Panda, where a pass is often blocked).
         screen_candidates: MNP with a configuration-space head (a model trained with ``cspace_weight``): each
             step edge-checks first the candidates whose edge from the current end and whose straight connection to
             the other tree's end the head predicts collision-free, then those with only the edge predicted free,
@@ -318,16 +321,17 @@ class NeuralPlanner(Planner):
             stats.extra["encoder_time"] = stats.network_time
 
         ranked = self._ranks_candidates()
-        raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked)
-        # where the likeliest steps led nowhere, explore as sampled; fresh trees for each further sampled pass
-        for _ in range(self.options.sampled_passes - (0 if ranked else 1)):
-            if connected or budget.left() <= 0:
+        # where the likeliest steps led nowhere, explore as sampled; fresh trees for each further sampled pass, until
+        # a pass's simplified path is free (trees that connected through a step whose candidates all collided are not)
+        for i in range(self.options.sampled_passes + int(ranked)):
+            if i and budget.left() <= 0:
                 break
-            raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget)
-        stats.extra["connected"] = connected
-        path = self._simplify(world, raw, stats, budget)
-        if self._feasible(world, path, stats):
-            return PlanResult(PlanStatus.SOLVED, self._shortcut(world, path, stats, budget), budget.elapsed(), self.name, raw_path=raw, stats=stats)
+            raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked and i == 0)
+            path = self._simplify(world, raw, stats, budget)
+            if self._feasible(world, path, stats):
+                stats.extra.update(connected=True, passes=i + 1)
+                return PlanResult(PlanStatus.SOLVED, self._shortcut(world, path, stats, budget), budget.elapsed(), self.name, raw_path=raw, stats=stats)
+        stats.extra.update(connected=connected, passes=i + 1)
         if self.options.replanner is Replanner.NONE:
             return PlanResult(PlanStatus.INFEASIBLE_PATH, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
         if budget.left() <= 0:

@@ -32,6 +32,12 @@ def shipped_model_name(name: str | Path) -> str | None:
     return next((m for m in mine if models[m]["family"] == default_family), mine[0])
 
 
+def family_model(robot: str, family: str | None) -> str | None:
+    """The shipped model trained for ``robot`` (a robot name) on scene family ``family`` (``panda`` and
+    ``panda_mbm`` → ``panda_mbm``); None where none ships."""
+    return next((name for name, entry in pretrained_models().items() if entry["robot"] == robot and entry["family"] == family), None)
+
+
 SAMPLING_FIELDS = {"mnp": ("sigma_scale", "weight_temperature", "rank_candidates"), "uninformed": ("sigma_scale", "rank_candidates")}
 """The sampling options a published model recommends, by planner kind (tuned on seen environments)."""
 

@@ -5,8 +5,9 @@
 # `check_batch` (optional, default 4): candidates edge-checked per Drake call; the Panda's models check one at a
 # time, since each of its edge checks costs milliseconds on one thread.
 # `shortcut_steps` (optional, default 0): OMPL's shortcutting after MNP's and its ablation's PathSimplify (README,
-# the paper's table). `sampled_passes` (optional, default 1): bidirectional passes in sampled order before giving up
-# or repairing (a ranked sampling gets a ranked pass first). publish keeps both.
+# the paper's table). `sampled_passes` (optional, default 1): bidirectional passes in sampled order, each with fresh
+# trees, until one gives a free path, before giving up or repairing (a ranked sampling gets a ranked pass first);
+# panda_mbm's 10 let MNP(Origin) spend its budget where a pass is blocked (README, the real Panda). publish keeps both.
 # `shortest_of` and `clipped_last` (optional, default 1 and false): how a step chooses among its free candidates;
 # point2d's model, trained on RRT-Connect's paths, sets 2 and true, which keep its paths within 1.10x BIT*'s.
 # `screen_edge_points` (optional, default 8): configurations of each segment at which the screen asks the model's
@@ -75,6 +76,7 @@ models:
       sigma_scale: 1.5
     replanner: lbkpiece
     check_batch: 1
+    sampled_passes: 10
   panda_shelves:
     robot: panda
     family: panda_shelves

@@ -271,3 +271,26 @@ def test_collision_rates_count_the_shipped_models_screened_first_tries():
     unscreened = next_configuration_collision_rates(mnp.with_options(screen_candidates=False), mpnet, envs, worlds, clouds, states_per_env=6)
     assert unscreened.screened_hits is None
     assert unscreened.mnp_hits.tolist() == rates.mnp_hits.tolist()  # counting the first tries leaves the paper's measure's draws alone
+
+
+def test_a_family_benchmark_plans_with_the_model_shipped_for_that_family(monkeypatch):
+    import mnp_drake.planners as planners
+    from mnp_drake.benchmark import run_environment
+    from mnp_drake.models import family_model
+    from mnp_drake.scenes import get_family
+    from mnp_drake.serialization import to_dict
+
+    real, asked = planners.make_planner, []
+
+    def make_planner(name, *args, model=None, **kwargs):  # the real planners, with the model each was given noted
+        asked.append((name, model))
+        return real(name, *args, model=model, **kwargs)
+
+    monkeypatch.setattr(planners, "make_planner", make_planner)
+    config = BenchmarkConfig(robots=("panda",), family="panda_mbm", planners=("uninformed_origin", "rrtconnect"), splits=("unseen",),
+                             envs_per_split=1, queries_per_env=1, learned_time_limit=0.5, baseline_time_limit=0.5, workers=1)
+    env = next(iter(get_family("panda_mbm").indices("unseen")))
+    records = run_environment(to_dict(config), "panda", "unseen", env)
+    assert asked == [("uninformed_origin", "panda_mbm"), ("rrtconnect", None)]  # not the Panda's default, panda_cubes
+    assert [r["planner"] for r in records] == ["uninformed_origin", "rrtconnect"]
+    assert family_model("panda", "panda_cubes") == "panda_cubes" and family_model("panda", "simple2d") is None

@@ -103,19 +103,43 @@ def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_che
 
 def test_a_second_sampled_pass_only_adds_solutions():
     world = unseen_world("link3")
-    base = MnpPlanner(_untrained("link3"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=3, sigma_scale=2.0,
+    base = MnpPlanner(_untrained("link3"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=2, sigma_scale=2.0,
                                                                 rank_candidates=False), world=world)
-    solved_one = solved_two = second_passes = 0
-    for i, q in enumerate(sample_queries(world, 6, seed=1)):  # fresh planners, one seed a query: the same first pass
+    rescued = 0
+    for i, q in enumerate(sample_queries(world, 8, seed=1)):  # fresh planners, one seed a query: the same first pass
         a = base.with_options(seed=i).plan(q.start, q.goal)
         b = base.with_options(seed=i, sampled_passes=2).plan(q.start, q.goal)
         assert bool(b) or not a  # the first pass is the same seeded pass
+        assert b.stats.extra["passes"] == (1 if a else 2)  # a second pass only where the first found no free path
         assert b.stats.extra["steps"] >= a.stats.extra["steps"]
-        second_passes += b.stats.extra["steps"] > a.stats.extra["steps"]
-        solved_one, solved_two = solved_one + bool(a), solved_two + bool(b)
-    assert solved_two >= solved_one and second_passes >= 1
+        rescued += bool(b) and not a
+    assert rescued >= 1
     with pytest.raises(ValueError, match="sampled_passes"):
         NeuralPlannerOptions(sampled_passes=0)
+
+
+def test_trees_that_connect_through_a_colliding_step_get_another_pass():
+    # one candidate a step: a step whose candidate collides keeps it, and the trees may still connect through it
+    world = unseen_world("point2d")
+    base = MnpPlanner(_untrained("point2d"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=6, max_samples=1,
+                                                                  sigma_scale=2.0, rank_candidates=False), world=world)
+    fine = recheck_world(world)
+    retried = 0
+    for i, q in enumerate(sample_queries(world, 12, seed=3)):
+        a = base.with_options(seed=i).plan(q.start, q.goal)
+        b = base.with_options(seed=i, sampled_passes=4).plan(q.start, q.goal)
+        assert a.stats.extra["passes"] == 1
+        if a:
+            assert b and b.stats.extra["passes"] == 1 and np.array_equal(a.path, b.path)  # the same seeded first pass
+        elif a.stats.extra["connected"] and a.stats.extra.get("blocked_steps"):
+            assert a.status is PlanStatus.INFEASIBLE_PATH and not is_feasible(world, a.path)
+            assert b.stats.extra["passes"] > 1  # connected, yet not free: not the end of the search
+            retried += 1
+        if b:
+            assert is_feasible(fine, b.path)
+        else:
+            assert b.stats.extra["passes"] == 4
+    assert retried >= 1
 
 
 def test_repair_roots_lie_along_the_free_path():
