@@ -93,7 +93,7 @@ class NeuralPlannerOptions:
             ``math.inf`` gives every component the same share. The sigmas are left to ``sigma_scale``.
         rank_candidates: MNP with sigma_scale > 1: the first bidirectional pass tries each step's N_col candidates
             in order of the learned mixture's density (sigma_scale 1), most likely first, which gives shorter
-            paths; if that pass does not connect, a second pass tries them in sampled order (the paper's rule),
+            paths; if that pass gives no free path, a second pass tries them in sampled order (the paper's rule),
             which explores more widely. False: the paper's rule only, which needs fewer edge checks (the shipped
             models carry the order ``publish`` tuned, robots/models.yaml).
         sampled_passes: bidirectional passes in sampled order (each with fresh trees, of ``max_iterations`` steps)
@@ -101,8 +101,8 @@ class NeuralPlannerOptions:
             collided do not count), while the budget lasts: after the ranked pass where the candidates are ranked,
             else from the start. The number of passes is ``stats.extra["passes"]``. 1 is the paper's single pass; a
             ranked sampling then gets two passes in all, a sampled one one, so a shipped model in sampled order may
-            recommend more (``robots/models.yaml``: point2d and link2 2, panda_mbm 10, which lets MNP(Origin) spend
-            its budget on the Panda, where a pass is often blocked).
+            recommend more (``robots/models.yaml``: point2d and link2 2, rigid2d 3, panda_mbm 10, which lets
+            MNP(Origin) spend its budget on the Panda, where a pass is often blocked).
         screen_candidates: MNP with a configuration-space head (a model trained with ``cspace_weight``): each
             step edge-checks first the candidates whose edge from the current end and whose straight connection to
             the other tree's end the head predicts collision-free, then those with only the edge predicted free,
