@@ -365,8 +365,8 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--queries", type=int, default=10, help="queries per environment")
     p.add_argument("--learned-time-limit", type=float, default=1.0, help="budget of a learned planner per query (s)")
     p.add_argument("--baseline-time-limit", type=float, default=10.0, help="budget of an OMPL planner per query (s)")
-    p.add_argument("--model", action="append", default=[], metavar="ROBOT=MODEL", help="use MODEL (shipped name or .pt) for ROBOT (default: the model shipped for the robot's --family, "
-                   "else the robot's)")
+    p.add_argument("--model", action="append", default=[], metavar="ROBOT=MODEL",
+                   help="use MODEL (shipped name or .pt) for ROBOT; a robot not named plans with the model shipped for its --family, else its own")
     p.add_argument("--problems", help="a problem file (JSON) to plan instead of the families")
     p.add_argument("--seed", type=int, default=0, help="seeds the queries, clouds and planners")
     p.add_argument("--workers", type=int, default=2, help="parallel processes")

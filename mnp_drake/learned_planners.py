@@ -323,15 +323,15 @@ class NeuralPlanner(Planner):
         ranked = self._ranks_candidates()
         # where the likeliest steps led nowhere, explore as sampled; fresh trees for each further sampled pass, until
         # a pass's simplified path is free (trees that connected through a step whose candidates all collided are not)
-        for i in range(self.options.sampled_passes + int(ranked)):
-            if i and budget.left() <= 0:
-                break
-            raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked and i == 0)
+        passes = 0
+        while passes < self.options.sampled_passes + int(ranked) and (passes == 0 or budget.left() > 0):
+            raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked and passes == 0)
+            passes += 1
             path = self._simplify(world, raw, stats, budget)
             if self._feasible(world, path, stats):
-                stats.extra.update(connected=True, passes=i + 1)
+                stats.extra.update(connected=True, passes=passes)
                 return PlanResult(PlanStatus.SOLVED, self._shortcut(world, path, stats, budget), budget.elapsed(), self.name, raw_path=raw, stats=stats)
-        stats.extra.update(connected=connected, passes=i + 1)
+        stats.extra.update(connected=connected, passes=passes)
         if self.options.replanner is Replanner.NONE:
             return PlanResult(PlanStatus.INFEASIBLE_PATH, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
         if budget.left() <= 0:
