@@ -101,8 +101,8 @@ class NeuralPlannerOptions:
             collided do not count), while the budget lasts: after the ranked pass where the candidates are ranked,
             else from the start. The number of passes is ``stats.extra["passes"]``. 1 is the paper's single pass; a
             ranked sampling then gets two passes in all, a sampled one one, so a shipped model in sampled order may
-            recommend more (``robots/models.yaml``: point2d and link2 2, rigid2d 3, panda_mbm 10, which lets
-            MNP(Origin) spend its budget on the Panda, where a pass is often blocked).
+            recommend more (``robots/models.yaml``: point2d, link2 and rigid2d 3, chosen on their seen splits, and
+            panda_mbm 10, which lets MNP(Origin) spend its budget on the Panda, where a pass is often blocked).
         screen_candidates: MNP with a configuration-space head (a model trained with ``cspace_weight``): each
             step edge-checks first the candidates whose edge from the current end and whose straight connection to
             the other tree's end the head predicts collision-free, then those with only the edge predicted free,

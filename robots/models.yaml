@@ -7,8 +7,8 @@
 # `shortcut_steps` (optional, default 0): OMPL's shortcutting after MNP's and its ablation's PathSimplify (README,
 # the paper's table). `sampled_passes` (optional, default 1): bidirectional passes in sampled order, each with fresh
 # trees, until one gives a free path, before giving up or repairing (a ranked sampling gets a ranked pass first);
-# rigid2d's 3 were chosen on its seen split, and panda_mbm's 10 let MNP(Origin) spend its budget where a pass is
-# blocked (README, the real Panda). publish keeps both.
+# point2d's, link2's and rigid2d's 3 were chosen on their seen splits, and panda_mbm's 10 let MNP(Origin) spend its
+# budget where a pass is blocked (README, the real Panda). publish keeps both.
 # `shortest_of` and `clipped_last` (optional, default 1 and false): how a step chooses among its free candidates;
 # point2d's model, trained on RRT-Connect's paths, sets 2 and true, which keep its paths within 1.10x BIT*'s.
 # `screen_edge_points` (optional, default 8): configurations of each segment at which the screen asks the model's
@@ -34,7 +34,7 @@ models:
       sigma_scale: 2.0
       rank_candidates: true
     shortcut_steps: 50
-    sampled_passes: 2
+    sampled_passes: 3
   link3:
     robot: link3
     family: simple2d
@@ -107,7 +107,7 @@ models:
       sigma_scale: 1.0
       rank_candidates: true
     shortcut_steps: 50
-    sampled_passes: 2
+    sampled_passes: 3
     shortest_of: 2
     clipped_last: true
   point3d:
