@@ -29,7 +29,7 @@ def shipped_model_name(name: str | Path) -> str | None:
     if not mine:
         return None
     default_family = get_robot(key).default_family if key in available_robots() else None
-    return next((m for m in mine if models[m]["family"] == default_family), mine[0])
+    return family_model(key, default_family) or mine[0]
 
 
 def family_model(robot: str, family: str | None) -> str | None:
