@@ -632,3 +632,41 @@ def test_every_shipped_training_config_reads_as_its_config_type():
     for path in configs:
         kind = GenerateConfig if path.stem.endswith("_data") else TrainConfig
         assert isinstance(load_yaml(kind, path), kind), path.name  # unknown fields and bad values raise ValueError
+
+
+def test_refresh_republishes_a_shipped_model_from_the_files_it_ships(tmp_path, monkeypatch):
+    import shutil
+
+    import yaml
+
+    import mnp_drake.models
+    from mnp_drake.models import installed_robots_dir
+    from mnp_drake.training.publish import SIGMA_SCALES, PublishOptions, refresh
+
+    shipped = installed_robots_dir()
+    robots = tmp_path / "robots"  # a copy of the shipped robots/, so that the test leaves the installed one alone
+    shutil.copytree(shipped / "point2d", robots / "point2d")
+    shutil.copyfile(shipped / "models.yaml", robots / "models.yaml")
+    monkeypatch.setattr(mnp_drake.models, "robots_root", lambda: robots)
+    before = yaml.safe_load((robots / "models.yaml").read_text())["models"]["point2d"]
+    weights = (robots / "point2d" / before["mnp"]).read_bytes()
+
+    card = refresh("point2d", PublishOptions(tune_envs=1, eval_envs=1, queries=2))
+    assert card == robots / "point2d" / "point2d.md"
+    text = card.read_text()
+    assert "tuned on 1 seen environments x 2 queries" in text and "On 1 unseen environments x 2 queries" in text
+    assert f"sampled_passes {before['sampled_passes']}" in text  # tuned under the planner fields it ships with
+    after = yaml.safe_load((robots / "models.yaml").read_text())["models"]["point2d"]
+    assert (robots / "point2d" / after["mnp"]).read_bytes() == weights
+    assert after["sigma_scale"] in SIGMA_SCALES and after["uninformed"]["sigma_scale"] in SIGMA_SCALES
+    for kept in ("mpnet", "sampled_passes", "shortcut_steps", "shortest_of", "clipped_last"):
+        assert after[kept] == before[kept], kept
+    assert {k: after["uninformed"][k] for k in ("step", "sigma")} == {k: before["uninformed"][k] for k in ("step", "sigma")}
+    assert (robots / "point2d" / "point2d_loss.png").is_file()
+    with pytest.raises(ValueError, match="name: expected a shipped model"):
+        refresh("no_such_model")
+    from mnp_drake.cli import main
+
+    assert main(["publish", "--refresh", "--name", "point2d", "--checkpoint", "epoch_001.pt"]) == 2  # misuse: one line, no run
+    with pytest.raises(SystemExit):  # a run folder or --refresh, not both
+        main(["publish", "--refresh", "--run", str(tmp_path), "--name", "point2d"])

@@ -98,7 +98,10 @@ def _export(args: argparse.Namespace) -> int:
 
 
 def _publish_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--run", required=True, help="MNP run folder (its best.pt is shipped)")
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--run", help="MNP run folder (its best.pt is shipped)")
+    source.add_argument("--refresh", action="store_true", help="publish the shipped model --name again from the checkpoints it ships "
+                        "(no run folder): re-tune its sampling and re-measure its card under its planner fields in robots/models.yaml")
     p.add_argument("--checkpoint", default="best.pt", help="ship this file of the run folder instead of best.pt (an epoch_NNN.pt "
                    "chosen by scripts/select_epoch.py)")
     p.add_argument("--mpnet-run", help="MPNet run folder to ship beside it")
@@ -123,12 +126,18 @@ def _publish(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from mnp_drake.models import installed_robots_dir
-    from mnp_drake.training.publish import PublishOptions, publish
+    from mnp_drake.training.publish import PublishOptions, publish, refresh
 
-    robots_dir = Path(args.robots_dir) if args.robots_dir else installed_robots_dir()
-    card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
-                   options=PublishOptions(eval_envs=args.eval_envs, tune_envs=args.tune_envs, queries=args.queries,
-                                          **{k: v for k in ("success_tolerance", "length_tolerance", "cost") if (v := getattr(args, k)) is not None},
-                                          tune_with_repair=args.tune_with_repair), checkpoint=args.checkpoint)
+    options = PublishOptions(eval_envs=args.eval_envs, tune_envs=args.tune_envs, queries=args.queries,
+                             **{k: v for k in ("success_tolerance", "length_tolerance", "cost") if (v := getattr(args, k)) is not None},
+                             tune_with_repair=args.tune_with_repair)
+    if args.refresh:
+        if args.mpnet_run or args.robots_dir or args.checkpoint != "best.pt":
+            raise ValueError("--mpnet-run, --robots-dir, --checkpoint: --refresh republishes what robots/ ships; leave them out")
+        card = refresh(args.name, options)
+    else:
+        robots_dir = Path(args.robots_dir) if args.robots_dir else installed_robots_dir()
+        card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
+                       options=options, checkpoint=args.checkpoint)
     print(card.read_text())
     return 0

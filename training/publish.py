@@ -11,6 +11,7 @@ import json
 import logging
 import math
 import shutil
+import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -217,9 +218,11 @@ class PublishOptions:
 
 
 def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions(),
-            checkpoint: str = "best.pt") -> Path:
+            checkpoint: str = "best.pt", uninformed: dict | None = None) -> Path:
     """Ship ``checkpoint`` of ``run`` (a file in it: ``best.pt``, or an ``epoch_NNN.pt`` that ``training.select`` chose)
-    and the best checkpoint of ``mpnet_run`` as model ``name``; returns the card's path."""
+    and the best checkpoint of ``mpnet_run`` as model ``name``; returns the card's path. ``uninformed``: the
+    network-free Gaussian's ``step`` and ``sigma`` where the checkpoint records none (a model given its ablation
+    after training, by :func:`calibrate_uninformed`)."""
     from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
     from mnp_drake.reports import summarize
     from mnp_drake.scenes import get_family
@@ -245,11 +248,13 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     entry = ((yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}).get(name) or {} if spec.is_shipped else {}
     rule = _tuning_rule(options, entry)
     choice = tune_sampling(chosen, robot, family, tune_envs, options.queries, **rule)
-    if "uninformed" not in ckpt.data:
+    fit = uninformed or ckpt.data.get("uninformed")
+    if fit is None:
         raise ValueError(f"run: {chosen} records no uninformed calibration; retrain it with this version")
+    fit = {"step": float(fit["step"]), "sigma": float(fit["sigma"])}
     from mnp_drake.learned_planners import UninformedSampler
 
-    u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**ckpt.data["uninformed"]), **rule)
+    u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**fit), **rule)
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
         target_dir = Path(robots_dir) / robot
@@ -263,7 +268,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         models = (yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}
         kept = {k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_FIELDS}  # chosen by a benchmark, not here
         models[name] = {"robot": robot, "family": family, **files, **choice.recommended(), "card": f"{robot}/{name}.md",
-                        "uninformed": {**ckpt.data["uninformed"], **u_choice.recommended()}, **kept}
+                        "uninformed": {**fit, **u_choice.recommended()}, **kept}
         write_registry(registry_path, dict(sorted(models.items())))
         model_ref, mpnet_ref = name, name if "mpnet" in files else None
     else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
@@ -319,7 +324,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     lines += [
         "",
         f"Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the target, "
-        f"step {ckpt.data['uninformed']['step']:.4f} and sigma {ckpt.data['uninformed']['sigma']:.4f} in normalized units, fitted to the "
+        f"step {fit['step']:.4f} and sigma {fit['sigma']:.4f} in normalized units, fitted to the "
         f"training tuples; its spread and order tuned by the same rule: `sigma_scale = {u_choice.sigma_scale:g}`, "
         f"`rank_candidates = {u_choice.rank_candidates}`: " + u_choice.describe() + "). The rows above use each at its tuned sampling.",
         "",
@@ -334,6 +339,26 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     card = target_dir / f"{name}.md"
     atomic_write_text(card, "\n".join(lines) + "\n")
     return card
+
+
+def refresh(name: str, options: PublishOptions = PublishOptions()) -> Path:
+    """Publish the shipped model ``name`` again from the checkpoints it ships, with no run folder: re-tune its
+    sampling and re-measure its card under the planner fields ``robots/models.yaml`` now gives it (after a change
+    of its ``sampled_passes``, say, or of the planner). Its weights, MPNet and NLL curve stay as they are; returns
+    the card's path."""
+    from mnp_drake.models import pretrained_models
+
+    models = pretrained_models()
+    if name not in models:
+        raise ValueError(f"name: expected a shipped model ({', '.join(sorted(models))}), got {name!r}")
+    entry = models[name]
+    robots_dir = installed_robots_dir()
+    folder = robots_dir / entry["robot"]
+    with tempfile.TemporaryDirectory(prefix=f"refresh_{name}_") as tmp:
+        run = Path(tmp)
+        shutil.copyfile(folder / entry["mnp"], run / entry["mnp"])
+        shutil.copyfile(folder / f"{name}_loss.png", run / "loss.png")
+        return publish(run, name, robots_dir, options=options, checkpoint=entry["mnp"], uninformed=entry.get("uninformed"))
 
 
 def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: int = 20, paths_per_env: int = 10, options: PublishOptions = PublishOptions()) -> dict:
