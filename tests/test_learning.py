@@ -663,6 +663,17 @@ def test_refresh_republishes_a_shipped_model_from_the_files_it_ships(tmp_path, m
         assert after[kept] == before[kept], kept
     assert {k: after["uninformed"][k] for k in ("step", "sigma")} == {k: before["uninformed"][k] for k in ("step", "sigma")}
     assert (robots / "point2d" / "point2d_loss.png").is_file()
+
+    sampling = ("sigma_scale", "weight_temperature", "rank_candidates")
+    registry = yaml.safe_load((robots / "models.yaml").read_text())
+    registry["models"]["point2d"].update(sigma_scale=1.5, weight_temperature=1.0, rank_candidates=False)
+    registry["models"]["point2d"]["uninformed"].update(sigma_scale=2.0, rank_candidates=False)
+    (robots / "models.yaml").write_text(yaml.safe_dump(registry, sort_keys=False))
+    text = refresh("point2d", PublishOptions(tune_envs=1, eval_envs=1, queries=2), keep_sampling=True).read_text()
+    kept = yaml.safe_load((robots / "models.yaml").read_text())["models"]["point2d"]
+    assert [kept[k] for k in sampling] == [1.5, 1.0, False]
+    assert (kept["uninformed"]["sigma_scale"], kept["uninformed"]["rank_candidates"]) == (2.0, False)
+    assert "`sigma_scale = 1.5`, `weight_temperature = 1`, `rank_candidates = False` (kept as shipped; the rule chose" in text
     with pytest.raises(ValueError, match="name: expected a shipped model"):
         refresh("no_such_model")
     from mnp_drake.cli import main

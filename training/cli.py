@@ -117,6 +117,8 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
                    help="path length (a fraction of the shortest) the tuner may give up for fewer edge checks (default: 0.10)")
     p.add_argument("--tune-with-repair", action="store_true",
                    help="score the samplings with the model's repair (MNP(RRT), or its models.yaml replanner) instead of MNP(Origin)")
+    p.add_argument("--keep-sampling", action="store_true", help="a shipped model: keep the sampling robots/models.yaml gives it and "
+                   "its ablation (the card still shows every sampling's score, and what the rule would choose)")
     p.add_argument("--cost", choices=["edge_checks", "configurations"],
                    help="what the tuner minimizes: edge checks, or the configurations Drake checks along them (default: edge_checks)")
 
@@ -134,10 +136,10 @@ def _publish(args: argparse.Namespace) -> int:
     if args.refresh:
         if args.mpnet_run or args.robots_dir or args.checkpoint != "best.pt":
             raise ValueError("--mpnet-run, --robots-dir, --checkpoint: --refresh republishes what robots/ ships; leave them out")
-        card = refresh(args.name, options)
+        card = refresh(args.name, options, keep_sampling=args.keep_sampling)
     else:
         robots_dir = Path(args.robots_dir) if args.robots_dir else installed_robots_dir()
         card = publish(Path(args.run), args.name, robots_dir, mpnet_run=Path(args.mpnet_run) if args.mpnet_run else None,
-                       options=options, checkpoint=args.checkpoint)
+                       options=options, checkpoint=args.checkpoint, keep_sampling=args.keep_sampling)
     print(card.read_text())
     return 0

@@ -13,7 +13,7 @@ import math
 import shutil
 import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -144,6 +144,11 @@ def choose_sampling(scores: dict[tuple[float, float, bool], SamplingScore], succ
     return SamplingChoice(s, t, r, scores, uninformed)
 
 
+def _label(choice: SamplingChoice) -> str:
+    """``scale/temperature/order``, as :meth:`SamplingChoice.describe` names a sampling."""
+    return f"{choice.sigma_scale:g}/{choice.weight_temperature:g}/{'ranked' if choice.rank_candidates else 'sampled'}"
+
+
 def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> list[tuple[float, float, bool]]:
     # ranking only changes anything when the spread is widened (NeuralPlannerOptions.rank_candidates)
     return [(s, t, r) for s in scales for t in temperatures for r in ((True, False) if s != 1.0 else (True,))]
@@ -218,11 +223,13 @@ class PublishOptions:
 
 
 def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions(),
-            checkpoint: str = "best.pt", uninformed: dict | None = None) -> Path:
+            checkpoint: str = "best.pt", uninformed: dict | None = None, keep_sampling: bool = False) -> Path:
     """Ship ``checkpoint`` of ``run`` (a file in it: ``best.pt``, or an ``epoch_NNN.pt`` that ``training.select`` chose)
     and the best checkpoint of ``mpnet_run`` as model ``name``; returns the card's path. ``uninformed``: the
     network-free Gaussian's ``step`` and ``sigma`` where the checkpoint records none (a model given its ablation
-    after training, by :func:`calibrate_uninformed`)."""
+    after training, by :func:`calibrate_uninformed`). ``keep_sampling``: keep the sampling ``robots/models.yaml``
+    ships for the model and its ablation (a shipped model only); the samplings are still scored on the tuning
+    queries, and the card says what the rule would have chosen."""
     from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
     from mnp_drake.reports import summarize
     from mnp_drake.scenes import get_family
@@ -246,6 +253,8 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
                              f"installed package's robots folder ({installed}); publish {name!r} there, not into {robots_dir}")
     registry_path = Path(robots_dir) / "models.yaml"
     entry = ((yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}).get(name) or {} if spec.is_shipped else {}
+    if keep_sampling and "uninformed" not in entry:
+        raise ValueError(f"keep_sampling: expected a shipped model with its ablation in {registry_path}, got {name!r}")
     rule = _tuning_rule(options, entry)
     choice = tune_sampling(chosen, robot, family, tune_envs, options.queries, **rule)
     fit = uninformed or ckpt.data.get("uninformed")
@@ -255,6 +264,14 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     from mnp_drake.learned_planners import UninformedSampler
 
     u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**fit), **rule)
+    kept_note = u_kept_note = ""
+    if keep_sampling:
+        kept_note = f" (kept as shipped; the rule chose {_label(choice)})"
+        u_kept_note = f" (kept as shipped; the rule chose {_label(u_choice)})"
+        choice = replace(choice, sigma_scale=float(entry.get("sigma_scale", 1.0)), weight_temperature=float(entry.get("weight_temperature", 1.0)),
+                         rank_candidates=bool(entry.get("rank_candidates", True)))
+        u_choice = replace(u_choice, sigma_scale=float(entry["uninformed"].get("sigma_scale", 1.0)),
+                           rank_candidates=bool(entry["uninformed"].get("rank_candidates", True)))
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
         target_dir = Path(robots_dir) / robot
@@ -300,7 +317,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"- Training: {len(history)} epochs{stage}, {train_seconds / 60:.1f} min on this machine's CPU; `{checkpoint}` is epoch {ckpt.data['epoch']}, "
         f"held-out NLL {best_nll} per tuple (normalized configuration units).",
         f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
-        f"`rank_candidates = {choice.rank_candidates}`, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
+        f"`rank_candidates = {choice.rank_candidates}`{kept_note}, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
         f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best success "
         f"({'with its ' + rule['replanner'] + ' repair' if rule['replanner'] != 'none' else 'MNP(Origin)'}"
         f"{''.join(f', {k} {v}' for k, v in rule['planner_options'].items())}) and "
@@ -326,7 +343,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the target, "
         f"step {fit['step']:.4f} and sigma {fit['sigma']:.4f} in normalized units, fitted to the "
         f"training tuples; its spread and order tuned by the same rule: `sigma_scale = {u_choice.sigma_scale:g}`, "
-        f"`rank_candidates = {u_choice.rank_candidates}`: " + u_choice.describe() + "). The rows above use each at its tuned sampling.",
+        f"`rank_candidates = {u_choice.rank_candidates}`{u_kept_note}: " + u_choice.describe() + "). The rows above use each at its tuned sampling.",
         "",
         f"Does the model use the scene? Unseen environments, both samplers at `sigma_scale` 1 "
         f"(`python scripts/ablation.py {f'robots/{robot}/' + files['mnp'] if spec.is_shipped else chosen}`):",
@@ -341,11 +358,11 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     return card
 
 
-def refresh(name: str, options: PublishOptions = PublishOptions()) -> Path:
+def refresh(name: str, options: PublishOptions = PublishOptions(), *, keep_sampling: bool = False) -> Path:
     """Publish the shipped model ``name`` again from the checkpoints it ships, with no run folder: re-tune its
     sampling and re-measure its card under the planner fields ``robots/models.yaml`` now gives it (after a change
     of its ``sampled_passes``, say, or of the planner). Its weights, MPNet and NLL curve stay as they are; returns
-    the card's path."""
+    the card's path. ``keep_sampling``: re-measure the card at the sampling it ships (:func:`publish`)."""
     from mnp_drake.models import pretrained_models
 
     models = pretrained_models()
@@ -358,7 +375,8 @@ def refresh(name: str, options: PublishOptions = PublishOptions()) -> Path:
         run = Path(tmp)
         shutil.copyfile(folder / entry["mnp"], run / entry["mnp"])
         shutil.copyfile(folder / f"{name}_loss.png", run / "loss.png")
-        return publish(run, name, robots_dir, options=options, checkpoint=entry["mnp"], uninformed=entry.get("uninformed"))
+        return publish(run, name, robots_dir, options=options, checkpoint=entry["mnp"], uninformed=entry.get("uninformed"),
+                       keep_sampling=keep_sampling)
 
 
 def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: int = 20, paths_per_env: int = 10, options: PublishOptions = PublishOptions()) -> dict:
