@@ -343,7 +343,7 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the target, "
         f"step {fit['step']:.4f} and sigma {fit['sigma']:.4f} in normalized units, fitted to the "
         f"training tuples; its spread and order tuned by the same rule: `sigma_scale = {u_choice.sigma_scale:g}`, "
-        f"`rank_candidates = {u_choice.rank_candidates}`{u_kept_note}: " + u_choice.describe() + "). The rows above use each at its tuned sampling.",
+        f"`rank_candidates = {u_choice.rank_candidates}`{u_kept_note}: " + u_choice.describe() + f"). The rows above use each at its {'shipped' if keep_sampling else 'tuned'} sampling.",
         "",
         f"Does the model use the scene? Unseen environments, both samplers at `sigma_scale` 1 "
         f"(`python scripts/ablation.py {f'robots/{robot}/' + files['mnp'] if spec.is_shipped else chosen}`):",
