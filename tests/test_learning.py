@@ -673,7 +673,8 @@ def test_refresh_republishes_a_shipped_model_from_the_files_it_ships(tmp_path, m
     kept = yaml.safe_load((robots / "models.yaml").read_text())["models"]["point2d"]
     assert [kept[k] for k in sampling] == [1.5, 1.0, False]
     assert (kept["uninformed"]["sigma_scale"], kept["uninformed"]["rank_candidates"]) == (2.0, False)
-    assert "`sigma_scale = 1.5`, `weight_temperature = 1`, `rank_candidates = False` (kept as shipped; the rule chose" in text
+    assert "`sigma_scale = 1.5`, `weight_temperature = 1`, `rank_candidates = False`" in text  # and what the rule chose, where it differs
+    assert "The rows above use each at its shipped sampling." in text
     with pytest.raises(ValueError, match="name: expected a shipped model"):
         refresh("no_such_model")
     from mnp_drake.cli import main

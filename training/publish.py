@@ -266,12 +266,13 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**fit), **rule)
     kept_note = u_kept_note = ""
     if keep_sampling:
-        kept_note = f" (kept as shipped; the rule chose {_label(choice)})"
-        u_kept_note = f" (kept as shipped; the rule chose {_label(u_choice)})"
-        choice = replace(choice, sigma_scale=float(entry.get("sigma_scale", 1.0)), weight_temperature=float(entry.get("weight_temperature", 1.0)),
-                         rank_candidates=bool(entry.get("rank_candidates", True)))
-        u_choice = replace(u_choice, sigma_scale=float(entry["uninformed"].get("sigma_scale", 1.0)),
-                           rank_candidates=bool(entry["uninformed"].get("rank_candidates", True)))
+        shipped = replace(choice, sigma_scale=float(entry.get("sigma_scale", 1.0)), weight_temperature=float(entry.get("weight_temperature", 1.0)),
+                          rank_candidates=bool(entry.get("rank_candidates", True)))
+        u_shipped = replace(u_choice, sigma_scale=float(entry["uninformed"].get("sigma_scale", 1.0)),
+                            rank_candidates=bool(entry["uninformed"].get("rank_candidates", True)))
+        kept_note = f" (kept as shipped; the rule chose {_label(choice)})" if _label(shipped) != _label(choice) else ""
+        u_kept_note = f" (kept as shipped; the rule chose {_label(u_choice)})" if _label(u_shipped) != _label(u_choice) else ""
+        choice, u_choice = shipped, u_shipped
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
         target_dir = Path(robots_dir) / robot
