@@ -644,7 +644,10 @@ def test_refresh_republishes_a_shipped_model_from_the_files_it_ships(tmp_path, m
     from mnp_drake.training.publish import SIGMA_SCALES, PublishOptions, refresh
 
     shipped = installed_robots_dir()
-    robots = tmp_path / "robots"  # a copy of the shipped robots/, so that the test leaves the installed one alone
+    # a copy of the shipped robots/, so that the test leaves the installed one alone; the card's benchmark workers
+    # are fresh processes that load point2d from the installed one, so this test asserts what refresh writes, not
+    # the card's figures
+    robots = tmp_path / "robots"
     shutil.copytree(shipped / "point2d", robots / "point2d")
     shutil.copyfile(shipped / "models.yaml", robots / "models.yaml")
     monkeypatch.setattr(mnp_drake.models, "robots_root", lambda: robots)
