@@ -68,13 +68,15 @@ models:
     family: panda_mbm
     mnp: mnp_panda_mbm.pt
     mpnet: mpnet_panda_mbm.pt
-    sigma_scale: 1.5
+    sigma_scale: 2.0
+    rank_candidates: false
     weight_temperature: 1.0
     card: panda/panda_mbm.md
     uninformed:
       step: 0.2843510333394375
       sigma: 0.1814106733555858
       sigma_scale: 1.5
+      rank_candidates: true
     replanner: lbkpiece
     check_batch: 1
     sampled_passes: 10
