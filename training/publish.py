@@ -84,8 +84,17 @@ class SamplingChoice:
     def describe(self) -> str:
         """The scores for a model card: ``scale/temperature/order: success, edge checks, configurations, relative
         length``."""
-        return ", ".join(f"{s:g}/{t:g}/{'ranked' if r else 'sampled'}: {v.success:.2f}, {v.edge_checks:.0f}, {v.configurations:.0f}, "
+        return ", ".join(f"{sampling_label(s, t, r)}: {v.success:.2f}, {v.edge_checks:.0f}, {v.configurations:.0f}, "
                          f"{v.relative_length:.2f}" for (s, t, r), v in self.scores.items())
+
+    def label(self) -> str:
+        """The chosen sampling as :meth:`describe` names it."""
+        return sampling_label(self.sigma_scale, self.weight_temperature, self.rank_candidates)
+
+
+def sampling_label(sigma_scale: float, weight_temperature: float, rank_candidates: bool) -> str:
+    """``scale/temperature/order``, a sampling's name on a model card."""
+    return f"{sigma_scale:g}/{weight_temperature:g}/{'ranked' if rank_candidates else 'sampled'}"
 
 
 def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
@@ -142,11 +151,6 @@ def choose_sampling(scores: dict[tuple[float, float, bool], SamplingScore], succ
         eligible = [k for k in eligible if scores[k].relative_length <= shortest * (1.0 + length_tolerance) + 1e-12]
     s, t, r = min(eligible, key=lambda k: (scores[k].cost(cost), k[0], k[1], not k[2]))
     return SamplingChoice(s, t, r, scores, uninformed)
-
-
-def _label(choice: SamplingChoice) -> str:
-    """``scale/temperature/order``, as :meth:`SamplingChoice.describe` names a sampling."""
-    return f"{choice.sigma_scale:g}/{choice.weight_temperature:g}/{'ranked' if choice.rank_candidates else 'sampled'}"
 
 
 def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> list[tuple[float, float, bool]]:
@@ -265,13 +269,15 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
 
     u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**fit), **rule)
     kept_note = u_kept_note = ""
-    if keep_sampling:
-        shipped = replace(choice, sigma_scale=float(entry.get("sigma_scale", 1.0)), weight_temperature=float(entry.get("weight_temperature", 1.0)),
-                          rank_candidates=bool(entry.get("rank_candidates", True)))
-        u_shipped = replace(u_choice, sigma_scale=float(entry["uninformed"].get("sigma_scale", 1.0)),
-                            rank_candidates=bool(entry["uninformed"].get("rank_candidates", True)))
-        kept_note = f" (kept as shipped; the rule chose {_label(choice)})" if _label(shipped) != _label(choice) else ""
-        u_kept_note = f" (kept as shipped; the rule chose {_label(u_choice)})" if _label(u_shipped) != _label(u_choice) else ""
+    if keep_sampling:  # what the model and its ablation plan with now, read as the planners read it
+        from mnp_drake.learned_planners import NeuralPlannerOptions
+        from mnp_drake.models import recommended_options
+
+        mine, u_mine = (recommended_options(name, NeuralPlannerOptions(), kind) for kind in ("mnp", "uninformed"))
+        shipped = replace(choice, sigma_scale=mine.sigma_scale, weight_temperature=mine.weight_temperature, rank_candidates=mine.rank_candidates)
+        u_shipped = replace(u_choice, sigma_scale=u_mine.sigma_scale, rank_candidates=u_mine.rank_candidates)
+        kept_note = f" (kept as shipped; the rule chose {choice.label()})" if shipped.label() != choice.label() else ""
+        u_kept_note = f" (kept as shipped; the rule chose {u_choice.label()})" if u_shipped.label() != u_choice.label() else ""
         choice, u_choice = shipped, u_shipped
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
