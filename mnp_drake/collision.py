@@ -1,12 +1,15 @@
 """A robot among obstacles in Drake: RobotDiagram + SceneGraphCollisionChecker.
 
 Every collision query in the project goes through :class:`CollisionWorld`, which wraps Drake's
-``SceneGraphCollisionChecker``; batch calls (many configurations or edges in one call) are the fast path.
+``SceneGraphCollisionChecker``. By default a compiled sphere model of the robot answers first
+(:mod:`mnp_drake.fastcheck`) and Drake decides whatever it cannot prove, so the answers are Drake's; batch calls
+(many configurations or edges in one call) are the fast path.
 """
 
 from __future__ import annotations
 
 import enum
+import logging
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -24,6 +27,8 @@ from pydrake.planning import (
 from pydrake.common import Parallelism
 
 from mnp_drake.robot import RobotSpec, get_robot
+
+logger = logging.getLogger(__name__)
 from mnp_drake.scenes import Obstacle, Scene, ShapeKind
 
 
@@ -74,6 +79,17 @@ def apply_collision_filters(checker: SceneGraphCollisionChecker, spec: RobotSpec
         )
 
 
+class Collision(str, enum.Enum):
+    """Which collision check answers a world's queries."""
+
+    SPHERES = "spheres"
+    """The robot's sphere model against the scene's exact shapes in compiled batches
+    (:mod:`mnp_drake.fastcheck`), Drake's checker wherever the spheres cannot prove the answer: Drake's answers
+    at compiled speed where there is clearance."""
+    DRAKE = "drake"
+    """Drake's ``SceneGraphCollisionChecker`` for every query: the reference."""
+
+
 class EdgeCheck(str, enum.Enum):
     """How a world checks that a segment between two configurations is free."""
 
@@ -97,11 +113,15 @@ class CollisionWorld:
         model_instance: the robot's model instance in the plant.
         edge_check: how segments are checked (every planner's edges go through :meth:`edge_is_free` and
             :meth:`edges_are_free`); with ``CERTIFIED`` the checker's padding is the safety margin.
-        configurations_checked: a running count of the configurations the world's checks have asked Drake about:
+        collision: which check answers (:class:`Collision`); with ``SPHERES`` a model the compiled check cannot
+            represent (:class:`~mnp_drake.fastcheck.UnsupportedModel`) is checked by Drake alone, with a log line.
+        configurations_checked: a running count of the configurations the world's checks have asked about:
             one per configuration check, and per fixed-step edge ``ceil(length / edge_step) + 1`` (length in the
-            Euclidean configuration metric, Drake's default; at most, since Drake stops at the first colliding
+            Euclidean configuration metric, Drake's default; at most, since a check stops at the first colliding
             configuration). Certified edge checks are not counted. Planners report their share as
             ``PlanStats.configurations``: an edge's cost grows with its length, which the edge count hides.
+        drake_configurations: of those, the configurations Drake's checker was asked about (all of them with
+            ``collision="drake"``; with spheres, those the sphere model could not decide).
     """
 
     robot: RobotSpec
@@ -110,8 +130,32 @@ class CollisionWorld:
     checker: SceneGraphCollisionChecker
     model_instance: ModelInstanceIndex
     edge_check: EdgeCheck = EdgeCheck.FIXED_STEP
+    collision: Collision = Collision.SPHERES
     configurations_checked: int = field(default=0, repr=False, compare=False)
+    drake_configurations: int = field(default=0, repr=False, compare=False)
     _certified: object = field(default=None, repr=False, compare=False)
+    _fast: object = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        self.collision = Collision(self.collision)
+
+    def sphere_checker(self):
+        """The world's :class:`~mnp_drake.fastcheck.SphereChecker` (made on first use), or None where the world
+        checks with Drake alone."""
+        if self.collision is not Collision.SPHERES:
+            return None
+        if self._fast is None:
+            from mnp_drake.fastcheck import SphereChecker, UnsupportedModel
+
+            try:
+                if not _linear_metric(self.checker, self.robot):
+                    raise UnsupportedModel("the checker measures or interpolates configurations in its own way")
+                self._fast = SphereChecker(self.checker)
+            except UnsupportedModel as exc:
+                logger.info("collision checks by Drake alone: %s", exc)
+                self.collision = Collision.DRAKE
+                return None
+        return self._fast
 
     def certified_checker(self):
         """The world's :class:`~mnp_drake.certified.CertifiedEdgeChecker` (made on first use)."""
@@ -127,15 +171,30 @@ class CollisionWorld:
 
     def is_free(self, q: np.ndarray) -> bool:
         """Whether configuration ``q`` (d,) is collision-free."""
-        self.configurations_checked += 1
-        return bool(self.checker.CheckConfigCollisionFree(np.asarray(q, dtype=float)))
+        return bool(self.are_free(np.asarray(q, dtype=float)[None])[0])
 
     def are_free(self, qs: np.ndarray) -> np.ndarray:
-        """Collision-free flags, shape (n,) bool, for configurations ``qs`` (n, d), in one parallel call."""
-        qs = np.asarray(qs, dtype=float)
+        """Collision-free flags, shape (n,) bool, for configurations ``qs`` (n, d), in one batch."""
+        qs = np.asarray(qs, dtype=float).reshape(-1, self.robot.dim)
         if len(qs) == 0:
             return np.zeros(0, dtype=bool)
         self.configurations_checked += len(qs)
+        fast = self.sphere_checker()
+        if fast is None:
+            return self._drake_free(qs)
+        from mnp_drake.fastcheck import FREE, UNKNOWN
+
+        codes = fast.classify(qs)
+        free = codes == FREE
+        unknown = np.flatnonzero(codes == UNKNOWN)
+        if unknown.size:
+            free[unknown] = self._drake_free(qs[unknown])
+        return free
+
+    def _drake_free(self, qs: np.ndarray) -> np.ndarray:
+        self.drake_configurations += len(qs)
+        if len(qs) == 1:
+            return np.array([self.checker.CheckConfigCollisionFree(qs[0])], dtype=bool)
         return np.asarray(self.checker.CheckConfigsCollisionFree(list(qs), parallelize=len(qs) > 16), dtype=bool)
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
@@ -143,11 +202,11 @@ class CollisionWorld:
         a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
         if self.edge_check is EdgeCheck.CERTIFIED:
             return self.certified_checker().edge_is_free(a, b)
-        self._count_edges(a[None], b[None])
-        return bool(self.checker.CheckEdgeCollisionFree(a, b))
+        return bool(self.edges_are_free(a[None], b[None])[0])
 
     def edges_are_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
-        """Flags (n,) bool for the edges starts[i]→ends[i] (each (n, d)); fixed-step edges in one parallel call."""
+        """Flags (n,) bool for the edges starts[i]→ends[i] (each (n, d)), in one batch. Fixed-step edges are
+        Drake's ``CheckEdgeCollisionFree``: every configuration at the edge step, both ends included."""
         starts, ends = np.asarray(starts, dtype=float), np.asarray(ends, dtype=float)
         if len(starts) == 0:
             return np.zeros(0, dtype=bool)
@@ -155,12 +214,32 @@ class CollisionWorld:
             certified = self.certified_checker()
             return np.array([certified.edge_is_free(a, b) for a, b in zip(starts, ends)], dtype=bool)
         self._count_edges(starts, ends)
-        pairs = list(zip(starts, ends))
-        return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 16), dtype=bool)
+        fast = self.sphere_checker()
+        if fast is None:
+            self.drake_configurations += self._edge_configurations(starts, ends)
+            if len(starts) == 1:
+                return np.array([self.checker.CheckEdgeCollisionFree(starts[0], ends[0])], dtype=bool)
+            pairs = list(zip(starts, ends))
+            return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 16), dtype=bool)
+        from mnp_drake.fastcheck import FREE, UNKNOWN
+
+        codes, edge, t = fast.classify_edges(starts, ends, self.edge_step_size())
+        free = codes == FREE
+        if edge.size:
+            qs = starts[edge] + t[:, None] * (ends[edge] - starts[edge])
+            answers = self._drake_free(qs)
+            unknown = codes == UNKNOWN
+            blocked = np.zeros(len(starts), dtype=bool)
+            np.logical_or.at(blocked, edge, ~answers)
+            free[unknown] = ~blocked[unknown]
+        return free
 
     def _count_edges(self, starts: np.ndarray, ends: np.ndarray) -> None:
+        self.configurations_checked += self._edge_configurations(starts, ends)
+
+    def _edge_configurations(self, starts: np.ndarray, ends: np.ndarray) -> int:
         steps = np.maximum(1.0, np.ceil(np.linalg.norm(ends - starts, axis=1) / self.checker.edge_step_size()))
-        self.configurations_checked += int(steps.sum()) + len(steps)
+        return int(steps.sum()) + len(steps)
 
     def edge_step_size(self) -> float:
         return float(self.checker.edge_step_size())
@@ -192,6 +271,17 @@ class CollisionWorld:
         return [(k[0], k[1], d) for k, d in sorted(out.items(), key=lambda kv: kv[1])]
 
 
+def _linear_metric(checker: SceneGraphCollisionChecker, robot: RobotSpec) -> bool:
+    """Whether the checker measures configurations by the Euclidean norm and interpolates them linearly (its
+    defaults), as the compiled edge check does."""
+    rng = np.random.default_rng(0)
+    a, b = robot.sample_uniform(rng, 2)
+    distance = checker.ComputeConfigurationDistance(a, b)
+    middle = checker.InterpolateBetweenConfigurations(a, b, 0.3)
+    return bool(np.isclose(distance, np.linalg.norm(b - a), rtol=1e-9, atol=1e-12)
+                and np.allclose(middle, a + 0.3 * (b - a), rtol=1e-9, atol=1e-12))
+
+
 def describe_pairs(pairs: list[tuple[str, str, float]]) -> str:
     """``colliding_pairs`` as text: ``panda_hand-shelf (-3.2 mm), ...``."""
     return ", ".join(f"{a}-{b} ({1e3 * d:+.1f} mm)" for a, b, d in pairs)
@@ -207,6 +297,7 @@ def make_world(
     parallelism: int | None = None,
     edge_check: EdgeCheck | str = EdgeCheck.FIXED_STEP,
     safety_margin: float = 0.0,
+    collision: Collision | str = Collision.SPHERES,
 ) -> CollisionWorld:
     """Build the Drake model of ``robot`` among ``scene`` 's obstacles and its collision checker.
 
@@ -219,6 +310,8 @@ def make_world(
         edge_check: ``fixed_step`` (Drake's edge check at the edge step, padded) or ``certified``
             (conservative advancement; the paddings become ``safety_margin``).
         safety_margin: certified checks only: the clearance (m) below which a body counts as colliding.
+        collision: ``spheres`` (the compiled sphere check, Drake where it cannot decide; the default) or
+            ``drake`` (Drake's checker for every query, the reference).
     """
     spec = get_robot(robot) if isinstance(robot, str) else robot
     builder = RobotDiagramBuilder(time_step=0.0)
@@ -238,15 +331,16 @@ def make_world(
         env_collision_padding=env_collision_padding,
         self_collision_padding=self_collision_padding,
         parallelism=parallelism,
+        collision=collision,
     )
     world.edge_check = edge_check
     return world
 
 
-def recheck_world(world: CollisionWorld, refine: int = 4) -> CollisionWorld:
+def recheck_world(world: CollisionWorld, refine: int = 4, collision: Collision | str | None = None) -> CollisionWorld:
     """The same robot and scene with no padding and an edge step ``refine`` times finer: what a plan is
-    re-checked against. The spec's padding covers the motion between two checked configurations, so a path
-    that is free in ``world`` is free here too."""
+    re-checked against (by ``collision``, default the world's). The spec's padding covers the motion between two
+    checked configurations, so a path that is free in ``world`` is free here too."""
     if world.scene is None:
         raise ValueError("world: recheck_world needs the world's scene (build it with make_world)")
     return make_world(
@@ -255,6 +349,7 @@ def recheck_world(world: CollisionWorld, refine: int = 4) -> CollisionWorld:
         edge_step_size=world.edge_step_size() / refine,
         env_collision_padding=0.0,
         self_collision_padding=0.0,
+        collision=world.collision if collision is None else collision,
     )
 
 
@@ -268,6 +363,7 @@ def world_from_diagram(
     env_collision_padding: float | None = None,
     self_collision_padding: float | None = None,
     parallelism: int | None = None,
+    collision: Collision | str = Collision.SPHERES,
 ) -> CollisionWorld:
     """Wrap a caller's own ``RobotDiagram`` (holding our robot model and any obstacles) in a CollisionWorld."""
     plant = diagram.plant()
@@ -284,14 +380,16 @@ def world_from_diagram(
     params.implicit_context_parallelism = Parallelism(parallelism) if parallelism else Parallelism.Max()
     checker = SceneGraphCollisionChecker(params)
     apply_collision_filters(checker, spec, robot_instances[0])
-    return CollisionWorld(spec, scene, checker.model(), checker, robot_instances[0])
+    return CollisionWorld(spec, scene, checker.model(), checker, robot_instances[0], collision=Collision(collision))
 
 
-def world_from_checker(spec: RobotSpec | None, checker: SceneGraphCollisionChecker) -> CollisionWorld:
+def world_from_checker(spec: RobotSpec | None, checker: SceneGraphCollisionChecker,
+                       collision: Collision | str = Collision.SPHERES) -> CollisionWorld:
     """Wrap a caller's own ``SceneGraphCollisionChecker`` (its plant holding the robot and any obstacles). With
     ``spec`` (our model of the robot) its collision filters are applied; with None the robot is read from the
     checker's plant (its first robot model instance: joint names and limits, as
-    :func:`mnp_drake.robot.robot_from_plant`)."""
+    :func:`mnp_drake.robot.robot_from_plant`). With ``collision="spheres"`` (the default) the checker's robot
+    and scene get the compiled sphere check, and the checker decides what the spheres cannot."""
     plant = checker.plant()
     instance = checker.robot_model_instances()[0]
     if spec is None:
@@ -303,7 +401,7 @@ def world_from_checker(spec: RobotSpec | None, checker: SceneGraphCollisionCheck
         welded = f"; add the robot with RobotSpec.add_to_plant, which welds {', '.join(n for n, _ in spec.welded_joints)}" if spec.welded_joints else ""
         raise ValueError(f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}{welded}")
     apply_collision_filters(checker, spec, instance)
-    return CollisionWorld(spec, None, checker.model(), checker, instance)
+    return CollisionWorld(spec, None, checker.model(), checker, instance, collision=Collision(collision))
 
 
 def as_world(target: "CollisionWorld | SceneGraphCollisionChecker | None", spec: RobotSpec | None = None) -> "CollisionWorld | None":
