@@ -60,6 +60,8 @@ class BenchmarkConfig:
         workers: parallel processes (one environment at a time each).
         edge_check: how every planner's edges are checked (``fixed_step`` or ``certified``, see
             mnp_drake.collision.EdgeCheck).
+        collision: which check answers every planner's queries (``spheres`` or ``drake``, see
+            mnp_drake.collision.Collision).
     """
 
     robots: tuple[str, ...]
@@ -76,6 +78,7 @@ class BenchmarkConfig:
     seed: int = 0
     workers: int = 2
     edge_check: str = "fixed_step"
+    collision: str = "spheres"
 
     def __post_init__(self) -> None:
         for name in self.planners:
@@ -91,6 +94,8 @@ class BenchmarkConfig:
                     raise ValueError(f"models: {robot!r} is not one of the robots benchmarked ({', '.join(sorted(names))})")
         if self.edge_check not in ("fixed_step", "certified"):
             raise ValueError(f"edge_check: expected 'fixed_step' or 'certified', got {self.edge_check!r}")
+        if self.collision not in ("spheres", "drake"):
+            raise ValueError(f"collision: expected 'spheres' or 'drake', got {self.collision!r}")
 
 
 def _record(robot: str, split: str, env: int, query: int, planner: str, result) -> dict:
@@ -102,7 +107,7 @@ def _record(robot: str, split: str, env: int, query: int, planner: str, result) 
         "network_calls": s.network_calls, "network_time": s.network_time, "encoder_time": s.extra.get("encoder_time"),
         "collision_checks": s.collision_checks, "edge_checks": s.edge_checks, "config_checks": s.config_checks,
         "shortcut_edge_checks": s.extra.get("shortcut_edge_checks"),
-        "configurations": s.configurations,
+        "configurations": s.configurations, "drake_configurations": s.drake_configurations,
         "collision_time": s.collision_time,
         "replanned_segments": s.replanned_segments, "replan_time": s.replan_time,
         "time_to_first_solution": s.time_to_first_solution, "time_to_threshold": s.time_to_threshold,
@@ -118,7 +123,7 @@ def seed_environment(seed: int, env: int) -> None:
 
 
 def family_environment(robot: "RobotSpec", family: str, env: int, queries_per_env: int, *, seed: int = 0,
-                       edge_check: str = "fixed_step") -> tuple["CollisionWorld", np.ndarray, list["Query"]]:
+                       edge_check: str = "fixed_step", collision: str = "spheres") -> tuple["CollisionWorld", np.ndarray, list["Query"]]:
     """The world, point cloud and queries the benchmark plans in for environment ``env`` of scene ``family``,
     with OMPL seeded for it (:func:`seed_environment`)."""
     from mnp_drake.collision import make_world
@@ -127,7 +132,7 @@ def family_environment(robot: "RobotSpec", family: str, env: int, queries_per_en
     from mnp_drake.scenes import get_family
 
     seed_environment(seed, env)
-    world = make_world(robot, get_family(family).make(env), edge_check=edge_check)
+    world = make_world(robot, get_family(family).make(env), edge_check=edge_check, collision=collision)
     cloud = sample_surface_points(world, seed=np.random.default_rng([seed, env, 1]))
     return world, cloud, family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2]))
 
@@ -154,14 +159,16 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
         seed_environment(config.seed, env)
         problem_set = load_problems(config.problems)
         problem_entry = problem_set.problems[env]
-        world = make_world(problem_set.robot_spec(), problem_entry.scene, edge_check=config.edge_check)
+        world = make_world(problem_set.robot_spec(), problem_entry.scene, edge_check=config.edge_check,
+                           collision=config.collision)
         cloud = problem_entry.point_cloud
         if cloud is None:
             cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
         queries = list(problem_entry.queries)
     else:
         world, cloud, queries = family_environment(spec, config.family or spec.default_family, env, config.queries_per_env,
-                                                   seed=config.seed, edge_check=config.edge_check)
+                                                   seed=config.seed, edge_check=config.edge_check,
+                                                   collision=config.collision)
     models = dict(config.models)
     default_model = (config.problems is None and family_model(spec.name, config.family)) or robot
     planners = {}

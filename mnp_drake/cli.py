@@ -160,6 +160,8 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
                    "default: the robot's shipped model")
     p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
     p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how edges are checked")
+    p.add_argument("--collision", choices=["spheres", "drake"], default="spheres",
+                   help="which check answers: the compiled sphere model with Drake where it cannot decide (default), or Drake alone")
     p.add_argument("--json", help="write the plan file (input of `mnp-drake simulate`)")
     p.add_argument("--html", help="write a Meshcat HTML view of the scene and the path")
     p.add_argument("--png", help="write a PNG of the scene and the path (planar robots)")
@@ -194,7 +196,7 @@ def load_query_problem(args: argparse.Namespace):
         family.check_robot(robot)
         scene = family.make(args.index)
         name, query, cloud = scene.name, None, None
-    world = make_world(robot, scene, edge_check=args.edge_check)
+    world = make_world(robot, scene, edge_check=args.edge_check, collision=args.collision)
     if args.start is not None or args.goal is not None:
         if args.start is None or args.goal is None:
             raise ValueError("--start and --goal: give both")
@@ -360,6 +362,8 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
                    help="registry names (" + ", ".join(PLANNERS) + "); uninformed, uninformed_origin and uninformed_rrtconnect are the network-free "
                    "ablation of each MNP model")
     p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how every planner checks edges")
+    p.add_argument("--collision", choices=["spheres", "drake"], default="spheres",
+                   help="which check answers every planner's queries (default: spheres, Drake where they cannot decide)")
     p.add_argument("--splits", nargs="+", default=["seen", "unseen"], choices=["seen", "unseen"], help="which environments of each family")
     p.add_argument("--envs", type=int, default=10, help="environments per split")
     p.add_argument("--queries", type=int, default=10, help="queries per environment")
@@ -394,7 +398,7 @@ def _benchmark(args: argparse.Namespace) -> int:
     config = BenchmarkConfig(
         robots=tuple(robots), family=family_argument(args.family), planners=tuple(args.planners), splits=tuple(args.splits), envs_per_split=args.envs,
         queries_per_env=args.queries, learned_time_limit=args.learned_time_limit, baseline_time_limit=args.baseline_time_limit,
-        models=tuple(models), problems=args.problems, seed=args.seed, workers=args.workers, edge_check=args.edge_check,
+        models=tuple(models), problems=args.problems, seed=args.seed, workers=args.workers, edge_check=args.edge_check, collision=args.collision,
     )
     run_benchmark(config, args.out)
     tables = write_report(args.out)

@@ -284,9 +284,10 @@ class NeuralPlanner(Planner):
         """
         budget = _Budget(validate_time_limit(time_limit, self.options.time_limit))
         problem = as_problem(self.world, problem, goal, point_cloud)
-        checked = problem.world.configurations_checked
+        checked, by_drake = problem.world.configurations_checked, problem.world.drake_configurations
         result = self._plan(problem, budget)
         result.stats.configurations = problem.world.configurations_checked - checked
+        result.stats.drake_configurations = problem.world.drake_configurations - by_drake
         if result:
             result.stats.time_to_first_solution = result.planning_time
         return result

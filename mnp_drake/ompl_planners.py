@@ -223,7 +223,8 @@ class OmplPlanner(Planner):
     ) -> PlanResult:
         """Plan ``problem`` (or ``start``, ``goal`` on the planner's world) for at most ``time_limit`` seconds.
 
-        OMPL's planners check collisions with Drake alone and read no ``point_cloud``. ``options.cost_threshold``
+        OMPL's planners check collisions through the world (its sphere model, Drake where that cannot decide) and
+        read no ``point_cloud``. ``options.cost_threshold``
         (configuration units) stops an optimizing planner once its path is at most that long (set it per query
         with ``with_options(cost_threshold=...)``). The result's ``stats`` holds the time to the first solution
         and to the threshold, and the edge and configuration checks.
@@ -231,12 +232,13 @@ class OmplPlanner(Planner):
         t0 = time.perf_counter()
         problem = as_problem(self.world, problem, goal, point_cloud)
         limit = validate_time_limit(time_limit, self.options.time_limit)
-        checked = problem.world.configurations_checked
+        checked, by_drake = problem.world.configurations_checked, problem.world.drake_configurations
         stats = PlanStats()
         result = problem.endpoint_failure(self.name, stats, time.perf_counter() - t0)
         if result is None:
             result = self._solve(problem.world, problem.start[None], problem.goal[None], limit, t0, stats)
         result.stats.configurations = problem.world.configurations_checked - checked
+        result.stats.drake_configurations = problem.world.drake_configurations - by_drake
         return result
 
     def connect(self, world: CollisionWorld, starts: np.ndarray, goals: np.ndarray, *, time_limit: float | None = None) -> PlanResult:
@@ -250,9 +252,10 @@ class OmplPlanner(Planner):
         for name, a in (("starts", starts), ("goals", goals)):
             if a.ndim != 2 or a.shape[1] != d or len(a) == 0 or not np.all(np.isfinite(a)):
                 raise ValueError(f"{name}: expected a finite array (n, {d}) with n >= 1, got shape {a.shape}")
-        checked = world.configurations_checked
+        checked, by_drake = world.configurations_checked, world.drake_configurations
         result = self._solve(world, starts, goals, validate_time_limit(time_limit, self.options.time_limit), t0, PlanStats())
         result.stats.configurations = world.configurations_checked - checked
+        result.stats.drake_configurations = world.drake_configurations - by_drake
         return result
 
     def _solve(self, world: CollisionWorld, starts: np.ndarray, goals: np.ndarray, limit: float, t0: float, stats: PlanStats) -> PlanResult:

@@ -88,13 +88,15 @@ class PlanStats:
     query's ends, OMPL's state checks), ``edge_checks`` segments (each one call of the world's edge check, however
     many configurations or distance queries it makes inside). ``configurations`` counts what those checks cost
     Drake: every configuration they asked about, those interpolated along fixed-step edges included
-    (:attr:`CollisionWorld.configurations_checked <mnp_drake.collision.CollisionWorld>`).
+    (:attr:`CollisionWorld.configurations_checked <mnp_drake.collision.CollisionWorld>`), and
+    ``drake_configurations`` those of them Drake's checker answered (the rest the compiled sphere check decided).
     """
 
     network_calls: int = 0
     edge_checks: int = 0
     config_checks: int = 0
     configurations: int = 0
+    drake_configurations: int = 0
     replanned_segments: int = 0
     network_time: float = 0.0
     collision_time: float = 0.0

@@ -1,0 +1,103 @@
+"""The compiled sphere check beside Drake's checker, in one run on one thread (not a test).
+
+    python scripts/fast_collision_speed.py [--configs 20000] [--edges 300] [--out docs/results/fast_collision.md]
+
+For each shipped robot in environment 0 of its family (and the Panda in ``panda_mbm`` and among 10, 100 and
+1000 small random boxes): microseconds per configuration in one batch call of random configurations, and per
+planner-like edge (free start, 2-15 % of the joint-limit diagonal long) at the robot's edge step, for
+``collision="drake"`` and ``collision="spheres"`` (the sphere model, plus Drake on what it cannot decide), their
+ratio, the share of configurations Drake was asked about, and how many answers differ (there must be none).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import time
+from pathlib import Path
+
+import numpy as np
+
+from mnp_drake.collision import make_world
+from mnp_drake.robot import available_robots, get_robot
+from mnp_drake.scenes import Scene, box_obstacle, make_scene
+
+
+def clutter(n: int, rng: np.random.Generator) -> Scene:
+    """``n`` random 4 cm cubes in the Panda's reach (but not on its base)."""
+    boxes = []
+    while len(boxes) < n:
+        p = rng.uniform([-0.8, -0.8, 0.0], [0.8, 0.8, 1.2])
+        if np.linalg.norm(p[:2]) > 0.2:
+            boxes.append(box_obstacle(f"box{len(boxes)}", tuple(p), (0.04, 0.04, 0.04), float(rng.uniform(0, np.pi))))
+    return Scene(tuple(boxes))
+
+
+def planner_like_edges(world, rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray]:
+    spec = world.robot
+    starts = spec.sample_uniform(rng, 20 * n)
+    starts = starts[world.are_free(starts)][:n]
+    direction = rng.normal(size=starts.shape)
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    length = rng.uniform(0.02, 0.15, size=(len(starts), 1)) * np.linalg.norm(spec.upper_array - spec.lower_array)
+    return starts, np.clip(starts + length * direction, spec.lower_array, spec.upper_array)
+
+
+def timed(fn):
+    start = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - start
+
+
+def row(label: str, spec, scene, n_configs: int, n_edges: int) -> str:
+    drake = make_world(spec, scene, parallelism=1, collision="drake")
+    fast = make_world(spec, scene, parallelism=1)
+    checker = fast.sphere_checker()
+    rng = np.random.default_rng(0)
+    qs = spec.sample_uniform(rng, n_configs)
+    fast.are_free(qs[:10])  # compile (cached on disk after the first run)
+    fast.configurations_checked = fast.drake_configurations = 0
+    expected, t_drake = timed(lambda: drake.are_free(qs))
+    got, t_fast = timed(lambda: fast.are_free(qs))
+    config_share = fast.drake_configurations / fast.configurations_checked
+    starts, ends = planner_like_edges(drake, rng, n_edges)
+    fast.configurations_checked = fast.drake_configurations = 0
+    edges_expected, te_drake = timed(lambda: drake.edges_are_free(starts, ends))
+    edges_got, te_fast = timed(lambda: fast.edges_are_free(starts, ends))
+    edge_share = fast.drake_configurations / max(fast.configurations_checked, 1)
+    spheres = sum(r[2] for r in checker.table.rows)
+    n = len(qs)
+    m = len(starts)
+    return (f"| {label} | {spheres} | {1e6 * t_drake / n:.1f} | {1e6 * t_fast / n:.2f} | {t_drake / t_fast:.1f}x | "
+            f"{config_share:.3f} | {1e6 * te_drake / m:,.0f} | {1e6 * te_fast / m:,.0f} | {te_drake / te_fast:.1f}x | "
+            f"{edge_share:.3f} | {int(np.sum(got != expected)) + int(np.sum(edges_got != edges_expected))} |")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--configs", type=int, default=20000)
+    parser.add_argument("--edges", type=int, default=300)
+    parser.add_argument("--out", type=Path, default=None, help="also write the table to this markdown file")
+    args = parser.parse_args()
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    lines = ["| robot / scene | leaf spheres | Drake us/config | spheres us/config | ratio | Drake share | "
+             "Drake us/edge | spheres us/edge | ratio | Drake share | answers that differ |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    print("\n".join(lines), flush=True)
+    cases = [(name, get_robot(name), make_scene(get_robot(name).default_family, 0)) for name in available_robots()]
+    panda = get_robot("panda")
+    cases.append(("panda / panda_mbm 0", panda, make_scene("panda_mbm", 0)))
+    for n in (10, 100, 1000):
+        cases.append((f"panda / {n} random 4 cm boxes", panda, clutter(n, np.random.default_rng(n))))
+    for label, spec, scene in cases:
+        if label == spec.name:
+            label = f"{spec.name} / {spec.default_family} 0"
+        line = row(label, spec, scene, args.configs if spec.name != "panda" else args.configs // 4, args.edges)
+        print(line, flush=True)
+        lines.append(line)
+    if args.out is not None:
+        args.out.write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
