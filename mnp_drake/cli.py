@@ -36,15 +36,59 @@ def add_robot_arguments(p: argparse.ArgumentParser, default: str = "the family's
     group.add_argument("--srdf", metavar="PATH", help="with --robot-model: an SRDF whose disable_collisions pairs are never checked")
     group.add_argument("--base-frame", metavar="NAME", help="with --robot-model: a frame of the model welded to the world "
                        "(for a model whose base is not welded in the file)")
+    add_description_arguments(group)
+
+
+def add_description_arguments(group) -> None:
+    """What a ROS description needs: packages, xacro arguments, welds and the planning group."""
+    group.add_argument("--package-path", metavar="NAME=DIR", action="append", default=[],
+                       help="with --robot-model: where package NAME is (repeatable); searched before the package.xml "
+                       "files above the model and ROS_PACKAGE_PATH")
+    group.add_argument("--xacro-arg", metavar="NAME=VALUE", action="append", default=[],
+                       help="with a .xacro --robot-model: a xacro argument (repeatable)")
+    group.add_argument("--weld", metavar="JOINT=VALUE", action="append", default=[],
+                       help="with --robot-model: weld JOINT at VALUE (m or rad; repeatable); joints outside the planning "
+                       "group are welded at zero clipped into their limits unless given here")
+    group.add_argument("--joints", metavar="JOINT", nargs="+", help="with --robot-model: the planning group (default: every "
+                       "movable joint but mimic joints)")
+    group.add_argument("--group", metavar="NAME", help="with --robot-model and --srdf: the SRDF planning group to plan")
+    group.add_argument("--collision-from-visual", action="store_true",
+                       help="with --robot-model: links without collision geometry collide with their visual geometry")
+
+
+def _pairs(values: list[str], flag: str, number: bool) -> dict:
+    out = {}
+    for value in values:
+        name, sep, rest = value.partition("=")
+        if not sep or not name or not rest:
+            raise ValueError(f"{flag}: expected NAME=VALUE, got {value!r}")
+        if number:
+            try:
+                out[name] = float(rest)
+            except ValueError:
+                raise ValueError(f"{flag}: {name}={rest!r}: expected a number") from None
+        else:
+            out[name] = rest
+    return out
+
+
+def description_facts(args: argparse.Namespace) -> dict:
+    """The robot-YAML keys the description flags give."""
+    return {"package_paths": _pairs(getattr(args, "package_path", []), "--package-path", False),
+            "xacro_args": _pairs(getattr(args, "xacro_arg", []), "--xacro-arg", False),
+            "welded_joints": _pairs(getattr(args, "weld", []), "--weld", True),
+            "joints": getattr(args, "joints", None), "group": getattr(args, "group", None),
+            "collision_from_visual": getattr(args, "collision_from_visual", False)}
 
 
 def robot_from_arguments(args: argparse.Namespace) -> str | None:
     """The robot reference that --robot / --robot-model / --srdf / --base-frame give, or None for none."""
     from mnp_drake.robot import get_robot, robot_reference
 
+    facts = {k: v for k, v in description_facts(args).items() if v not in (None, {}, [], False)}
     if args.robot_model is None:
-        if args.srdf or args.base_frame:
-            raise ValueError("--srdf, --base-frame: they go with --robot-model")
+        if args.srdf or args.base_frame or facts:
+            raise ValueError(f"--srdf, --base-frame{''.join(', --' + k.replace('_', '-') for k in facts)}: they go with --robot-model")
         if args.robot is not None:
             get_robot(args.robot)  # an unknown name fails here, naming the shipped robots
         return args.robot
@@ -52,11 +96,11 @@ def robot_from_arguments(args: argparse.Namespace) -> str | None:
         raise ValueError("--robot, --robot-model: give one of them")
     path = Path(args.robot_model)
     if path.suffix.lower() in (".yaml", ".yml"):
-        if args.srdf or args.base_frame:
-            raise ValueError("--srdf, --base-frame: a robot YAML names its own (keys srdf, base_frame)")
+        if args.srdf or args.base_frame or facts:
+            raise ValueError("--srdf, --base-frame, the description flags: a robot YAML names its own (keys srdf, base_frame, ...)")
         reference = str(path.resolve())
     else:
-        reference = robot_reference(path, srdf=args.srdf, base_frame=args.base_frame)
+        reference = robot_reference(path, srdf=args.srdf, base_frame=args.base_frame, **facts)
     get_robot(reference)  # a model that cannot be planned fails here, naming the joint or body
     return reference
 
@@ -354,6 +398,7 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
     group.add_argument("--robot-model", metavar="PATH", help="benchmark your robot (a URDF/SDF file or robot YAML) on --family")
     group.add_argument("--srdf", metavar="PATH", help="with --robot-model: an SRDF whose disable_collisions pairs are never checked")
     group.add_argument("--base-frame", metavar="NAME", help="with --robot-model: a frame welded to the world")
+    add_description_arguments(group)
     p.add_argument("--family", help="the scene family of every robot (built-in name or family file); default: each robot's own")
     from mnp_drake.benchmark import BenchmarkConfig
     from mnp_drake.planners import PLANNERS
@@ -384,7 +429,7 @@ def _benchmark(args: argparse.Namespace) -> int:
 
     robots = list(args.robots or ([] if args.robot_model else ["point2d", "rigid2d", "link2", "link3", "point3d"]))
     if args.robot_model:
-        robots.append(robot_from_arguments(argparse.Namespace(robot=None, robot_model=args.robot_model, srdf=args.srdf, base_frame=args.base_frame)))
+        robots.append(robot_from_arguments(argparse.Namespace(**{**vars(args), "robot": None})))
     elif args.srdf or args.base_frame:
         raise ValueError("--srdf, --base-frame: they go with --robot-model")
     if args.problems and (args.robots or args.robot_model or args.family):

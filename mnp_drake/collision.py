@@ -138,6 +138,8 @@ class CollisionWorld:
 
     def __post_init__(self) -> None:
         self.collision = Collision(self.collision)
+        # built (and its kernels loaded) with the world, so that no planner's clock pays for it
+        self.sphere_checker()
 
     def sphere_checker(self):
         """The world's :class:`~mnp_drake.fastcheck.SphereChecker` (made on first use), or None where the world
@@ -151,6 +153,7 @@ class CollisionWorld:
                 if not _linear_metric(self.checker, self.robot):
                     raise UnsupportedModel("the checker measures or interpolates configurations in its own way")
                 self._fast = SphereChecker(self.checker)
+                self._fast.classify(self.robot.lower_array[None])
             except UnsupportedModel as exc:
                 logger.info("collision checks by Drake alone: %s", exc)
                 self.collision = Collision.DRAKE

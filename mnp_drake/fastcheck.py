@@ -474,7 +474,7 @@ def _build_grid(kinds, Rs, ps, params, pad: float, body_radius: float):
 # ----------------------------------------------------------------------------------------------------- kernels
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _forward_kinematics(q, parent, jtype, qindex, axis, R_PF, p_PF, R_MC, p_MC, R, p):
     """World poses (R (n, 3, 3), p (n, 3), filled in) of the tree's bodies at ``q``: X_WC = X_WP X_PF X_FM(q) X_MC."""
     n = parent.shape[0]
@@ -584,7 +584,7 @@ def _to_world(R, p, k, x, y, z):
             R[k, 2, 0] * x + R[k, 2, 1] * y + R[k, 2, 2] * z + p[k, 2])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _body_obstacle(b, o, k, R, p, nodes, kids, roots, root_start, kinds, oR, op, oparam, planes, plane_start, pad,
                    stack):
     """Body b (its bodies' pose slot k) against obstacle o, down its sphere trees: 0 clear, 1 proven colliding,
@@ -618,7 +618,7 @@ def _body_obstacle(b, o, k, R, p, nodes, kids, roots, root_start, kinds, oR, op,
     return 2 if unknown else 0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _body_pair(a, b, ka, kb, R, p, nodes, kids, roots, root_start, pad, stack):
     """Bodies a and b (pose slots ka, kb) against each other, down both sphere trees: 0 clear, 1 proven
     colliding, 2 unknown. ``stack`` holds node pairs, shape (S, 2)."""
@@ -663,7 +663,7 @@ def _body_pair(a, b, ka, kb, R, p, nodes, kids, roots, root_start, pad, stack):
     return 2 if unknown else 0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _table_answer(q, e, t_joints, t_rates, t_lo, t_step, t_start, t_values, pad):
     """Pair e by its distance table: 0 clear, 1 proven colliding, 2 unknown."""
     n = _TABLE_NODES

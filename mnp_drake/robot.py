@@ -46,6 +46,12 @@ _SPEC_KEYS = {
     "cloud_points",
     "workspace_extent",
     "planner_range",
+    "package_paths",
+    "xacro_args",
+    "joints",
+    "group",
+    "continuous_range",
+    "collision_from_visual",
 }
 DEFAULT_CLOUD_POINTS = {2: 1400, 3: 1000}
 """The paper's obstacle-cloud sizes by workspace dimension (a robot YAML's ``cloud_points`` overrides them)."""
@@ -55,7 +61,10 @@ DEFAULT_ACCELERATION_LIMIT = 10.0
 DEFAULT_PADDING = 0.005
 """Collision padding (m) of a model file whose robot YAML gives none; its edge step is then chosen so that no
 point of the robot moves more than twice the padding between two checked configurations."""
-MODEL_SUFFIXES = (".urdf", ".sdf", ".xml")
+MODEL_SUFFIXES = (".urdf", ".sdf", ".xml", ".xacro")
+DEFAULT_CONTINUOUS_RANGE = float(np.pi)
+"""A continuous joint is planned over [-range, range] (rad) unless a robot YAML's ``continuous_range`` says
+otherwise."""
 
 
 @dataclass(frozen=True)
@@ -148,7 +157,9 @@ class RobotSpec:
         a simulated controller needs."""
         if self.model_path is None:
             raise ValueError(f"robot: {self.name} was read from a caller's plant and has no model file to add to another")
+        before = set(plant.GetConstraintIds())
         (instance,) = Parser(plant).AddModels(str(self.model_path))
+        _drop_mimic_constraints(plant, before)
         if self.base_frame is not None:
             plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(self.base_frame, instance))
         for name, position in self.welded_joints:
@@ -218,6 +229,15 @@ def normalize_configurations(q: np.ndarray, lower: np.ndarray, upper: np.ndarray
     return 2.0 * (np.asarray(q) - lower) / (upper - lower) - 1.0
 
 
+def _drop_mimic_constraints(plant: MultibodyPlant, before: set) -> None:
+    """Remove the coupler constraints Drake's parser made of the model's ``<mimic>`` tags (those not in
+    ``before``): a mimic joint is welded where its leader's position puts it (:func:`_joint_plan`), so its
+    constraint has nothing left to couple, and Drake removes no joint that a constraint holds."""
+    for constraint in plant.GetConstraintIds():
+        if constraint not in before:
+            plant.RemoveConstraint(constraint)
+
+
 def _weld_joint(plant: MultibodyPlant, joint: Joint, position: float) -> None:
     """Replace a one-dof joint of a plant that is not finalized by a weld at ``position`` (m or rad)."""
     if isinstance(joint, PrismaticJoint):
@@ -268,18 +288,111 @@ def _read_srdf(path: Path) -> tuple[tuple[str, str], ...]:
     return tuple(pairs)
 
 
-def _urdf_joints(model_path: Path) -> tuple[list[str], dict[str, float]]:
-    """A URDF's joints that mimic another (planning them independently would be wrong), and each joint's
-    ``<limit effort>`` (Drake keeps effort limits only for joints with a transmission)."""
+@dataclass(frozen=True)
+class _UrdfJoint:
+    name: str
+    kind: str
+    parent: str
+    child: str
+    lower: float
+    upper: float
+    effort: float
+    mimic: tuple[str, float, float] | None  # (leader, multiplier, offset)
+
+
+def _urdf_joints(model_path: Path) -> dict[str, _UrdfJoint]:
+    """A URDF's joints by name (empty for an SDF): type, links, limits, ``<limit effort>`` (Drake keeps effort
+    limits only for joints with a transmission) and mimic."""
     if model_path.suffix.lower() != ".urdf":
-        return [], {}
+        return {}
     try:
         root = ET.parse(model_path).getroot()
     except ET.ParseError as exc:
         raise ValueError(f"model: {model_path} is not valid XML: {exc}") from exc
-    mimic = [j.get("name", "?") for j in root.iter("joint") if j.find("mimic") is not None]
-    effort = {j.get("name", "?"): float(j.find("limit").get("effort", "inf")) for j in root.iter("joint") if j.find("limit") is not None}
-    return mimic, effort
+    out = {}
+    for j in root.iter("joint"):
+        if j.find("parent") is None or j.find("child") is None:
+            continue  # a transmission's <joint>
+        limit, mimic = j.find("limit"), j.find("mimic")
+        number = lambda el, key, default: float(el.get(key, default)) if el is not None else float(default)
+        out[j.get("name", "?")] = _UrdfJoint(
+            j.get("name", "?"), j.get("type", "fixed"), j.find("parent").get("link", ""), j.find("child").get("link", ""),
+            number(limit, "lower", "nan"), number(limit, "upper", "nan"), number(limit, "effort", "inf"),
+            None if mimic is None else (mimic.get("joint", ""), number(mimic, "multiplier", 1.0), number(mimic, "offset", 0.0)))
+    return out
+
+
+def _srdf_group(path: Path, group: str, joints: Mapping[str, _UrdfJoint]) -> list[str]:
+    """The joints of an SRDF planning group (its ``<joint>``s, ``<chain>``s and subgroups)."""
+    try:
+        root = ET.parse(path).getroot()
+    except (ET.ParseError, OSError) as exc:
+        raise ValueError(f"srdf: cannot read {path}: {exc}") from exc
+    groups = {g.get("name"): g for g in root.findall("group")}
+    if group not in groups:
+        raise ValueError(f"group: {path.name} has no group {group!r}; expected one of {sorted(groups)}")
+    parent_joint = {j.child: j for j in joints.values()}
+    out: list[str] = []
+    for element in groups[group]:
+        if element.tag == "joint":
+            out.append(element.get("name", ""))
+        elif element.tag == "chain":
+            chain, link = [], element.get("tip_link")
+            while link != element.get("base_link"):
+                if link not in parent_joint:
+                    raise ValueError(f"group: {path.name}: chain {element.get('base_link')} -> {element.get('tip_link')} is not a chain of the model")
+                chain.append(parent_joint[link].name)
+                link = parent_joint[link].parent
+            out.extend(reversed(chain))
+        elif element.tag == "group":
+            out.extend(_srdf_group(path, element.get("name", ""), joints))
+    return [n for n in dict.fromkeys(out) if n in joints and joints[n].kind not in ("fixed", "floating")]
+
+
+def _joint_plan(joints: Mapping[str, _UrdfJoint], facts: Mapping[str, object], model_name: str) -> dict[str, float]:
+    """The joints welded (name → position) for the planning group the facts give: every movable joint outside
+    ``joints`` (or the SRDF ``group``) at its ``welded_joints`` value, else at zero clipped into its limits; a
+    mimic joint at its leader's welded position times its multiplier plus its offset."""
+    welded = dict(_welded_joints(facts))
+    movable = [j for j in joints.values() if j.kind in ("revolute", "prismatic", "continuous")]
+    group: list[str] | None = None
+    if facts.get("joints"):
+        group = [str(n) for n in facts["joints"]]  # type: ignore[union-attr]
+    elif facts.get("group"):
+        if not facts.get("srdf"):
+            raise ValueError("group: a planning group is read from an SRDF; give srdf (--srdf) too")
+        group = _srdf_group(Path(str(facts["srdf"])), str(facts["group"]), joints)
+    if group is not None:
+        for n in group:
+            if n not in joints or joints[n].kind not in ("revolute", "prismatic", "continuous"):
+                raise ValueError(f"joints: {model_name} has no revolute, prismatic or continuous joint {n!r}; "
+                                 f"expected some of {[j.name for j in movable]}")
+    out: dict[str, float] = {}
+
+    def default(j: _UrdfJoint) -> float:
+        lo = j.lower if np.isfinite(j.lower) and j.kind != "continuous" else -np.inf
+        hi = j.upper if np.isfinite(j.upper) and j.kind != "continuous" else np.inf
+        return float(np.clip(0.0, lo, hi))
+
+    leaders_first = sorted(movable, key=lambda j: j.mimic is not None)
+    for j in leaders_first:
+        planned = j.name not in welded and (group is None or j.name in group)
+        if j.mimic is not None:
+            if group is not None and j.name in group:
+                raise ValueError(f"joints: {j.name!r} mimics {j.mimic[0]!r}; it cannot be planned on its own (leave it out)")
+            leader, multiplier, offset = j.mimic
+            if j.name in welded:
+                out[j.name] = welded[j.name]
+            elif leader in out:
+                out[j.name] = multiplier * out[leader] + offset
+            else:
+                out[j.name] = default(j)
+                logger.warning("%s: joint %r mimics %r, which is planned; it is welded at %g (give --weld %s=VALUE)",
+                               model_name, j.name, leader, out[j.name], j.name)
+            continue
+        if not planned:
+            out[j.name] = welded.get(j.name, default(j))
+    return out
 
 
 def _step_and_reach(plant: MultibodyPlant, instance: ModelInstanceIndex, inspector, lower: np.ndarray, upper: np.ndarray, motion: float) -> tuple[float, float]:
@@ -294,7 +407,8 @@ def _step_and_reach(plant: MultibodyPlant, instance: ModelInstanceIndex, inspect
     return (motion / worst if worst > 0 else 0.05), (reach if reach > 0 else 1.0)
 
 
-def _planned_joints(plant: MultibodyPlant, instance: ModelInstanceIndex, model_path: Path) -> tuple[list[str], list[float], list[float], list[float], list[float]]:
+def _planned_joints(plant: MultibodyPlant, instance: ModelInstanceIndex, model_path: Path,
+                    continuous_range: float = DEFAULT_CONTINUOUS_RANGE) -> tuple[list[str], list[float], list[float], list[float], list[float]]:
     """Names, position limits, velocity and effort limits of the robot's one-dof joints, in configuration order;
     ValueError naming the joint or body for a model that cannot be planned."""
     floating = [plant.get_body(b).name() for b in plant.GetFloatingBaseBodies() if plant.get_body(b).model_instance() == instance]
@@ -310,8 +424,10 @@ def _planned_joints(plant: MultibodyPlant, instance: ModelInstanceIndex, model_p
             raise ValueError(f"model: {model_path.name}: joint {joint.name()!r} is a {type(joint).__name__} with {joint.num_positions()} positions; expected one-dof joints")
         lo, hi = float(joint.position_lower_limits()[0]), float(joint.position_upper_limits()[0])
         if not (np.isfinite(lo) and np.isfinite(hi)):
-            raise ValueError(f"model: {model_path.name}: joint {joint.name()!r} has no position limits (a continuous joint?); "
-                             f"give it <limit lower=... upper=...> or weld it (welded_joints)")
+            if not isinstance(joint, RevoluteJoint):
+                raise ValueError(f"model: {model_path.name}: joint {joint.name()!r} has no position limits; "
+                                 f"give it <limit lower=... upper=...> or weld it (welded_joints, --weld)")
+            lo, hi = max(lo, -continuous_range), min(hi, continuous_range)
         names.append(joint.name())
         lower.append(lo)
         upper.append(hi)
@@ -336,8 +452,15 @@ def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = Non
     :data:`DEFAULT_ACCELERATION_LIMIT`; ``velocity_limits``: where the file has none; ``edge_step_size`` and the
     paddings: default :data:`DEFAULT_PADDING` and an edge step from the plant's motion bounds).
 
+    A description as ROS users have it is repaired in a cached copy (:mod:`mnp_drake.descriptions`: xacro with
+    ``xacro_args``, ``package://`` URIs with ``package_paths``, undefined materials, STL/DAE meshes;
+    ``collision_from_visual``). The planning group is ``joints`` (names), or the SRDF's ``group``, else every
+    movable joint; the others are welded at their ``welded_joints`` value or at zero clipped into their limits,
+    a mimic joint at its leader's position times its multiplier plus its offset. A continuous joint is planned
+    over [-continuous_range, continuous_range] (default pi).
+
     Joint names, position, velocity and effort limits come from the model. Raises ValueError naming the joint or
-    body for what cannot be planned: a floating base, a continuous joint, a mimic joint, no collision geometry.
+    body for what cannot be planned: a floating base, a mimic joint in the group, no collision geometry.
     """
     facts = dict(facts or {})
     unknown = set(facts) - _SPEC_KEYS
@@ -348,23 +471,29 @@ def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = Non
         raise ValueError(f"model: no such file {model_path}")
     if model_path.suffix.lower() not in MODEL_SUFFIXES:
         raise ValueError(f"model: {model_path.name}: expected a URDF or SDF file ({', '.join(MODEL_SUFFIXES)})")
-    mimic, file_efforts = _urdf_joints(model_path)
-    if mimic:
-        raise ValueError(f"model: {model_path.name}: joint {mimic[0]!r} mimics another joint; weld it (welded_joints) or remove the mimic tag")
-    welded = _welded_joints(facts)
-    base_frame = facts.get("base_frame")
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.systems.framework import DiagramBuilder
 
-    from mnp_drake.meshes import drake_readable_model
+    from mnp_drake.descriptions import DescriptionOptions, drake_readable_description
 
-    parsed = drake_readable_model(model_path)
+    options = DescriptionOptions(
+        package_paths={str(k): str(v) for k, v in dict(facts.get("package_paths") or {}).items()},
+        xacro_args={str(k): str(v) for k, v in dict(facts.get("xacro_args") or {}).items()},
+        collision_from_visual=bool(facts.get("collision_from_visual", False)),
+    )
+    parsed = drake_readable_description(model_path, options)
+    joints = _urdf_joints(parsed)
+    file_efforts = {j.name: j.effort for j in joints.values()}
+    welded = tuple(_joint_plan(joints, facts, model_path.name).items()) if joints else _welded_joints(facts)
+    facts["welded_joints"] = dict(welded)
+    base_frame = facts.get("base_frame")
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     try:
         (instance,) = Parser(plant).AddModels(str(parsed))
     except (RuntimeError, ValueError) as exc:
         raise ValueError(f"model: Drake cannot parse {model_path.name}: {str(exc).splitlines()[0]}") from exc
+    _drop_mimic_constraints(plant, set())
     if base_frame is not None:
         if not plant.HasFrameNamed(str(base_frame), instance):
             raise ValueError(f"base_frame: {model_path.name} has no frame {base_frame!r}")
@@ -375,7 +504,7 @@ def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = Non
         _weld_joint(plant, plant.GetJointByName(name, instance), position)
     plant.Finalize()
     return _spec_from_plant(plant, scene_graph.model_inspector(), instance, facts, model_path=parsed,
-                            name=str(facts.get("name") or model_path.stem), reference=reference or str(model_path),
+                            name=str(facts.get("name") or model_path.name.split(".")[0]), reference=reference or str(model_path),
                             file_efforts=file_efforts)
 
 
@@ -399,7 +528,10 @@ def _welded_joints(facts: Mapping[str, object]) -> tuple[tuple[str, float], ...]
 def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIndex, facts: dict, *, model_path: Path | None, name: str, reference: str,
                      file_efforts: Mapping[str, float] | None = None) -> RobotSpec:
     label = Path(model_path.name) if model_path is not None else Path(name)
-    names, lower, upper, vel, effort = _planned_joints(plant, instance, label)
+    continuous_range = float(facts.get("continuous_range", DEFAULT_CONTINUOUS_RANGE))
+    if not (np.isfinite(continuous_range) and continuous_range > 0):
+        raise ValueError(f"continuous_range: expected a positive angle in rad, got {continuous_range!r}")
+    names, lower, upper, vel, effort = _planned_joints(plant, instance, label, continuous_range)
     effort = [e if np.isfinite(e) else (file_efforts or {}).get(n, np.inf) for n, e in zip(names, effort)]
     d = len(names)
     if "velocity_limits" in facts:
@@ -464,18 +596,29 @@ def load_spec_file(path: Path, *, reference: str | None = None) -> RobotSpec:
     return robot_from_model(model, facts, reference=reference or str(path))
 
 
-def robot_reference(model: str | Path, *, srdf: str | Path | None = None, base_frame: str | None = None) -> str:
+def robot_reference(model: str | Path, *, srdf: str | Path | None = None, base_frame: str | None = None,
+                    **facts: object) -> str:
     """The reference string of a user's robot (see the module docstring): the model file's absolute path, or an
-    inline mapping when an SRDF or base frame goes with it. A robot YAML's path is a reference as it is."""
+    inline mapping when an SRDF, a base frame or other ``facts`` (keys of a robot YAML: ``package_paths``,
+    ``xacro_args``, ``welded_joints``, ``joints``, ``group``, ...) go with it; empty facts are left out. A robot
+    YAML's path is a reference as it is."""
     model = Path(model).resolve()
-    if srdf is None and base_frame is None:
+    extra = {k: v for k, v in facts.items() if v not in (None, {}, [], (), False)}
+    unknown = set(extra) - _SPEC_KEYS
+    if unknown:
+        raise ValueError(f"robot: unknown keys {sorted(unknown)}; expected a subset of {sorted(_SPEC_KEYS)}")
+    if srdf is None and base_frame is None and not extra:
         return str(model)
-    facts: dict[str, str] = {"model": str(model)}
+    mapping: dict[str, object] = {"model": str(model)}
     if srdf is not None:
-        facts["srdf"] = str(Path(srdf).resolve())
+        mapping["srdf"] = str(Path(srdf).resolve())
     if base_frame is not None:
-        facts["base_frame"] = base_frame
-    return yaml.safe_dump(facts, default_flow_style=True, width=10**6).strip()
+        mapping["base_frame"] = base_frame
+    if "package_paths" in extra:
+        extra["package_paths"] = {str(k): str(Path(v).resolve()) for k, v in dict(extra["package_paths"]).items()}
+    for key, value in extra.items():
+        mapping[key] = list(value) if isinstance(value, tuple) else value
+    return yaml.safe_dump(mapping, default_flow_style=True, width=10**6).strip()
 
 
 @functools.cache

@@ -29,7 +29,7 @@ def test_inference_code_never_imports_training():
 # (Trajectories share the planning types' stage: a PlanResult hands its path out as a PiecewisePolynomial.)
 STAGES = {
     "__init__": 0, "files": 0, "serialization": 0, "processes": 0,
-    "robot": 1, "scenes": 1, "family_files": 1, "kinematics": 1, "meshes": 1, "spheres": 1,
+    "robot": 1, "scenes": 1, "family_files": 1, "kinematics": 1, "meshes": 1, "spheres": 1, "descriptions": 1,
     "collision": 2, "certified": 2, "paths": 2, "fastcheck": 2,
     "pointcloud": 3, "queries": 3, "problems": 3,
     "planning": 4, "trajectory": 4, "ompl_planners": 4,

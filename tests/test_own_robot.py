@@ -84,9 +84,6 @@ def test_a_mesh_only_robot_loads_obj_as_it_is_and_stl_and_dae_converted_once(tmp
 
 @pytest.mark.parametrize("case, body, match", [
     ("floating base", _link("a") + _link("b") + _revolute("j", "a", "b"), "'a' has a floating base"),
-    ("continuous joint", '<link name="world"/>' + _link("a") + _revolute("spin", "world", "a", kind="continuous", limit=""), "joint 'spin' has no position limits"),
-    ("mimic joint", '<link name="world"/>' + _link("a") + _link("b") + _revolute("j1", "world", "a")
-     + _revolute("j2", "a", "b", extra='<mimic joint="j1"/>'), "joint 'j2' mimics"),
     ("no collision geometry", f'<link name="world"/><link name="a">{INERTIAL}</link>' + _revolute("j", "world", "a"), "no collision geometry"),
 ])
 def test_each_model_that_cannot_be_planned_names_what_is_wrong(tmp_path, case, body, match):
