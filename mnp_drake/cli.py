@@ -128,6 +128,37 @@ def _robots(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_robot_args(p: argparse.ArgumentParser) -> None:
+    add_robot_arguments(p, default="none: give --robot or --robot-model")
+    p.add_argument("--seed", type=int, default=0, help="seeds the boxes, the query and the planners")
+    p.add_argument("--time-limit", type=float, default=10.0, help="planning budget of each planner (s)")
+    p.add_argument("--html", help="write the simulated motion's Meshcat replay here")
+
+
+@command("check-robot", "load a robot, build its sphere model, plan among a few boxes, simulate, and report", _check_robot_args)
+def _check_robot(args: argparse.Namespace) -> int:
+    from mnp_drake.robot import get_robot
+    from mnp_drake.robot_check import check_robot
+
+    reference = robot_from_arguments(args)
+    if reference is None:
+        raise ValueError("--robot, --robot-model: give one of them")
+    if not (np.isfinite(args.time_limit) and args.time_limit > 0):
+        raise ValueError(f"--time-limit: expected seconds > 0, got {args.time_limit}")
+    spec = get_robot(reference)
+    report = check_robot(spec, seed=args.seed, time_limit=args.time_limit, html=args.html)
+    print(f"{spec.name}: {spec.dim} joints ({', '.join(spec.joint_names)}), {report.meshes} collision meshes, "
+          f"{report.spheres} leaf spheres, {report.boxes} boxes")
+    for label, t in (("RRT-Connect", report.rrtconnect_time), ("network-free planner", report.uninformed_time)):
+        print(f"  {label}: {'failed' if t is None else f'solved in {1e3 * t:,.0f} ms'}")
+    if report.duration is not None:
+        print(f"  trajectory {report.duration:.2f} s; simulated: tracking error {report.tracking_error:.2g}, "
+              f"torque {report.torque_ratio:.2f} of the limit, {'collision-free' if report.collision_free else 'IN COLLISION'}")
+    if args.html:
+        print(f"  replay: {args.html}")
+    return 0 if report.planned and report.collision_free else 1
+
+
 def _scene_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--family", required=True, help="scene family: a built-in one (simple2d, complex3d, panda_cubes, panda_shelves, "
                    "panda_mbm) or a family file (.yaml)")

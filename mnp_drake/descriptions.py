@@ -13,8 +13,8 @@ options. Each repair logs one line (logger ``mnp_drake.descriptions``, level WAR
   references made absolute;
 - a ``<material name>`` used but never defined gets a grey colour; a material defined twice keeps its first
   definition;
-- ``<gazebo>`` and ``<ros2_control>`` elements and transmissions other than simple ones are dropped (Drake has no
-  use for them and refuses some);
+- ``<gazebo>`` and ``<ros2_control>`` elements, transmissions other than simple ones and ``<mimic>`` on fixed
+  joints are dropped (Drake has no use for them and refuses some);
 - links without collision geometry get their visual geometry as collision, only with ``collision_from_visual``.
 """
 
@@ -184,14 +184,30 @@ def _drop_unused(root: ET.Element, name: str) -> bool:
             logger.warning("%s: %d <%s> element(s) dropped (Drake does not use them)", name, len(found), tag)
             changed = True
     dropped: dict[str, int] = {}
+    joints = {j.get("name") for j in root.findall("joint")}
     for transmission in list(root.findall("transmission")):
         kind = (transmission.findtext("type") or transmission.get("type") or "").strip()
-        if kind not in _SIMPLE_TRANSMISSIONS:
+        named = {j.get("name") for j in transmission.findall("joint")}
+        if not named <= joints:
+            root.remove(transmission)
+            dropped["for a joint the file does not have"] = dropped.get("for a joint the file does not have", 0) + 1
+        elif kind not in _SIMPLE_TRANSMISSIONS:
             root.remove(transmission)
             dropped[kind] = dropped.get(kind, 0) + 1
     for kind, count in dropped.items():
-        logger.warning("%s: %d transmission(s) of type %r dropped (Drake reads simple transmissions)", name, count, kind)
+        logger.warning("%s: %d transmission(s) %s dropped (Drake reads simple transmissions of the file's joints)", name,
+                       count, kind if kind.startswith("for ") else f"of type {kind!r}")
     return changed or bool(dropped)
+
+
+def _drop_fixed_mimics(root: ET.Element, name: str) -> bool:
+    """Drake refuses a ``<mimic>`` on a joint that cannot move; it means nothing there."""
+    fixed = [j for j in root.findall("joint") if j.get("type") == "fixed" and j.find("mimic") is not None]
+    for joint in fixed:
+        joint.remove(joint.find("mimic"))
+    if fixed:
+        logger.warning("%s: <mimic> dropped from %d fixed joint(s)", name, len(fixed))
+    return bool(fixed)
 
 
 def _collision_from_visual(root: ET.Element, name: str) -> bool:
@@ -225,6 +241,7 @@ def drake_readable_description(model_path: str | os.PathLike, options: Descripti
     changed = is_xacro
     if root.tag == "robot":
         changed |= _repair_materials(root, name)
+        changed |= _drop_fixed_mimics(root, name)
         changed |= _drop_unused(root, name)
         if options.collision_from_visual:
             changed |= _collision_from_visual(root, name)

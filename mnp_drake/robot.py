@@ -252,6 +252,9 @@ def _weld_joint(plant: MultibodyPlant, joint: Joint, position: float) -> None:
     X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
     X_CM = joint.frame_on_child().GetFixedPoseInBodyFrame()
     parent, child = joint.parent_body(), joint.child_body()
+    for index in plant.GetJointActuatorIndices():
+        if plant.get_joint_actuator(index).joint().index() == joint.index():
+            plant.RemoveJointActuator(plant.get_joint_actuator(index))
     plant.RemoveJoint(joint)
     plant.WeldFrames(parent.body_frame(), child.body_frame(), X_PF @ X_FM @ X_CM.inverse())
 
@@ -541,13 +544,19 @@ def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIn
         raise ValueError(f"velocity_limits: {label} gives no velocity limit for joint {bad[0]!r}; give velocity_limits")
     accel = facts.get("acceleration_limits", [DEFAULT_ACCELERATION_LIMIT] * d)
     filters = [tuple(map(str, pair)) for pair in facts.get("collision_filters", []) or []]
-    if facts.get("srdf"):
-        filters += _read_srdf(Path(str(facts["srdf"])))
     bodies = {plant.get_body(b).name() for b in plant.GetBodyIndices(instance)}
     for a, b in filters:
         for body in (a, b):
             if body not in bodies:
                 raise ValueError(f"collision_filters: {label} has no body {body!r} (pair {a}-{b})")
+    if facts.get("srdf"):
+        # an SRDF written for a larger model (a whole humanoid for one of its arms) names links this one lacks
+        pairs = _read_srdf(Path(str(facts["srdf"])))
+        kept = [(a, b) for a, b in pairs if a in bodies and b in bodies]
+        if len(kept) < len(pairs):
+            logger.warning("srdf: %d of its %d disable_collisions pairs name links %s does not have; they are ignored",
+                           len(pairs) - len(kept), len(pairs), label)
+        filters += kept
     env_pad = float(facts.get("env_collision_padding", DEFAULT_PADDING))
     self_pad = float(facts.get("self_collision_padding", facts.get("env_collision_padding", DEFAULT_PADDING)))
     step, reach = _step_and_reach(plant, instance, inspector, np.asarray(lower), np.asarray(upper), 2.0 * max(env_pad, 1e-3))

@@ -35,7 +35,7 @@ STAGES = {
     "planning": 4, "trajectory": 4, "ompl_planners": 4,
     "networks": 5, "checkpoint": 5, "models": 5,
     "learned_planners": 6, "planners": 6, "planfile": 6,
-    "simulation": 7, "visualization": 7, "benchmark": 7, "reports": 7, "multimodality": 7, "audit": 7,
+    "simulation": 7, "visualization": 7, "benchmark": 7, "reports": 7, "multimodality": 7, "audit": 7, "robot_check": 7,
     "cli": 8,
 }
 
