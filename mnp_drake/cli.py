@@ -112,6 +112,11 @@ def family_argument(name: str | None) -> str | None:
     return name
 
 
+def add_collision_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--collision", choices=["spheres", "drake"], default="spheres",
+                   help="which check answers: the compiled sphere model with Drake where it cannot decide (default), or Drake alone")
+
+
 def _robots_args(p: argparse.ArgumentParser) -> None:
     pass
 
@@ -160,6 +165,7 @@ def _check_robot(args: argparse.Namespace) -> int:
 
 
 def _scene_args(p: argparse.ArgumentParser) -> None:
+    add_collision_argument(p)
     p.add_argument("--family", required=True, help="scene family: a built-in one (simple2d, complex3d, panda_cubes, panda_shelves, "
                    "panda_mbm) or a family file (.yaml)")
     p.add_argument("--index", type=int, required=True, help="environment index in the family")
@@ -187,7 +193,7 @@ def _scene(args: argparse.Namespace) -> int:
     if args.png and robot.workspace_dim != 2:
         raise ValueError(f"--png: draws planar robots; {robot.name} is {robot.workspace_dim}-D (use --html)")
     scene = family.make(args.index)
-    world = make_world(robot, scene)
+    world = make_world(robot, scene, collision=args.collision)
     rng = np.random.default_rng(args.seed)
     cloud = sample_surface_points(world, args.points, seed=rng)
     queries = family_queries(world, args.queries, rng)
@@ -235,8 +241,7 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
                    "default: the robot's shipped model")
     p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
     p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how edges are checked")
-    p.add_argument("--collision", choices=["spheres", "drake"], default="spheres",
-                   help="which check answers: the compiled sphere model with Drake where it cannot decide (default), or Drake alone")
+    add_collision_argument(p)
     p.add_argument("--json", help="write the plan file (input of `mnp-drake simulate`)")
     p.add_argument("--html", help="write a Meshcat HTML view of the scene and the path")
     p.add_argument("--png", help="write a PNG of the scene and the path (planar robots)")
@@ -326,6 +331,7 @@ def _fmt(value: float | None) -> str:
 
 
 def _simulate_args(p: argparse.ArgumentParser) -> None:
+    add_collision_argument(p)
     p.add_argument("plan", help="a plan file written by `mnp-drake plan --json`")
     p.add_argument("--html", help="write the Meshcat HTML replay")
     p.add_argument("--velocity-scale", type=float, default=1.0, help="fraction of the velocity limits")
@@ -342,7 +348,7 @@ def _simulate(args: argparse.Namespace) -> int:
     record = load_plan(args.plan)
     if record.path is None:
         raise ValueError(f"{args.plan}: path: the plan has no path (status {record.status.value})")
-    world = make_world(record.robot_spec(), record.problem.scene)
+    world = make_world(record.robot_spec(), record.problem.scene, collision=args.collision)
     trajectory = timed_trajectory(record.path, world.robot, TrajectoryOptions(args.velocity_scale, args.acceleration_scale))
     report = simulate(world, trajectory, html=args.html, path=record.path, point_cloud=record.problem.point_cloud)
     print(f"{record.problem.name} {world.robot.name} ({record.planner}): trajectory {trajectory.end_time():.2f} s, simulated in {report.wall_time:.2f} s")
@@ -355,6 +361,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _demo_args(p: argparse.ArgumentParser) -> None:
+    add_collision_argument(p)
     p.add_argument("--model", default="panda_cubes", help="shipped Panda model (panda_cubes, panda_mbm or panda_shelves)")
     p.add_argument("--index", type=int, default=15, help="environment of the model's family (default: an unseen one)")
     p.add_argument("--seed", type=int, default=0, help="seed of the sampled query and the planners")
@@ -384,7 +391,7 @@ def _demo(args: argparse.Namespace) -> int:
     say = lines.append  # the results are printed once the progress line is gone
     family = get_family(models[args.model]["family"])
     scene = family.make(args.index)
-    world = make_world("panda", scene)
+    world = make_world("panda", scene, collision=args.collision)
     cloud = sample_surface_points(world, seed=args.seed)
     query = family_queries(world, 1, args.seed)[0]
     problem = PlanningProblem(world, query.start, query.goal, cloud)
@@ -438,8 +445,7 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
                    help="registry names (" + ", ".join(PLANNERS) + "); uninformed, uninformed_origin and uninformed_rrtconnect are the network-free "
                    "ablation of each MNP model")
     p.add_argument("--edge-check", choices=["fixed_step", "certified"], default="fixed_step", help="how every planner checks edges")
-    p.add_argument("--collision", choices=["spheres", "drake"], default="spheres",
-                   help="which check answers every planner's queries (default: spheres, Drake where they cannot decide)")
+    add_collision_argument(p)
     p.add_argument("--splits", nargs="+", default=["seen", "unseen"], choices=["seen", "unseen"], help="which environments of each family")
     p.add_argument("--envs", type=int, default=10, help="environments per split")
     p.add_argument("--queries", type=int, default=10, help="queries per environment")

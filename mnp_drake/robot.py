@@ -25,7 +25,7 @@ from pydrake.common.eigen_geometry import AngleAxis
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.multibody.tree import Joint, JointActuatorIndex, ModelInstanceIndex, PrismaticJoint, RevoluteJoint
+from pydrake.multibody.tree import Joint, ModelInstanceIndex, PrismaticJoint, RevoluteJoint
 
 logger = logging.getLogger(__name__)
 
@@ -165,7 +165,7 @@ class RobotSpec:
         for name, position in self.welded_joints:
             _weld_joint(plant, plant.GetJointByName(name, instance), position)
         if actuated:
-            actuators = [plant.get_joint_actuator(JointActuatorIndex(a)) for a in range(plant.num_actuators())]
+            actuators = [plant.get_joint_actuator(a) for a in plant.GetJointActuatorIndices()]
             driven = {a.joint().name() for a in actuators if a.model_instance() == instance}
             for name, effort in zip(self.joint_names, self.effort_limits):
                 if name not in driven:

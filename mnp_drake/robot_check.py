@@ -21,7 +21,7 @@ from mnp_drake.ompl_planners import OmplOptions, RRTConnect
 from mnp_drake.robot import RobotSpec
 from mnp_drake.scenes import Scene, box_obstacle
 from mnp_drake.simulation import simulate
-from mnp_drake.trajectory import timed_trajectory
+from mnp_drake.trajectory import TrajectoryOptions, timed_trajectory
 from mnp_drake.visualization import body_positions
 
 
@@ -34,8 +34,10 @@ class RobotCheck:
         spheres: leaf spheres of its sphere model (0: checked by Drake alone).
         boxes: obstacles placed; query: (start, goal) configurations.
         rrtconnect_time, uninformed_time: planning time (s), None where the planner failed.
-        duration: the timed path's duration (s); tracking_error: the simulation's largest |q - q_des| (m or rad);
-        torque_ratio: its largest |torque| / effort limit; collision_free: the simulated states re-checked.
+        duration: the timed path's duration (s), at the largest of 1, 1/2, ... 1/16 of the acceleration limits
+            whose simulated torques stay within the effort limits; tracking_error: the simulation's largest
+            |q - q_des| (m or rad); torque_ratio: its largest |torque| / effort limit; collision_free: the
+            simulated states re-checked.
     """
 
     robot: str
@@ -60,8 +62,9 @@ class RobotCheck:
         ms = lambda t: "failed" if t is None else f"{1e3 * t:,.0f} ms"
         err = "-" if self.tracking_error is None else f"{self.tracking_error:.2g}"
         dur = "-" if self.duration is None else f"{self.duration:.2f} s"
+        torque = "-" if self.torque_ratio is None else f"{self.torque_ratio:.2f}"
         return (f"| {self.robot} | {self.joints} | {self.meshes} | {self.spheres} | {ms(self.rrtconnect_time)} | "
-                f"{ms(self.uninformed_time)} | {dur} | {err} | {self.collision_free} |")
+                f"{ms(self.uninformed_time)} | {dur} | {err} | {torque} | {self.collision_free} |")
 
 
 def boxes_around(world: CollisionWorld, rng: np.random.Generator, count: int = 4) -> Scene:
@@ -133,8 +136,13 @@ def check_robot(spec: RobotSpec, *, seed: int = 0, time_limit: float = 10.0, htm
     free_time = time.perf_counter() - t if free_planner else None
     duration = error = ratio = free_sim = None
     if rrt:
-        trajectory = timed_trajectory(rrt.path, spec)
-        report = simulate(world, trajectory, html=html, path=rrt.path)
+        # a description's acceleration limits are often missing (the default is 10 rad/s²): slow the timing down
+        # until the simulated torques stay within the effort limits, as a user tuning the robot's YAML would
+        for scale in (1.0, 0.5, 0.25, 0.125, 0.0625):
+            trajectory = timed_trajectory(rrt.path, spec, TrajectoryOptions(velocity_scale=min(1.0, 2 * scale), acceleration_scale=scale))
+            report = simulate(world, trajectory, html=html, path=rrt.path)
+            if report.max_torque_ratio <= 1.0:
+                break
         duration, error, ratio, free_sim = trajectory.end_time(), report.max_tracking_error, report.max_torque_ratio, report.collision_free
     return RobotCheck(spec.name, spec.dim, int(meshes), 0 if fast is None else sum(r[2] for r in fast.table.rows),
                       len(scene.obstacles), (start, goal), rrt_time, free_time, duration, error, ratio, free_sim)

@@ -24,6 +24,7 @@ import io
 import logging
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from pydrake.geometry import Box, Capsule, Convex, Cylinder, Ellipsoid, Mesh, Sphere
 from scipy.spatial import ConvexHull, QhullError
@@ -192,14 +193,25 @@ def _clip(vertices: np.ndarray, planes: np.ndarray) -> np.ndarray | None:
 def enclosing_ball(points: np.ndarray, iterations: int = 100) -> tuple[np.ndarray, float]:
     """A ball (centre (3,), radius) that contains every point of ``points`` (k, 3): a near-minimal one
     (Bădoiu–Clarkson iterations from the bounding box's centre); the radius is the exact largest distance."""
-    centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
-    best, best_r = centre, float(np.max(np.linalg.norm(points - centre, axis=1)))
-    for i in range(1, iterations + 1):
-        far = points[np.argmax(np.linalg.norm(points - centre, axis=1))]
-        centre = centre + (far - centre) / (i + 1)
-        r = float(np.max(np.linalg.norm(points - centre, axis=1)))
+    points = np.ascontiguousarray(points, dtype=float)
+    centre, radius = _enclosing_ball(points, 0.5 * (points.min(axis=0) + points.max(axis=0)), iterations)
+    return centre, float(radius)
+
+
+@numba.njit(cache=True)
+def _enclosing_ball(points, centre, iterations):
+    best = centre.copy()
+    best_r = np.inf
+    for i in range(iterations + 1):
+        far, far_d = 0, -1.0
+        for k in range(points.shape[0]):
+            d = (points[k, 0] - centre[0]) ** 2 + (points[k, 1] - centre[1]) ** 2 + (points[k, 2] - centre[2]) ** 2
+            if d > far_d:
+                far, far_d = k, d
+        r = np.sqrt(far_d)
         if r < best_r:
-            best, best_r = centre, r
+            best, best_r = centre.copy(), r
+        centre = centre + (points[far] - centre) / (i + 2)
     return best, best_r
 
 

@@ -7,7 +7,16 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
-from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Rgba, Role, Sphere
+from pydrake.geometry import (
+    CollisionFilterDeclaration,
+    GeometrySet,
+    Meshcat,
+    MeshcatVisualizer,
+    MeshcatVisualizerParams,
+    Rgba,
+    Role,
+    Sphere,
+)
 from pydrake.perception import PointCloud as DrakePointCloud
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
@@ -102,10 +111,17 @@ def build_visual_diagram(
     spec: RobotSpec, scene: Scene | None, meshcat: Meshcat | None, *, time_step: float = 0.0
 ) -> tuple[DiagramBuilder, MultibodyPlant, ModelInstanceIndex]:
     """A builder with the robot (every planned joint actuated), the obstacles and, given ``meshcat``, a
-    MeshcatVisualizer (illustration role); plant finalized."""
+    MeshcatVisualizer (illustration role); plant finalized. The robot's collision filters (its SRDF's pairs)
+    are applied to the plant's contact too: pairs a description declares never to collide often overlap (a
+    shoulder's housing and its upper arm), and a simulation that let them touch would push them apart."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step)
     instance = add_robot_and_scene(plant, spec, scene, actuated=True)
+    declaration = CollisionFilterDeclaration()
+    for a, b in spec.collision_filters:
+        declaration.ExcludeBetween(GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName(a, instance))),
+                                   GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName(b, instance))))
+    scene_graph.collision_filter_manager().Apply(declaration)
     if meshcat is not None:
         MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration))
     return builder, plant, instance

@@ -7,13 +7,14 @@ package: example-robot-data
 folder: cmeel.prefix/share/example-robot-data/robots
 robots:
   - {name: ur5, vendor: Universal Robots, model: ur_description/urdf/ur5_robot.urdf, srdf: ur_description/srdf/ur5.srdf, quick: true}
-  - {name: kinova_j2s6s200, vendor: Kinova, model: kinova_description/robots/kinova.urdf, srdf: kinova_description/srdf/kinova.srdf, base_frame: base, quick: true}
+  - {name: kinova_j2s6s200, vendor: Kinova, model: kinova_description/robots/kinova.urdf, srdf: kinova_description/srdf/kinova.srdf, base_frame: base}
   - {name: ur10, vendor: Universal Robots, model: ur_description/urdf/ur10_robot.urdf, srdf: ur_description/srdf/ur5.srdf}
   - {name: panda, vendor: Franka Emika, model: panda_description/urdf/panda.urdf, srdf: panda_description/srdf/panda.srdf, base_frame: panda_link0}
   - {name: xarm7, vendor: UFactory, model: xarm_description/urdf/xarm7.urdf, srdf: xarm_description/srdf/xarm7.srdf}
   - {name: z1, vendor: Unitree, model: z1_description/urdf/z1.urdf, srdf: z1_description/srdf/z1.srdf}
   - {name: so101, vendor: TheRobotStudio, model: so_arm_description/urdf/so101.urdf, base_frame: base_link}
-  - {name: talos_left_arm, vendor: PAL Robotics, model: talos_data/robots/talos_left_arm.urdf, srdf: talos_data/srdf/talos.srdf}
+  - {name: talos_left_arm, vendor: PAL Robotics, model: talos_data/robots/talos_left_arm.urdf, srdf: talos_data/srdf/talos.srdf,
+     base_frame: arm_left_1_link}
   - {name: baxter_left_arm, vendor: Rethink Robotics, model: baxter_description/urdf/baxter.urdf,
      srdf: baxter_description/srdf/baxter_manipulation.srdf, base_frame: base,
      joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2]}

@@ -19,10 +19,11 @@ def _generate_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--time-limit", type=float, help="seconds per planner run at most")
     p.add_argument("--seed", type=int, help="seeds queries, clouds and OMPL")
     p.add_argument("--workers", type=int, help="parallel processes")
+    p.add_argument("--collision", choices=["spheres", "drake"], help="which check answers the expert's queries (default: spheres)")
     p.add_argument("--ray-address", help="run the shards on a Ray cluster (e.g. 'auto' or 'ray://host:10001')")
 
 
-_FLAG_FIELDS = ("env_start", "env_stop", "paths_per_env", "planner", "time_limit", "seed", "workers")
+_FLAG_FIELDS = ("env_start", "env_stop", "paths_per_env", "planner", "time_limit", "seed", "workers", "collision")
 
 
 @command("generate", "make (or resume) an expert-path dataset with OMPL", _generate_args)

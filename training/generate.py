@@ -84,6 +84,8 @@ class GenerateConfig:
             ``env_collision_padding``: a larger one keeps its paths (and the queries' ends) that far from the
             obstacles, so the next configurations a network learns do not graze them. None: the robot's. The clouds
             are the same either way.
+        collision: which check answers the expert's queries (``spheres``, the default, or ``drake``; see
+            :class:`mnp_drake.collision.Collision`); the answers, and so the paths, are the same.
     """
 
     robot: str
@@ -106,6 +108,7 @@ class GenerateConfig:
     query_batch: int = 1
     queries: str = "family"
     expert_padding: float | None = None
+    collision: str = "spheres"
 
     def __post_init__(self) -> None:
         from mnp_drake.robot import get_robot
@@ -127,6 +130,8 @@ class GenerateConfig:
             raise ValueError("time_limit must be positive and max_ratio at least 1")
         if not (np.isfinite(self.simplify_time) and self.simplify_time >= 0):
             raise ValueError(f"simplify_time: expected seconds >= 0, got {self.simplify_time!r}")
+        if self.collision not in ("spheres", "drake"):
+            raise ValueError(f"collision: expected 'spheres' or 'drake', got {self.collision!r}")
         from mnp_drake.queries import QUERY_SAMPLERS
 
         if self.queries not in QUERY_SAMPLERS:
@@ -210,7 +215,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
     t0 = time.perf_counter()
     robot = config.expert_robot()
     for env in range(start, stop):
-        world = make_world(robot, family.make(env))
+        world = make_world(robot, family.make(env), collision=config.collision)
         cloud, rng = environment_cloud(config, env, world)
         clouds.append(cloud)
         envs.append(env)
