@@ -203,8 +203,6 @@ class CollisionWorld:
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight segment a→b (and both ends) is free, by the world's ``edge_check``."""
         a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-        if self.edge_check is EdgeCheck.CERTIFIED:
-            return self.certified_checker().edge_is_free(a, b)
         return bool(self.edges_are_free(a[None], b[None])[0])
 
     def edges_are_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
@@ -214,8 +212,7 @@ class CollisionWorld:
         if len(starts) == 0:
             return np.zeros(0, dtype=bool)
         if self.edge_check is EdgeCheck.CERTIFIED:
-            certified = self.certified_checker()
-            return np.array([certified.edge_is_free(a, b) for a, b in zip(starts, ends)], dtype=bool)
+            return self._certified_free(starts, ends)
         self._count_edges(starts, ends)
         fast = self.sphere_checker()
         if fast is None:
@@ -235,6 +232,28 @@ class CollisionWorld:
             blocked = np.zeros(len(starts), dtype=bool)
             np.logical_or.at(blocked, edge, ~answers)
             free[unknown] = ~blocked[unknown]
+        return free
+
+    def _certified_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+        """Certified edges: proven free by the sphere model's conservative advancement where it can, by Drake's
+        certified walk (:mod:`mnp_drake.certified`) for the rest."""
+        from mnp_drake.certified import MIN_GAP
+        from mnp_drake.fastcheck import FREE
+
+        fast = self.sphere_checker()
+        free = np.zeros(len(starts), dtype=bool)
+        todo = np.arange(len(starts))
+        if fast is not None and fast.can_certify:
+            free = fast.certify_edges(starts, ends, 2 * MIN_GAP) == FREE
+            todo = np.flatnonzero(~free)
+            if todo.size:  # a configuration proven colliding at the fixed step settles an edge too
+                from mnp_drake.fastcheck import COLLIDING
+
+                codes, _, _ = fast.classify_edges(starts[todo], ends[todo], self.edge_step_size())
+                todo = todo[codes != COLLIDING]
+        certified = self.certified_checker() if todo.size else None
+        for i in todo:
+            free[i] = certified.edge_is_free(starts[i], ends[i])
         return free
 
     def _count_edges(self, starts: np.ndarray, ends: np.ndarray) -> None:

@@ -234,6 +234,7 @@ class SphereChecker:
         self._table_lo = np.zeros((n_pairs, 2))
         self._table_step = np.ones((n_pairs, 2))
         self._table_start = np.zeros(n_pairs + 1, dtype=np.int64)
+        self._rates = self._pair_rates = None  # motion bounds (m per unit of each joint) of the bodies and pairs
         values = []
         try:
             instance = checker.robot_model_instances()[0]
@@ -244,6 +245,10 @@ class SphereChecker:
             self._table_values = np.zeros(0)
             return
         row_of = {int(b): r for r, b in enumerate(bounds.bodies)}
+        rows = [row_of.get(int(b.index())) for b in bodies]
+        if all(r is not None for r in rows):
+            self._rates = np.ascontiguousarray(bounds.rates[rows])
+            self._pair_rates = np.array([bounds.pair_rates(rows[i], rows[j]) for i, j in self._pairs]).reshape(-1, plant.num_positions())
         context = checker.MakeStandaloneModelContext()
         for e, (i, j) in enumerate(self._pairs):
             a, b = bodies[i], bodies[j]
@@ -311,6 +316,23 @@ class SphereChecker:
         starts = np.ascontiguousarray(starts, dtype=float).reshape(-1, self.dim)
         ends = np.ascontiguousarray(ends, dtype=float).reshape(-1, self.dim)
         return _classify_edges(starts, ends, float(step), False, *self._arrays())
+
+    @property
+    def can_certify(self) -> bool:
+        """Whether :meth:`certify_edges` can prove edges (the plant's motion bounds are known)."""
+        return self._rates is not None
+
+    def certify_edges(self, starts: np.ndarray, ends: np.ndarray, min_gap: float, max_steps: int = 200) -> np.ndarray:
+        """Codes (m,) for edges starts[i]→ends[i] (each (m, d)): :data:`FREE` where conservative advancement on
+        the root spheres (and the pair tables) proves every body and pair clearer than its padding by more than
+        ``min_gap`` (m) all along the edge, :data:`UNKNOWN` where it cannot (a clearance within ``min_gap``, or
+        more than ``max_steps`` steps): Drake's certified walk decides those."""
+        if self._rates is None:
+            raise ValueError("certify_edges: this model has no motion bounds (see can_certify)")
+        starts = np.ascontiguousarray(starts, dtype=float).reshape(-1, self.dim)
+        ends = np.ascontiguousarray(ends, dtype=float).reshape(-1, self.dim)
+        arrays = self._arrays()[:-6]  # the grid is not used: every obstacle bounds the clearance
+        return _certified_edges(starts, ends, float(min_gap), int(max_steps), *arrays, self._rates, self._pair_rates)
 
     def _arrays(self) -> tuple:
         g = self._grid
@@ -837,3 +859,112 @@ def _classify_edges(starts, ends, step, single, parent, jtype, qindex, axis, R_P
             n_pend = first_pending
         codes[e] = code
     return codes, pend_edge[:n_pend].copy(), pend_t[:n_pend].copy()
+
+
+@numba.njit(cache=True)
+def _certified_edges(starts, ends, min_gap, max_steps, parent, jtype, qindex, axis, R_PF, p_PF, R_MC, p_MC, body_slot,
+                     nodes, kids, roots, root_start, bound, kinds, oR, op, oparam, planes, plane_start, env_pad, pairs,
+                     pair_pad, t_joints, t_rates, t_lo, t_step, t_start, t_values, rates, pair_rates):
+    """Conservative advancement on the root spheres (and the pair tables), per edge (m,): 0 where the edge is
+    proven free (every body and pair clearer than the padding by ``min_gap`` (m) all along it), 2 where a
+    clearance came within ``min_gap`` or the walk took ``max_steps`` (Drake's certified walk decides)."""
+    m, d = starts.shape
+    nb = body_slot.shape[0]
+    codes = np.zeros(m, dtype=np.int8)
+    R = np.empty((parent.shape[0], 3, 3))
+    p = np.empty((parent.shape[0], 3))
+    q = np.empty(d)
+    speed_b = np.empty(nb)
+    speed_p = np.empty(pairs.shape[0])
+    stack = np.empty(_STACK, dtype=np.int64)
+    for e in range(m):
+        for b in range(nb):
+            speed_b[b] = 0.0
+            for j in range(d):
+                speed_b[b] += rates[b, j] * abs(ends[e, j] - starts[e, j])
+        for pe in range(pairs.shape[0]):
+            speed_p[pe] = 0.0
+            for j in range(d):
+                speed_p[pe] += pair_rates[pe, j] * abs(ends[e, j] - starts[e, j])
+        t = 0.0
+        code = 2
+        for _ in range(max_steps):
+            for j in range(d):
+                q[j] = starts[e, j] + t * (ends[e, j] - starts[e, j])
+            _forward_kinematics(q, parent, jtype, qindex, axis, R_PF, p_PF, R_MC, p_MC, R, p)
+            advance = 1e300
+            blocked = False
+            for b in range(nb):
+                k = body_slot[b]
+                if speed_b[b] == 0.0:
+                    # a body this edge does not move: clear all along if its sphere tree is clear at the start
+                    if t == 0.0:
+                        for o in range(kinds.shape[0]):
+                            if env_pad[b, o] != np.inf and _body_obstacle(b, o, k, R, p, nodes, kids, roots, root_start,
+                                                                          kinds, oR, op, oparam, planes, plane_start,
+                                                                          env_pad[b, o] + min_gap, stack) != 0:
+                                blocked = True
+                                break
+                    if blocked:
+                        break
+                    continue
+                bx, by, bz = _to_world(R, p, k, bound[b, 0], bound[b, 1], bound[b, 2])
+                clear = 1e300
+                for o in range(kinds.shape[0]):
+                    pad = env_pad[b, o]
+                    if pad == np.inf:
+                        continue
+                    lo, hi = _distance_bounds(kinds[o], oR[o], op[o], oparam[o], planes, plane_start[o],
+                                              plane_start[o + 1], bx, by, bz)
+                    if lo - bound[b, 3] - pad >= clear:
+                        continue
+                    for r in range(root_start[b], root_start[b + 1]):
+                        n = roots[r]
+                        x, y, z = _to_world(R, p, k, nodes[n, 0], nodes[n, 1], nodes[n, 2])
+                        lo, hi = _distance_bounds(kinds[o], oR[o], op[o], oparam[o], planes, plane_start[o],
+                                                  plane_start[o + 1], x, y, z)
+                        clear = min(clear, lo - nodes[n, 3] - pad)
+                if clear <= min_gap:
+                    blocked = True
+                    break
+                if speed_b[b] > 0.0:
+                    advance = min(advance, (clear - min_gap) / speed_b[b])
+            if not blocked:
+                for pe in range(pairs.shape[0]):
+                    a, b = pairs[pe, 0], pairs[pe, 1]
+                    pad = pair_pad[pe]
+                    if t_start[pe + 1] > t_start[pe]:
+                        index = 0
+                        slack = 0.0
+                        for kk in range(2):
+                            jj = t_joints[pe, kk]
+                            if jj < 0:
+                                break
+                            g = min(max(int(round((q[jj] - t_lo[pe, kk]) / t_step[pe, kk])), 0), _TABLE_NODES - 1)
+                            slack += t_rates[pe, kk] * abs(q[jj] - (t_lo[pe, kk] + g * t_step[pe, kk]))
+                            index = index * _TABLE_NODES + g
+                        clear = t_values[t_start[pe] + index] - slack - pad
+                    else:
+                        ka, kb = body_slot[a], body_slot[b]
+                        clear = 1e300
+                        for r in range(root_start[a], root_start[a + 1]):
+                            na = roots[r]
+                            ax, ay, az = _to_world(R, p, ka, nodes[na, 0], nodes[na, 1], nodes[na, 2])
+                            for s in range(root_start[b], root_start[b + 1]):
+                                nn = roots[s]
+                                bx, by, bz = _to_world(R, p, kb, nodes[nn, 0], nodes[nn, 1], nodes[nn, 2])
+                                gap = math.sqrt((ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2)
+                                clear = min(clear, gap - nodes[na, 3] - nodes[nn, 3] - pad)
+                    if clear <= min_gap:
+                        blocked = True
+                        break
+                    if speed_p[pe] > 0.0:
+                        advance = min(advance, (clear - min_gap) / speed_p[pe])
+            if blocked:
+                break
+            if t >= 1.0:
+                code = 0
+                break
+            t = min(1.0, t + advance)
+        codes[e] = code
+    return codes

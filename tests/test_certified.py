@@ -115,7 +115,7 @@ def test_where_drake_cannot_measure_a_distance_the_walk_measures_beside_it_or_ca
     from mnp_drake.queries import sample_queries
     from mnp_drake.scenes import make_scene
 
-    world = make_world("link2", make_scene("simple2d", 2), edge_check="certified")
+    world = make_world("link2", make_scene("simple2d", 2), edge_check="certified", collision="drake")  # the Drake walk itself
     certified = world.certified_checker()
     queries = sample_queries(world, 6, seed=3)
     expected = [world.edge_is_free(q.start, q.goal) for q in queries]

@@ -176,3 +176,19 @@ def test_a_checker_with_its_own_metric_is_checked_by_drake_alone():
     world = world_from_checker(None, checker)
     assert world.sphere_checker() is None and world.collision is Collision.DRAKE
     assert world.is_free(np.zeros(2))
+
+
+def test_a_certified_edge_that_crosses_a_thin_wall_between_two_fixed_steps_is_not_free():
+    """point2d's edge step is 0.3 m: an edge of one step over a 5 cm wall has both checked ends clear, so the fixed
+    step calls it free; the certified walk on the spheres (and Drake behind it) must not."""
+    scene = Scene((box_obstacle("wall", (0.0, 0.0, 0.0), (0.05, 4.0, 1.0)),))
+    a, b = np.array([-0.149, 0.0]), np.array([0.149, 0.0])
+    fixed = make_world("point2d", scene, env_collision_padding=0.0)
+    assert fixed.edge_is_free(a, b)
+    certified = make_world("point2d", scene, edge_check="certified")
+    assert certified.sphere_checker().can_certify
+    assert not certified.edge_is_free(a, b)
+    beside = np.array([-0.149, 3.0]), np.array([0.149, 3.0])
+    assert certified.edge_is_free(*beside)
+    codes = certified.sphere_checker().certify_edges(np.stack([beside[0]]), np.stack([beside[1]]), 2e-5)
+    assert codes[0] == FREE  # proven by the spheres alone
