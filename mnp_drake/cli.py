@@ -336,6 +336,10 @@ def _simulate_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--html", help="write the Meshcat HTML replay")
     p.add_argument("--velocity-scale", type=float, default=1.0, help="fraction of the velocity limits")
     p.add_argument("--acceleration-scale", type=float, default=1.0, help="fraction of the acceleration limits")
+    p.add_argument("--timing", choices=["smooth", "stop"], default="smooth",
+                   help="smooth: corners blended (collision-checked) and timed by Toppra (default); stop: at rest at every waypoint")
+    p.add_argument("--deviation", type=float, default=0.1, help="with --timing smooth: how far a blend may cut a corner "
+                   "(configuration units)")
 
 
 @command("simulate", "simulate the robot tracking a plan, headless, and report tracking, torques and collisions", _simulate_args)
@@ -343,15 +347,24 @@ def _simulate(args: argparse.Namespace) -> int:
     from mnp_drake.collision import make_world
     from mnp_drake.planfile import load_plan
     from mnp_drake.simulation import simulate
-    from mnp_drake.trajectory import TrajectoryOptions, timed_trajectory
+    from mnp_drake.trajectory import SmoothOptions, TrajectoryOptions, smooth_trajectory, timed_trajectory
 
     record = load_plan(args.plan)
     if record.path is None:
         raise ValueError(f"{args.plan}: path: the plan has no path (status {record.status.value})")
     world = make_world(record.robot_spec(), record.problem.scene, collision=args.collision)
-    trajectory = timed_trajectory(record.path, world.robot, TrajectoryOptions(args.velocity_scale, args.acceleration_scale))
+    if args.timing == "smooth":
+        trajectory, timing = smooth_trajectory(record.path, world.robot, world, SmoothOptions(
+            deviation=args.deviation, velocity_scale=args.velocity_scale, acceleration_scale=args.acceleration_scale))
+        timing_text = (f"smooth, {timing.corners} corners ({timing.shrunk} blends shrunk, {timing.stopped} stops), largest "
+                       f"limit ratio {max(timing.velocity_ratio, timing.acceleration_ratio):.3f} at 1 kHz, "
+                       f"computed in {1e3 * timing.compute_time:.0f} ms")
+    else:
+        trajectory = timed_trajectory(record.path, world.robot, TrajectoryOptions(args.velocity_scale, args.acceleration_scale))
+        timing_text = "stopping at every waypoint"
     report = simulate(world, trajectory, html=args.html, path=record.path, point_cloud=record.problem.point_cloud)
-    print(f"{record.problem.name} {world.robot.name} ({record.planner}): trajectory {trajectory.end_time():.2f} s, simulated in {report.wall_time:.2f} s")
+    print(f"{record.problem.name} {world.robot.name} ({record.planner}): trajectory {trajectory.end_time():.2f} s "
+          f"({timing_text}), simulated in {report.wall_time:.2f} s")
     print(f"  max tracking error {report.max_tracking_error:.2e}, final error {report.final_error:.2e}")
     print(f"  max torque {100 * report.max_torque_ratio:.1f}% of the limit ({np.round(report.max_torques, 2).tolist()})")
     print(f"  collision-free: {report.collision_free}" + ("" if report.collision_free else f" (first collision at t = {report.colliding_times[0]:.3f} s)"))
@@ -418,7 +431,7 @@ def _demo(args: argparse.Namespace) -> int:
         steps.close()
         print("\n".join(lines))
         return 1
-    trajectory = result.timed_trajectory(world.robot)
+    trajectory = result.smooth_trajectory(world.robot, world)
     report = simulate(world, trajectory, html=args.html, path=result.path, point_cloud=cloud)
     steps.update()
     steps.close()

@@ -147,6 +147,14 @@ class PlanResult:
 
         return None if self.path is None else path_trajectory(self.path)
 
+    def smooth_trajectory(self, robot, world=None, options=None):
+        """The path's corners blended (collision-checked against ``world`` where given) and timed by Toppra under
+        the robot's limits, at rest at both ends (see :func:`mnp_drake.trajectory.smooth_trajectory`); None
+        without a path."""
+        from mnp_drake.trajectory import SmoothOptions, smooth_trajectory
+
+        return None if self.path is None else smooth_trajectory(self.path, robot, world, options or SmoothOptions())[0]
+
     def timed_trajectory(self, robot, options=None):
         """The path timed under ``robot`` 's (a RobotSpec) velocity and acceleration limits, stopping at each
         waypoint (see :func:`mnp_drake.trajectory.timed_trajectory`); None without a path."""

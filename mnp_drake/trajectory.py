@@ -1,15 +1,11 @@
-"""Trajectories through a planned path, as Drake ``PiecewisePolynomial`` s.
+"""Trajectories through a planned path, as Drake trajectories.
 
 - :func:`path_trajectory`: untimed, parameterized by arc length (a first-order hold through the waypoints).
-- :func:`timed_trajectory`: timed under the robot's velocity and acceleration limits, stopping at every waypoint
-  (the time-optimal rest-to-rest profile of each straight segment: trapezoidal, or triangular when the segment
-  is short). It stays exactly on the collision-checked polyline.
-
-Why not Toppra on the whole path: Toppra on a first-order hold does not stop at corners (the velocity jumps),
-and a C² spline through the waypoints leaves the checked polyline. Toppra on a path that does stop at corners
-(a cubic Hermite with zero tangents at the waypoints) was measured here to exceed the acceleration limits by
-1.6x to 2.5x between its grid points near the corners, however dense the grid. The per-segment profile is the
-exact time-optimal solution for a path that must stop at its corners, so it is computed in closed form.
+- :func:`smooth_trajectory`: the corners blended within a deviation bound (each blend collision-checked, shrunk
+  or dropped where it collides), timed by Drake's ``Toppra`` under the velocity and acceleration limits, and
+  verified at 1 kHz (the time stretched uniformly where Toppra's grid lets a limit slip between its points).
+- :func:`timed_trajectory`: timed under the limits, stopping at every waypoint (the time-optimal rest-to-rest
+  profile of each straight segment, in closed form). It stays exactly on the collision-checked polyline.
 """
 
 from __future__ import annotations
@@ -98,3 +94,174 @@ def sample_trajectory(traj: PiecewisePolynomial, dt: float) -> tuple[np.ndarray,
     """Times (M,) every ``dt`` seconds (end included) and q(t) (M, d)."""
     ts = np.append(np.arange(traj.start_time(), traj.end_time(), dt), traj.end_time())
     return ts, np.asarray([traj.value(t).ravel() for t in ts])
+
+
+@dataclass(frozen=True)
+class SmoothOptions:
+    """Options of :func:`smooth_trajectory`.
+
+    Attributes:
+        deviation: the most a blend may cut a corner: the distance (configuration units, the Euclidean joint
+            metric) from the waypoint to the blended path.
+        velocity_scale, acceleration_scale: fractions of the robot's limits to use (0, 1].
+        check_rate: the rate (Hz) at which the timed result is sampled to verify the limits.
+        blend_attempts: a blend that collides is tried again at half its deviation this many times, then the
+            trajectory stops at that corner.
+    """
+
+    deviation: float = 0.1
+    velocity_scale: float = 1.0
+    acceleration_scale: float = 1.0
+    check_rate: float = 1000.0
+    blend_attempts: int = 3
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.deviation) and self.deviation >= 0):
+            raise ValueError(f"deviation: expected a distance >= 0 in configuration units, got {self.deviation!r}")
+        for name in ("velocity_scale", "acceleration_scale"):
+            v = getattr(self, name)
+            if not (0 < v <= 1):
+                raise ValueError(f"{name}: expected a fraction in (0, 1], got {v}")
+        if not (self.check_rate > 0):
+            raise ValueError(f"check_rate: expected Hz > 0, got {self.check_rate!r}")
+
+
+@dataclass(frozen=True)
+class SmoothReport:
+    """What :func:`smooth_trajectory` did and verified.
+
+    Attributes:
+        duration: seconds; velocity_ratio, acceleration_ratio: the largest |q̇_j| / v_j and |q̈_j| / a_j over the
+            samples at ``check_rate`` (at most 1 + 1e-6); stretch: the factor the time was stretched by where
+            Toppra's grid let a limit slip between its points (1: none); corners: interior waypoints;
+            shrunk: blends that collided and were made smaller; stopped: corners the trajectory stops at; compute_time: s.
+    """
+
+    duration: float
+    velocity_ratio: float
+    acceleration_ratio: float
+    stretch: float
+    corners: int
+    shrunk: int
+    stopped: int
+    compute_time: float
+
+
+def _blended_path(path: np.ndarray, lengths: np.ndarray) -> tuple[PiecewisePolynomial, list[tuple[float, float]]]:
+    """The polyline with each interior corner i replaced by a quadratic blend from p_a = q_i - ℓ_i u_in to
+    p_b = q_i + ℓ_i u_out (control point q_i; its farthest point from q_i is ℓ_i |u_out - u_in| / 4 away), as a
+    cubic Hermite in a path parameter of unit speed on the straight parts; ℓ_i = 0 makes the path stop at q_i.
+    Returns the path and each blend's parameter interval."""
+    d = path.shape[1]
+    directions = np.diff(path, axis=0)
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    breaks, knots, tangents, blends = [0.0], [path[0]], [directions[0]], []
+    for i in range(1, len(path) - 1):
+        u_in, u_out, ell = directions[i - 1], directions[i], lengths[i]
+        if ell <= 0:
+            p = path[i]
+            breaks.append(breaks[-1] + float(np.linalg.norm(p - knots[-1])))
+            knots.append(p)
+            tangents.append(np.zeros(d))
+            blends.append((breaks[-1], breaks[-1]))
+            continue
+        p_a, p_b = path[i] - ell * u_in, path[i] + ell * u_out
+        breaks.append(breaks[-1] + float(np.linalg.norm(p_a - knots[-1])))
+        knots.append(p_a)
+        tangents.append(u_in)
+        breaks.append(breaks[-1] + 2 * ell)
+        knots.append(p_b)
+        tangents.append(u_out)
+        blends.append((breaks[-2], breaks[-1]))
+    breaks.append(breaks[-1] + float(np.linalg.norm(path[-1] - knots[-1])))
+    knots.append(path[-1])
+    tangents.append(directions[-1])
+    return PiecewisePolynomial.CubicHermite(np.asarray(breaks), np.asarray(knots).T, np.asarray(tangents).T), blends
+
+
+def smooth_trajectory(path: np.ndarray, robot: RobotSpec, world=None, options: SmoothOptions = SmoothOptions()):
+    """A trajectory q(t) that blends the path's corners within ``options.deviation`` and is timed by Drake's
+    ``Toppra`` under the robot's (scaled) velocity and acceleration limits, starting and ending at rest.
+
+    With ``world`` (a :class:`~mnp_drake.collision.CollisionWorld`), every blend is collision-checked densely (its
+    configurations at half the edge step, each gap an edge of the world's check); a blend that collides is
+    halved up to ``blend_attempts`` times, then the trajectory stops at that corner (the straight parts are
+    the planned, checked segments). The result is sampled at ``check_rate``: where a limit is exceeded between
+    Toppra's grid points, the time is stretched uniformly by the smallest factor that brings every sample
+    within the limits (velocity scales by 1/k, acceleration by 1/k²). Returns (trajectory, :class:`SmoothReport`).
+    """
+    import time
+
+    from pydrake.multibody.optimization import CalcGridPointsOptions, Toppra
+    from pydrake.trajectories import PathParameterizedTrajectory
+
+    start = time.perf_counter()
+    path = remove_duplicates(as_path(path, robot.dim))
+    if len(path) < 2:
+        return timed_trajectory(path, robot), SmoothReport(0.0, 0.0, 0.0, 1.0, 0, 0, 0, time.perf_counter() - start)
+    segment = np.linalg.norm(np.diff(path, axis=0), axis=1)
+    directions = np.diff(path, axis=0) / segment[:, None]
+    lengths = np.zeros(len(path))
+    for i in range(1, len(path) - 1):
+        turn = float(np.linalg.norm(directions[i] - directions[i - 1]))
+        if turn > 1e-9:
+            lengths[i] = min(4 * options.deviation / turn, 0.45 * segment[i - 1], 0.45 * segment[i])
+    shrunk, attempts = set(), np.zeros(len(path), dtype=int)
+    while True:
+        blended, blends = _blended_path(path, lengths)
+        if world is None:
+            break
+        step = 0.5 * world.edge_step_size()
+        colliding = []
+        for i, (s0, s1) in enumerate(blends, start=1):
+            if s1 <= s0:
+                continue
+            s = np.linspace(s0, s1, max(2, int(np.ceil((s1 - s0) / step)) + 1))
+            qs = np.asarray([blended.value(x).ravel() for x in s])
+            if not np.all(world.edges_are_free(qs[:-1], qs[1:])):
+                colliding.append(i)
+        if not colliding:
+            break
+        for i in colliding:
+            shrunk.add(i)
+            attempts[i] += 1
+            lengths[i] = 0.5 * lengths[i] if attempts[i] <= options.blend_attempts else 0.0
+    v = np.asarray(robot.velocity_limits) * options.velocity_scale
+    a = np.asarray(robot.acceleration_limits) * options.acceleration_scale
+    plant = world.plant if world is not None else _robot_plant(robot)
+    grid = Toppra.CalcGridPoints(blended, CalcGridPointsOptions())
+    toppra = Toppra(blended, plant, grid)
+    toppra.AddJointVelocityLimit(-v, v)
+    toppra.AddJointAccelerationLimit(-a, a)
+    scaling = toppra.SolvePathParameterization()
+    if scaling is None:
+        raise ValueError("path: Toppra found no time parameterization under the robot's limits")
+    trajectory = PathParameterizedTrajectory(blended, scaling)
+    ratios = _limit_ratios(trajectory, v, a, options.check_rate)
+    stretch = 1.0
+    if max(ratios[0], ratios[1]) > 1.0:
+        stretch = max(ratios[0], np.sqrt(ratios[1])) * (1 + 1e-7)
+        end = trajectory.end_time()
+        clock = PiecewisePolynomial.FirstOrderHold([0.0, stretch * end], np.array([[0.0, end]]))
+        trajectory = PathParameterizedTrajectory(trajectory, clock)
+        ratios = _limit_ratios(trajectory, v, a, options.check_rate)
+    stopped = int(sum(1 for i in range(1, len(path) - 1) if lengths[i] == 0 and segment[i - 1] > 0))
+    report = SmoothReport(float(trajectory.end_time()), ratios[0], ratios[1], float(stretch), len(path) - 2,
+                          len(shrunk), stopped, time.perf_counter() - start)
+    return trajectory, report
+
+
+def _limit_ratios(trajectory, v: np.ndarray, a: np.ndarray, rate: float) -> tuple[float, float]:
+    ts = np.append(np.arange(trajectory.start_time(), trajectory.end_time(), 1.0 / rate), trajectory.end_time())
+    qd = np.asarray([trajectory.EvalDerivative(t, 1).ravel() for t in ts])
+    qdd = np.asarray([trajectory.EvalDerivative(t, 2).ravel() for t in ts])
+    return float(np.max(np.abs(qd) / v)), float(np.max(np.abs(qdd) / a))
+
+
+def _robot_plant(robot: RobotSpec):
+    from pydrake.multibody.plant import MultibodyPlant
+
+    plant = MultibodyPlant(0.0)
+    robot.add_to_plant(plant)
+    plant.Finalize()
+    return plant
