@@ -217,7 +217,7 @@ def smooth_trajectory(path: np.ndarray, robot: RobotSpec, world=None, options: S
             if s1 <= s0:
                 continue
             s = np.linspace(s0, s1, max(2, int(np.ceil((s1 - s0) / step)) + 1))
-            qs = np.asarray([blended.value(x).ravel() for x in s])
+            qs = np.asarray(blended.vector_values(s)).T
             if not np.all(world.edges_are_free(qs[:-1], qs[1:])):
                 colliding.append(i)
         if not colliding:
@@ -237,13 +237,16 @@ def smooth_trajectory(path: np.ndarray, robot: RobotSpec, world=None, options: S
     if scaling is None:
         raise ValueError("path: Toppra found no time parameterization under the robot's limits")
     trajectory = PathParameterizedTrajectory(blended, scaling)
+    timed = trajectory
     ratios = _limit_ratios(trajectory, v, a, options.check_rate)
     stretch = 1.0
-    if max(ratios[0], ratios[1]) > 1.0:
-        stretch = max(ratios[0], np.sqrt(ratios[1])) * (1 + 1e-7)
-        end = trajectory.end_time()
+    for _ in range(5):  # the samples move with the clock: stretch again until they all keep the limits
+        if max(ratios[0], ratios[1]) <= 1.0:
+            break
+        stretch *= max(ratios[0], np.sqrt(ratios[1])) * (1 + 1e-6)
+        end = timed.end_time()
         clock = PiecewisePolynomial.FirstOrderHold([0.0, stretch * end], np.array([[0.0, end]]))
-        trajectory = PathParameterizedTrajectory(trajectory, clock)
+        trajectory = PathParameterizedTrajectory(timed, clock)
         ratios = _limit_ratios(trajectory, v, a, options.check_rate)
     stopped = int(sum(1 for i in range(1, len(path) - 1) if lengths[i] == 0 and segment[i - 1] > 0))
     report = SmoothReport(float(trajectory.end_time()), ratios[0], ratios[1], float(stretch), len(path) - 2,
@@ -253,8 +256,8 @@ def smooth_trajectory(path: np.ndarray, robot: RobotSpec, world=None, options: S
 
 def _limit_ratios(trajectory, v: np.ndarray, a: np.ndarray, rate: float) -> tuple[float, float]:
     ts = np.append(np.arange(trajectory.start_time(), trajectory.end_time(), 1.0 / rate), trajectory.end_time())
-    qd = np.asarray([trajectory.EvalDerivative(t, 1).ravel() for t in ts])
-    qdd = np.asarray([trajectory.EvalDerivative(t, 2).ravel() for t in ts])
+    qd = np.asarray(trajectory.MakeDerivative(1).vector_values(ts)).T
+    qdd = np.asarray(trajectory.MakeDerivative(2).vector_values(ts)).T
     return float(np.max(np.abs(qd) / v)), float(np.max(np.abs(qdd) / a))
 
 
