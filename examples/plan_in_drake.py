@@ -1,8 +1,9 @@
 """MnpPlanner inside a plain Drake script: the script builds its own RobotDiagram (our Panda model and its own
 obstacles) and its own SceneGraphCollisionChecker; the planner takes the checker, reads a point cloud off the
-obstacle geometry, and returns a PiecewisePolynomial.
+obstacle geometry, and returns a PiecewisePolynomial; the smooth trajectory is simulated headless among the
+script's own obstacles and replayed to HTML.
 
-    python examples/plan_in_drake.py
+    python examples/plan_in_drake.py [REPLAY.html]
 """
 
 from __future__ import annotations
@@ -13,11 +14,13 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.plant import CoulombFriction
 from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 
-from mnp_drake.learned_planners import MnpPlanner
-from mnp_drake.robot import get_robot
+import sys
+
+from mnp_drake import MnpPlanner, get_robot, simulate
+from mnp_drake.collision import world_from_checker
 
 
-def main() -> None:
+def main(replay: str = "plan_in_drake.html") -> None:
     builder = RobotDiagramBuilder(time_step=0.0)
     plant = builder.plant()
     panda = get_robot("panda").add_to_plant(builder.plant())  # our URDF, fingers welded at their opening
@@ -45,9 +48,14 @@ def main() -> None:
     samples = np.linspace(trajectory.start_time(), trajectory.end_time(), 2000)
     free = all(checker.CheckConfigCollisionFree(trajectory.value(s).ravel()) for s in samples)
     print(f"trajectory: {type(trajectory).__name__}, 2000 samples re-checked free: {free}")
-    timed = result.timed_trajectory(get_robot("panda"))
-    print(f"timed trajectory: {timed.end_time() - timed.start_time():.2f} s under the Panda's velocity and acceleration limits")
+    world = world_from_checker(get_robot("panda"), checker)
+    smooth = result.smooth_trajectory(world.robot, world)
+    stop = result.timed_trajectory(world.robot)
+    print(f"smooth trajectory: {smooth.end_time():.2f} s under the Panda's limits ({stop.end_time():.2f} s stopping at every waypoint)")
+    report = simulate(world, smooth, html=replay, path=result.path)
+    print(f"simulated among the script's obstacles: tracking error {report.max_tracking_error:.1e} rad, "
+          f"collision-free {report.collision_free}; replay: {replay}")
 
 
 if __name__ == "__main__":
-    main()
+    main(*sys.argv[1:])

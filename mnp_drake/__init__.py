@@ -47,6 +47,11 @@ _PUBLIC = {
     "load_problems": "mnp_drake.problems",
     "load_motionbenchmaker": "mnp_drake.problems",
     "make_planner": "mnp_drake.planners",
+    "simulate": "mnp_drake.simulation",
+    "SimulationOptions": "mnp_drake.simulation",
+    "smooth_trajectory": "mnp_drake.trajectory",
+    "SmoothOptions": "mnp_drake.trajectory",
+    "Collision": "mnp_drake.collision",
 }
 
 __all__ = ["__version__", *_PUBLIC]

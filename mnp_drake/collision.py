@@ -293,6 +293,40 @@ class CollisionWorld:
         return [(k[0], k[1], d) for k, d in sorted(out.items(), key=lambda kv: kv[1])]
 
 
+def scene_from_checker(checker: SceneGraphCollisionChecker) -> Scene:
+    """The obstacles of a caller's checker as a :class:`~mnp_drake.scenes.Scene`: every proximity geometry of a
+    body that is not the robot's, at its pose, where it is a box, sphere, cylinder or capsule (what a simulation
+    or replay rebuilds; other shapes are left out, with a log line)."""
+    from pydrake.geometry import Role
+
+    from mnp_drake.scenes import Obstacle
+
+    plant = checker.plant()
+    context = checker.MakeStandaloneModelContext().plant_context()
+    inspector = checker.model().scene_graph().model_inspector()
+    obstacles, skipped = [], []
+    for gid in inspector.GetAllGeometryIds(Role.kProximity):
+        body = plant.GetBodyFromFrameId(inspector.GetFrameId(gid))
+        if body is None or checker.IsPartOfRobot(body):
+            continue
+        shape = inspector.GetShape(gid)
+        X = plant.EvalBodyPoseInWorld(context, body) @ inspector.GetPoseInFrame(gid)
+        kinds = {Box: (ShapeKind.BOX, lambda s: (s.width(), s.depth(), s.height())),
+                 Sphere: (ShapeKind.SPHERE, lambda s: (s.radius(),)),
+                 Cylinder: (ShapeKind.CYLINDER, lambda s: (s.radius(), s.length())),
+                 Capsule: (ShapeKind.CAPSULE, lambda s: (s.radius(), s.length()))}
+        if type(shape) not in kinds:
+            skipped.append(f"{inspector.GetName(gid)} ({type(shape).__name__})")
+            continue
+        kind, size = kinds[type(shape)]
+        q = X.rotation().ToQuaternion()
+        obstacles.append(Obstacle(kind, size(shape), tuple(X.translation()), (q.w(), q.x(), q.y(), q.z()),
+                                  f"{len(obstacles)}_{inspector.GetName(gid).split('::')[-1]}"))
+    if skipped:
+        logger.info("obstacles left out of the rebuilt scene: %s", ", ".join(skipped))
+    return Scene(tuple(obstacles))
+
+
 def _linear_metric(checker: SceneGraphCollisionChecker, robot: RobotSpec) -> bool:
     """Whether the checker measures configurations by the Euclidean norm and interpolates them linearly (its
     defaults), as the compiled edge check does."""

@@ -19,7 +19,7 @@ from pydrake.systems.controllers import InverseDynamicsController
 from pydrake.systems.primitives import Demultiplexer, LogVectorOutput, TrajectorySource
 from pydrake.trajectories import Trajectory
 
-from mnp_drake.collision import CollisionWorld, add_robot_and_scene, recheck_world
+from mnp_drake.collision import CollisionWorld, add_robot_and_scene, recheck_world, scene_from_checker
 from mnp_drake.files import atomic_write_text
 from mnp_drake.visualization import add_point_cloud, add_polyline, body_positions, build_visual_diagram, camera_view, end_effector_positions, static_html
 
@@ -101,7 +101,9 @@ def simulate(
     spec = world.robot
     d = spec.dim
     meshcat = Meshcat() if html is not None else None
-    builder, plant, instance = build_visual_diagram(spec, world.scene, meshcat, time_step=options.time_step)
+    # a caller's own checker: its obstacles, rebuilt, so that the simulation and the replay meet them too
+    scene = world.scene if world.scene is not None else scene_from_checker(world.checker)
+    builder, plant, instance = build_visual_diagram(spec, scene, meshcat, time_step=options.time_step)
     control_plant = _robot_only_plant(world)
     controller = builder.AddSystem(
         InverseDynamicsController(control_plant, np.full(d, options.kp), np.full(d, options.ki), np.full(d, options.kd), True)
