@@ -21,7 +21,16 @@ from pydrake.trajectories import Trajectory
 
 from mnp_drake.collision import CollisionWorld, add_robot_and_scene, recheck_world, scene_from_checker
 from mnp_drake.files import atomic_write_text
-from mnp_drake.visualization import add_point_cloud, add_polyline, body_positions, build_visual_diagram, camera_view, end_effector_positions, static_html
+from mnp_drake.visualization import (
+    add_point_cloud,
+    add_polyline,
+    body_positions,
+    build_visual_diagram,
+    camera_view,
+    densify,
+    end_effector_positions,
+    static_html,
+)
 
 
 @dataclass(frozen=True)
@@ -167,7 +176,7 @@ def simulate(
         if point_cloud is not None and len(point_cloud):
             add_point_cloud(meshcat, point_cloud)
         if path is not None:
-            add_polyline(meshcat, end_effector_positions(plant, instance, np.asarray(path)), "planned_path")
+            add_polyline(meshcat, end_effector_positions(plant, instance, densify(path)), "planned_path")
             add_polyline(meshcat, end_effector_positions(plant, instance, q[:: max(1, len(q) // 400)]), "simulated_path", Rgba(0.1, 0.7, 0.2, 1.0))
         camera = camera_view(world, body_positions(plant, instance, q[:: max(1, len(q) // 50)]))
         atomic_write_text(html, static_html(meshcat, camera))

@@ -187,6 +187,16 @@ def static_html(meshcat: Meshcat, camera: tuple[np.ndarray, np.ndarray] | None =
     return html.replace("</body>", script + "</body>", 1)
 
 
+def densify(path: np.ndarray, per_segment: int = 20) -> np.ndarray:
+    """The path's configurations at ``per_segment`` points along each straight joint-space segment: drawn through
+    forward kinematics, they give the tool's real path rather than chords between its waypoints."""
+    path = np.asarray(path, dtype=float)
+    if len(path) < 2:
+        return path
+    steps = np.linspace(0.0, 1.0, per_segment, endpoint=False)[:, None]
+    return np.concatenate([a + steps * (b - a) for a, b in zip(path[:-1], path[1:])] + [path[-1:]])
+
+
 def end_effector_positions(plant: MultibodyPlant, instance: ModelInstanceIndex, qs: np.ndarray) -> np.ndarray:
     """World positions (K, 3) of the last body of the robot at configurations ``qs`` (K, d)."""
     context = plant.CreateDefaultContext()
@@ -230,7 +240,7 @@ def write_scene_html(
             meshcat.SetObject(f"queries/{i}/{name}", Sphere(marker), rgba)
             meshcat.SetTransform(f"queries/{i}/{name}", RigidTransform(p))
     for i, p in enumerate(paths):
-        add_polyline(meshcat, end_effector_positions(plant, instance, p), f"paths/{i}")
+        add_polyline(meshcat, end_effector_positions(plant, instance, densify(p)), f"paths/{i}")
     shown = [q.start for q in queries] + [q.goal for q in queries] + [w for p in paths for w in p]
     camera = camera_view(world, body_positions(plant, instance, np.asarray(shown).reshape(-1, world.robot.dim)))
     atomic_write_text(path, static_html(meshcat, camera))
