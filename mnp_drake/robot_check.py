@@ -69,7 +69,8 @@ class RobotCheck:
 
 def boxes_around(world: CollisionWorld, rng: np.random.Generator, count: int = 4) -> Scene:
     """``count`` boxes in the robot's reach, each clear of the robot at a free home configuration (zero clipped
-    into the limits, else the middle of the limits, else a random free one)."""
+    into the limits, else the middle of the limits, else a random free one): clear of every leaf sphere of its
+    sphere model by 1 cm, or, for a robot without one, by Drake's check of a world with the box."""
     spec = world.robot
     candidates = [np.clip(np.zeros(spec.dim), spec.lower_array, spec.upper_array), 0.5 * (spec.lower_array + spec.upper_array)]
     candidates += list(spec.sample_uniform(rng, 200))
@@ -77,6 +78,8 @@ def boxes_around(world: CollisionWorld, rng: np.random.Generator, count: int = 4
     plant, instance = world.plant, world.model_instance
     points = body_positions(plant, instance, home[None]).reshape(-1, 3)
     reach = max(0.3, float(np.max(np.linalg.norm(points - points[0], axis=1))))
+    fast = world.sphere_checker()
+    spheres = fast.world_spheres(home)[0] if fast is not None else None
     boxes = []
     for _ in range(200):
         if len(boxes) == count:
@@ -86,9 +89,23 @@ def boxes_around(world: CollisionWorld, rng: np.random.Generator, count: int = 4
         p = points[0] + direction / np.linalg.norm(direction) * rng.uniform(0.45, 0.8) * reach
         size = tuple(rng.uniform(0.08, 0.2, 3) * reach)
         candidate = box_obstacle(f"box{len(boxes)}", tuple(p), size, float(rng.uniform(0, np.pi)))
-        if make_world(spec, Scene((*boxes, candidate)), collision="drake").is_free(home):
+        if spheres is not None:
+            clear = _box_clear_of(candidate, spheres, 0.01)
+        else:
+            clear = make_world(spec, Scene((*boxes, candidate)), collision="drake").is_free(home)
+        if clear:
             boxes.append(candidate)
     return Scene(tuple(boxes))
+
+
+def _box_clear_of(box, spheres: np.ndarray, margin: float) -> bool:
+    """Whether every sphere (rows x, y, z, r) is farther than ``margin`` (m) from the box obstacle."""
+    from mnp_drake.collision import obstacle_pose
+
+    X = obstacle_pose(box)
+    local = (spheres[:, :3] - X.translation()) @ X.rotation().matrix()
+    outside = np.maximum(np.abs(local) - 0.5 * np.asarray(box.size), 0.0)
+    return bool(np.all(np.linalg.norm(outside, axis=1) > spheres[:, 3] + margin))
 
 
 def _query(world: CollisionWorld, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:

@@ -1,4 +1,5 @@
-"""The compiled sphere check beside Drake's checker, in one run on one thread (not a test).
+"""The compiled sphere check beside Drake's checker, in one run on one thread (not a test); then certified edges
+on the spheres beside Drake's certified walk and both fixed-step checks.
 
     python scripts/fast_collision_speed.py [--configs 20000] [--edges 300] [--out docs/results/fast_collision.md]
 
@@ -73,6 +74,27 @@ def row(label: str, spec, scene, n_configs: int, n_edges: int) -> str:
             f"{edge_share:.3f} | {int(np.sum(got != expected)) + int(np.sum(edges_got != edges_expected))} |")
 
 
+def certified_row(label: str, spec, scene, n_edges: int) -> str:
+    """Certified edges (spheres, Drake behind them) against Drake's certified walk and both fixed-step checks, on
+    the same planner-like edges; and the edges called free that collide at a tenth of the step, unpadded."""
+    worlds = {(edge, collision): make_world(spec, scene, parallelism=1, edge_check=edge, collision=collision)
+              for edge in ("certified", "fixed_step") for collision in ("spheres", "drake")}
+    fine = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0,
+                      self_collision_padding=0.0, collision="drake")
+    rng = np.random.default_rng(1)
+    starts, ends = planner_like_edges(worlds["fixed_step", "drake"], rng, n_edges)
+    times, answers = {}, {}
+    for key, world in worlds.items():
+        world.edges_are_free(starts[:2], ends[:2])
+        answers[key], times[key] = timed(lambda w=world: w.edges_are_free(starts, ends))
+    proven = np.mean(worlds["certified", "spheres"].sphere_checker().certify_edges(starts, ends, 2e-5) == 0)
+    wrong = int(np.sum(answers["certified", "spheres"] & ~fine.edges_are_free(starts, ends)))
+    us = {k: 1e6 * t / len(starts) for k, t in times.items()}
+    return (f"| {label} | {len(starts)} | {us['certified', 'spheres']:,.0f} | {us['certified', 'drake']:,.0f} | "
+            f"{us['fixed_step', 'spheres']:,.0f} | {us['fixed_step', 'drake']:,.0f} | {proven:.2f} | "
+            f"{answers['certified', 'spheres'].mean():.2f} / {answers['certified', 'drake'].mean():.2f} | {wrong} |")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--configs", type=int, default=20000)
@@ -95,6 +117,17 @@ def main() -> None:
         line = row(label, spec, scene, args.configs if spec.name != "panda" else args.configs // 4, args.edges)
         print(line, flush=True)
         lines.append(line)
+    certified = ["", "| robot / scene | edges | certified, spheres us/edge | certified, Drake us/edge | fixed step, spheres | "
+                 "fixed step, Drake | proven by the spheres alone | free (spheres / Drake certified) | free but colliding finely |",
+                 "|---|---|---|---|---|---|---|---|---|"]
+    print("\n".join(certified), flush=True)
+    for label, spec, scene in cases[: len(available_robots()) + 1]:
+        if label == spec.name:
+            label = f"{spec.name} / {spec.default_family} 0"
+        line = certified_row(label, spec, scene, args.edges)
+        print(line, flush=True)
+        certified.append(line)
+    lines += certified
     if args.out is not None:
         args.out.write_text("\n".join(lines) + "\n")
 
