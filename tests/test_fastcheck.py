@@ -10,7 +10,7 @@ from pydrake.multibody.plant import CoulombFriction
 from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 
 from mnp_drake.collision import Collision, make_world, world_from_checker
-from mnp_drake.fastcheck import COLLIDING, FREE, UNKNOWN, SphereChecker
+from mnp_drake.fastcheck import COLLIDING, FREE, UNKNOWN
 from mnp_drake.robot import get_robot, robots_root
 from mnp_drake.scenes import Scene, box_obstacle, make_scene
 from mnp_drake.spheres import SphereFit, cover_shape
