@@ -13,7 +13,7 @@ import logging
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.geometry import Box, Capsule, Cylinder, Sphere
+from pydrake.geometry import Box, Capsule, Cylinder, Role, Sphere
 from pydrake.math import RigidTransform
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
@@ -26,10 +26,11 @@ from pydrake.planning import (
 )
 from pydrake.common import Parallelism
 
+from mnp_drake.fastcheck import COLLIDING, FREE, UNKNOWN, SphereChecker, UnsupportedModel
 from mnp_drake.robot import RobotSpec, get_robot
+from mnp_drake.scenes import Obstacle, Scene, ShapeKind
 
 logger = logging.getLogger(__name__)
-from mnp_drake.scenes import Obstacle, Scene, ShapeKind
 
 
 def drake_shape(obstacle: Obstacle) -> Box | Sphere | Cylinder | Capsule:
@@ -147,8 +148,6 @@ class CollisionWorld:
         if self.collision is not Collision.SPHERES:
             return None
         if self._fast is None:
-            from mnp_drake.fastcheck import SphereChecker, UnsupportedModel
-
             try:
                 if not _linear_metric(self.checker, self.robot):
                     raise UnsupportedModel("the checker measures or interpolates configurations in its own way")
@@ -185,8 +184,6 @@ class CollisionWorld:
         fast = self.sphere_checker()
         if fast is None:
             return self._drake_free(qs)
-        from mnp_drake.fastcheck import FREE, UNKNOWN
-
         codes = fast.classify(qs)
         free = codes == FREE
         unknown = np.flatnonzero(codes == UNKNOWN)
@@ -221,8 +218,6 @@ class CollisionWorld:
                 return np.array([self.checker.CheckEdgeCollisionFree(starts[0], ends[0])], dtype=bool)
             pairs = list(zip(starts, ends))
             return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 16), dtype=bool)
-        from mnp_drake.fastcheck import FREE, UNKNOWN
-
         codes, edge, t = fast.classify_edges(starts, ends, self.edge_step_size())
         free = codes == FREE
         if edge.size:
@@ -238,8 +233,6 @@ class CollisionWorld:
         """Certified edges: proven free by the sphere model's conservative advancement where it can, by Drake's
         certified walk (:mod:`mnp_drake.certified`) for the rest."""
         from mnp_drake.certified import MIN_GAP
-        from mnp_drake.fastcheck import FREE
-
         fast = self.sphere_checker()
         free = np.zeros(len(starts), dtype=bool)
         todo = np.arange(len(starts))
@@ -247,8 +240,6 @@ class CollisionWorld:
             free = fast.certify_edges(starts, ends, 2 * MIN_GAP) == FREE
             todo = np.flatnonzero(~free)
             if todo.size:  # a configuration proven colliding at the fixed step settles an edge too
-                from mnp_drake.fastcheck import COLLIDING
-
                 codes, _, _ = fast.classify_edges(starts[todo], ends[todo], self.edge_step_size())
                 todo = todo[codes != COLLIDING]
         certified = self.certified_checker() if todo.size else None
@@ -297,10 +288,6 @@ def scene_from_checker(checker: SceneGraphCollisionChecker) -> Scene:
     """The obstacles of a caller's checker as a :class:`~mnp_drake.scenes.Scene`: every proximity geometry of a
     body that is not the robot's, at its pose, where it is a box, sphere, cylinder or capsule (what a simulation
     or replay rebuilds; other shapes are left out, with a log line)."""
-    from pydrake.geometry import Role
-
-    from mnp_drake.scenes import Obstacle
-
     plant = checker.plant()
     context = checker.MakeStandaloneModelContext().plant_context()
     inspector = checker.model().scene_graph().model_inspector()
