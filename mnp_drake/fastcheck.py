@@ -60,8 +60,8 @@ class UnsupportedModel(ValueError):
 
 @dataclass(frozen=True)
 class SphereModelTable:
-    """The robot's spheres per body, for the results page: (body name, outer spheres, inner spheres, outer
-    volume (m³, sum of balls), geometry volume (m³, of the shapes' convex hulls))."""
+    """The robot's spheres per body, for the results page: rows (body name, root spheres, leaf spheres, the leaf
+    balls' volume (m³, summed, overlaps counted twice), the geometry's volume (m³, of the shapes' convex hulls))."""
 
     rows: tuple[tuple[str, int, int, float, float], ...]
 
@@ -137,7 +137,7 @@ class SphereChecker:
                 raise UnsupportedModel(f"geometry {inspector.GetName(gid)}: not attached to a body of the plant")
             if checker.IsPartOfRobot(body):
                 continue
-            if self._moved_by_robot(plant, body):
+            if self._moved_by_robot(body):
                 raise UnsupportedModel(f"body {body.name()}: moves with the robot but is not part of it")
             X_WG = plant.EvalBodyPoseInWorld(plant_context, body) @ inspector.GetPoseInFrame(gid)
             obstacles.append(_obstacle_row(inspector.GetShape(gid), X_WG, inspector.GetName(gid)))
@@ -271,7 +271,8 @@ class SphereChecker:
             self._table_start[e + 1] = self._table_start[e] + table.size
         self._table_values = np.concatenate(values) if values else np.zeros(0)
 
-    def _moved_by_robot(self, plant, body) -> bool:
+    def _moved_by_robot(self, body) -> bool:
+        """Whether a joint that is not a weld lies between the world and ``body``."""
         k = self.slot[int(body.index())]
         while k > 0:
             if self._jtype[k] != _WELD:
