@@ -14,7 +14,14 @@ from mnp_drake.robot_check import check_robot
 
 CORPUS = yaml.safe_load((importlib.resources.files("mnp_drake.robots") / "corpus.yaml").read_text())
 ROOT = Path(importlib.metadata.distribution(CORPUS["package"]).locate_file(CORPUS["folder"]))
-ENTRIES = [pytest.param(e, id=e["name"], marks=() if e.get("quick") else pytest.mark.corpus) for e in CORPUS["robots"]]
+def _marks(entry: dict) -> list:
+    marks = [] if entry.get("quick") else [pytest.mark.corpus]
+    if entry.get("known_issue"):
+        marks.append(pytest.mark.xfail(reason=entry["known_issue"], strict=True))
+    return marks
+
+
+ENTRIES = [pytest.param(e, id=e["name"], marks=_marks(e)) for e in CORPUS["robots"]]
 
 
 @pytest.mark.parametrize("entry", ENTRIES)
