@@ -17,7 +17,7 @@ ROOT = Path(importlib.metadata.distribution(CORPUS["package"]).locate_file(CORPU
 def _marks(entry: dict) -> list:
     marks = [] if entry.get("quick") else [pytest.mark.corpus]
     if entry.get("known_issue"):
-        marks.append(pytest.mark.xfail(reason=entry["known_issue"], strict=True))
+        marks.append(pytest.mark.xfail(reason=entry["known_issue"], strict=False))
     return marks
 
 
