@@ -687,8 +687,9 @@ def _body_pair(a, b, ka, kb, R, p, nodes, kids, roots, root_start, pad, stack):
 
 
 @numba.njit(cache=True, inline="always")
-def _table_answer(q, e, t_joints, t_rates, t_lo, t_step, t_start, t_values, pad):
-    """Pair e by its distance table: 0 clear, 1 proven colliding, 2 unknown."""
+def _table_distance(q, e, t_joints, t_rates, t_lo, t_step, t_start, t_values):
+    """Pair e's table at ``q``: (Drake's distance d at the nearest grid node, slack), the pair's distance at
+    ``q`` lying within d ± slack."""
     n = _TABLE_NODES
     index = 0
     slack = 0.0
@@ -700,7 +701,13 @@ def _table_answer(q, e, t_joints, t_rates, t_lo, t_step, t_start, t_values, pad)
         g = min(max(g, 0), n - 1)
         slack += t_rates[e, k] * abs(q[j] - (t_lo[e, k] + g * t_step[e, k]))
         index = index * n + g
-    d = t_values[t_start[e] + index]
+    return t_values[t_start[e] + index], slack
+
+
+@numba.njit(cache=True, inline="always")
+def _table_answer(q, e, t_joints, t_rates, t_lo, t_step, t_start, t_values, pad):
+    """Pair e by its distance table: 0 clear, 1 proven colliding, 2 unknown."""
+    d, slack = _table_distance(q, e, t_joints, t_rates, t_lo, t_step, t_start, t_values)
     if d - slack > pad + EPSILON:
         return 0
     upper = d + slack
@@ -935,16 +942,8 @@ def _certified_edges(starts, ends, min_gap, max_steps, parent, jtype, qindex, ax
                     a, b = pairs[pe, 0], pairs[pe, 1]
                     pad = pair_pad[pe]
                     if t_start[pe + 1] > t_start[pe]:
-                        index = 0
-                        slack = 0.0
-                        for kk in range(2):
-                            jj = t_joints[pe, kk]
-                            if jj < 0:
-                                break
-                            g = min(max(int(round((q[jj] - t_lo[pe, kk]) / t_step[pe, kk])), 0), _TABLE_NODES - 1)
-                            slack += t_rates[pe, kk] * abs(q[jj] - (t_lo[pe, kk] + g * t_step[pe, kk]))
-                            index = index * _TABLE_NODES + g
-                        clear = t_values[t_start[pe] + index] - slack - pad
+                        distance, slack = _table_distance(q, pe, t_joints, t_rates, t_lo, t_step, t_start, t_values)
+                        clear = distance - slack - pad
                     else:
                         ka, kb = body_slot[a], body_slot[b]
                         clear = 1e300
