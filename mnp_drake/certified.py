@@ -312,20 +312,29 @@ class FuzzResult:
     false_free: int
 
 
-def fuzz_edges(world, reference, edges: int, rng: np.random.Generator, *, min_length: float = 0.02, max_length: float = 0.15) -> FuzzResult:
-    """Draw ``edges`` edges from free configurations of ``world`` (a certified CollisionWorld), each
-    ``min_length`` to ``max_length`` of the joint-limit box's diagonal long (a planner's steps and connections), and
-    re-check every edge called free with ``reference`` (a fine, unpadded fixed-step world of the same scene)."""
+def planner_like_edges(world, edges: int, rng: np.random.Generator, *, min_length: float = 0.02, max_length: float = 0.15,
+                       oversample: int = 4) -> tuple[np.ndarray, np.ndarray]:
+    """``edges`` edges (starts, ends), each (edges, d), from free configurations of ``world`` (drawn
+    ``oversample`` times as many at a time), each ``min_length`` to ``max_length`` of the joint-limit box's diagonal
+    long in a random direction, clipped to the limits: a planner's steps and connections."""
     spec = world.robot
     span = float(np.linalg.norm(spec.upper_array - spec.lower_array))
     starts = np.zeros((0, spec.dim))
     while len(starts) < edges:
-        batch = spec.sample_uniform(rng, 4 * edges)
+        batch = spec.sample_uniform(rng, oversample * edges)
         starts = np.concatenate([starts, batch[world.are_free(batch)]])
     starts = starts[:edges]
     direction = rng.normal(size=starts.shape)
     direction /= np.linalg.norm(direction, axis=1, keepdims=True)
     ends = np.clip(starts + direction * rng.uniform(min_length, max_length, size=(edges, 1)) * span, spec.lower_array, spec.upper_array)
+    return starts, ends
+
+
+def fuzz_edges(world, reference, edges: int, rng: np.random.Generator, *, min_length: float = 0.02, max_length: float = 0.15) -> FuzzResult:
+    """Draw ``edges`` edges from free configurations of ``world`` (a certified CollisionWorld), each
+    ``min_length`` to ``max_length`` of the joint-limit box's diagonal long (a planner's steps and connections), and
+    re-check every edge called free with ``reference`` (a fine, unpadded fixed-step world of the same scene)."""
+    starts, ends = planner_like_edges(world, edges, rng, min_length=min_length, max_length=max_length)
     called = np.array([world.edge_is_free(a, b) for a, b in zip(starts, ends)], dtype=bool)
     truth = reference.edges_are_free(starts[called], ends[called]) if called.any() else np.zeros(0, dtype=bool)
     return FuzzResult(edges, int(called.sum()), int((~truth).sum()))

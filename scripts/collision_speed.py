@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pydrake  # noqa: F401
 
+from mnp_drake.certified import planner_like_edges
 from mnp_drake.collision import make_world
 from mnp_drake.robot import available_robots, get_robot
 from mnp_drake.scenes import make_scene
@@ -30,23 +31,11 @@ def rate(fn, n: int, min_seconds: float = 1.0) -> float:
     return calls * n / (time.perf_counter() - start)
 
 
-def planner_like_edges(world, rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """``n`` edges from free configurations, 2 % to 15 % of the joint-limit box's diagonal long (a planner's steps
-    and connections), as (starts, ends) (n, d) each."""
-    spec = world.robot
-    starts = spec.sample_uniform(rng, 20 * n)
-    starts = starts[world.are_free(starts)][:n]
-    direction = rng.normal(size=starts.shape)
-    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-    length = rng.uniform(0.02, 0.15, size=(len(starts), 1)) * np.linalg.norm(spec.upper_array - spec.lower_array)
-    return starts, np.clip(starts + length * direction, spec.lower_array, spec.upper_array)
-
-
 def edge_table(label: str, spec, scene, rng: np.random.Generator, n: int = 300) -> str:
     """One row: fixed-step vs certified per-edge cost on the same planner-like edges, one edge per call."""
     fixed = make_world(spec, scene, parallelism=1)
     certified = make_world(spec, scene, parallelism=1, edge_check="certified")
-    starts, ends = planner_like_edges(fixed, rng, n)
+    starts, ends = planner_like_edges(fixed, n, rng, oversample=20)
     t = time.perf_counter()
     fixed_free = [fixed.edge_is_free(a, b) for a, b in zip(starts, ends)]
     t_fixed = (time.perf_counter() - t) / len(starts)

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from mnp_drake.certified import planner_like_edges
 from mnp_drake.collision import make_world
 from mnp_drake.robot import available_robots, get_robot
 from mnp_drake.scenes import Scene, box_obstacle, make_scene
@@ -32,16 +33,6 @@ def clutter(n: int, rng: np.random.Generator) -> Scene:
         if np.linalg.norm(p[:2]) > 0.2:
             boxes.append(box_obstacle(f"box{len(boxes)}", tuple(p), (0.04, 0.04, 0.04), float(rng.uniform(0, np.pi))))
     return Scene(tuple(boxes))
-
-
-def planner_like_edges(world, rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray]:
-    spec = world.robot
-    starts = spec.sample_uniform(rng, 20 * n)
-    starts = starts[world.are_free(starts)][:n]
-    direction = rng.normal(size=starts.shape)
-    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-    length = rng.uniform(0.02, 0.15, size=(len(starts), 1)) * np.linalg.norm(spec.upper_array - spec.lower_array)
-    return starts, np.clip(starts + length * direction, spec.lower_array, spec.upper_array)
 
 
 def timed(fn):
@@ -61,7 +52,7 @@ def row(label: str, spec, scene, n_configs: int, n_edges: int) -> str:
     expected, t_drake = timed(lambda: drake.are_free(qs))
     got, t_fast = timed(lambda: fast.are_free(qs))
     config_share = fast.drake_configurations / fast.configurations_checked
-    starts, ends = planner_like_edges(drake, rng, n_edges)
+    starts, ends = planner_like_edges(drake, n_edges, rng, oversample=20)
     fast.configurations_checked = fast.drake_configurations = 0
     edges_expected, te_drake = timed(lambda: drake.edges_are_free(starts, ends))
     edges_got, te_fast = timed(lambda: fast.edges_are_free(starts, ends))
@@ -82,7 +73,7 @@ def certified_row(label: str, spec, scene, n_edges: int) -> str:
     fine = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0,
                       self_collision_padding=0.0, collision="drake")
     rng = np.random.default_rng(1)
-    starts, ends = planner_like_edges(worlds["fixed_step", "drake"], rng, n_edges)
+    starts, ends = planner_like_edges(worlds["fixed_step", "drake"], n_edges, rng, oversample=20)
     times, answers = {}, {}
     for key, world in worlds.items():
         world.edges_are_free(starts[:2], ends[:2])
