@@ -284,6 +284,13 @@ class CollisionWorld:
         return [(k[0], k[1], d) for k, d in sorted(out.items(), key=lambda kv: kv[1])]
 
 
+_SCENE_KINDS = {Box: (ShapeKind.BOX, lambda s: (s.width(), s.depth(), s.height())),
+                Sphere: (ShapeKind.SPHERE, lambda s: (s.radius(),)),
+                Cylinder: (ShapeKind.CYLINDER, lambda s: (s.radius(), s.length())),
+                Capsule: (ShapeKind.CAPSULE, lambda s: (s.radius(), s.length()))}
+"""The Drake shapes a Scene can hold: their ShapeKind and size (the inverse of :func:`drake_shape`)."""
+
+
 def scene_from_checker(checker: SceneGraphCollisionChecker) -> Scene:
     """The obstacles of a caller's checker as a :class:`~mnp_drake.scenes.Scene`: every proximity geometry of a
     body that is not the robot's, at its pose, where it is a box, sphere, cylinder or capsule (what a simulation
@@ -298,14 +305,10 @@ def scene_from_checker(checker: SceneGraphCollisionChecker) -> Scene:
             continue
         shape = inspector.GetShape(gid)
         X = plant.EvalBodyPoseInWorld(context, body) @ inspector.GetPoseInFrame(gid)
-        kinds = {Box: (ShapeKind.BOX, lambda s: (s.width(), s.depth(), s.height())),
-                 Sphere: (ShapeKind.SPHERE, lambda s: (s.radius(),)),
-                 Cylinder: (ShapeKind.CYLINDER, lambda s: (s.radius(), s.length())),
-                 Capsule: (ShapeKind.CAPSULE, lambda s: (s.radius(), s.length()))}
-        if type(shape) not in kinds:
+        if type(shape) not in _SCENE_KINDS:
             skipped.append(f"{inspector.GetName(gid)} ({type(shape).__name__})")
             continue
-        kind, size = kinds[type(shape)]
+        kind, size = _SCENE_KINDS[type(shape)]
         q = X.rotation().ToQuaternion()
         obstacles.append(Obstacle(kind, size(shape), tuple(X.translation()), (q.w(), q.x(), q.y(), q.z()),
                                   f"{len(obstacles)}_{inspector.GetName(gid).split('::')[-1]}"))
