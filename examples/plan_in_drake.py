@@ -8,13 +8,13 @@ script's own obstacles and replayed to HTML.
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 from pydrake.geometry import Box
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import CoulombFriction
 from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
-
-import sys
 
 from mnp_drake import MnpPlanner, get_robot, simulate
 from mnp_drake.collision import world_from_checker
@@ -24,15 +24,21 @@ def main(replay: str = "plan_in_drake.html") -> None:
     builder = RobotDiagramBuilder(time_step=0.0)
     plant = builder.plant()
     panda = get_robot("panda").add_to_plant(builder.plant())  # our URDF, fingers welded at their opening
-    for name, xyz, size in (("table", (0.5, 0.0, -0.02), (1.2, 1.4, 0.04)), ("crate", (0.55, 0.0, 0.2), (0.15, 0.3, 0.4))):
+    for name, xyz, size in (
+        ("table", (0.5, 0.0, -0.02), (1.2, 1.4, 0.04)),
+        ("crate", (0.55, 0.0, 0.2), (0.15, 0.3, 0.4)),
+    ):
         shape = Box(*size)
         X = RigidTransform(np.array(xyz))
         plant.RegisterCollisionGeometry(plant.world_body(), X, shape, name, CoulombFriction(0.5, 0.5))
         plant.RegisterVisualGeometry(plant.world_body(), X, shape, name, np.array([0.6, 0.5, 0.4, 1.0]))
     plant.Finalize()
     checker = SceneGraphCollisionChecker(
-        model=builder.Build(), robot_model_instances=[panda],
-        edge_step_size=0.01, env_collision_padding=0.005, self_collision_padding=0.0,
+        model=builder.Build(),
+        robot_model_instances=[panda],
+        edge_step_size=0.01,
+        env_collision_padding=0.005,
+        self_collision_padding=0.0,
     )
 
     planner = MnpPlanner.from_pretrained("panda_cubes", checker)
@@ -40,10 +46,14 @@ def main(replay: str = "plan_in_drake.html") -> None:
     goal = np.array([0.9, 0.6, 0.0, -1.6, 0.0, 2.2, 0.785])
     print("straight line free:", checker.CheckEdgeCollisionFree(start, goal))
     result = planner.plan(start, goal)
-    print(f"status: {result.status.name}, planning time: {result.planning_time * 1e3:.1f} ms, "
-          f"length: {result.length:.3f} rad, waypoints: {len(result.path)}")
-    print(f"network calls: {result.stats.network_calls}, collision checks: {result.stats.collision_checks}, "
-          f"replanned segments: {result.stats.replanned_segments}")
+    print(
+        f"status: {result.status.name}, planning time: {result.planning_time * 1e3:.1f} ms, "
+        f"length: {result.length:.3f} rad, waypoints: {len(result.path)}"
+    )
+    print(
+        f"network calls: {result.stats.network_calls}, collision checks: {result.stats.collision_checks}, "
+        f"replanned segments: {result.stats.replanned_segments}"
+    )
     trajectory = result.trajectory  # a PiecewisePolynomial over arc length
     samples = np.linspace(trajectory.start_time(), trajectory.end_time(), 2000)
     free = all(checker.CheckConfigCollisionFree(trajectory.value(s).ravel()) for s in samples)
@@ -51,10 +61,14 @@ def main(replay: str = "plan_in_drake.html") -> None:
     world = world_from_checker(get_robot("panda"), checker)
     smooth = result.smooth_trajectory(world.robot, world)
     stop = result.timed_trajectory(world.robot)
-    print(f"smooth trajectory: {smooth.end_time():.2f} s under the Panda's limits ({stop.end_time():.2f} s stopping at every waypoint)")
+    print(
+        f"smooth trajectory: {smooth.end_time():.2f} s under the Panda's limits ({stop.end_time():.2f} s stopping at every waypoint)"
+    )
     report = simulate(world, smooth, html=replay, path=result.path)
-    print(f"simulated among the script's obstacles: tracking error {report.max_tracking_error:.1e} rad, "
-          f"collision-free {report.collision_free}; replay: {replay}")
+    print(
+        f"simulated among the script's obstacles: tracking error {report.max_tracking_error:.1e} rad, "
+        f"collision-free {report.collision_free}; replay: {replay}"
+    )
 
 
 if __name__ == "__main__":

@@ -31,16 +31,16 @@ logger = logging.getLogger(__name__)
 @dataclass(frozen=True)
 class AuditConfig:
     """Attributes:
-        envs: unseen environments of the model's family to plan in (the first of the unseen split).
-        queries: non-trivial queries per environment.
-        sigma_scale: the spread both samplers plan with (1: the learned mixture as it is, and the calibrated
-            network-free spread).
-        weight_temperature: MNP's temperature on its mixture weights (1: as learned; see
-            :class:`~mnp_drake.learned_planners.NeuralPlannerOptions`).
-        time_limit: budget per query (s).
-        max_iterations: N_iter of the online planner (the paper: 20).
-        blocked_states: blocked states for the mixture study (2-D point models only).
-        seed: seeds the queries, the clouds and the samplers.
+    envs: unseen environments of the model's family to plan in (the first of the unseen split).
+    queries: non-trivial queries per environment.
+    sigma_scale: the spread both samplers plan with (1: the learned mixture as it is, and the calibrated
+        network-free spread).
+    weight_temperature: MNP's temperature on its mixture weights (1: as learned; see
+        :class:`~mnp_drake.learned_planners.NeuralPlannerOptions`).
+    time_limit: budget per query (s).
+    max_iterations: N_iter of the online planner (the paper: 20).
+    blocked_states: blocked states for the mixture study (2-D point models only).
+    seed: seeds the queries, the clouds and the samplers.
     """
 
     envs: int = 20
@@ -75,15 +75,21 @@ class AuditReport:
     def lines(self) -> list[str]:
         out = [f"latent Z: spread across environments {100 * self.latent_spread:.2f}% of its magnitude"]
         for name, rate in self.success.items():
-            out.append(f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks {self.edge_checks[name]:.1f}, "
-                       f"steps whose candidates all collided {100 * self.blocked_steps[name]:.1f}%, path length "
-                       f"{self.relative_length[name]:.3f}x Uninformed(Origin)'s (the {self.common_solved} queries all solved)")
+            out.append(
+                f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks {self.edge_checks[name]:.1f}, "
+                f"steps whose candidates all collided {100 * self.blocked_steps[name]:.1f}%, path length "
+                f"{self.relative_length[name]:.3f}x Uninformed(Origin)'s (the {self.common_solved} queries all solved)"
+            )
         if self.query_heavy_components is not None:
-            out.append(f"query starts (blocked: the straight line to the goal collides): {self.query_heavy_components:.2f} mixture "
-                       "components with weight > 0.1 on average")
+            out.append(
+                f"query starts (blocked: the straight line to the goal collides): {self.query_heavy_components:.2f} mixture "
+                "components with weight > 0.1 on average"
+            )
         if self.heavy_components is not None:
-            out.append(f"blocked states: {self.heavy_components:.2f} components with weight > 0.1 on average; "
-                       f"{100 * self.two_sided_share:.0f}% have two with weight >= 0.1 on different sides of the block")
+            out.append(
+                f"blocked states: {self.heavy_components:.2f} components with weight > 0.1 on average; "
+                f"{100 * self.two_sided_share:.0f}% have two with weight >= 0.1 on different sides of the block"
+            )
         return out
 
 
@@ -114,18 +120,38 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     robot = get_robot(ckpt.robot)
     family = get_family(json.loads(ckpt.data["dataset"]["summary"])["family"])
     envs = list(family.indices("unseen"))[: config.envs]
-    options = NeuralPlannerOptions(replanner=Replanner.NONE, sigma_scale=config.sigma_scale, seed=config.seed, time_limit=config.time_limit,
-                                   max_iterations=config.max_iterations)
+    options = NeuralPlannerOptions(
+        replanner=Replanner.NONE,
+        sigma_scale=config.sigma_scale,
+        seed=config.seed,
+        time_limit=config.time_limit,
+        max_iterations=config.max_iterations,
+    )
     mnp = MnpPlanner(ckpt, replace(options, weight_temperature=config.weight_temperature))
     ablation = UninformedPlanner.from_pretrained(checkpoint_path, None, options)
     worlds = [make_world(robot, family.make(e)) for e in envs]
-    clouds = [sample_surface_points(w, seed=np.random.default_rng([config.seed, e, 1])) for w, e in zip(worlds, envs)]
+    clouds = [
+        sample_surface_points(w, seed=np.random.default_rng([config.seed, e, 1]))
+        for w, e in zip(worlds, envs)
+    ]
     with torch.inference_mode():
         latents = np.concatenate([mnp.encode(c).numpy() for c in clouds])
-    runs = [("MNP(Origin)", mnp, False), ("MNP(Origin), another environment's cloud", mnp, True), ("Uninformed(Origin)", ablation, None)]
-    if mnp.screens_candidates:  # the same mixture without its configuration-space screen, and the Gaussian with it
+    runs = [
+        ("MNP(Origin)", mnp, False),
+        ("MNP(Origin), another environment's cloud", mnp, True),
+        ("Uninformed(Origin)", ablation, None),
+    ]
+    if (
+        mnp.screens_candidates
+    ):  # the same mixture without its configuration-space screen, and the Gaussian with it
         runs.insert(2, ("MNP(Origin), unscreened", mnp.with_options(screen_candidates=False), False))
-        runs.append(("Uninformed(Origin), screened by the model's head", UninformedPlanner(robot, ablation.sampler, options, screen=ckpt.model), False))
+        runs.append(
+            (
+                "Uninformed(Origin), screened by the model's head",
+                UninformedPlanner(robot, ablation.sampler, options, screen=ckpt.model),
+                False,
+            )
+        )
     ok: dict[str, list[bool]] = {name: [] for name, _, _ in runs}
     checks: dict[str, list[int]] = {k: [] for k in ok}
     steps: dict[str, list[tuple[int, int]]] = {k: [] for k in ok}
@@ -140,19 +166,31 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
                 result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
                 ok[name].append(bool(result))
                 checks[name].append(result.stats.collision_checks)
-                steps[name].append((result.stats.extra.get("steps", 0), result.stats.extra.get("blocked_steps", 0)))
+                steps[name].append(
+                    (result.stats.extra.get("steps", 0), result.stats.extra.get("blocked_steps", 0))
+                )
                 lengths[name].append(result.length if result else np.nan)
     solved_by_all = np.all(np.isfinite(np.array(list(lengths.values()))), axis=0)
-    mean_length = {k: float(np.mean(np.array(v)[solved_by_all])) if solved_by_all.any() else np.nan for k, v in lengths.items()}
-    report = AuditReport(sum(1 for _ in ok["MNP(Origin)"]), latent_spread(latents),
-                         {k: float(np.mean(v)) for k, v in ok.items()}, {k: float(np.mean(v)) for k, v in checks.items()},
-                         {k: sum(b for _, b in v) / max(sum(n for n, _ in v), 1) for k, v in steps.items()},
-                         {k: v / mean_length["Uninformed(Origin)"] for k, v in mean_length.items()}, int(solved_by_all.sum()),
-                         float(np.mean(heavy)))
+    mean_length = {
+        k: float(np.mean(np.array(v)[solved_by_all])) if solved_by_all.any() else np.nan
+        for k, v in lengths.items()
+    }
+    report = AuditReport(
+        sum(1 for _ in ok["MNP(Origin)"]),
+        latent_spread(latents),
+        {k: float(np.mean(v)) for k, v in ok.items()},
+        {k: float(np.mean(v)) for k, v in checks.items()},
+        {k: sum(b for _, b in v) / max(sum(n for n, _ in v), 1) for k, v in steps.items()},
+        {k: v / mean_length["Uninformed(Origin)"] for k, v in mean_length.items()},
+        int(solved_by_all.sum()),
+        float(np.mean(heavy)),
+    )
     if robot.name == "point2d":
         from mnp_drake.multimodality import blocked_state_modes
 
-        report.heavy_components, report.two_sided_share = blocked_state_modes(mnp, worlds, clouds, config.blocked_states, config.seed)
+        report.heavy_components, report.two_sided_share = blocked_state_modes(
+            mnp, worlds, clouds, config.blocked_states, config.seed
+        )
     return report
 
 
@@ -182,12 +220,22 @@ class SamplingResult:
     common_length: float
 
     def line(self) -> str:
-        return (f"| {self.label} | {self.success:.3f} | {self.edge_checks:.1f} | {1e3 * self.median_time:.1f} ms | "
-                f"{self.common_length:.3f} |")
+        return (
+            f"| {self.label} | {self.success:.3f} | {self.edge_checks:.1f} | {1e3 * self.median_time:.1f} ms | "
+            f"{self.common_length:.3f} |"
+        )
 
 
-def compare_sampling(model: str, variants: list[SamplingVariant], *, envs: int = 10, queries: int = 10, split: str = "unseen",
-                     seed: int = 0, progress: bool = True) -> list[SamplingResult]:
+def compare_sampling(
+    model: str,
+    variants: list[SamplingVariant],
+    *,
+    envs: int = 10,
+    queries: int = 10,
+    split: str = "unseen",
+    seed: int = 0,
+    progress: bool = True,
+) -> list[SamplingResult]:
     """Plan the same seeded queries (the first ``envs`` environments of ``split`` of the model's family,
     ``queries`` each) with every sampling variant of one MNP model (a shipped name or a checkpoint path) and of
     its network-free ablation."""
@@ -200,10 +248,17 @@ def compare_sampling(model: str, variants: list[SamplingVariant], *, envs: int =
     from mnp_drake.queries import family_queries
     from mnp_drake.scenes import get_family
 
-    planners = [(UninformedPlanner if v.uninformed else MnpPlanner).from_pretrained(model, None, NeuralPlannerOptions(seed=seed, **v.options))
-                for v in variants]
+    planners = [
+        (UninformedPlanner if v.uninformed else MnpPlanner).from_pretrained(
+            model, None, NeuralPlannerOptions(seed=seed, **v.options)
+        )
+        for v in variants
+    ]
     mnp = next((p for p in planners if isinstance(p, MnpPlanner)), None) or MnpPlanner.from_pretrained(model)
-    planners = [UninformedPlanner(p.robot, p.sampler, p.options, screen=mnp.model) if v.screened else p for v, p in zip(variants, planners)]
+    planners = [
+        UninformedPlanner(p.robot, p.sampler, p.options, screen=mnp.model) if v.screened else p
+        for v, p in zip(variants, planners)
+    ]
     family = get_family(json.loads(mnp.checkpoint.data["dataset"]["summary"])["family"])
     rows: list[list[tuple[bool, int, float, float]]] = [[] for _ in variants]
     for env in tqdm(list(family.indices(split))[:envs], desc="sampling variants", disable=not progress):
@@ -215,8 +270,16 @@ def compare_sampling(model: str, variants: list[SamplingVariant], *, envs: int =
                 out.append((bool(r), r.stats.edge_checks, r.planning_time, r.length if r else np.nan))
     arrays = [np.array(r, dtype=float) for r in rows]
     common = np.all([np.isfinite(a[:, 3]) for a in arrays], axis=0)
-    return [SamplingResult(v.label, float(a[:, 0].mean()), float(a[:, 1].mean()), float(np.median(a[:, 2])),
-                           float(a[common, 3].mean()) if common.any() else float("nan")) for v, a in zip(variants, arrays)]
+    return [
+        SamplingResult(
+            v.label,
+            float(a[:, 0].mean()),
+            float(a[:, 1].mean()),
+            float(np.median(a[:, 2])),
+            float(a[common, 3].mean()) if common.any() else float("nan"),
+        )
+        for v, a in zip(variants, arrays)
+    ]
 
 
 @dataclass
@@ -232,8 +295,16 @@ class PlanningFuzzResult:
     failures: list[dict] = field(default_factory=list)
 
 
-def certified_planning_fuzz(robot: str, planners: list[str], envs: int, queries_per_env: int, *, time_limit: float = 0.5,
-                            seed: int = 0, progress: bool = True) -> PlanningFuzzResult:
+def certified_planning_fuzz(
+    robot: str,
+    planners: list[str],
+    envs: int,
+    queries_per_env: int,
+    *,
+    time_limit: float = 0.5,
+    seed: int = 0,
+    progress: bool = True,
+) -> PlanningFuzzResult:
     """Plan ``queries_per_env`` seeded queries in each of the first ``envs`` unseen environments of the robot's
     family with every planner (registry names; the learned ones use the robot's shipped model) on a world whose
     edges are certified, and re-check each solved path against the reference: the same scene, no padding, a
@@ -251,13 +322,23 @@ def certified_planning_fuzz(robot: str, planners: list[str], envs: int, queries_
     seed_ompl(seed)
     out = PlanningFuzzResult()
     made = {}
-    for env in tqdm(list(family.indices("unseen"))[:envs], desc=f"{robot} certified planning", disable=not progress):
+    for env in tqdm(
+        list(family.indices("unseen"))[:envs], desc=f"{robot} certified planning", disable=not progress
+    ):
         scene = family.make(env)
         world = make_world(spec, scene, edge_check="certified")
-        reference = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0, self_collision_padding=0.0)
+        reference = make_world(
+            spec,
+            scene,
+            edge_step_size=spec.edge_step_size / 10,
+            env_collision_padding=0.0,
+            self_collision_padding=0.0,
+        )
         for name in planners:
             made[name] = make_planner(name, world, seed=seed + env, time_limit=time_limit)
-        for k, q in enumerate(family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2]))):
+        for k, q in enumerate(
+            family_queries(world, queries_per_env, seed=np.random.default_rng([seed, env, 2]))
+        ):
             for name, planner in made.items():
                 result = planner.plan(q.start, q.goal)
                 out.queries[name] = out.queries.get(name, 0) + 1
@@ -267,7 +348,22 @@ def certified_planning_fuzz(robot: str, planners: list[str], envs: int, queries_
                         out.false_solved[name] = out.false_solved.get(name, 0) + 1
                         ok = segment_feasibility(reference, result.path)
                         segment = int(np.flatnonzero(~ok)[0]) if not ok.all() else -1
-                        out.failures.append({"robot": robot, "planner": name, "env": int(env), "query": k, "segment": segment,
-                                             "path": result.path.tolist()})
-                        logger.warning("%s on %s env %d query %d: segment %d of a solved path collides in the reference", name, robot, env, k, segment)
+                        out.failures.append(
+                            {
+                                "robot": robot,
+                                "planner": name,
+                                "env": int(env),
+                                "query": k,
+                                "segment": segment,
+                                "path": result.path.tolist(),
+                            }
+                        )
+                        logger.warning(
+                            "%s on %s env %d query %d: segment %d of a solved path collides in the reference",
+                            name,
+                            robot,
+                            env,
+                            k,
+                            segment,
+                        )
     return out

@@ -18,8 +18,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 from tqdm import tqdm
 
-from mnp_drake.planners import PLANNERS, planner_record
 from mnp_drake.files import atomic_write_text
+from mnp_drake.planners import PLANNERS, planner_record
 from mnp_drake.processes import run_in_processes
 
 if TYPE_CHECKING:
@@ -65,7 +65,16 @@ class BenchmarkConfig:
     """
 
     robots: tuple[str, ...]
-    planners: tuple[str, ...] = ("mnp_origin", "mnp", "uninformed_origin", "uninformed", "mpnet_nr", "mpnet_hr", "informed_rrtstar", "bitstar")
+    planners: tuple[str, ...] = (
+        "mnp_origin",
+        "mnp",
+        "uninformed_origin",
+        "uninformed",
+        "mpnet_nr",
+        "mpnet_hr",
+        "informed_rrtstar",
+        "bitstar",
+    )
     splits: tuple[str, ...] = ("seen", "unseen")
     envs_per_split: int = 10
     queries_per_env: int = 10
@@ -91,7 +100,9 @@ class BenchmarkConfig:
             names = {get_robot(r).name for r in self.robots}
             for robot, _ in self.models:
                 if robot not in names:
-                    raise ValueError(f"models: {robot!r} is not one of the robots benchmarked ({', '.join(sorted(names))})")
+                    raise ValueError(
+                        f"models: {robot!r} is not one of the robots benchmarked ({', '.join(sorted(names))})"
+                    )
         if self.edge_check not in ("fixed_step", "certified"):
             raise ValueError(f"edge_check: expected 'fixed_step' or 'certified', got {self.edge_check!r}")
         if self.collision not in ("spheres", "drake"):
@@ -101,16 +112,31 @@ class BenchmarkConfig:
 def _record(robot: str, split: str, env: int, query: int, planner: str, result) -> dict:
     s = result.stats
     return {
-        "robot": robot, "split": split, "env": env, "query": query, "planner": planner, "label": PLANNERS[planner].label if planner in PLANNERS else planner,
-        "status": result.status.value, "solved": bool(result), "time": result.planning_time,
-        "length": result.length if result else None, "waypoints": None if result.path is None else len(result.path),
-        "network_calls": s.network_calls, "network_time": s.network_time, "encoder_time": s.extra.get("encoder_time"),
-        "collision_checks": s.collision_checks, "edge_checks": s.edge_checks, "config_checks": s.config_checks,
+        "robot": robot,
+        "split": split,
+        "env": env,
+        "query": query,
+        "planner": planner,
+        "label": PLANNERS[planner].label if planner in PLANNERS else planner,
+        "status": result.status.value,
+        "solved": bool(result),
+        "time": result.planning_time,
+        "length": result.length if result else None,
+        "waypoints": None if result.path is None else len(result.path),
+        "network_calls": s.network_calls,
+        "network_time": s.network_time,
+        "encoder_time": s.extra.get("encoder_time"),
+        "collision_checks": s.collision_checks,
+        "edge_checks": s.edge_checks,
+        "config_checks": s.config_checks,
         "shortcut_edge_checks": s.extra.get("shortcut_edge_checks"),
-        "configurations": s.configurations, "drake_configurations": s.drake_configurations,
+        "configurations": s.configurations,
+        "drake_configurations": s.drake_configurations,
         "collision_time": s.collision_time,
-        "replanned_segments": s.replanned_segments, "replan_time": s.replan_time,
-        "time_to_first_solution": s.time_to_first_solution, "time_to_threshold": s.time_to_threshold,
+        "replanned_segments": s.replanned_segments,
+        "replan_time": s.replan_time,
+        "time_to_first_solution": s.time_to_first_solution,
+        "time_to_threshold": s.time_to_threshold,
     }
 
 
@@ -122,8 +148,16 @@ def seed_environment(seed: int, env: int) -> None:
     seed_ompl(int(np.random.SeedSequence([seed, env]).generate_state(1)[0]))
 
 
-def family_environment(robot: "RobotSpec", family: str, env: int, queries_per_env: int, *, seed: int = 0,
-                       edge_check: str = "fixed_step", collision: str = "spheres") -> tuple["CollisionWorld", np.ndarray, list["Query"]]:
+def family_environment(
+    robot: RobotSpec,
+    family: str,
+    env: int,
+    queries_per_env: int,
+    *,
+    seed: int = 0,
+    edge_check: str = "fixed_step",
+    collision: str = "spheres",
+) -> tuple[CollisionWorld, np.ndarray, list[Query]]:
     """The world, point cloud and queries the benchmark plans in for environment ``env`` of scene ``family``,
     with OMPL seeded for it (:func:`seed_environment`)."""
     from mnp_drake.collision import make_world
@@ -148,7 +182,6 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.robot import get_robot
-
     from mnp_drake.serialization import from_dict
 
     config = from_dict(BenchmarkConfig, config_dict)
@@ -159,23 +192,38 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
         seed_environment(config.seed, env)
         problem_set = load_problems(config.problems)
         problem_entry = problem_set.problems[env]
-        world = make_world(problem_set.robot_spec(), problem_entry.scene, edge_check=config.edge_check,
-                           collision=config.collision)
+        world = make_world(
+            problem_set.robot_spec(),
+            problem_entry.scene,
+            edge_check=config.edge_check,
+            collision=config.collision,
+        )
         cloud = problem_entry.point_cloud
         if cloud is None:
             cloud = sample_surface_points(world, seed=np.random.default_rng([config.seed, env, 1]))
         queries = list(problem_entry.queries)
     else:
-        world, cloud, queries = family_environment(spec, config.family or spec.default_family, env, config.queries_per_env,
-                                                   seed=config.seed, edge_check=config.edge_check,
-                                                   collision=config.collision)
+        world, cloud, queries = family_environment(
+            spec,
+            config.family or spec.default_family,
+            env,
+            config.queries_per_env,
+            seed=config.seed,
+            edge_check=config.edge_check,
+            collision=config.collision,
+        )
     models = dict(config.models)
     default_model = (config.problems is None and family_model(spec.name, config.family)) or robot
     planners = {}
     for name in config.planners:
         record = PLANNERS[name]
         limit = config.learned_time_limit if record.learned else config.baseline_time_limit
-        planners[name] = make_planner(name, seed=config.seed + env, time_limit=limit, model=models.get(spec.name, default_model) if record.learned else None)
+        planners[name] = make_planner(
+            name,
+            seed=config.seed + env,
+            time_limit=limit,
+            model=models.get(spec.name, default_model) if record.learned else None,
+        )
         if record.learned:
             planners[name].encode(cloud)  # the first encoding warms torch up; every query then reuses it
     order = sorted(config.planners, key=lambda n: n != "mnp")  # MNP(RRT) first: its length sets the threshold
@@ -224,8 +272,8 @@ def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
 def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: bool = True) -> Path:
     """Run (or resume) a benchmark into ``out_dir``; returns the records file."""
     from mnp_drake.models import check_model_robot
-    from mnp_drake.serialization import same_config, to_dict
     from mnp_drake.robot import get_robot
+    from mnp_drake.serialization import same_config, to_dict
 
     if config.problems is None and any(PLANNERS[p].learned for p in config.planners):
         models = dict(config.models)
@@ -244,10 +292,17 @@ def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: boo
     _drop_torn_line(records_path)
     done = _done_environments(records_path)
     todo = [t for t in _tasks(config) if t not in done]
-    bar = tqdm(total=len(_tasks(config)), initial=len(_tasks(config)) - len(todo), desc="benchmark environments", disable=not progress)
+    bar = tqdm(
+        total=len(_tasks(config)),
+        initial=len(_tasks(config)) - len(todo),
+        desc="benchmark environments",
+        disable=not progress,
+    )
     with records_path.open("a") as out:
         try:  # Ctrl-C stops the workers at once; the environments written are kept, and the same call resumes
-            for (_, robot, split, env), records in run_in_processes(run_environment, [(cfg, *t) for t in todo], config.workers):
+            for (_, robot, split, env), records in run_in_processes(
+                run_environment, [(cfg, *t) for t in todo], config.workers
+            ):
                 # one line per environment: a line torn by a kill is ignored on resume and the environment redone
                 out.write(json.dumps({"robot": robot, "split": split, "env": env, "records": records}) + "\n")
                 out.flush()

@@ -70,7 +70,11 @@ def _support_points(shape) -> tuple[np.ndarray, float] | None:
         return np.array([[0.0, 0.0, -0.5 * shape.length()], [0.0, 0.0, 0.5 * shape.length()]]), shape.radius()
     if isinstance(shape, Cylinder):
         angles = 2 * np.pi * np.arange(CYLINDER_SIDES) / CYLINDER_SIDES
-        ring = shape.radius() / np.cos(np.pi / CYLINDER_SIDES) * np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        ring = (
+            shape.radius()
+            / np.cos(np.pi / CYLINDER_SIDES)
+            * np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        )
         half = 0.5 * shape.length()
         return np.concatenate([np.c_[ring, np.full(CYLINDER_SIDES, z)] for z in (-half, half)]), 0.0
     if isinstance(shape, Ellipsoid):
@@ -102,8 +106,14 @@ class _PairCertifier:
     index of a self-collision pair in ``self_pairs``.
     """
 
-    def __init__(self, checker: SceneGraphCollisionChecker, inspector, query, row_of_body: dict[int, int],
-                 self_pairs: dict[tuple[int, int], int]) -> None:
+    def __init__(
+        self,
+        checker: SceneGraphCollisionChecker,
+        inspector,
+        query,
+        row_of_body: dict[int, int],
+        self_pairs: dict[tuple[int, int], int],
+    ) -> None:
         plant = checker.plant()
         geometry_ids = list(inspector.GetAllGeometryIds(Role.kProximity))
         body_of = {g: plant.GetBodyFromFrameId(inspector.GetFrameId(g)) for g in geometry_ids}
@@ -115,20 +125,31 @@ class _PairCertifier:
         self._certifiable = np.array([sp is not None for sp in supports])
         most = max((len(sp[0]) for sp in supports if sp is not None), default=1)
         # vertices padded to a common count by repeating the last, which leaves every max unchanged
-        self._vertices = np.stack([np.zeros((most, 3)) if sp is None else sp[0][np.minimum(np.arange(most), len(sp[0]) - 1)] for sp in supports])
+        self._vertices = np.stack(
+            [
+                np.zeros((most, 3)) if sp is None else sp[0][np.minimum(np.arange(most), len(sp[0]) - 1)]
+                for sp in supports
+            ]
+        )
         self._inflation = np.array([0.0 if sp is None else sp[1] for sp in supports])
         self._radius = np.array([shape_radius(inspector.GetShape(g)) for g in self._geometries])
         poses = [query.GetPoseInWorld(g) for g in self._geometries]
         self._rotations = np.stack([X.rotation().matrix() for X in poses]).reshape(-1, 3, 3)
         self._positions = np.stack([X.translation() for X in poses]).reshape(-1, 3)
-        self._moving = [(self._slot[g], g) for g in robot + [g for g in others if not plant.IsAnchored(body_of[g])]]
+        self._moving = [
+            (self._slot[g], g) for g in robot + [g for g in others if not plant.IsAnchored(body_of[g])]
+        ]
         a, b, targets, padding = [], [], [], []
         for i, ga in enumerate(robot):
             row_a = row_of_body[int(body_of[ga].index())]
             for gb in robot[i + 1 :] + others:
                 body_b = body_of[gb]
                 row_b = row_of_body.get(int(body_b.index()))
-                if row_b == row_a or checker.IsCollisionFilteredBetween(body_of[ga], body_b) or inspector.CollisionFiltered(ga, gb):
+                if (
+                    row_b == row_a
+                    or checker.IsCollisionFilteredBetween(body_of[ga], body_b)
+                    or inspector.CollisionFiltered(ga, gb)
+                ):
                     continue
                 if row_b is None:
                     target = row_a
@@ -151,8 +172,11 @@ class _PairCertifier:
     def _support(self, slots: np.ndarray, u: np.ndarray) -> np.ndarray:
         """max over the points x of each geometry ``slots[n]`` of u[n]·x (world frame): (n,)."""
         local = np.einsum("nji,nj->ni", self._rotations[slots], u)  # Rᵀu
-        return (np.einsum("nj,nj->n", u, self._positions[slots]) + np.einsum("nkd,nd->nk", self._vertices[slots], local).max(axis=1)
-                + self._inflation[slots] * np.linalg.norm(u, axis=1))
+        return (
+            np.einsum("nj,nj->n", u, self._positions[slots])
+            + np.einsum("nkd,nd->nk", self._vertices[slots], local).max(axis=1)
+            + self._inflation[slots] * np.linalg.norm(u, axis=1)
+        )
 
     def lower_bounds(self, query, influence: float) -> tuple[np.ndarray, np.ndarray] | None:
         """(pair indices (n,), proven lower bounds of their distances, padding taken off (n,), m) for every pair
@@ -160,14 +184,31 @@ class _PairCertifier:
         for slot, g in self._moving:
             X = query.GetPoseInWorld(g)
             self._rotations[slot], self._positions[slot] = X.rotation().matrix(), X.translation()
-        results = list(query.ComputeSignedDistancePairwiseClosestPoints(influence + float(self._padding.max(initial=0.0))))
+        results = list(
+            query.ComputeSignedDistancePairwiseClosestPoints(
+                influence + float(self._padding.max(initial=0.0))
+            )
+        )
         kept = [(k, r) for r in results if (k := self._pair_of.get((r.id_A, r.id_B))) is not None]
         seen = {k for k, _ in kept}
-        spheres = (np.linalg.norm(self._positions[self._a] - self._positions[self._b], axis=1) - self._radius[self._a] - self._radius[self._b]
-                   - self._padding)
-        for k in np.flatnonzero((spheres < influence) & self._pair_certifiable):  # a half space's distance is analytic
+        spheres = (
+            np.linalg.norm(self._positions[self._a] - self._positions[self._b], axis=1)
+            - self._radius[self._a]
+            - self._radius[self._b]
+            - self._padding
+        )
+        for k in np.flatnonzero(
+            (spheres < influence) & self._pair_certifiable
+        ):  # a half space's distance is analytic
             if int(k) not in seen:
-                kept.append((int(k), query.ComputeSignedDistancePairClosestPoints(self._geometries[self._a[k]], self._geometries[self._b[k]])))
+                kept.append(
+                    (
+                        int(k),
+                        query.ComputeSignedDistancePairClosestPoints(
+                            self._geometries[self._a[k]], self._geometries[self._b[k]]
+                        ),
+                    )
+                )
         if not kept:
             return np.zeros(0, dtype=int), np.zeros(0)
         pairs = np.array([k for k, _ in kept], dtype=int)
@@ -177,26 +218,46 @@ class _PairCertifier:
         slot_b = np.array([self._slot[r.id_B] for _, r in kept], dtype=int)
         certifiable = self._certifiable[slot_a] & self._certifiable[slot_b]
         gap = -self._support(slot_a, -normal) - self._support(slot_b, normal)
-        weak = np.flatnonzero(certifiable & ~(gap >= distance - 1e-9))  # Drake's normal does not prove its distance
+        weak = np.flatnonzero(
+            certifiable & ~(gap >= distance - 1e-9)
+        )  # Drake's normal does not prove its distance
         if weak.size:
             kept_weak = [kept[i][1] for i in weak]
             sa, sb = slot_a[weak], slot_b[weak]
-            witness_a = np.einsum("nij,nj->ni", self._rotations[sa], np.array([r.p_ACa for r in kept_weak]).reshape(-1, 3)) + self._positions[sa]
-            witness_b = np.einsum("nij,nj->ni", self._rotations[sb], np.array([r.p_BCb for r in kept_weak]).reshape(-1, 3)) + self._positions[sb]
+            witness_a = (
+                np.einsum(
+                    "nij,nj->ni", self._rotations[sa], np.array([r.p_ACa for r in kept_weak]).reshape(-1, 3)
+                )
+                + self._positions[sa]
+            )
+            witness_b = (
+                np.einsum(
+                    "nij,nj->ni", self._rotations[sb], np.array([r.p_BCb for r in kept_weak]).reshape(-1, 3)
+                )
+                + self._positions[sb]
+            )
             gap[weak] = np.maximum(gap[weak], self._best_gap(sa, sb, normal[weak], witness_a - witness_b))
         if not np.all(np.isfinite(gap[certifiable])):
             return None
         bound = np.where(certifiable, np.minimum(distance, gap), distance) - self._padding[pairs]
         return pairs, bound
 
-    def _best_gap(self, slot_a: np.ndarray, slot_b: np.ndarray, normal: np.ndarray, witness: np.ndarray) -> np.ndarray:
+    def _best_gap(
+        self, slot_a: np.ndarray, slot_b: np.ndarray, normal: np.ndarray, witness: np.ndarray
+    ) -> np.ndarray:
         """The largest gap between A and B (n,) along a few directions, each a lower bound of their distance:
         Drake's normal, its witness points' difference, the centres' difference and the six axes of the two
         shapes' frames (which find the distance of boxes facing each other where Drake's normal is wrong)."""
         centres = self._positions[slot_a] - self._positions[slot_b]
-        axes = np.concatenate([self._rotations[slot_a], self._rotations[slot_b]], axis=2).transpose(0, 2, 1)  # (n, 6, 3)
-        axes = axes * np.where(np.einsum("nkd,nd->nk", axes, centres) < 0, -1.0, 1.0)[..., None]  # each pointing from B to A
-        directions = np.concatenate([normal[:, None], witness[:, None], centres[:, None], axes], axis=1)  # (n, 9, 3)
+        axes = np.concatenate([self._rotations[slot_a], self._rotations[slot_b]], axis=2).transpose(
+            0, 2, 1
+        )  # (n, 6, 3)
+        axes = (
+            axes * np.where(np.einsum("nkd,nd->nk", axes, centres) < 0, -1.0, 1.0)[..., None]
+        )  # each pointing from B to A
+        directions = np.concatenate(
+            [normal[:, None], witness[:, None], centres[:, None], axes], axis=1
+        )  # (n, 9, 3)
         length = np.linalg.norm(directions, axis=2, keepdims=True)
         directions = np.where(length > 1e-12, directions / np.maximum(length, 1e-12), normal[:, None])
         m = directions.shape[1]
@@ -219,8 +280,16 @@ class CertifiedEdgeChecker:
             query then costs less, a step certifies at most this much motion.
     """
 
-    def __init__(self, checker: SceneGraphCollisionChecker, instance: ModelInstanceIndex, lower: np.ndarray, upper: np.ndarray,
-                 *, max_queries: int = 2000, max_influence: float = np.inf) -> None:
+    def __init__(
+        self,
+        checker: SceneGraphCollisionChecker,
+        instance: ModelInstanceIndex,
+        lower: np.ndarray,
+        upper: np.ndarray,
+        *,
+        max_queries: int = 2000,
+        max_influence: float = np.inf,
+    ) -> None:
         self._checker = checker
         self._plant = checker.plant()
         inspector = checker.model().scene_graph().model_inspector()
@@ -230,13 +299,23 @@ class CertifiedEdgeChecker:
         self.stats = CertifiedStats()
         row = {b: k for k, b in enumerate(self.bounds.bodies)}
         bodies = [self._plant.get_body(BodyIndex(int(b))) for b in self.bounds.bodies]
-        self._pairs = [(i, j) for i in range(len(bodies)) for j in range(i + 1, len(bodies))
-                       if not checker.IsCollisionFilteredBetween(bodies[i], bodies[j])]
+        self._pairs = [
+            (i, j)
+            for i in range(len(bodies))
+            for j in range(i + 1, len(bodies))
+            if not checker.IsCollisionFilteredBetween(bodies[i], bodies[j])
+        ]
         self._pair_index = {p: k for k, p in enumerate(self._pairs)}
         d = self.bounds.rates.shape[1]
-        self._pair_rates = np.stack([self.bounds.pair_rates(i, j) for i, j in self._pairs]) if self._pairs else np.zeros((0, d))
+        self._pair_rates = (
+            np.stack([self.bounds.pair_rates(i, j) for i, j in self._pairs])
+            if self._pairs
+            else np.zeros((0, d))
+        )
         self._context = checker.MakeStandaloneModelContext()
-        self._pair_certifier = _PairCertifier(checker, inspector, self._context.GetQueryObject(), row, self._pair_index)
+        self._pair_certifier = _PairCertifier(
+            checker, inspector, self._context.GetQueryObject(), row, self._pair_index
+        )
 
     def clearances(self, q: np.ndarray, influence: float) -> tuple[np.ndarray, np.ndarray] | None:
         """(clearance of each robot body to the environment (B,), of each checked self pair (P,)), in metres,
@@ -263,23 +342,32 @@ class CertifiedEdgeChecker:
         a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
         self.stats.edges += 1
         delta = np.abs(b - a)
-        rates = np.concatenate([self.bounds.rates @ delta, self._pair_rates @ delta])  # m per unit of the segment
+        rates = np.concatenate(
+            [self.bounds.rates @ delta, self._pair_rates @ delta]
+        )  # m per unit of the segment
         fastest = float(rates.max(initial=0.0))
         moving = rates > 0
         lo, hi, from_start = 0.0, 1.0, True
-        probe_step = self._checker.edge_step_size() / max(float(np.linalg.norm(b - a)), 1e-12)  # one fixed step
+        probe_step = self._checker.edge_step_size() / max(
+            float(np.linalg.norm(b - a)), 1e-12
+        )  # one fixed step
         for _ in range(self.max_queries):
             t = lo if from_start else hi
             # clearances beyond the motion left to certify cannot lengthen a step: measuring no farther is cheaper
             influence = min(max(fastest * (hi - lo) + 2 * MIN_GAP, 1e-3), self.max_influence)
             measured = self.clearances(a + t * (b - a), influence)
-            if measured is None:  # Drake measured nothing here: measure a hair along the segment and take the motion off
+            if (
+                measured is None
+            ):  # Drake measured nothing here: measure a hair along the segment and take the motion off
                 self.stats.fallbacks += 1
                 nudge = NUDGE if from_start else -NUDGE
                 measured = self.clearances(a + float(np.clip(t + nudge, 0.0, 1.0)) * (b - a), influence)
                 if measured is None:
                     return False  # unmeasurable twice: not certified, so not free
-                measured = tuple(m - r * NUDGE for m, r in zip(measured, (rates[: len(measured[0])], rates[len(measured[0]):])))
+                measured = tuple(
+                    m - r * NUDGE
+                    for m, r in zip(measured, (rates[: len(measured[0])], rates[len(measured[0]) :]))
+                )
             clearance = np.concatenate(measured)
             if clearance.min(initial=np.inf) <= 0.0:
                 return False
@@ -304,16 +392,23 @@ class CertifiedEdgeChecker:
 @dataclass(frozen=True)
 class FuzzResult:
     """Attributes:
-        edges: edges drawn; called_free: edges the certified check called free; false_free: of those, edges the
-        reference (the fixed step at a tenth of the robot's edge step, no padding) finds in collision."""
+    edges: edges drawn; called_free: edges the certified check called free; false_free: of those, edges the
+    reference (the fixed step at a tenth of the robot's edge step, no padding) finds in collision."""
 
     edges: int
     called_free: int
     false_free: int
 
 
-def planner_like_edges(world, edges: int, rng: np.random.Generator, *, min_length: float = 0.02, max_length: float = 0.15,
-                       oversample: int = 4) -> tuple[np.ndarray, np.ndarray]:
+def planner_like_edges(
+    world,
+    edges: int,
+    rng: np.random.Generator,
+    *,
+    min_length: float = 0.02,
+    max_length: float = 0.15,
+    oversample: int = 4,
+) -> tuple[np.ndarray, np.ndarray]:
     """``edges`` edges (starts, ends), each (edges, d), from free configurations of ``world`` (drawn
     ``oversample`` times as many at a time), each ``min_length`` to ``max_length`` of the joint-limit box's diagonal
     long in a random direction, clipped to the limits: a planner's steps and connections."""
@@ -326,15 +421,29 @@ def planner_like_edges(world, edges: int, rng: np.random.Generator, *, min_lengt
     starts = starts[:edges]
     direction = rng.normal(size=starts.shape)
     direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-    ends = np.clip(starts + direction * rng.uniform(min_length, max_length, size=(edges, 1)) * span, spec.lower_array, spec.upper_array)
+    ends = np.clip(
+        starts + direction * rng.uniform(min_length, max_length, size=(edges, 1)) * span,
+        spec.lower_array,
+        spec.upper_array,
+    )
     return starts, ends
 
 
-def fuzz_edges(world, reference, edges: int, rng: np.random.Generator, *, min_length: float = 0.02, max_length: float = 0.15) -> FuzzResult:
+def fuzz_edges(
+    world,
+    reference,
+    edges: int,
+    rng: np.random.Generator,
+    *,
+    min_length: float = 0.02,
+    max_length: float = 0.15,
+) -> FuzzResult:
     """Draw ``edges`` edges from free configurations of ``world`` (a certified CollisionWorld), each
     ``min_length`` to ``max_length`` of the joint-limit box's diagonal long (a planner's steps and connections), and
     re-check every edge called free with ``reference`` (a fine, unpadded fixed-step world of the same scene)."""
     starts, ends = planner_like_edges(world, edges, rng, min_length=min_length, max_length=max_length)
     called = np.array([world.edge_is_free(a, b) for a, b in zip(starts, ends)], dtype=bool)
-    truth = reference.edges_are_free(starts[called], ends[called]) if called.any() else np.zeros(0, dtype=bool)
+    truth = (
+        reference.edges_are_free(starts[called], ends[called]) if called.any() else np.zeros(0, dtype=bool)
+    )
     return FuzzResult(edges, int(called.sum()), int((~truth).sum()))

@@ -51,7 +51,9 @@ def model_kind(model: torch.nn.Module) -> str:
     raise ValueError(f"model: expected an MNPModel or MPNetModel, got {type(model).__name__}")
 
 
-def save_checkpoint(path: str | os.PathLike, model: torch.nn.Module, robot: RobotSpec, **metadata: Any) -> None:
+def save_checkpoint(
+    path: str | os.PathLike, model: torch.nn.Module, robot: RobotSpec, **metadata: Any
+) -> None:
     """Write a checkpoint atomically; ``metadata`` (dataset digest, seed, configs, history, optimizer...) is kept."""
     kind = model_kind(model)
     data = {
@@ -73,10 +75,25 @@ def save_checkpoint(path: str | os.PathLike, model: torch.nn.Module, robot: Robo
 def update_checkpoint(path: str | os.PathLike, **metadata: Any) -> None:
     """Add or replace metadata entries of a checkpoint file in place (atomically), such as the sampling spreads
     ``publish`` tunes (``recommended``); the model and the format keys are left as they are."""
-    data = load_checkpoint(path).data  # the whole file as read (a readable checkpoint of this format, or ValueError)
-    reserved = {"format", "version", "kind", "robot", "robot_reference", "joint_names", "lower", "upper", "model_config", "state_dict"}
+    data = load_checkpoint(
+        path
+    ).data  # the whole file as read (a readable checkpoint of this format, or ValueError)
+    reserved = {
+        "format",
+        "version",
+        "kind",
+        "robot",
+        "robot_reference",
+        "joint_names",
+        "lower",
+        "upper",
+        "model_config",
+        "state_dict",
+    }
     if reserved & set(metadata):
-        raise ValueError(f"metadata: {sorted(reserved & set(metadata))} describe the model and cannot be replaced")
+        raise ValueError(
+            f"metadata: {sorted(reserved & set(metadata))} describe the model and cannot be replaced"
+        )
     data.update(metadata)
     atomic_write(path, lambda f: torch.save(data, f))
 
@@ -85,7 +102,9 @@ def _plain(d: dict) -> dict:
     return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 
 
-def load_checkpoint(path: str | os.PathLike, *, robot: RobotSpec | None = None, kind: str | None = None) -> Checkpoint:
+def load_checkpoint(
+    path: str | os.PathLike, *, robot: RobotSpec | None = None, kind: str | None = None
+) -> Checkpoint:
     """Read a checkpoint; raises ValueError if it is corrupted, of another format, for another robot (when
     ``robot`` is given) or of another kind (when ``kind`` is given)."""
     path = Path(path)
@@ -94,22 +113,34 @@ def load_checkpoint(path: str | os.PathLike, *, robot: RobotSpec | None = None, 
     except FileNotFoundError:
         raise ValueError(f"checkpoint: {path} does not exist") from None
     except Exception as exc:
-        raise ValueError(f"checkpoint: {path} is not a readable mnp_drake checkpoint ({type(exc).__name__}: {exc})") from None
+        raise ValueError(
+            f"checkpoint: {path} is not a readable mnp_drake checkpoint ({type(exc).__name__}: {exc})"
+        ) from None
     if not isinstance(data, dict) or data.get("format") != CHECKPOINT_FORMAT:
-        raise ValueError(f"checkpoint: {path} is not an mnp_drake checkpoint (format {CHECKPOINT_FORMAT!r} expected)")
+        raise ValueError(
+            f"checkpoint: {path} is not an mnp_drake checkpoint (format {CHECKPOINT_FORMAT!r} expected)"
+        )
     if data.get("version") != CHECKPOINT_VERSION:
-        raise ValueError(f"checkpoint: {path} has version {data.get('version')!r}; this mnp_drake reads {CHECKPOINT_VERSION}")
+        raise ValueError(
+            f"checkpoint: {path} has version {data.get('version')!r}; this mnp_drake reads {CHECKPOINT_VERSION}"
+        )
     if data.get("kind") not in _KINDS:
         raise ValueError(f"checkpoint: {path} kind {data.get('kind')!r}; expected one of {sorted(_KINDS)}")
     if kind is not None and data["kind"] != kind:
         raise ValueError(f"checkpoint: {path} holds an {data['kind']} model, expected {kind}")
     if robot is not None:
         if data["robot"] != robot.name:
-            raise ValueError(f"checkpoint: {path} was trained for robot {data['robot']!r}, not {robot.name!r}")
+            raise ValueError(
+                f"checkpoint: {path} was trained for robot {data['robot']!r}, not {robot.name!r}"
+            )
         if "joint_names" in data and tuple(data["joint_names"]) != robot.joint_names:
-            raise ValueError(f"checkpoint: {path} was trained for joints {data['joint_names']}, robot {robot.name!r} has {list(robot.joint_names)}")
+            raise ValueError(
+                f"checkpoint: {path} was trained for joints {data['joint_names']}, robot {robot.name!r} has {list(robot.joint_names)}"
+            )
         if not (np.allclose(data["lower"], robot.lower) and np.allclose(data["upper"], robot.upper)):
-            raise ValueError(f"checkpoint: {path} was trained with other joint limits than robot {robot.name!r} has")
+            raise ValueError(
+                f"checkpoint: {path} was trained with other joint limits than robot {robot.name!r} has"
+            )
     config_cls, model_cls = _KINDS[data["kind"]]
     cfg = dict(data["model_config"])
     for k, v in cfg.items():
@@ -121,4 +152,11 @@ def load_checkpoint(path: str | os.PathLike, *, robot: RobotSpec | None = None, 
     except (TypeError, RuntimeError) as exc:
         raise ValueError(f"checkpoint: {path} does not match its model config ({exc})") from None
     model.eval()
-    return Checkpoint(data["kind"], data.get("robot_reference", data["robot"]), model, np.asarray(data["lower"]), np.asarray(data["upper"]), data)
+    return Checkpoint(
+        data["kind"],
+        data.get("robot_reference", data["robot"]),
+        model,
+        np.asarray(data["lower"]),
+        np.asarray(data["upper"]),
+        data,
+    )

@@ -13,9 +13,10 @@ import logging
 from dataclasses import dataclass, field
 
 import numpy as np
+from pydrake.common import Parallelism
+from pydrake.common.eigen_geometry import Quaternion
 from pydrake.geometry import Box, Capsule, Cylinder, Role, Sphere
 from pydrake.math import RigidTransform
-from pydrake.common.eigen_geometry import Quaternion
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.planning import (
@@ -24,7 +25,6 @@ from pydrake.planning import (
     RobotDiagramBuilder,
     SceneGraphCollisionChecker,
 )
-from pydrake.common import Parallelism
 
 from mnp_drake.fastcheck import COLLIDING, FREE, UNKNOWN, SphereChecker, UnsupportedModel
 from mnp_drake.robot import RobotSpec, get_robot
@@ -57,10 +57,14 @@ def add_obstacles(plant: MultibodyPlant, scene: Scene) -> None:
     for ob in scene.obstacles:
         shape, X = drake_shape(ob), obstacle_pose(ob)
         plant.RegisterCollisionGeometry(world, X, shape, f"obstacle::{ob.name}", friction)
-        plant.RegisterVisualGeometry(world, X, shape, f"obstacle::{ob.name}", np.array([0.55, 0.45, 0.35, 1.0]))
+        plant.RegisterVisualGeometry(
+            world, X, shape, f"obstacle::{ob.name}", np.array([0.55, 0.45, 0.35, 1.0])
+        )
 
 
-def add_robot_and_scene(plant: MultibodyPlant, spec: RobotSpec, scene: Scene | None, *, actuated: bool = False) -> ModelInstanceIndex:
+def add_robot_and_scene(
+    plant: MultibodyPlant, spec: RobotSpec, scene: Scene | None, *, actuated: bool = False
+) -> ModelInstanceIndex:
     """Add the robot (:meth:`RobotSpec.add_to_plant`) and the scene's obstacles to ``plant`` and finalize it;
     every diagram of a robot among obstacles (the checker's, the camera's, the simulator's, the replay's) is
     built by this. Returns the robot's model instance."""
@@ -71,7 +75,9 @@ def add_robot_and_scene(plant: MultibodyPlant, spec: RobotSpec, scene: Scene | N
     return instance
 
 
-def apply_collision_filters(checker: SceneGraphCollisionChecker, spec: RobotSpec, instance: ModelInstanceIndex) -> None:
+def apply_collision_filters(
+    checker: SceneGraphCollisionChecker, spec: RobotSpec, instance: ModelInstanceIndex
+) -> None:
     """Filter the body pairs that ``spec.collision_filters`` names."""
     plant = checker.plant()
     for a, b in spec.collision_filters:
@@ -150,7 +156,9 @@ class CollisionWorld:
         if self._fast is None:
             try:
                 if not _linear_metric(self.checker, self.robot):
-                    raise UnsupportedModel("the checker measures or interpolates configurations in its own way")
+                    raise UnsupportedModel(
+                        "the checker measures or interpolates configurations in its own way"
+                    )
                 self._fast = SphereChecker(self.checker)
                 self._fast.classify(self.robot.lower_array[None])
             except UnsupportedModel as exc:
@@ -164,7 +172,9 @@ class CollisionWorld:
         if self._certified is None:
             from mnp_drake.certified import CertifiedEdgeChecker
 
-            self._certified = CertifiedEdgeChecker(self.checker, self.model_instance, self.robot.lower_array, self.robot.upper_array)
+            self._certified = CertifiedEdgeChecker(
+                self.checker, self.model_instance, self.robot.lower_array, self.robot.upper_array
+            )
         return self._certified
 
     @property
@@ -195,7 +205,9 @@ class CollisionWorld:
         self.drake_configurations += len(qs)
         if len(qs) == 1:
             return np.array([self.checker.CheckConfigCollisionFree(qs[0])], dtype=bool)
-        return np.asarray(self.checker.CheckConfigsCollisionFree(list(qs), parallelize=len(qs) > 16), dtype=bool)
+        return np.asarray(
+            self.checker.CheckConfigsCollisionFree(list(qs), parallelize=len(qs) > 16), dtype=bool
+        )
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight segment a→b (and both ends) is free, by the world's ``edge_check``."""
@@ -217,7 +229,9 @@ class CollisionWorld:
             if len(starts) == 1:
                 return np.array([self.checker.CheckEdgeCollisionFree(starts[0], ends[0])], dtype=bool)
             pairs = list(zip(starts, ends))
-            return np.asarray(self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 16), dtype=bool)
+            return np.asarray(
+                self.checker.CheckEdgesCollisionFree(pairs, parallelize=len(pairs) > 16), dtype=bool
+            )
         codes, edge, t = fast.classify_edges(starts, ends, self.edge_step_size())
         free = codes == FREE
         if edge.size:
@@ -233,6 +247,7 @@ class CollisionWorld:
         """Certified edges: proven free by the sphere model's conservative advancement where it can, by Drake's
         certified walk (:mod:`mnp_drake.certified`) for the rest."""
         from mnp_drake.certified import MIN_GAP
+
         fast = self.sphere_checker()
         free = np.zeros(len(starts), dtype=bool)
         todo = np.arange(len(starts))
@@ -251,7 +266,9 @@ class CollisionWorld:
         self.configurations_checked += self._edge_configurations(starts, ends)
 
     def _edge_configurations(self, starts: np.ndarray, ends: np.ndarray) -> int:
-        steps = np.maximum(1.0, np.ceil(np.linalg.norm(ends - starts, axis=1) / self.checker.edge_step_size()))
+        steps = np.maximum(
+            1.0, np.ceil(np.linalg.norm(ends - starts, axis=1) / self.checker.edge_step_size())
+        )
         return int(steps.sum()) + len(steps)
 
     def edge_step_size(self) -> float:
@@ -275,7 +292,9 @@ class CollisionWorld:
             pad = limit if padding is not None else checker.GetPaddingBetween(a, b)
             if pair.distance >= pad:
                 continue
-            name = lambda body, g: body.name() if checker.IsPartOfRobot(body) else inspector.GetName(g).split("::")[-1]
+            name = lambda body, g: (
+                body.name() if checker.IsPartOfRobot(body) else inspector.GetName(g).split("::")[-1]
+            )
             first, second = (a, pair.id_A), (b, pair.id_B)
             if not checker.IsPartOfRobot(a):
                 first, second = second, first
@@ -284,10 +303,12 @@ class CollisionWorld:
         return [(k[0], k[1], d) for k, d in sorted(out.items(), key=lambda kv: kv[1])]
 
 
-_SCENE_KINDS = {Box: (ShapeKind.BOX, lambda s: (s.width(), s.depth(), s.height())),
-                Sphere: (ShapeKind.SPHERE, lambda s: (s.radius(),)),
-                Cylinder: (ShapeKind.CYLINDER, lambda s: (s.radius(), s.length())),
-                Capsule: (ShapeKind.CAPSULE, lambda s: (s.radius(), s.length()))}
+_SCENE_KINDS = {
+    Box: (ShapeKind.BOX, lambda s: (s.width(), s.depth(), s.height())),
+    Sphere: (ShapeKind.SPHERE, lambda s: (s.radius(),)),
+    Cylinder: (ShapeKind.CYLINDER, lambda s: (s.radius(), s.length())),
+    Capsule: (ShapeKind.CAPSULE, lambda s: (s.radius(), s.length())),
+}
 """The Drake shapes a Scene can hold: their ShapeKind and size (the inverse of :func:`drake_shape`)."""
 
 
@@ -310,8 +331,15 @@ def scene_from_checker(checker: SceneGraphCollisionChecker) -> Scene:
             continue
         kind, size = _SCENE_KINDS[type(shape)]
         q = X.rotation().ToQuaternion()
-        obstacles.append(Obstacle(kind, size(shape), tuple(X.translation()), (q.w(), q.x(), q.y(), q.z()),
-                                  f"{len(obstacles)}_{inspector.GetName(gid).split('::')[-1]}"))
+        obstacles.append(
+            Obstacle(
+                kind,
+                size(shape),
+                tuple(X.translation()),
+                (q.w(), q.x(), q.y(), q.z()),
+                f"{len(obstacles)}_{inspector.GetName(gid).split('::')[-1]}",
+            )
+        )
     if skipped:
         logger.info("obstacles left out of the rebuilt scene: %s", ", ".join(skipped))
     return Scene(tuple(obstacles))
@@ -324,8 +352,10 @@ def _linear_metric(checker: SceneGraphCollisionChecker, robot: RobotSpec) -> boo
     a, b = robot.sample_uniform(rng, 2)
     distance = checker.ComputeConfigurationDistance(a, b)
     middle = checker.InterpolateBetweenConfigurations(a, b, 0.3)
-    return bool(np.isclose(distance, np.linalg.norm(b - a), rtol=1e-9, atol=1e-12)
-                and np.allclose(middle, a + 0.3 * (b - a), rtol=1e-9, atol=1e-12))
+    return bool(
+        np.isclose(distance, np.linalg.norm(b - a), rtol=1e-9, atol=1e-12)
+        and np.allclose(middle, a + 0.3 * (b - a), rtol=1e-9, atol=1e-12)
+    )
 
 
 def describe_pairs(pairs: list[tuple[str, str, float]]) -> str:
@@ -383,7 +413,9 @@ def make_world(
     return world
 
 
-def recheck_world(world: CollisionWorld, refine: int = 4, collision: Collision | str | None = None) -> CollisionWorld:
+def recheck_world(
+    world: CollisionWorld, refine: int = 4, collision: Collision | str | None = None
+) -> CollisionWorld:
     """The same robot and scene with no padding and an edge step ``refine`` times finer: what a plan is
     re-checked against (by ``collision``, default the world's). The spec's padding covers the motion between two
     checked configurations, so a path that is free in ``world`` is free here too."""
@@ -421,16 +453,25 @@ def world_from_diagram(
     params.model = diagram
     params.robot_model_instances = robot_instances
     params.edge_step_size = edge_step_size if edge_step_size is not None else spec.edge_step_size
-    params.env_collision_padding = spec.env_collision_padding if env_collision_padding is None else env_collision_padding
-    params.self_collision_padding = spec.self_collision_padding if self_collision_padding is None else self_collision_padding
+    params.env_collision_padding = (
+        spec.env_collision_padding if env_collision_padding is None else env_collision_padding
+    )
+    params.self_collision_padding = (
+        spec.self_collision_padding if self_collision_padding is None else self_collision_padding
+    )
     params.implicit_context_parallelism = Parallelism(parallelism) if parallelism else Parallelism.Max()
     checker = SceneGraphCollisionChecker(params)
     apply_collision_filters(checker, spec, robot_instances[0])
-    return CollisionWorld(spec, scene, checker.model(), checker, robot_instances[0], collision=Collision(collision))
+    return CollisionWorld(
+        spec, scene, checker.model(), checker, robot_instances[0], collision=Collision(collision)
+    )
 
 
-def world_from_checker(spec: RobotSpec | None, checker: SceneGraphCollisionChecker,
-                       collision: Collision | str = Collision.SPHERES) -> CollisionWorld:
+def world_from_checker(
+    spec: RobotSpec | None,
+    checker: SceneGraphCollisionChecker,
+    collision: Collision | str = Collision.SPHERES,
+) -> CollisionWorld:
     """Wrap a caller's own ``SceneGraphCollisionChecker`` (its plant holding the robot and any obstacles). With
     ``spec`` (our model of the robot) its collision filters are applied; with None the robot is read from the
     checker's plant (its first robot model instance: joint names and limits, as
@@ -441,20 +482,34 @@ def world_from_checker(spec: RobotSpec | None, checker: SceneGraphCollisionCheck
     if spec is None:
         from mnp_drake.robot import robot_from_plant
 
-        spec = robot_from_plant(plant, checker.model().scene_graph().model_inspector(), instance,
-                                {"edge_step_size": checker.edge_step_size()})
+        spec = robot_from_plant(
+            plant,
+            checker.model().scene_graph().model_inspector(),
+            instance,
+            {"edge_step_size": checker.edge_step_size()},
+        )
     if plant.num_positions() != spec.dim:
-        welded = f"; add the robot with RobotSpec.add_to_plant, which welds {', '.join(n for n, _ in spec.welded_joints)}" if spec.welded_joints else ""
-        raise ValueError(f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}{welded}")
+        welded = (
+            f"; add the robot with RobotSpec.add_to_plant, which welds {', '.join(n for n, _ in spec.welded_joints)}"
+            if spec.welded_joints
+            else ""
+        )
+        raise ValueError(
+            f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}{welded}"
+        )
     apply_collision_filters(checker, spec, instance)
     return CollisionWorld(spec, None, checker.model(), checker, instance, collision=Collision(collision))
 
 
-def as_world(target: "CollisionWorld | SceneGraphCollisionChecker | None", spec: RobotSpec | None = None) -> "CollisionWorld | None":
+def as_world(
+    target: CollisionWorld | SceneGraphCollisionChecker | None, spec: RobotSpec | None = None
+) -> CollisionWorld | None:
     """What a planner's ``world=`` accepts, as a CollisionWorld: a world as it is, a caller's Drake checker
     wrapped (:func:`world_from_checker` with ``spec``), None as None; ValueError for anything else."""
     if target is None or isinstance(target, CollisionWorld):
         return target
     if isinstance(target, SceneGraphCollisionChecker):
         return world_from_checker(spec, target)
-    raise ValueError(f"world: expected a CollisionWorld or a SceneGraphCollisionChecker, got {type(target).__name__}")
+    raise ValueError(
+        f"world: expected a CollisionWorld or a SceneGraphCollisionChecker, got {type(target).__name__}"
+    )

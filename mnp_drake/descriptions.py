@@ -93,9 +93,11 @@ def resolve_uri(uri: str, model_path: Path, packages, searched: list[str]) -> Pa
         if uri.startswith(scheme):
             package, _, rest = uri[len(scheme) :].partition("/")
             if not packages.Contains(package):
-                raise ValueError(f"model: {model_path.name}: {uri!r}: no package {package!r}; searched "
-                                 f"{', '.join(searched) or 'nothing (no package.xml above the file, no ROS_PACKAGE_PATH)'}; "
-                                 f"give --package-path {package}=FOLDER")
+                raise ValueError(
+                    f"model: {model_path.name}: {uri!r}: no package {package!r}; searched "
+                    f"{', '.join(searched) or 'nothing (no package.xml above the file, no ROS_PACKAGE_PATH)'}; "
+                    f"give --package-path {package}=FOLDER"
+                )
             return Path(packages.GetPath(package)) / rest
     path = Path(uri)
     return path if path.is_absolute() else Path(model_path).parent / path
@@ -111,8 +113,13 @@ def _expand_xacro(model_path: Path, options: DescriptionOptions) -> ET.ElementTr
         text = doc.to_urdf_string()
     except Exception as exc:  # xacro raises many types for a bad file or a missing argument
         raise ValueError(f"model: {model_path.name}: cannot expand the xacro file: {exc}") from None
-    logger.warning("%s: xacro expanded%s", model_path.name,
-                   f" with {', '.join(f'{k}:={v}' for k, v in options.xacro_args.items())}" if options.xacro_args else "")
+    logger.warning(
+        "%s: xacro expanded%s",
+        model_path.name,
+        f" with {', '.join(f'{k}:={v}' for k, v in options.xacro_args.items())}"
+        if options.xacro_args
+        else "",
+    )
     return ET.ElementTree(ET.fromstring(text))
 
 
@@ -137,7 +144,9 @@ def _repair_materials(root: ET.Element, name: str) -> bool:
         key = material.get("name", "")
         if key in defined:
             root.remove(material)
-            logger.warning("%s: material %r defined twice at the top level; the first definition is kept", name, key)
+            logger.warning(
+                "%s: material %r defined twice at the top level; the first definition is kept", name, key
+            )
             changed = True
         else:
             defined[key] = _rgba(material)
@@ -190,13 +199,19 @@ def _drop_unused(root: ET.Element, name: str) -> bool:
         named = {j.get("name") for j in transmission.findall("joint")}
         if not named <= joints:
             root.remove(transmission)
-            dropped["for a joint the file does not have"] = dropped.get("for a joint the file does not have", 0) + 1
+            dropped["for a joint the file does not have"] = (
+                dropped.get("for a joint the file does not have", 0) + 1
+            )
         elif kind not in _SIMPLE_TRANSMISSIONS:
             root.remove(transmission)
             dropped[kind] = dropped.get(kind, 0) + 1
     for kind, count in dropped.items():
-        logger.warning("%s: %d transmission(s) %s dropped (Drake reads simple transmissions of the file's joints)", name,
-                       count, kind if kind.startswith("for ") else f"of type {kind!r}")
+        logger.warning(
+            "%s: %d transmission(s) %s dropped (Drake reads simple transmissions of the file's joints)",
+            name,
+            count,
+            kind if kind.startswith("for ") else f"of type {kind!r}",
+        )
     return changed or bool(dropped)
 
 
@@ -219,12 +234,16 @@ def _collision_from_visual(root: ET.Element, name: str) -> bool:
                 for child in visual:
                     if child.tag in ("origin", "geometry"):
                         collision.append(child)
-            logger.warning("%s: link %r has no collision geometry; its visual geometry is used", name, link.get("name"))
+            logger.warning(
+                "%s: link %r has no collision geometry; its visual geometry is used", name, link.get("name")
+            )
             changed = True
     return changed
 
 
-def drake_readable_description(model_path: str | os.PathLike, options: DescriptionOptions = DescriptionOptions()) -> Path:
+def drake_readable_description(
+    model_path: str | os.PathLike, options: DescriptionOptions = DescriptionOptions()
+) -> Path:
     """``model_path`` itself when Drake reads it as it is; else its repaired copy in the cache (see the module
     docstring). Raises ValueError naming the file and what is wrong (invalid XML, a missing package or mesh)."""
     model_path = Path(model_path)
@@ -248,12 +267,17 @@ def drake_readable_description(model_path: str | os.PathLike, options: Descripti
     refs = _mesh_elements(root)
     values = [(el, attr, (el.get(attr) if attr else el.text).strip()) for el, attr in refs]
     needs_paths = changed or any(
-        v.startswith(("package://", "model://")) or Path(v.split("?")[0]).suffix.lower() in CONVERTED_SUFFIXES
-        or Path(v).suffix != Path(v).suffix.lower() for _, _, v in values)
+        v.startswith(("package://", "model://"))
+        or Path(v.split("?")[0]).suffix.lower() in CONVERTED_SUFFIXES
+        or Path(v).suffix != Path(v).suffix.lower()
+        for _, _, v in values
+    )
     if not needs_paths:
         return model_path
     packages, searched = package_map(model_path, options.package_paths)
-    digest = hashlib.sha256(f"v{_VERSION}|{options.collision_from_visual}|{sorted(options.xacro_args.items())}".encode())
+    digest = hashlib.sha256(
+        f"v{_VERSION}|{options.collision_from_visual}|{sorted(options.xacro_args.items())}".encode()
+    )
     digest.update(ET.tostring(root))
     sources = []
     for _, _, value in values:
@@ -271,7 +295,11 @@ def drake_readable_description(model_path: str | os.PathLike, options: Descripti
         return converted
     for (element, attr, _), source in zip(values, sources):
         if source.suffix.lower() in CONVERTED_SUFFIXES or source.suffix != source.suffix.lower():
-            target = folder / "meshes" / f"{hashlib.sha256(str(source).encode()).hexdigest()[:12]}_{source.stem}.obj"
+            target = (
+                folder
+                / "meshes"
+                / f"{hashlib.sha256(str(source).encode()).hexdigest()[:12]}_{source.stem}.obj"
+            )
             if not target.is_file():
                 if source.suffix.lower() == ".obj":
                     atomic_write(target, lambda f, s=source: f.write(s.read_bytes()))

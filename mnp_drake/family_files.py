@@ -52,8 +52,14 @@ _KEYS = {
     "table": {"size", "position", "height", "thickness", "leg", "yaw"},
     "shelf": {"size", "position", "levels", "thickness", "yaw"},
 }
-_REQUIRED = {"box": {"size", "position"}, "sphere": {"radius", "position"}, "cylinder": {"radius", "length", "position"},
-             "capsule": {"radius", "length", "position"}, "table": {"size", "position"}, "shelf": {"size", "position"}}
+_REQUIRED = {
+    "box": {"size", "position"},
+    "sphere": {"radius", "position"},
+    "cylinder": {"radius", "length", "position"},
+    "capsule": {"radius", "length", "position"},
+    "table": {"size", "position"},
+    "shelf": {"size", "position"},
+}
 _TOP_KEYS = {"name", "workspace_dim", "robots", "seen", "unseen", "objects"}
 
 
@@ -72,7 +78,11 @@ def _check_value(value: object, field: str, n: int | None) -> None:
         if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
             raise ValueError(f"{field}: expected a number or {{low, high}}, got {value!r}")
         return
-    if not isinstance(value, list) or len(value) != n or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+    if (
+        not isinstance(value, list)
+        or len(value) != n
+        or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+    ):
         raise ValueError(f"{field}: expected {n} numbers or {{low: [...], high: [...]}}, got {value!r}")
 
 
@@ -94,8 +104,18 @@ def _place(name: str, centre: np.ndarray, local: np.ndarray, size: np.ndarray, y
     return box_obstacle(name, tuple(map(float, centre + _yawed(local, yaw))), tuple(map(float, size)), yaw)
 
 
-def _table(name: str, p: np.ndarray, size: np.ndarray, height: float, thickness: float, leg: float, yaw: float) -> list[Obstacle]:
-    out = [_place(f"{name}_top", p, np.array([0.0, 0.0, -thickness / 2]), np.array([size[0], size[1], thickness]), yaw)]
+def _table(
+    name: str, p: np.ndarray, size: np.ndarray, height: float, thickness: float, leg: float, yaw: float
+) -> list[Obstacle]:
+    out = [
+        _place(
+            f"{name}_top",
+            p,
+            np.array([0.0, 0.0, -thickness / 2]),
+            np.array([size[0], size[1], thickness]),
+            yaw,
+        )
+    ]
     if height > thickness:
         h = height - thickness
         for i, (sx, sy) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
@@ -115,7 +135,9 @@ def _shelf(name: str, p: np.ndarray, size: np.ndarray, levels: int, t: float, ya
     ]
     for k in range(levels):
         parts.append((f"board{k}", [0.0, 0.0, h * (k + 1) / (levels + 1)], [d, w, t]))
-    return [_place(f"{name}_{part}", p, np.array(local), np.array(extent), yaw) for part, local, extent in parts]
+    return [
+        _place(f"{name}_{part}", p, np.array(local), np.array(extent), yaw) for part, local, extent in parts
+    ]
 
 
 def _check_object(obj: object, field: str) -> dict:
@@ -126,7 +148,9 @@ def _check_object(obj: object, field: str) -> dict:
         raise ValueError(f"{field}.kind: expected one of {', '.join(_KEYS)}, got {kind!r}")
     unknown = set(obj) - _KEYS[kind] - _COMMON
     if unknown:
-        raise ValueError(f"{field}: unknown keys {sorted(unknown)} for a {kind}; expected {sorted(_KEYS[kind] | _COMMON)}")
+        raise ValueError(
+            f"{field}: unknown keys {sorted(unknown)} for a {kind}; expected {sorted(_KEYS[kind] | _COMMON)}"
+        )
     missing = _REQUIRED[kind] - set(obj)
     if missing:
         raise ValueError(f"{field}: a {kind} needs {sorted(missing)}")
@@ -159,7 +183,9 @@ class DataFamily(SceneFamily):
         self.robots = tuple(str(r) for r in raw.get("robots") or ())
         self.num_seen, self.num_unseen = int(raw.get("seen", 900)), int(raw.get("unseen", 100))
         if self.num_seen < 1 or self.num_unseen < 0:
-            raise ValueError(f"{source}: seen >= 1 and unseen >= 0 environments expected, got {self.num_seen}, {self.num_unseen}")
+            raise ValueError(
+                f"{source}: seen >= 1 and unseen >= 0 environments expected, got {self.num_seen}, {self.num_unseen}"
+            )
         if not isinstance(raw["objects"], list) or not raw["objects"]:
             raise ValueError(f"{source}: objects: expected a non-empty list")
         self.objects = [_check_object(o, f"{source}: objects[{i}]") for i, o in enumerate(raw["objects"])]
@@ -169,25 +195,53 @@ class DataFamily(SceneFamily):
         for i, obj in enumerate(self.objects):
             kind, base = obj["kind"], str(obj.get("name", f"{obj['kind']}{i}"))
             count = obj.get("count", 1)
-            n = int(rng.integers(int(count["low"]), int(count["high"]) + 1)) if isinstance(count, dict) else int(count)
+            n = (
+                int(rng.integers(int(count["low"]), int(count["high"]) + 1))
+                if isinstance(count, dict)
+                else int(count)
+            )
             for k in range(n):
                 name = base if n == 1 else f"{base}{k}"
                 p = np.asarray(_draw(obj["position"], rng), dtype=float)
                 yaw = float(_draw(obj.get("yaw", 0.0), rng))
                 if kind == "box":
-                    out.append(box_obstacle(name, tuple(map(float, p)), tuple(map(float, _draw(obj["size"], rng))), yaw))
+                    out.append(
+                        box_obstacle(
+                            name, tuple(map(float, p)), tuple(map(float, _draw(obj["size"], rng))), yaw
+                        )
+                    )
                 elif kind == "sphere":
-                    out.append(Obstacle(ShapeKind.SPHERE, (float(_draw(obj["radius"], rng)),), tuple(map(float, p)), name=name))
+                    out.append(
+                        Obstacle(
+                            ShapeKind.SPHERE,
+                            (float(_draw(obj["radius"], rng)),),
+                            tuple(map(float, p)),
+                            name=name,
+                        )
+                    )
                 elif kind in ("cylinder", "capsule"):
                     shape = ShapeKind.CYLINDER if kind == "cylinder" else ShapeKind.CAPSULE
                     size = (float(_draw(obj["radius"], rng)), float(_draw(obj["length"], rng)))
                     out.append(Obstacle(shape, size, tuple(map(float, p)), name=name))
                 elif kind == "table":
-                    out += _table(name, p, np.asarray(_draw(obj["size"], rng)), float(_draw(obj.get("height", 0.0), rng)),
-                                  float(_draw(obj.get("thickness", 0.04), rng)), float(_draw(obj.get("leg", 0.05), rng)), yaw)
+                    out += _table(
+                        name,
+                        p,
+                        np.asarray(_draw(obj["size"], rng)),
+                        float(_draw(obj.get("height", 0.0), rng)),
+                        float(_draw(obj.get("thickness", 0.04), rng)),
+                        float(_draw(obj.get("leg", 0.05), rng)),
+                        yaw,
+                    )
                 else:
-                    out += _shelf(name, p, np.asarray(_draw(obj["size"], rng)), int(round(_draw(obj.get("levels", 1), rng))),
-                                  float(_draw(obj.get("thickness", 0.02), rng)), yaw)
+                    out += _shelf(
+                        name,
+                        p,
+                        np.asarray(_draw(obj["size"], rng)),
+                        int(round(_draw(obj.get("levels", 1), rng))),
+                        float(_draw(obj.get("thickness", 0.02), rng)),
+                        yaw,
+                    )
         return out
 
 

@@ -85,7 +85,9 @@ class SphereChecker:
         plant_context = context.plant_context()
         inspector = checker.model().scene_graph().model_inspector()
         self._tree(plant)
-        robot_bodies = [BodyIndex(b) for b in self.order if checker.IsPartOfRobot(plant.get_body(BodyIndex(b)))]
+        robot_bodies = [
+            BodyIndex(b) for b in self.order if checker.IsPartOfRobot(plant.get_body(BodyIndex(b)))
+        ]
         nodes, kids, roots, root_start, body_rows, table = [], [], [], [0], [], []
         for bidx in robot_bodies:
             body = plant.get_body(bidx)
@@ -93,7 +95,9 @@ class SphereChecker:
             for gid in plant.GetCollisionGeometriesForBody(body):
                 shape = inspector.GetShape(gid)
                 if isinstance(shape, HalfSpace):
-                    raise UnsupportedModel(f"robot body {body.name()}: a HalfSpace cannot be covered by spheres")
+                    raise UnsupportedModel(
+                        f"robot body {body.name()}: a HalfSpace cannot be covered by spheres"
+                    )
                 try:
                     cover = cover_shape(shape, fit)
                 except ValueError as exc:
@@ -126,15 +130,21 @@ class SphereChecker:
         self._kids = np.ascontiguousarray(np.concatenate(kids))
         self._roots = np.array(roots, dtype=np.int64)
         self._root_start = np.array(root_start, dtype=np.int64)
-        self._bound = np.array([_bounding(self._nodes[self._roots[self._root_start[b]:self._root_start[b + 1]]])
-                                for b in range(nb)])
+        self._bound = np.array(
+            [
+                _bounding(self._nodes[self._roots[self._root_start[b] : self._root_start[b + 1]]])
+                for b in range(nb)
+            ]
+        )
 
         # obstacles: every proximity geometry of a body not part of the robot, at its pose in the model's context
         obstacles, owner = [], []
         for gid in inspector.GetAllGeometryIds(Role.kProximity):
             body = plant.GetBodyFromFrameId(inspector.GetFrameId(gid))
             if body is None:
-                raise UnsupportedModel(f"geometry {inspector.GetName(gid)}: not attached to a body of the plant")
+                raise UnsupportedModel(
+                    f"geometry {inspector.GetName(gid)}: not attached to a body of the plant"
+                )
             if checker.IsPartOfRobot(body):
                 continue
             if self._moved_by_robot(body):
@@ -165,9 +175,14 @@ class SphereChecker:
         self._pairs = np.array([(i, j) for i, j, _ in pairs], dtype=np.int64).reshape(-1, 2)
         self._pair_pad = np.array([p for _, _, p in pairs], dtype=float)
         self._pair_tables(checker, robot_body, inspector)
-        self._grid = _build_grid(self._obs_type, self._obs_R, self._obs_p, self._obs_param,
-                                 float(np.max(self._env_pad[np.isfinite(self._env_pad)], initial=0.0)),
-                                 float(np.median(self._bound[:, 3])))
+        self._grid = _build_grid(
+            self._obs_type,
+            self._obs_R,
+            self._obs_p,
+            self._obs_param,
+            float(np.max(self._env_pad[np.isfinite(self._env_pad)], initial=0.0)),
+            float(np.median(self._bound[:, 3])),
+        )
         self.dim = plant.num_positions()
 
     def _tree(self, plant) -> None:
@@ -216,8 +231,10 @@ class SphereChecker:
                 self._jtype[k], self._axis[k] = _PRISMATIC, joint.translation_axis()
                 self._qindex[k] = joint.position_start()
             else:
-                raise UnsupportedModel(f"joint {joint.name()}: a {type(joint).__name__}; the compiled check supports "
-                                       "revolute, prismatic and welded joints")
+                raise UnsupportedModel(
+                    f"joint {joint.name()}: a {type(joint).__name__}; the compiled check supports "
+                    "revolute, prismatic and welded joints"
+                )
             self._R_PF[k], self._p_PF[k] = X_PF.rotation().matrix(), X_PF.translation()
             self._R_MC[k], self._p_MC[k] = X_MC.rotation().matrix(), X_MC.translation()
 
@@ -234,7 +251,9 @@ class SphereChecker:
         self._table_lo = np.zeros((n_pairs, 2))
         self._table_step = np.ones((n_pairs, 2))
         self._table_start = np.zeros(n_pairs + 1, dtype=np.int64)
-        self._rates = self._pair_rates = None  # motion bounds (m per unit of each joint) of the bodies and pairs
+        self._rates = self._pair_rates = (
+            None  # motion bounds (m per unit of each joint) of the bodies and pairs
+        )
         values = []
         try:
             instance = checker.robot_model_instances()[0]
@@ -248,7 +267,9 @@ class SphereChecker:
         rows = [row_of.get(int(b.index())) for b in bodies]
         if all(r is not None for r in rows):
             self._rates = np.ascontiguousarray(bounds.rates[rows])
-            self._pair_rates = np.array([bounds.pair_rates(rows[i], rows[j]) for i, j in self._pairs]).reshape(-1, plant.num_positions())
+            self._pair_rates = np.array(
+                [bounds.pair_rates(rows[i], rows[j]) for i, j in self._pairs]
+            ).reshape(-1, plant.num_positions())
         context = checker.MakeStandaloneModelContext()
         for e, (i, j) in enumerate(self._pairs):
             a, b = bodies[i], bodies[j]
@@ -258,7 +279,9 @@ class SphereChecker:
                 continue
             rates = bounds.pair_rates(ra, rb)
             joints = np.flatnonzero(bounds.ancestors[ra] ^ bounds.ancestors[rb])
-            if not 1 <= len(joints) <= 2 or not np.all(np.isfinite(lower[joints]) & np.isfinite(upper[joints])):
+            if not 1 <= len(joints) <= 2 or not np.all(
+                np.isfinite(lower[joints]) & np.isfinite(upper[joints])
+            ):
                 self._table_start[e + 1] = self._table_start[e]
                 continue
             table = _pair_table(checker, context, a, b, joints, lower, upper)
@@ -285,8 +308,19 @@ class SphereChecker:
         in :attr:`body_names` order (what the tests compare with Drake's)."""
         n = len(self._parent)
         R, p = np.empty((n, 3, 3)), np.empty((n, 3))
-        _forward_kinematics(np.asarray(q, dtype=float), self._parent, self._jtype, self._qindex, self._axis,
-                            self._R_PF, self._p_PF, self._R_MC, self._p_MC, R, p)
+        _forward_kinematics(
+            np.asarray(q, dtype=float),
+            self._parent,
+            self._jtype,
+            self._qindex,
+            self._axis,
+            self._R_PF,
+            self._p_PF,
+            self._R_MC,
+            self._p_MC,
+            R,
+            p,
+        )
         return R[self._body_slot], p[self._body_slot]
 
     def world_spheres(self, q: np.ndarray, leaves: bool = True) -> tuple[np.ndarray, np.ndarray]:
@@ -308,7 +342,9 @@ class SphereChecker:
         qs = np.ascontiguousarray(qs, dtype=float).reshape(-1, self.dim)
         return _classify_edges(qs, qs, 1.0, True, *self._arrays())[0]
 
-    def classify_edges(self, starts: np.ndarray, ends: np.ndarray, step: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def classify_edges(
+        self, starts: np.ndarray, ends: np.ndarray, step: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Edges starts[i]→ends[i] (each (m, d)) at Drake's interpolation (``max(1, ceil(|b − a| / step))``
         steps, both ends included), each configuration classified until one is proven colliding. Returns the
         edges' codes (m,) (UNKNOWN: some configurations are left to Drake and none is proven colliding), and
@@ -323,7 +359,9 @@ class SphereChecker:
         """Whether :meth:`certify_edges` can prove edges (the plant's motion bounds are known)."""
         return self._rates is not None
 
-    def certify_edges(self, starts: np.ndarray, ends: np.ndarray, min_gap: float, max_steps: int = 200) -> np.ndarray:
+    def certify_edges(
+        self, starts: np.ndarray, ends: np.ndarray, min_gap: float, max_steps: int = 200
+    ) -> np.ndarray:
         """Codes (m,) for edges starts[i]→ends[i] (each (m, d)): :data:`FREE` where conservative advancement on
         the root spheres (and the pair tables) proves every body and pair clearer than its padding by more than
         ``min_gap`` (m) all along the edge, :data:`UNKNOWN` where it cannot (a clearance within ``min_gap``, or
@@ -333,22 +371,58 @@ class SphereChecker:
         starts = np.ascontiguousarray(starts, dtype=float).reshape(-1, self.dim)
         ends = np.ascontiguousarray(ends, dtype=float).reshape(-1, self.dim)
         arrays = self._arrays()[:-6]  # the grid is not used: every obstacle bounds the clearance
-        return _certified_edges(starts, ends, float(min_gap), int(max_steps), *arrays, self._rates, self._pair_rates)
+        return _certified_edges(
+            starts, ends, float(min_gap), int(max_steps), *arrays, self._rates, self._pair_rates
+        )
 
     def _arrays(self) -> tuple:
         g = self._grid
-        return (self._parent, self._jtype, self._qindex, self._axis, self._R_PF, self._p_PF, self._R_MC, self._p_MC,
-                self._body_slot, self._nodes, self._kids, self._roots, self._root_start, self._bound,
-                self._obs_type, self._obs_R, self._obs_p, self._obs_param, self._planes, self._plane_start,
-                self._env_pad, self._pairs, self._pair_pad, self._table_joints, self._table_rates, self._table_lo,
-                self._table_step, self._table_start, self._table_values, g[0], g[1], g[2], g[3], g[4], g[5])
+        return (
+            self._parent,
+            self._jtype,
+            self._qindex,
+            self._axis,
+            self._R_PF,
+            self._p_PF,
+            self._R_MC,
+            self._p_MC,
+            self._body_slot,
+            self._nodes,
+            self._kids,
+            self._roots,
+            self._root_start,
+            self._bound,
+            self._obs_type,
+            self._obs_R,
+            self._obs_p,
+            self._obs_param,
+            self._planes,
+            self._plane_start,
+            self._env_pad,
+            self._pairs,
+            self._pair_pad,
+            self._table_joints,
+            self._table_rates,
+            self._table_lo,
+            self._table_step,
+            self._table_start,
+            self._table_values,
+            g[0],
+            g[1],
+            g[2],
+            g[3],
+            g[4],
+            g[5],
+        )
 
 
 _TABLE_NODES = 128
 """Grid nodes along each joint of a pair's distance table."""
 
 
-def _pair_table(checker, context, a, b, joints: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+def _pair_table(
+    checker, context, a, b, joints: np.ndarray, lower: np.ndarray, upper: np.ndarray
+) -> np.ndarray:
     """Drake's signed distance (m) between bodies a and b on the grid over ``joints``, the other joints at the
     middle of their limits: shape (_TABLE_NODES,) * len(joints), from the disk cache where it was made before."""
     plant = checker.plant()
@@ -363,14 +437,21 @@ def _pair_table(checker, context, a, b, joints: np.ndarray, lower: np.ndarray, u
         X = plant.EvalBodyPoseInWorld(context.plant_context(), body)
         digest.update(X.GetAsMatrix4().tobytes())
         for g in geometries:
-            digest.update(repr((inspector.GetShape(g), inspector.GetPoseInFrame(g).GetAsMatrix4().tobytes())).encode())
+            digest.update(
+                repr((inspector.GetShape(g), inspector.GetPoseInFrame(g).GetAsMatrix4().tobytes())).encode()
+            )
     # the chain between the two bodies: sample poses at a few configurations
     rng = np.random.default_rng(0)
     for _ in range(3):
         q = q0.copy()
         q[joints] = rng.uniform(lower[joints], upper[joints])
         plant.SetPositions(context.plant_context(), q)
-        digest.update(plant.CalcRelativeTransform(context.plant_context(), a.body_frame(), b.body_frame()).GetAsMatrix4().round(12).tobytes())
+        digest.update(
+            plant.CalcRelativeTransform(context.plant_context(), a.body_frame(), b.body_frame())
+            .GetAsMatrix4()
+            .round(12)
+            .tobytes()
+        )
     path = cache_dir() / "pair_tables" / f"{digest.hexdigest()[:24]}.npy"
     if path.is_file():
         try:
@@ -385,7 +466,9 @@ def _pair_table(checker, context, a, b, joints: np.ndarray, lower: np.ndarray, u
             q[j] = grids[axis_k][index[axis_k]]
         plant.SetPositions(context.plant_context(), q)
         query = context.GetQueryObject()
-        table[index] = min(query.ComputeSignedDistancePairClosestPoints(x, y).distance for x in ga for y in gb)
+        table[index] = min(
+            query.ComputeSignedDistancePairClosestPoints(x, y).distance for x in ga for y in gb
+        )
     try:
         atomic_write(path, lambda f: np.save(f, table))
     except OSError as exc:
@@ -447,10 +530,14 @@ def _obstacle_row(shape, X_WG, name: str) -> tuple[int, np.ndarray, np.ndarray, 
         planes = np.c_[h.equations[:, :3], -h.equations[:, 3]]
         radius = float(np.max(np.linalg.norm(vertices, axis=1)))
         return _CONVEX, R, p, np.array([radius, 0, 0, 0]), planes
-    raise UnsupportedModel(f"obstacle {name}: a {type(shape).__name__}, which the compiled check does not know")
+    raise UnsupportedModel(
+        f"obstacle {name}: a {type(shape).__name__}, which the compiled check does not know"
+    )
 
 
-def _obstacle_aabb(kind: int, R: np.ndarray, p: np.ndarray, param: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _obstacle_aabb(
+    kind: int, R: np.ndarray, p: np.ndarray, param: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     if kind == _SPHERE:
         r = np.full(3, param[0])
     elif kind == _BOX or kind == _ELLIPSOID:
@@ -472,10 +559,23 @@ def _build_grid(kinds, Rs, ps, params, pad: float, body_radius: float):
     unbounded = np.array([i for i in range(len(kinds)) if kinds[i] == _HALFSPACE], dtype=np.int64)
     if len(finite) <= _BRUTE_FORCE:
         # one cell holding every obstacle: a body meets each once, cheaper than walking cells
-        return (np.full(3, -1e9), 2e9, np.ones(3, dtype=np.int64), np.array([0, len(finite)], dtype=np.int64),
-                np.array(finite, dtype=np.int64), unbounded)
+        return (
+            np.full(3, -1e9),
+            2e9,
+            np.ones(3, dtype=np.int64),
+            np.array([0, len(finite)], dtype=np.int64),
+            np.array(finite, dtype=np.int64),
+            unbounded,
+        )
     if not finite:
-        return np.zeros(3), 1.0, np.ones(3, dtype=np.int64), np.zeros(2, dtype=np.int64), np.zeros(0, dtype=np.int64), unbounded
+        return (
+            np.zeros(3),
+            1.0,
+            np.ones(3, dtype=np.int64),
+            np.zeros(2, dtype=np.int64),
+            np.zeros(0, dtype=np.int64),
+            unbounded,
+        )
     boxes = [_obstacle_aabb(kinds[i], Rs[i], ps[i], params[i]) for i in finite]
     lo = np.min([b[0] for b in boxes], axis=0) - pad - EPSILON
     hi = np.max([b[1] for b in boxes], axis=0) + pad + EPSILON
@@ -529,9 +629,21 @@ def _forward_kinematics(q, parent, jtype, qindex, axis, R_PF, p_PF, R_MC, p_MC, 
             r00, r01, r02 = c + ux * ux * C, ux * uy * C - uz * s, ux * uz * C + uy * s
             r10, r11, r12 = uy * ux * C + uz * s, c + uy * uy * C, uy * uz * C - ux * s
             r20, r21, r22 = uz * ux * C - uy * s, uz * uy * C + ux * s, c + uz * uz * C
-            m00, m01, m02 = f00 * r00 + f01 * r10 + f02 * r20, f00 * r01 + f01 * r11 + f02 * r21, f00 * r02 + f01 * r12 + f02 * r22
-            m10, m11, m12 = f10 * r00 + f11 * r10 + f12 * r20, f10 * r01 + f11 * r11 + f12 * r21, f10 * r02 + f11 * r12 + f12 * r22
-            m20, m21, m22 = f20 * r00 + f21 * r10 + f22 * r20, f20 * r01 + f21 * r11 + f22 * r21, f20 * r02 + f21 * r12 + f22 * r22
+            m00, m01, m02 = (
+                f00 * r00 + f01 * r10 + f02 * r20,
+                f00 * r01 + f01 * r11 + f02 * r21,
+                f00 * r02 + f01 * r12 + f02 * r22,
+            )
+            m10, m11, m12 = (
+                f10 * r00 + f11 * r10 + f12 * r20,
+                f10 * r01 + f11 * r11 + f12 * r21,
+                f10 * r02 + f11 * r12 + f12 * r22,
+            )
+            m20, m21, m22 = (
+                f20 * r00 + f21 * r10 + f22 * r20,
+                f20 * r01 + f21 * r11 + f22 * r21,
+                f20 * r02 + f21 * r12 + f22 * r22,
+            )
         else:
             m00, m01, m02, m10, m11, m12, m20, m21, m22 = f00, f01, f02, f10, f11, f12, f20, f21, f22
             if t == 2:
@@ -602,14 +714,17 @@ _STACK = 1 << 14
 
 @numba.njit(cache=True, inline="always")
 def _to_world(R, p, k, x, y, z):
-    return (R[k, 0, 0] * x + R[k, 0, 1] * y + R[k, 0, 2] * z + p[k, 0],
-            R[k, 1, 0] * x + R[k, 1, 1] * y + R[k, 1, 2] * z + p[k, 1],
-            R[k, 2, 0] * x + R[k, 2, 1] * y + R[k, 2, 2] * z + p[k, 2])
+    return (
+        R[k, 0, 0] * x + R[k, 0, 1] * y + R[k, 0, 2] * z + p[k, 0],
+        R[k, 1, 0] * x + R[k, 1, 1] * y + R[k, 1, 2] * z + p[k, 1],
+        R[k, 2, 0] * x + R[k, 2, 1] * y + R[k, 2, 2] * z + p[k, 2],
+    )
 
 
 @numba.njit(cache=True, inline="always")
-def _body_obstacle(b, o, k, R, p, nodes, kids, roots, root_start, kinds, oR, op, oparam, planes, plane_start, pad,
-                   stack):
+def _body_obstacle(
+    b, o, k, R, p, nodes, kids, roots, root_start, kinds, oR, op, oparam, planes, plane_start, pad, stack
+):
     """Body b (its bodies' pose slot k) against obstacle o, down its sphere trees: 0 clear, 1 proven colliding,
     2 unknown."""
     p0, p1 = plane_start[o], plane_start[o + 1]
@@ -738,10 +853,47 @@ def _edge_order(steps, out):
 
 
 @numba.njit(cache=True)
-def _classify_edges(starts, ends, step, single, parent, jtype, qindex, axis, R_PF, p_PF, R_MC, p_MC, body_slot, nodes,
-                    kids, roots, root_start, bound, kinds, oR, op, oparam, planes, plane_start, env_pad, pairs,
-                    pair_pad, t_joints, t_rates, t_lo, t_step, t_start, t_values, g_lo, g_size, g_counts, g_start,
-                    g_items, unbounded):
+def _classify_edges(
+    starts,
+    ends,
+    step,
+    single,
+    parent,
+    jtype,
+    qindex,
+    axis,
+    R_PF,
+    p_PF,
+    R_MC,
+    p_MC,
+    body_slot,
+    nodes,
+    kids,
+    roots,
+    root_start,
+    bound,
+    kinds,
+    oR,
+    op,
+    oparam,
+    planes,
+    plane_start,
+    env_pad,
+    pairs,
+    pair_pad,
+    t_joints,
+    t_rates,
+    t_lo,
+    t_step,
+    t_start,
+    t_values,
+    g_lo,
+    g_size,
+    g_counts,
+    g_start,
+    g_items,
+    unbounded,
+):
     """Codes (m,) of edges starts[i]→ends[i] (each (m, d)) checked at Drake's interpolation, and the
     configurations left to Drake (edge index, fraction); ``single``: each row is one configuration instead."""
     m, d = starts.shape
@@ -810,12 +962,39 @@ def _classify_edges(starts, ends, step, single, parent, jtype, qindex, axis, R_P
                         if stamp[o] == stamp_id or pad == np.inf:
                             continue
                         stamp[o] = stamp_id
-                        lo, hi = _distance_bounds(kinds[o], oR[o], op[o], oparam[o], planes, plane_start[o],
-                                                  plane_start[o + 1], bx, by, bz)
+                        lo, hi = _distance_bounds(
+                            kinds[o],
+                            oR[o],
+                            op[o],
+                            oparam[o],
+                            planes,
+                            plane_start[o],
+                            plane_start[o + 1],
+                            bx,
+                            by,
+                            bz,
+                        )
                         if lo - bound[b, 3] > pad + EPSILON:
                             continue
-                        r = _body_obstacle(b, o, k, R, p, nodes, kids, roots, root_start, kinds, oR, op, oparam,
-                                           planes, plane_start, pad, stack)
+                        r = _body_obstacle(
+                            b,
+                            o,
+                            k,
+                            R,
+                            p,
+                            nodes,
+                            kids,
+                            roots,
+                            root_start,
+                            kinds,
+                            oR,
+                            op,
+                            oparam,
+                            planes,
+                            plane_start,
+                            pad,
+                            stack,
+                        )
                         if r == 1:
                             proven = True
                             break
@@ -831,17 +1010,25 @@ def _classify_edges(starts, ends, step, single, parent, jtype, qindex, axis, R_P
                     ka, kb = body_slot[a], body_slot[b]
                     ax, ay, az = _to_world(R, p, ka, bound[a, 0], bound[a, 1], bound[a, 2])
                     bx, by, bz = _to_world(R, p, kb, bound[b, 0], bound[b, 1], bound[b, 2])
-                    gap = math.sqrt((ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2) - bound[a, 3] - bound[b, 3]
+                    gap = (
+                        math.sqrt((ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2)
+                        - bound[a, 3]
+                        - bound[b, 3]
+                    )
                     if gap > pair_pad[pe] + EPSILON:
                         continue
                     if t_start[pe + 1] > t_start[pe]:
-                        r = _table_answer(q, pe, t_joints, t_rates, t_lo, t_step, t_start, t_values, pair_pad[pe])
+                        r = _table_answer(
+                            q, pe, t_joints, t_rates, t_lo, t_step, t_start, t_values, pair_pad[pe]
+                        )
                         if r == 0:
                             continue
                         if r == 1:
                             proven = True
                             break
-                    r = _body_pair(a, b, ka, kb, R, p, nodes, kids, roots, root_start, pair_pad[pe], pair_stack)
+                    r = _body_pair(
+                        a, b, ka, kb, R, p, nodes, kids, roots, root_start, pair_pad[pe], pair_stack
+                    )
                     if r == 1:
                         proven = True
                         break
@@ -870,9 +1057,43 @@ def _classify_edges(starts, ends, step, single, parent, jtype, qindex, axis, R_P
 
 
 @numba.njit(cache=True)
-def _certified_edges(starts, ends, min_gap, max_steps, parent, jtype, qindex, axis, R_PF, p_PF, R_MC, p_MC, body_slot,
-                     nodes, kids, roots, root_start, bound, kinds, oR, op, oparam, planes, plane_start, env_pad, pairs,
-                     pair_pad, t_joints, t_rates, t_lo, t_step, t_start, t_values, rates, pair_rates):
+def _certified_edges(
+    starts,
+    ends,
+    min_gap,
+    max_steps,
+    parent,
+    jtype,
+    qindex,
+    axis,
+    R_PF,
+    p_PF,
+    R_MC,
+    p_MC,
+    body_slot,
+    nodes,
+    kids,
+    roots,
+    root_start,
+    bound,
+    kinds,
+    oR,
+    op,
+    oparam,
+    planes,
+    plane_start,
+    env_pad,
+    pairs,
+    pair_pad,
+    t_joints,
+    t_rates,
+    t_lo,
+    t_step,
+    t_start,
+    t_values,
+    rates,
+    pair_rates,
+):
     """Conservative advancement on the root spheres (and the pair tables), per edge (m,): 0 where the edge is
     proven free (every body and pair clearer than the padding by ``min_gap`` (m) all along it), 2 where a
     clearance came within ``min_gap`` or the walk took ``max_steps`` (Drake's certified walk decides)."""
@@ -908,9 +1129,29 @@ def _certified_edges(starts, ends, min_gap, max_steps, parent, jtype, qindex, ax
                     # a body this edge does not move: clear all along if its sphere tree is clear at the start
                     if t == 0.0:
                         for o in range(kinds.shape[0]):
-                            if env_pad[b, o] != np.inf and _body_obstacle(b, o, k, R, p, nodes, kids, roots, root_start,
-                                                                          kinds, oR, op, oparam, planes, plane_start,
-                                                                          env_pad[b, o] + min_gap, stack) != 0:
+                            if (
+                                env_pad[b, o] != np.inf
+                                and _body_obstacle(
+                                    b,
+                                    o,
+                                    k,
+                                    R,
+                                    p,
+                                    nodes,
+                                    kids,
+                                    roots,
+                                    root_start,
+                                    kinds,
+                                    oR,
+                                    op,
+                                    oparam,
+                                    planes,
+                                    plane_start,
+                                    env_pad[b, o] + min_gap,
+                                    stack,
+                                )
+                                != 0
+                            ):
                                 blocked = True
                                 break
                     if blocked:
@@ -922,15 +1163,35 @@ def _certified_edges(starts, ends, min_gap, max_steps, parent, jtype, qindex, ax
                     pad = env_pad[b, o]
                     if pad == np.inf:
                         continue
-                    lo, hi = _distance_bounds(kinds[o], oR[o], op[o], oparam[o], planes, plane_start[o],
-                                              plane_start[o + 1], bx, by, bz)
+                    lo, hi = _distance_bounds(
+                        kinds[o],
+                        oR[o],
+                        op[o],
+                        oparam[o],
+                        planes,
+                        plane_start[o],
+                        plane_start[o + 1],
+                        bx,
+                        by,
+                        bz,
+                    )
                     if lo - bound[b, 3] - pad >= clear:
                         continue
                     for r in range(root_start[b], root_start[b + 1]):
                         n = roots[r]
                         x, y, z = _to_world(R, p, k, nodes[n, 0], nodes[n, 1], nodes[n, 2])
-                        lo, hi = _distance_bounds(kinds[o], oR[o], op[o], oparam[o], planes, plane_start[o],
-                                                  plane_start[o + 1], x, y, z)
+                        lo, hi = _distance_bounds(
+                            kinds[o],
+                            oR[o],
+                            op[o],
+                            oparam[o],
+                            planes,
+                            plane_start[o],
+                            plane_start[o + 1],
+                            x,
+                            y,
+                            z,
+                        )
                         clear = min(clear, lo - nodes[n, 3] - pad)
                 if clear <= min_gap:
                     blocked = True
@@ -942,7 +1203,9 @@ def _certified_edges(starts, ends, min_gap, max_steps, parent, jtype, qindex, ax
                     a, b = pairs[pe, 0], pairs[pe, 1]
                     pad = pair_pad[pe]
                     if t_start[pe + 1] > t_start[pe]:
-                        distance, slack = _table_distance(q, pe, t_joints, t_rates, t_lo, t_step, t_start, t_values)
+                        distance, slack = _table_distance(
+                            q, pe, t_joints, t_rates, t_lo, t_step, t_start, t_values
+                        )
                         clear = distance - slack - pad
                     else:
                         ka, kb = body_slot[a], body_slot[b]

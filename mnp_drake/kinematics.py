@@ -54,7 +54,13 @@ class MotionBounds:
         return np.where(only_one, self.rates[a] + self.rates[b], 0.0)
 
 
-def motion_bounds(plant: MultibodyPlant, scene_graph_inspector, instance: ModelInstanceIndex, lower: np.ndarray, upper: np.ndarray) -> MotionBounds:
+def motion_bounds(
+    plant: MultibodyPlant,
+    scene_graph_inspector,
+    instance: ModelInstanceIndex,
+    lower: np.ndarray,
+    upper: np.ndarray,
+) -> MotionBounds:
     """The speed bounds of every body of ``instance`` that has collision geometry, from the plant's kinematic
     tree: for a revolute joint i and a body b below it, L_bi = the longest chain of fixed offsets from the joint's
     axis to b's frame (plus the travel of any prismatic joint in between, from its limits) plus the radius of b's
@@ -66,7 +72,9 @@ def motion_bounds(plant: MultibodyPlant, scene_graph_inspector, instance: ModelI
         if joint.num_positions() == 1:
             joints.append(joint)
     if len(joints) != plant.num_positions():
-        raise ValueError(f"plant: certified checks need one-dof joints for every position; got {len(joints)} joints for {plant.num_positions()} positions")
+        raise ValueError(
+            f"plant: certified checks need one-dof joints for every position; got {len(joints)} joints for {plant.num_positions()} positions"
+        )
     by_child = {int(j.child_body().index()): j for j in joints}
     welded_parent = {}
     for idx in plant.GetJointIndices(instance):
@@ -83,7 +91,10 @@ def motion_bounds(plant: MultibodyPlant, scene_graph_inspector, instance: ModelI
         radius = 0.0
         for gid in geometries:
             X_BG = scene_graph_inspector.GetPoseInFrame(gid)
-            radius = max(radius, float(np.linalg.norm(X_BG.translation())) + shape_radius(scene_graph_inspector.GetShape(gid)))
+            radius = max(
+                radius,
+                float(np.linalg.norm(X_BG.translation())) + shape_radius(scene_graph_inspector.GetShape(gid)),
+            )
         L, anc = np.zeros(d), np.zeros(d, dtype=bool)
         # walk up from the body: reach = the longest distance from the current joint's axis point to b's points
         reach = radius
@@ -93,7 +104,9 @@ def motion_bounds(plant: MultibodyPlant, scene_graph_inspector, instance: ModelI
             if joint is None:
                 break
             X_CM = joint.frame_on_child().GetFixedPoseInBodyFrame()
-            reach += float(np.linalg.norm(X_CM.translation()))  # the joint's frame on the child, to the child's origin
+            reach += float(
+                np.linalg.norm(X_CM.translation())
+            )  # the joint's frame on the child, to the child's origin
             if isinstance(joint, WeldJoint):
                 reach += float(np.linalg.norm(joint.X_FM().translation()))
             if joint.num_positions() == 1:
@@ -105,11 +118,17 @@ def motion_bounds(plant: MultibodyPlant, scene_graph_inspector, instance: ModelI
                 elif isinstance(joint, RevoluteJoint):
                     L[i] = reach
                 else:
-                    raise ValueError(f"plant: joint {joint.name()} is a {type(joint).__name__}; certified checks support revolute and prismatic joints")
+                    raise ValueError(
+                        f"plant: joint {joint.name()} is a {type(joint).__name__}; certified checks support revolute and prismatic joints"
+                    )
             X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
             reach += float(np.linalg.norm(X_PF.translation()))
             current = joint.parent_body()
         bodies.append(int(bidx))
         rates.append(L)
         ancestors.append(anc)
-    return MotionBounds(np.asarray(bodies, dtype=int), np.asarray(rates).reshape(-1, d), np.asarray(ancestors, dtype=bool).reshape(-1, d))
+    return MotionBounds(
+        np.asarray(bodies, dtype=int),
+        np.asarray(rates).reshape(-1, d),
+        np.asarray(ancestors, dtype=bool).reshape(-1, d),
+    )

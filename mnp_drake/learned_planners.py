@@ -27,12 +27,26 @@ import numpy as np
 import torch
 
 from mnp_drake.checkpoint import Checkpoint
-from mnp_drake.models import load_pretrained, pretrained_models, recommended_options, recommended_planner_options, shipped_model_name
 from mnp_drake.collision import CollisionWorld, as_world
+from mnp_drake.models import (
+    load_pretrained,
+    pretrained_models,
+    recommended_options,
+    recommended_planner_options,
+    shipped_model_name,
+)
 from mnp_drake.networks import MNPModel, mixture_log_likelihood, sample_mixture, temper_weights
 from mnp_drake.ompl_planners import BKPIECE, LBKPIECE, RRT, OmplOptions, OmplPlanner, RRTConnect, shortcut
 from mnp_drake.paths import is_feasible, remove_duplicates, segment_feasibility, simplify
-from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
+from mnp_drake.planning import (
+    Planner,
+    PlanningProblem,
+    PlanResult,
+    PlanStats,
+    PlanStatus,
+    as_problem,
+    validate_time_limit,
+)
 from mnp_drake.pointcloud import sample_surface_points
 from mnp_drake.robot import RobotSpec, get_robot
 
@@ -61,12 +75,18 @@ class Replanner(str, enum.Enum):
     @property
     def label(self) -> str:
         """The repair's name in a planner's label, as in MNP(RRT): Origin for none, NR and HR for the neural ones."""
-        return {"none": "Origin", "rrtconnect": "RRTConnect", "neural": "NR", "hybrid": "HR"}.get(self.value, self.value.upper())
+        return {"none": "Origin", "rrtconnect": "RRTConnect", "neural": "NR", "hybrid": "HR"}.get(
+            self.value, self.value.upper()
+        )
 
     @property
     def ompl_planner(self) -> type[OmplPlanner]:
         """The OMPL planner that repairs colliding segments (RRT for the ones that repair with none or a network)."""
-        return {Replanner.RRT_CONNECT: RRTConnect, Replanner.BKPIECE: BKPIECE, Replanner.LBKPIECE: LBKPIECE}.get(self, RRT)
+        return {
+            Replanner.RRT_CONNECT: RRTConnect,
+            Replanner.BKPIECE: BKPIECE,
+            Replanner.LBKPIECE: LBKPIECE,
+        }.get(self, RRT)
 
 
 @dataclass(frozen=True)
@@ -163,7 +183,15 @@ class NeuralPlannerOptions:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "replanner", Replanner(self.replanner))
-        for name in ("max_iterations", "max_samples", "check_batch", "torch_threads", "repair_roots", "sampled_passes", "shortest_of"):
+        for name in (
+            "max_iterations",
+            "max_samples",
+            "check_batch",
+            "torch_threads",
+            "repair_roots",
+            "sampled_passes",
+            "shortest_of",
+        ):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         for name in ("screen_edge_points", "shortcut_steps"):
@@ -202,7 +230,13 @@ class NeuralPlanner(Planner):
 
     name = "Neural"
 
-    def __init__(self, robot: RobotSpec, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
+    def __init__(
+        self,
+        robot: RobotSpec,
+        options: NeuralPlannerOptions = NeuralPlannerOptions(),
+        *,
+        world: CollisionWorld | object | None = None,
+    ) -> None:
         self.robot = robot
         self.options = options
         self.world = as_world(world, robot)
@@ -212,18 +246,24 @@ class NeuralPlanner(Planner):
         self._rng = np.random.default_rng(options.seed)
         self._encoding_cache: tuple[str, torch.Tensor] | None = None
         self._cloud_cache: tuple[CollisionWorld, np.ndarray] | None = None
-        self._repair_planner = options.replanner.ompl_planner(OmplOptions(seed=options.seed, simplify_time=0.0))
+        self._repair_planner = options.replanner.ompl_planner(
+            OmplOptions(seed=options.seed, simplify_time=0.0)
+        )
 
     def _check_world(self, world: CollisionWorld) -> None:
         if world.robot.name != self.robot.name or world.robot.dim != self.robot.dim:
             made = "the model was trained" if self.uses_network else "the planner was made"
-            raise ValueError(f"world: {made} for robot {self.robot.name!r}, the world holds {world.robot.name!r}")
+            raise ValueError(
+                f"world: {made} for robot {self.robot.name!r}, the world holds {world.robot.name!r}"
+            )
 
     # --- what subclasses provide -------------------------------------------------------------------------------
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         raise NotImplementedError
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, CandidateScreen | None]:
+    def _sample(
+        self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False
+    ) -> tuple[np.ndarray, CandidateScreen | None]:
         """``n`` candidate next configurations (n, d) in joint units, clipped to the joint limits; ``ranked``:
         in the order a ranked step tries them (see :meth:`_ranks_candidates`), else as sampled. And the screen
         of those candidates (None without one), which the step asks a chunk at a time."""
@@ -242,7 +282,7 @@ class NeuralPlanner(Planner):
     sampled from the obstacles); its calls are counted as network calls."""
 
     # --- the planner -------------------------------------------------------------------------------------------
-    def with_options(self, **changes: object) -> "NeuralPlanner":
+    def with_options(self, **changes: object) -> NeuralPlanner:
         raise NotImplementedError
 
     def encode(self, cloud: np.ndarray) -> torch.Tensor:
@@ -258,13 +298,18 @@ class NeuralPlanner(Planner):
         """``n`` next configurations (n, d) from ``current`` toward ``goal`` (d,), as the planner samples them
         (same sigma_scale or dropout), for the cloud (N, wd); joint units, within the joint limits."""
         with torch.inference_mode():
-            x, screen = self._sample(self.encode(cloud), np.asarray(current, dtype=float), np.asarray(goal, dtype=float), n)
+            x, screen = self._sample(
+                self.encode(cloud), np.asarray(current, dtype=float), np.asarray(goal, dtype=float), n
+            )
             return x if screen is None else x[np.argsort(screen.tiers(0, n), kind="stable")]
 
     def obstacle_cloud(self, world: CollisionWorld) -> np.ndarray:
         """A cloud sampled from the world's obstacle geometry (kept while the planner plans in the same world)."""
         if self._cloud_cache is None or self._cloud_cache[0] is not world:
-            self._cloud_cache = (world, sample_surface_points(world, self.options.num_points, seed=self.options.seed))
+            self._cloud_cache = (
+                world,
+                sample_surface_points(world, self.options.num_points, seed=self.options.seed),
+            )
         return self._cloud_cache[1]
 
     def plan(
@@ -300,9 +345,13 @@ class NeuralPlanner(Planner):
         failure = problem.endpoint_failure(self.name, stats, budget.elapsed())
         if failure is not None:
             return failure
-        if self._edges_free(world, problem.start[None], problem.goal[None], stats)[0]:  # Algorithm 1's first check
+        if self._edges_free(world, problem.start[None], problem.goal[None], stats)[
+            0
+        ]:  # Algorithm 1's first check
             path = np.stack([problem.start, problem.goal])
-            return PlanResult(PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=path, stats=stats)
+            return PlanResult(
+                PlanStatus.SOLVED, path, budget.elapsed(), self.name, raw_path=path, stats=stats
+            )
         if problem.point_cloud is not None:
             cloud = problem.point_cloud
         elif self.uses_network:
@@ -310,10 +359,14 @@ class NeuralPlanner(Planner):
         else:
             cloud = np.zeros((0, self.robot.workspace_dim))
         if cloud.ndim != 2 or cloud.shape[1] != self.robot.workspace_dim:
-            raise ValueError(f"point_cloud: expected shape (N, {self.robot.workspace_dim}) for {self.robot.name}, got {cloud.shape}")
+            raise ValueError(
+                f"point_cloud: expected shape (N, {self.robot.workspace_dim}) for {self.robot.name}, got {cloud.shape}"
+            )
         if self.uses_network and len(cloud) == 0:
-            raise ValueError("point_cloud: empty, but the straight line collides (the robot with itself, or obstacles the "
-                             "cloud misses); the encoder needs at least one obstacle point")
+            raise ValueError(
+                "point_cloud: empty, but the straight line collides (the robot with itself, or obstacles the "
+                "cloud misses); the encoder needs at least one obstacle point"
+            )
         t = time.perf_counter()
         z = self.encode(cloud)
         if self.uses_network:
@@ -326,26 +379,48 @@ class NeuralPlanner(Planner):
         # a pass's simplified path is free (trees that connected through a step whose candidates all collided are not)
         passes = 0
         while passes < self.options.sampled_passes + int(ranked) and (passes == 0 or budget.left() > 0):
-            raw, connected = self._bidirectional(world, z, problem.start, problem.goal, stats, budget, ranked=ranked and passes == 0)
+            raw, connected = self._bidirectional(
+                world, z, problem.start, problem.goal, stats, budget, ranked=ranked and passes == 0
+            )
             passes += 1
             path = self._simplify(world, raw, stats, budget)
             if self._feasible(world, path, stats):
                 stats.extra.update(connected=True, passes=passes)
-                return PlanResult(PlanStatus.SOLVED, self._shortcut(world, path, stats, budget), budget.elapsed(), self.name, raw_path=raw, stats=stats)
+                return PlanResult(
+                    PlanStatus.SOLVED,
+                    self._shortcut(world, path, stats, budget),
+                    budget.elapsed(),
+                    self.name,
+                    raw_path=raw,
+                    stats=stats,
+                )
         stats.extra.update(connected=connected, passes=passes)
         if self.options.replanner is Replanner.NONE:
-            return PlanResult(PlanStatus.INFEASIBLE_PATH, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+            return PlanResult(
+                PlanStatus.INFEASIBLE_PATH, path, budget.elapsed(), self.name, raw_path=raw, stats=stats
+            )
         if budget.left() <= 0:
-            return PlanResult(PlanStatus.TIMEOUT, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+            return PlanResult(
+                PlanStatus.TIMEOUT, path, budget.elapsed(), self.name, raw_path=raw, stats=stats
+            )
         t_replan = time.perf_counter()
         path = self._replan(world, z, path, stats, budget)
         stats.replan_time += time.perf_counter() - t_replan
         if path is not None and self._feasible(world, path, stats):
-            return PlanResult(PlanStatus.SOLVED, self._shortcut(world, path, stats, budget), budget.elapsed(), self.name, raw_path=raw, stats=stats)
+            return PlanResult(
+                PlanStatus.SOLVED,
+                self._shortcut(world, path, stats, budget),
+                budget.elapsed(),
+                self.name,
+                raw_path=raw,
+                stats=stats,
+            )
         status = PlanStatus.TIMEOUT if budget.left() <= 0 else PlanStatus.FAILED
         return PlanResult(status, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
 
-    def _edges_free(self, world: CollisionWorld, starts: np.ndarray, ends: np.ndarray, stats: PlanStats) -> np.ndarray:
+    def _edges_free(
+        self, world: CollisionWorld, starts: np.ndarray, ends: np.ndarray, stats: PlanStats
+    ) -> np.ndarray:
         t = time.perf_counter()
         out = world.edges_are_free(starts, ends)
         stats.collision_time += time.perf_counter() - t
@@ -359,28 +434,46 @@ class NeuralPlanner(Planner):
         stats.edge_checks += max(len(path) - 1, 1)
         return ok
 
-    def _simplify(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: _Budget) -> np.ndarray:
+    def _simplify(
+        self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: _Budget
+    ) -> np.ndarray:
         """PathSimplify within the query's budget (the waypoints it has not reached when the budget runs out stay)."""
         t = time.perf_counter()
-        out = simplify(world, remove_duplicates(path), count_edges=lambda n: setattr(stats, "edge_checks", stats.edge_checks + n),
-                       out_of_time=lambda: budget.left() <= 0)
+        out = simplify(
+            world,
+            remove_duplicates(path),
+            count_edges=lambda n: setattr(stats, "edge_checks", stats.edge_checks + n),
+            out_of_time=lambda: budget.left() <= 0,
+        )
         stats.collision_time += time.perf_counter() - t
         return out
 
-    def _shortcut(self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: _Budget) -> np.ndarray:
+    def _shortcut(
+        self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: _Budget
+    ) -> np.ndarray:
         """A feasible ``path`` shortened by ``options.shortcut_steps`` of OMPL's shortcutting where the budget
         allows and Drake re-checks the result free; else ``path``. The edge checks it spends, the re-check
         included, are ``stats.extra["shortcut_edge_checks"]``."""
         if self.options.shortcut_steps < 1 or budget.left() <= 0:
             return path
         before = stats.edge_checks
-        shorter = shortcut(world, path, self.options.shortcut_steps, stats)  # its Drake checks count their own time
+        shorter = shortcut(
+            world, path, self.options.shortcut_steps, stats
+        )  # its Drake checks count their own time
         if not np.array_equal(shorter, path) and not self._feasible(world, shorter, stats):
             shorter = path
         stats.extra["shortcut_edge_checks"] = stats.edge_checks - before
         return shorter
 
-    def _steer(self, world: CollisionWorld, z: torch.Tensor, current: np.ndarray, target: np.ndarray, stats: PlanStats, ranked: bool = False) -> np.ndarray:
+    def _steer(
+        self,
+        world: CollisionWorld,
+        z: torch.Tensor,
+        current: np.ndarray,
+        target: np.ndarray,
+        stats: PlanStats,
+        ranked: bool = False,
+    ) -> np.ndarray:
         """One step of Algorithm 2: the first of up to N_col sampled candidates whose edge from ``current`` is
         free; if all collide, the first candidate (Replan repairs that edge later). With a screen, the candidates
         it predicts free (edge and connection) are checked first, ``shortest_of`` per Drake call, in the order of
@@ -395,7 +488,9 @@ class NeuralPlanner(Planner):
             candidates, screen = self._sample(z, current, target, self.options.max_samples, ranked)
         self._count_sampler_time(stats, t)
         n, k = len(candidates), self.options.shortest_of
-        if screen is None:  # nothing is predicted free: every candidate goes in check_batch chunks, in sampled order
+        if (
+            screen is None
+        ):  # nothing is predicted free: every candidate goes in check_batch chunks, in sampled order
             tier = np.full(n, 2, dtype=np.uint8)
         else:
             tiers, pending = [], np.zeros(0, dtype=int)  # predicted to connect, not yet checked
@@ -412,18 +507,29 @@ class NeuralPlanner(Planner):
                     pending = pending[k:]
             tier = np.concatenate(tiers)
         order = np.argsort(tier, kind="stable")
-        rest = order[int((tier == 0).sum()):]  # those predicted to connect were checked above
+        rest = order[int((tier == 0).sum()) :]  # those predicted to connect were checked above
         for s in range(0, len(rest), self.options.check_batch):
-            found = self._free_candidate(world, current, candidates[rest[s:s + self.options.check_batch]], target, stats)
+            found = self._free_candidate(
+                world, current, candidates[rest[s : s + self.options.check_batch]], target, stats
+            )
             if found is not None:
                 return found
         stats.extra["blocked_steps"] = stats.extra.get("blocked_steps", 0) + 1
         return candidates[order[0]]
 
-    def _free_candidate(self, world: CollisionWorld, current: np.ndarray, chunk: np.ndarray, target: np.ndarray, stats: PlanStats) -> np.ndarray | None:
+    def _free_candidate(
+        self,
+        world: CollisionWorld,
+        current: np.ndarray,
+        chunk: np.ndarray,
+        target: np.ndarray,
+        stats: PlanStats,
+    ) -> np.ndarray | None:
         """Edge-check ``chunk`` (S, d) from ``current`` in one Drake call: of the free candidates the first, or with
         ``shortest_of`` > 1 the one with the shortest current -> candidate -> ``target``; None if all collide."""
-        hits = np.flatnonzero(self._edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats))
+        hits = np.flatnonzero(
+            self._edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats)
+        )
         if not hits.size:
             return None
         if self.options.shortest_of == 1:
@@ -439,7 +545,17 @@ class NeuralPlanner(Planner):
         else:
             stats.extra["sampler_time"] = stats.extra.get("sampler_time", 0.0) + time.perf_counter() - since
 
-    def _bidirectional(self, world: CollisionWorld, z: torch.Tensor, start: np.ndarray, goal: np.ndarray, stats: PlanStats, budget: _Budget, iterations: int | None = None, ranked: bool = False) -> tuple[np.ndarray, bool]:
+    def _bidirectional(
+        self,
+        world: CollisionWorld,
+        z: torch.Tensor,
+        start: np.ndarray,
+        goal: np.ndarray,
+        stats: PlanStats,
+        budget: _Budget,
+        iterations: int | None = None,
+        ranked: bool = False,
+    ) -> tuple[np.ndarray, bool]:
         """Algorithm 1 for a start and goal whose straight segment collides (every caller has checked it: ``plan``
         before encoding, Replan by IsFeasible): start…goal waypoints, and whether the two paths connected (if
         not, the waypoints are the two paths joined end to end, and Replan repairs the link)."""
@@ -458,7 +574,9 @@ class NeuralPlanner(Planner):
         tau_a, tau_b = (tau_a, tau_b) if forward else (tau_b, tau_a)
         return np.stack(tau_a + tau_b[::-1]), False
 
-    def _replan(self, world: CollisionWorld, z: torch.Tensor, path: np.ndarray, stats: PlanStats, budget: _Budget) -> np.ndarray | None:
+    def _replan(
+        self, world: CollisionWorld, z: torch.Tensor, path: np.ndarray, stats: PlanStats, budget: _Budget
+    ) -> np.ndarray | None:
         """Algorithm 3: drop colliding waypoints, reconnect every colliding segment, simplify again."""
         free = world.are_free(path)
         stats.config_checks += len(path)
@@ -497,7 +615,9 @@ class NeuralPlanner(Planner):
             if budget.left() <= 0:
                 return None
             stats.replanned_segments += 1
-            result = self._repair_planner.plan(PlanningProblem(world, path[i], path[i + 1]), time_limit=max(budget.left(), 1e-3))
+            result = self._repair_planner.plan(
+                PlanningProblem(world, path[i], path[i + 1]), time_limit=max(budget.left(), 1e-3)
+            )
             stats.edge_checks += result.stats.edge_checks
             stats.config_checks += result.stats.config_checks
             if not result:
@@ -505,14 +625,18 @@ class NeuralPlanner(Planner):
             pieces.append(result.path[1:])
         return self._simplify(world, np.concatenate(pieces), stats, budget)
 
-    def _repair_gap(self, world: CollisionWorld, path: np.ndarray, i: int, stats: PlanStats, budget: _Budget) -> np.ndarray | None:
+    def _repair_gap(
+        self, world: CollisionWorld, path: np.ndarray, i: int, stats: PlanStats, budget: _Budget
+    ) -> np.ndarray | None:
         """Repair the one colliding segment ``i`` of ``path`` (waypoints free) by the repair planner grown from the
         free path on both sides of it (``options.repair_roots``)."""
         if budget.left() <= 0:
             return None
         stats.replanned_segments += 1
         # OMPL's own default range, where neither sets one: a fifth of the joint-limit box's diagonal
-        spacing = self._repair_planner.extension_range(self.robot) or 0.2 * float(np.linalg.norm(self.robot.upper_array - self.robot.lower_array))
+        spacing = self._repair_planner.extension_range(self.robot) or 0.2 * float(
+            np.linalg.norm(self.robot.upper_array - self.robot.lower_array)
+        )
         starts, before = roots_along(path[: i + 1], spacing, self.options.repair_roots)
         goals, after = roots_along(path[i + 1 :][::-1], spacing, self.options.repair_roots)
         result = self._repair_planner.connect(world, starts, goals, time_limit=max(budget.left(), 1e-3))
@@ -571,8 +695,14 @@ the order of the candidates does not depend on it, only how much of the head's w
 predicted-free candidate is free skips."""
 
 
-def screen_tiers(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candidates: torch.Tensor, target: torch.Tensor,
-                 edge_points: int) -> np.ndarray:
+def screen_tiers(
+    model: MNPModel,
+    z: torch.Tensor,
+    current: torch.Tensor,
+    candidates: torch.Tensor,
+    target: torch.Tensor,
+    edge_points: int,
+) -> np.ndarray:
     """The screen's verdict (S,) on a step's candidates (S, d), going from ``current`` toward ``target`` (d,) (all
     normalized), by the model's configuration-space head for the latent z (1, Z): 0 where it predicts free the
     edge from ``current`` and the straight connection to ``target`` (logit <= 0 at ``edge_points`` evenly spaced
@@ -584,11 +714,15 @@ def screen_tiers(model: MNPModel, z: torch.Tensor, current: torch.Tensor, candid
         return blocked.numpy().astype(np.uint8) * 2
     s = torch.arange(1, edge_points + 1, dtype=candidates.dtype) / edge_points
     edges = current + s[None, :, None] * (candidates - current)[:, None, :]  # (S, P, d), from current
-    links = candidates[:, None, :] + s[None, :-1, None] * (target - candidates)[:, None, :]  # to target, its end left out
+    links = (
+        candidates[:, None, :] + s[None, :-1, None] * (target - candidates)[:, None, :]
+    )  # to target, its end left out
     points = torch.cat([edges, links], dim=1)
     blocked = model.cspace(z, points.reshape(1, -1, points.shape[-1]))[0].reshape(points.shape[:2]) > 0
     edge_blocked = blocked[:, :edge_points].any(dim=1)
-    tier = edge_blocked.to(torch.uint8) * 2 + (~edge_blocked & blocked[:, edge_points:].any(dim=1)).to(torch.uint8)
+    tier = edge_blocked.to(torch.uint8) * 2 + (~edge_blocked & blocked[:, edge_points:].any(dim=1)).to(
+        torch.uint8
+    )
     return tier.numpy()
 
 
@@ -605,7 +739,9 @@ class CandidateScreen:
     edge_points: int
 
     def tiers(self, lo: int, hi: int) -> np.ndarray:
-        return screen_tiers(self.model, self.z, self.current, self.candidates[lo:hi], self.target, self.edge_points)
+        return screen_tiers(
+            self.model, self.z, self.current, self.candidates[lo:hi], self.target, self.edge_points
+        )
 
 
 class _CheckpointPlanner(NeuralPlanner):
@@ -613,14 +749,22 @@ class _CheckpointPlanner(NeuralPlanner):
 
     kind = ""
 
-    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
+    def __init__(
+        self,
+        checkpoint: Checkpoint,
+        options: NeuralPlannerOptions = NeuralPlannerOptions(),
+        *,
+        world: CollisionWorld | object | None = None,
+    ) -> None:
         if checkpoint.kind != self.kind:
-            raise ValueError(f"checkpoint: {type(self).__name__} needs an {self.kind} checkpoint, got {checkpoint.kind}")
+            raise ValueError(
+                f"checkpoint: {type(self).__name__} needs an {self.kind} checkpoint, got {checkpoint.kind}"
+            )
         self.checkpoint = checkpoint
         self.model = checkpoint.model.eval()
         super().__init__(get_robot(checkpoint.robot), options, world=world)
 
-    def with_options(self, **changes: object) -> "_CheckpointPlanner":
+    def with_options(self, **changes: object) -> _CheckpointPlanner:
         return type(self)(self.checkpoint, replace(self.options, **changes), world=self.world)
 
 
@@ -635,32 +779,56 @@ class MnpPlanner(_CheckpointPlanner):
     kind = "mnp"
     can_rank = True
 
-    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
+    def __init__(
+        self,
+        checkpoint: Checkpoint,
+        options: NeuralPlannerOptions = NeuralPlannerOptions(),
+        *,
+        world: CollisionWorld | object | None = None,
+    ) -> None:
         super().__init__(checkpoint, options, world=world)
         self.name = f"MNP({options.replanner.label})"
 
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.model.enet(cloud)
 
-    def _pnet(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def _pnet(
+        self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """The mixture for the next configuration (normalized units): log weights (1, K), means (1, K, d),
         sigmas (1, K)."""
         return self.model.pnet(z, _normalized(self.robot, current)[None], _normalized(self.robot, goal)[None])
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, CandidateScreen | None]:
+    def _sample(
+        self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False
+    ) -> tuple[np.ndarray, CandidateScreen | None]:
         log_w, means, sigmas = self._pnet(z, current, goal)
-        x = sample_mixture(temper_weights(log_w, self.options.weight_temperature), means, sigmas * self.options.sigma_scale, n,
-                           generator=self._generator)[0]
+        x = sample_mixture(
+            temper_weights(log_w, self.options.weight_temperature),
+            means,
+            sigmas * self.options.sigma_scale,
+            n,
+            generator=self._generator,
+        )[0]
         if ranked:  # most likely first under the learned (unwidened) mixture
             x_in = x.clamp(-1.0, 1.0)
-            ll = mixture_log_likelihood(log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in)
+            ll = mixture_log_likelihood(
+                log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in
+            )
             x = x[torch.argsort(ll, descending=True)]
         if self.options.clipped_last:
             x = x[torch.from_numpy(_inside_first(x.numpy()))]
         x = x.clamp(-1.0, 1.0)
         screen = None
         if self.screens_candidates:
-            screen = CandidateScreen(self.model, z, _normalized(self.robot, current), x, _normalized(self.robot, goal), self.options.screen_edge_points)
+            screen = CandidateScreen(
+                self.model,
+                z,
+                _normalized(self.robot, current),
+                x,
+                _normalized(self.robot, goal),
+                self.options.screen_edge_points,
+            )
         return _in_joints(self.robot, x.numpy()), screen
 
     @property
@@ -668,7 +836,9 @@ class MnpPlanner(_CheckpointPlanner):
         """Whether each step checks the candidates its configuration-space head predicts free first."""
         return self.options.screen_candidates and self.model.cspace is not None
 
-    def mixture(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def mixture(
+        self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The predicted mixture for the next configuration, in normalized units: weights (K,), means (K, d),
         sigmas (K,)."""
         with torch.inference_mode():
@@ -676,7 +846,9 @@ class MnpPlanner(_CheckpointPlanner):
         return log_w.exp()[0].numpy(), means[0].numpy(), sigmas[0].numpy()
 
     @classmethod
-    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MnpPlanner":
+    def from_pretrained(
+        cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None
+    ) -> MnpPlanner:
         """A shipped model (a robot name such as ``panda`` or ``point2d``, or a model name such as
         ``panda_mbm``; see ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
         :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
@@ -693,7 +865,13 @@ class MPNetPlanner(_CheckpointPlanner):
     name = "MPNet(HR)"
     kind = "mpnet"
 
-    def __init__(self, checkpoint: Checkpoint, options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID), *, world: "CollisionWorld | object | None" = None) -> None:
+    def __init__(
+        self,
+        checkpoint: Checkpoint,
+        options: NeuralPlannerOptions = NeuralPlannerOptions(replanner=Replanner.HYBRID),
+        *,
+        world: CollisionWorld | object | None = None,
+    ) -> None:
         super().__init__(checkpoint, options, world=world)
         self.name = "MPNet" if options.replanner is Replanner.NONE else f"MPNet({options.replanner.label})"
 
@@ -707,7 +885,9 @@ class MPNetPlanner(_CheckpointPlanner):
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.model.encode(self._resampled(cloud))
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, CandidateScreen | None]:
+    def _sample(
+        self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False
+    ) -> tuple[np.ndarray, CandidateScreen | None]:
         cur, gl = _normalized(self.robot, current).expand(n, -1), _normalized(self.robot, goal).expand(n, -1)
         self.model.pnet.train()  # dropout on: MPNet's stochastic sampling
         torch.manual_seed(int(self._rng.integers(2**31)))
@@ -725,9 +905,15 @@ class MPNetPlanner(_CheckpointPlanner):
         return _in_joints(self.robot, x)
 
     @classmethod
-    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "MPNetPlanner":
+    def from_pretrained(
+        cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None
+    ) -> MPNetPlanner:
         """As :meth:`MnpPlanner.from_pretrained`, for the shipped MPNet models (default: MPNet(HR))."""
-        return cls(load_pretrained(name, cls.kind), options or NeuralPlannerOptions(replanner=Replanner.HYBRID), world=checker)
+        return cls(
+            load_pretrained(name, cls.kind),
+            options or NeuralPlannerOptions(replanner=Replanner.HYBRID),
+            world=checker,
+        )
 
 
 @dataclass(frozen=True)
@@ -760,12 +946,19 @@ class UninformedSampler:
         return current + delta * np.minimum(1.0, step / np.maximum(dist, 1e-12))
 
     @classmethod
-    def fit(cls, current: np.ndarray, goal: np.ndarray, target: np.ndarray) -> "UninformedSampler":
+    def fit(cls, current: np.ndarray, goal: np.ndarray, target: np.ndarray) -> UninformedSampler:
         """Maximum-likelihood spread for training tuples (T, d) each, normalized: c_t, c_goal, c_{t+1}. The step
         is the median expert step length."""
         current, goal, target = (np.asarray(a, dtype=float) for a in (current, goal, target))
-        if current.ndim != 2 or len(current) == 0 or current.shape != goal.shape or current.shape != target.shape:
-            raise ValueError(f"current, goal, target: expected three (T, d) arrays with T >= 1, got {current.shape}, {goal.shape}, {target.shape}")
+        if (
+            current.ndim != 2
+            or len(current) == 0
+            or current.shape != goal.shape
+            or current.shape != target.shape
+        ):
+            raise ValueError(
+                f"current, goal, target: expected three (T, d) arrays with T >= 1, got {current.shape}, {goal.shape}, {target.shape}"
+            )
         step = float(np.median(np.linalg.norm(target - current, axis=1)))
         residual = target - cls.centres(current, goal, step)
         sigma = float(np.sqrt(np.mean(np.sum(residual**2, axis=1)) / current.shape[1]))
@@ -784,27 +977,42 @@ class UninformedPlanner(NeuralPlanner):
     name = "Uninformed(RRT)"
     can_rank = True
 
-    def __init__(self, robot: RobotSpec, sampler: UninformedSampler, options: NeuralPlannerOptions = NeuralPlannerOptions(), *,
-                 world: "CollisionWorld | object | None" = None, screen: MNPModel | None = None) -> None:
+    def __init__(
+        self,
+        robot: RobotSpec,
+        sampler: UninformedSampler,
+        options: NeuralPlannerOptions = NeuralPlannerOptions(),
+        *,
+        world: CollisionWorld | object | None = None,
+        screen: MNPModel | None = None,
+    ) -> None:
         super().__init__(robot, options, world=world)
         if screen is not None and (screen.cspace is None or screen.config.dim != robot.dim):
-            raise ValueError(f"screen: expected an MNP model of a {robot.dim}-joint robot with a configuration-space head (trained with cspace_weight)")
+            raise ValueError(
+                f"screen: expected an MNP model of a {robot.dim}-joint robot with a configuration-space head (trained with cspace_weight)"
+            )
         self.sampler = sampler
         self.screen = screen.eval() if screen is not None else None
         self.uses_network = screen is not None
         self.name = f"Uninformed({options.replanner.label})" + (", screened" if screen is not None else "")
 
-    def with_options(self, **changes: object) -> "UninformedPlanner":
-        return type(self)(self.robot, self.sampler, replace(self.options, **changes), world=self.world, screen=self.screen)
+    def with_options(self, **changes: object) -> UninformedPlanner:
+        return type(self)(
+            self.robot, self.sampler, replace(self.options, **changes), world=self.world, screen=self.screen
+        )
 
     uses_network = False
 
     def _encode(self, cloud: torch.Tensor) -> torch.Tensor:
         return self.screen.enet(cloud) if self.screen is not None else torch.zeros(1, 0)
 
-    def _sample(self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False) -> tuple[np.ndarray, CandidateScreen | None]:
+    def _sample(
+        self, z: torch.Tensor, current: np.ndarray, goal: np.ndarray, n: int, ranked: bool = False
+    ) -> tuple[np.ndarray, CandidateScreen | None]:
         d = self.robot.dim
-        centre = self.sampler.centres(self.robot.normalize(current)[None], self.robot.normalize(goal)[None], self.sampler.step)
+        centre = self.sampler.centres(
+            self.robot.normalize(current)[None], self.robot.normalize(goal)[None], self.sampler.step
+        )
         noise = torch.randn(n, d, generator=self._generator, dtype=torch.float64).numpy()
         if ranked:  # most likely first under the calibrated spread: nearest the centre
             noise = noise[np.argsort(np.linalg.norm(noise, axis=1))]
@@ -814,26 +1022,44 @@ class UninformedPlanner(NeuralPlanner):
         x = np.clip(x, -1.0, 1.0)
         screen = None
         if self.screen is not None:
-            screen = CandidateScreen(self.screen, z, _normalized(self.robot, current), torch.from_numpy(x.astype(np.float32)),
-                                     _normalized(self.robot, goal), self.options.screen_edge_points)
+            screen = CandidateScreen(
+                self.screen,
+                z,
+                _normalized(self.robot, current),
+                torch.from_numpy(x.astype(np.float32)),
+                _normalized(self.robot, goal),
+                self.options.screen_edge_points,
+            )
         return np.clip(self.robot.denormalize(x), self.robot.lower_array, self.robot.upper_array), screen
 
     @classmethod
-    def from_pretrained(cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None) -> "UninformedPlanner":
+    def from_pretrained(
+        cls, name: str | Path, checker: object | None = None, options: NeuralPlannerOptions | None = None
+    ) -> UninformedPlanner:
         """The ablation of a shipped model (name as for :meth:`MnpPlanner.from_pretrained`) or of a checkpoint
         path: its sampler fitted to the model's training data, and (shipped models) its tuned ``sigma_scale``."""
         model = shipped_model_name(name)
         if model is not None:
             entry = pretrained_models()[model]
             if "uninformed" not in entry:
-                raise ValueError(f"name: the shipped model {model!r} has no uninformed calibration in robots/models.yaml")
+                raise ValueError(
+                    f"name: the shipped model {model!r} has no uninformed calibration in robots/models.yaml"
+                )
             calib = entry["uninformed"]
             robot = get_robot(entry["robot"])
-            base = options or NeuralPlannerOptions(sigma_scale=float(calib.get("sigma_scale", 1.0)), **recommended_planner_options(model))
+            base = options or NeuralPlannerOptions(
+                sigma_scale=float(calib.get("sigma_scale", 1.0)), **recommended_planner_options(model)
+            )
         else:
             ckpt = load_pretrained(name, "mnp")
             if "uninformed" not in ckpt.data:
-                raise ValueError(f"name: checkpoint {name} records no uninformed calibration (train it with this version)")
-            calib, robot, base = ckpt.data["uninformed"], get_robot(ckpt.robot), options or NeuralPlannerOptions()
+                raise ValueError(
+                    f"name: checkpoint {name} records no uninformed calibration (train it with this version)"
+                )
+            calib, robot, base = (
+                ckpt.data["uninformed"],
+                get_robot(ckpt.robot),
+                options or NeuralPlannerOptions(),
+            )
         sampler = UninformedSampler(step=float(calib["step"]), sigma=float(calib["sigma"]))
         return cls(robot, sampler, base, world=checker)

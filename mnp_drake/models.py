@@ -35,10 +35,20 @@ def shipped_model_name(name: str | Path) -> str | None:
 def family_model(robot: str, family: str | None) -> str | None:
     """The shipped model trained for ``robot`` (a robot name) on scene family ``family`` (``panda`` and
     ``panda_mbm`` → ``panda_mbm``); None where none ships."""
-    return next((name for name, entry in pretrained_models().items() if entry["robot"] == robot and entry["family"] == family), None)
+    return next(
+        (
+            name
+            for name, entry in pretrained_models().items()
+            if entry["robot"] == robot and entry["family"] == family
+        ),
+        None,
+    )
 
 
-SAMPLING_FIELDS = {"mnp": ("sigma_scale", "weight_temperature", "rank_candidates"), "uninformed": ("sigma_scale", "rank_candidates")}
+SAMPLING_FIELDS = {
+    "mnp": ("sigma_scale", "weight_temperature", "rank_candidates"),
+    "uninformed": ("sigma_scale", "rank_candidates"),
+}
 """The sampling options a published model recommends, by planner kind (tuned on seen environments)."""
 
 
@@ -61,11 +71,25 @@ def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") 
             entry = entry.get("uninformed")
         found = {f: entry[f] for f in SAMPLING_FIELDS[kind] if f in entry} if entry else {}
     if not isinstance(found.get("rank_candidates", False), bool):
-        raise ValueError(f"rank_candidates: expected true or false in {name}'s recommended sampling, got {found['rank_candidates']!r}")
-    return replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()}) if found else options
+        raise ValueError(
+            f"rank_candidates: expected true or false in {name}'s recommended sampling, got {found['rank_candidates']!r}"
+        )
+    return (
+        replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()})
+        if found
+        else options
+    )
 
 
-PLANNER_FIELDS = ("replanner", "shortcut_steps", "sampled_passes", "check_batch", "shortest_of", "clipped_last", "screen_edge_points")
+PLANNER_FIELDS = (
+    "replanner",
+    "shortcut_steps",
+    "sampled_passes",
+    "check_batch",
+    "shortest_of",
+    "clipped_last",
+    "screen_edge_points",
+)
 """The online planner's options a shipped model's entry may recommend, for MNP and its ablation alike (chosen by a
 benchmark, not by ``publish``): the repair (``lbkpiece`` for the Panda, which solved the most MotionBenchMaker
 problems), the shortcutting after it, the sampled passes before it, the candidates checked per Drake call
@@ -92,9 +116,13 @@ def planner_fields(entry: dict, model: str = "the model") -> dict:
     for field_name, value in found.items():
         if field_name in _PLANNER_FLAGS:
             if not isinstance(value, bool):
-                raise ValueError(f"{field_name}: expected true or false in {model}'s entry of models.yaml, got {value!r}")
+                raise ValueError(
+                    f"{field_name}: expected true or false in {model}'s entry of models.yaml, got {value!r}"
+                )
         elif field_name != "replanner" and (isinstance(value, bool) or not isinstance(value, int)):
-            raise ValueError(f"{field_name}: expected an integer in {model}'s entry of models.yaml, got {value!r}")
+            raise ValueError(
+                f"{field_name}: expected an integer in {model}'s entry of models.yaml, got {value!r}"
+            )
     return found
 
 
@@ -118,7 +146,9 @@ def load_pretrained(name: str | Path, kind: str) -> Checkpoint:
         return load_checkpoint(name, kind=kind)
     key = shipped_model_name(name)
     if key is None:
-        raise ValueError(f"name: no shipped model {str(name)!r}; expected one of {', '.join(models)}, a robot with one, or a .pt path")
+        raise ValueError(
+            f"name: no shipped model {str(name)!r}; expected one of {', '.join(models)}, a robot with one, or a .pt path"
+        )
     entry = models[key]
     if kind not in entry:
         raise ValueError(f"name: the shipped model {key!r} has no {kind} network")
@@ -138,7 +168,11 @@ def check_model_robot(model: str | Path, robot: RobotSpec, field: str = "model")
         return
     key = shipped_model_name(model)
     if key is None:
-        raise ValueError(f"{field}: no shipped model {str(model)!r}; expected one of {', '.join(pretrained_models())}, a robot with one, or a .pt path")
+        raise ValueError(
+            f"{field}: no shipped model {str(model)!r}; expected one of {', '.join(pretrained_models())}, a robot with one, or a .pt path"
+        )
     trained = pretrained_models()[key]["robot"]
     if trained != robot.name:
-        raise ValueError(f"{field}: the shipped model {key!r} was trained for robot {trained!r}, not {robot.name!r}")
+        raise ValueError(
+            f"{field}: the shipped model {key!r} was trained for robot {trained!r}, not {robot.name!r}"
+        )

@@ -4,9 +4,10 @@ block."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Iterator, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -79,7 +80,9 @@ class CollisionRates:
         """MNP's rate over MPNet's (the paper: 20 % / 42 % = 0.48)."""
         return self.mnp / self.mpnet if self.mpnet > 0 else float("nan")
 
-    def ratio_interval(self, level: float = 0.95, resamples: int = 2000, seed: int = 0) -> tuple[float, float]:
+    def ratio_interval(
+        self, level: float = 0.95, resamples: int = 2000, seed: int = 0
+    ) -> tuple[float, float]:
         """A bootstrap interval of :attr:`ratio` that resamples whole environments (states of one environment
         are not independent)."""
         rng = np.random.default_rng(seed)
@@ -103,8 +106,15 @@ def study_worlds(robot: str, envs: list[int], seed: int = 0) -> tuple[list[Colli
     return worlds, [sample_surface_points(world, seed=seed) for world in worlds]
 
 
-def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, envs: list[int], worlds: list[CollisionWorld],
-                                       clouds: list[np.ndarray], states_per_env: int = 50, seed: int = 0) -> CollisionRates:
+def next_configuration_collision_rates(
+    mnp: MnpPlanner,
+    mpnet: MPNetPlanner,
+    envs: list[int],
+    worlds: list[CollisionWorld],
+    clouds: list[np.ndarray],
+    states_per_env: int = 50,
+    seed: int = 0,
+) -> CollisionRates:
     """The paper's next-configuration collision rate: from free states c_t toward goals of non-trivial queries
     in environments ``envs`` (their ``worlds`` and ``clouds``: :func:`study_worlds`), one sample of c_{t+1} from
     each planner's network; the share whose edge c_t → c_{t+1} collides.
@@ -113,8 +123,12 @@ def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, env
     MNP screens its candidates, its planner's first tries are counted too (:attr:`CollisionRates.screened_hits`)."""
     from mnp_drake.queries import sample_queries
 
-    screening = mnp.with_options() if mnp.screens_candidates else None  # its own draws: the paper's measure stays as it was
-    hits = np.zeros((len(envs), 5), dtype=int)  # MNP's, MPNet's edges; MNP's screened first try; MNP's, MPNet's configurations
+    screening = (
+        mnp.with_options() if mnp.screens_candidates else None
+    )  # its own draws: the paper's measure stays as it was
+    hits = np.zeros(
+        (len(envs), 5), dtype=int
+    )  # MNP's, MPNet's edges; MNP's screened first try; MNP's, MPNet's configurations
     states = np.zeros(len(envs), dtype=int)
     mode_weight = np.zeros(len(envs))
     for i, (env, world, cloud) in enumerate(zip(envs, worlds, clouds, strict=True)):
@@ -126,14 +140,25 @@ def next_configuration_collision_rates(mnp: MnpPlanner, mpnet: MPNetPlanner, env
                 hits[i, 3 + j] += not world.is_free(nxt)
             w, mu, _ = mnp.mixture(cloud, q.start, q.goal)
             means = mnp.robot.denormalize(mu)
-            mode_weight[i] += w[~world.edges_are_free(np.repeat(q.start[None], len(means), axis=0), means)].sum()
+            mode_weight[i] += w[
+                ~world.edges_are_free(np.repeat(q.start[None], len(means), axis=0), means)
+            ].sum()
             if screening is not None:
                 first = screening.sample_next(cloud, q.start, q.goal, mnp.options.max_samples)[0]
                 hits[i, 2] += not world.edge_is_free(q.start, first)
-    return CollisionRates(hits[:, 0], hits[:, 1], states, mode_weight, hits[:, 2] if screening is not None else None, hits[:, 3:])
+    return CollisionRates(
+        hits[:, 0],
+        hits[:, 1],
+        states,
+        mode_weight,
+        hits[:, 2] if screening is not None else None,
+        hits[:, 3:],
+    )
 
 
-def study_blocked_states(worlds: list[CollisionWorld], n_states: int, seed: int = 0) -> Iterator[tuple[int, np.ndarray, np.ndarray]]:
+def study_blocked_states(
+    worlds: list[CollisionWorld], n_states: int, seed: int = 0
+) -> Iterator[tuple[int, np.ndarray, np.ndarray]]:
     """The study's ``n_states`` blocked states of the 2-D point (c_t in front of a block, the goal behind it:
     :func:`~mnp_drake.queries.blocked_state`) in ``worlds``, each as (world index, c_t, goal), the same ones for
     the same ``seed``."""
@@ -158,7 +183,9 @@ def _offsets(start: np.ndarray, goal: np.ndarray, points: np.ndarray) -> np.ndar
     return d[0] * (points[:, 1] - start[1]) - d[1] * (points[:, 0] - start[0])
 
 
-def blocked_state_modes(mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: list[np.ndarray], n_states: int, seed: int = 0) -> tuple[float, float]:
+def blocked_state_modes(
+    mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: list[np.ndarray], n_states: int, seed: int = 0
+) -> tuple[float, float]:
     """For the study's blocked states (:func:`study_blocked_states`) in ``worlds`` with their ``clouds``: the mean
     number of mixture components with weight > 0.1, and the share of states with two components of weight >= 0.1
     whose means lie on different sides of the line c_t → goal."""
@@ -172,7 +199,9 @@ def blocked_state_modes(mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: l
     return float(np.mean(heavy)), float(np.mean(two_sided))
 
 
-def expert_sides(planner: Planner, worlds: list[CollisionWorld], n_states: int, runs: int, seed: int = 0) -> np.ndarray:
+def expert_sides(
+    planner: Planner, worlds: list[CollisionWorld], n_states: int, runs: int, seed: int = 0
+) -> np.ndarray:
     """How the expert goes round the study's blocked states (:func:`study_blocked_states`): ``planner`` (an
     expert of the data, seeded by the caller) plans each state ``runs`` times; per state, the share of its solved
     runs that go round the side fewer of them took (n_states,), 0 where every run took one side (NaN where none
@@ -211,7 +240,15 @@ class StudyFigure:
     mpnet_mean: np.ndarray
 
 
-def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path, *, env: int | None = None, samples: int = 300, seed: int = 0) -> StudyFigure:
+def multimodality_figure(
+    mnp: MnpPlanner,
+    mpnet: MPNetPlanner,
+    path: str | Path,
+    *,
+    env: int | None = None,
+    samples: int = 300,
+    seed: int = 0,
+) -> StudyFigure:
     """Scatter of next-configuration samples of MNP and MPNet (dropout on) for the 2-D point just in front of a
     block of an unseen simple2d environment (``env``, default: the first unseen one), with its goal behind the
     block, so that the two ways around it are about equally short, and the networks' means: MNP's mixture
@@ -232,7 +269,9 @@ def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path,
     cloud = sample_surface_points(world, 1400, seed=seed)
     state = blocked_state(world, np.random.default_rng(seed))
     if state is None:
-        raise ValueError(f"env: simple2d environment {env} has no block with free space in front of and behind it")
+        raise ValueError(
+            f"env: simple2d environment {env} has no block with free space in front of and behind it"
+        )
     start, goal = state
     w, mu, _ = mnp.mixture(cloud, start, goal)
     keep = w >= 0.01
@@ -245,18 +284,43 @@ def multimodality_figure(mnp: MnpPlanner, mpnet: MPNetPlanner, path: str | Path,
         blocked = ~world.are_free(pts) | ~world.edges_are_free(np.repeat(start[None], len(pts), axis=0), pts)
         inside[label] = float(blocked.mean())
         for o in world.scene.obstacles:
-            ax.add_patch(mpatches.Rectangle((o.position[0] - o.size[0] / 2, o.position[1] - o.size[1] / 2), o.size[0], o.size[1], color="0.6"))
+            ax.add_patch(
+                mpatches.Rectangle(
+                    (o.position[0] - o.size[0] / 2, o.position[1] - o.size[1] / 2),
+                    o.size[0],
+                    o.size[1],
+                    color="0.6",
+                )
+            )
         ax.scatter(pts[~blocked, 0], pts[~blocked, 1], s=6, c="tab:blue", label="free step")
         ax.scatter(pts[blocked, 0], pts[blocked, 1], s=6, c="tab:red", label="colliding step")
         ax.plot(*start, "go", ms=9, label="c_t")
         ax.plot(*goal, "k*", ms=12, label="goal")
         if planner is mnp:
-            ax.scatter(mnp_means[:, 0], mnp_means[:, 1], s=30 + 400 * mnp_weights, marker="D", facecolors="gold",
-                       edgecolors="k", zorder=5, label="mixture means (size: weight)")
+            ax.scatter(
+                mnp_means[:, 0],
+                mnp_means[:, 1],
+                s=30 + 400 * mnp_weights,
+                marker="D",
+                facecolors="gold",
+                edgecolors="k",
+                zorder=5,
+                label="mixture means (size: weight)",
+            )
         else:
-            ax.scatter(*mpnet_mean, s=120, marker="D", facecolors="gold", edgecolors="k", zorder=5, label="mean (dropout off)")
+            ax.scatter(
+                *mpnet_mean,
+                s=120,
+                marker="D",
+                facecolors="gold",
+                edgecolors="k",
+                zorder=5,
+                label="mean (dropout off)",
+            )
         ax.set_title(f"{label}: {100 * inside[label]:.0f}% of steps collide")
-        half = min(0.5 * np.abs(goal - start).max() + 6.0, 20.0)  # a square round the block and both ways past it
+        half = min(
+            0.5 * np.abs(goal - start).max() + 6.0, 20.0
+        )  # a square round the block and both ways past it
         centre = np.clip((start + goal) / 2, -20.0 + half, 20.0 - half)
         ax.set_xlim(centre[0] - half, centre[0] + half)
         ax.set_ylim(centre[1] - half, centre[1] + half)
@@ -283,7 +347,9 @@ def obstacles_between(path_a: np.ndarray, path_b: np.ndarray, obstacles: Sequenc
     """
     a, b = np.asarray(path_a, dtype=float), np.asarray(path_b, dtype=float)
     if a.ndim != 2 or b.ndim != 2 or a.shape[1] < 2 or b.shape[1] < 2 or len(a) < 2 or len(b) < 2:
-        raise ValueError(f"path_a, path_b: expected (N, >= 2) arrays of at least two configurations, got {a.shape} and {b.shape}")
+        raise ValueError(
+            f"path_a, path_b: expected (N, >= 2) arrays of at least two configurations, got {a.shape} and {b.shape}"
+        )
     loop = np.concatenate([a[:, :2], b[::-1, :2]])
     between = []
     for obstacle in obstacles:
@@ -312,7 +378,9 @@ class PathSides:
     obstacles_between: tuple[str, ...]
 
 
-def path_sides(model: str, envs: list[int], queries_per_env: int, *, seed: int = 0, time_limit: float = 1.0) -> list[PathSides]:
+def path_sides(
+    model: str, envs: list[int], queries_per_env: int, *, seed: int = 0, time_limit: float = 1.0
+) -> list[PathSides]:
     """Plan the benchmark's queries of ``envs`` (its seeds and clouds, ``seed`` as the benchmark's) with MNP(RRT) of
     ``model`` (a shipped name or a checkpoint path) and with Uninformed(RRT), at their tuned sampling and a
     ``time_limit`` (s) each, and say where the two go round a block on different sides: does MNP's path take
@@ -324,17 +392,30 @@ def path_sides(model: str, envs: list[int], queries_per_env: int, *, seed: int =
 
     rows = []
     for env in envs:
-        planners = {name: make_planner(name, seed=seed + env, time_limit=time_limit, model=model) for name in ("mnp", "uninformed")}
+        planners = {
+            name: make_planner(name, seed=seed + env, time_limit=time_limit, model=model)
+            for name in ("mnp", "uninformed")
+        }
         robot = planners["mnp"].robot
         if robot.dim != 2 or robot.workspace_dim != 2:
-            raise ValueError(f"model: the sides of a block are measured for the 2-D point; {model!r} is for {robot.name}")
-        world, cloud, queries = family_environment(robot, robot.default_family, env, queries_per_env, seed=seed)
+            raise ValueError(
+                f"model: the sides of a block are measured for the 2-D point; {model!r} is for {robot.name}"
+            )
+        world, cloud, queries = family_environment(
+            robot, robot.default_family, env, queries_per_env, seed=seed
+        )
         for planner in planners.values():
             planner.encode(cloud)
         for qi, q in enumerate(queries):
             problem = PlanningProblem(world, q.start, q.goal, cloud)
             mnp, uninformed = planners["mnp"].plan(problem), planners["uninformed"].plan(problem)
             if mnp and uninformed:
-                rows.append(PathSides(env, qi, mnp.length / uninformed.length,
-                                      tuple(obstacles_between(mnp.path, uninformed.path, world.scene.obstacles))))
+                rows.append(
+                    PathSides(
+                        env,
+                        qi,
+                        mnp.length / uninformed.length,
+                        tuple(obstacles_between(mnp.path, uninformed.path, world.scene.obstacles)),
+                    )
+                )
     return rows

@@ -73,19 +73,37 @@ class MNPConfig:
 
 MNP_PRESETS: dict[str, dict] = {
     # The authors' code: Conv1d d->64->128->1024, max-pool, 1024->128->28; Pnet PReLU 1024-1024-1024-512-256-32, K = 20.
-    "paper": dict(enet_channels=(64, 128, 1024), enet_hidden=(128,), latent_dim=28, pnet_hidden=(1024, 1024, 1024, 512, 256, 32), num_components=20),
+    "paper": dict(
+        enet_channels=(64, 128, 1024),
+        enet_hidden=(128,),
+        latent_dim=28,
+        pnet_hidden=(1024, 1024, 1024, 512, 256, 32),
+        num_components=20,
+    ),
     # Trains on a laptop CPU in minutes and plans in well under a millisecond a call.
-    "small": dict(enet_channels=(64, 128, 256), enet_hidden=(128,), latent_dim=28, pnet_hidden=(256, 256, 128, 64), num_components=20),
+    "small": dict(
+        enet_channels=(64, 128, 256),
+        enet_hidden=(128,),
+        latent_dim=28,
+        pnet_hidden=(256, 256, 128, 64),
+        num_components=20,
+    ),
     # For tests.
-    "tiny": dict(enet_channels=(16, 32), enet_hidden=(32,), latent_dim=8, pnet_hidden=(32, 32), num_components=4),
+    "tiny": dict(
+        enet_channels=(16, 32), enet_hidden=(32,), latent_dim=8, pnet_hidden=(32, 32), num_components=4
+    ),
 }
 
 
-def mnp_config(preset: str, *, dim: int, workspace_dim: int, cloud_scale: float, **overrides: object) -> MNPConfig:
+def mnp_config(
+    preset: str, *, dim: int, workspace_dim: int, cloud_scale: float, **overrides: object
+) -> MNPConfig:
     """An MNPConfig from a named preset (``paper``, ``small``, ``tiny``) with keyword overrides."""
     if preset not in MNP_PRESETS:
         raise ValueError(f"preset: expected one of {', '.join(MNP_PRESETS)}, got {preset!r}")
-    return MNPConfig(dim=dim, workspace_dim=workspace_dim, cloud_scale=cloud_scale, **{**MNP_PRESETS[preset], **overrides})
+    return MNPConfig(
+        dim=dim, workspace_dim=workspace_dim, cloud_scale=cloud_scale, **{**MNP_PRESETS[preset], **overrides}
+    )
 
 
 def _mlp(sizes: list[int], *, final_activation: bool, dropout: float = 0.0) -> nn.Sequential:
@@ -115,7 +133,9 @@ class Enet(nn.Module):
             width = c
         self.point_mlp = nn.Sequential(*convs)
         self.head = _mlp([width, *config.enet_hidden, config.latent_dim], final_activation=False)
-        self.norm = nn.LayerNorm(config.latent_dim, elementwise_affine=False) if config.latent_norm else nn.Identity()
+        self.norm = (
+            nn.LayerNorm(config.latent_dim, elementwise_affine=False) if config.latent_norm else nn.Identity()
+        )
         self.cloud_scale = float(config.cloud_scale)
 
     def point_features(self, clouds: torch.Tensor) -> torch.Tensor:
@@ -123,7 +143,9 @@ class Enet(nn.Module):
         x = (clouds / self.cloud_scale).transpose(1, 2)
         if not self.frequencies:
             return x
-        scales = (math.pi * 2.0 ** torch.arange(self.frequencies, dtype=x.dtype)).repeat(x.shape[1])  # (wd·F,)
+        scales = (math.pi * 2.0 ** torch.arange(self.frequencies, dtype=x.dtype)).repeat(
+            x.shape[1]
+        )  # (wd·F,)
         angles = x.repeat_interleave(self.frequencies, dim=1) * scales[None, :, None]
         return torch.cat([x, torch.sin(angles), torch.cos(angles)], dim=1)
 
@@ -153,7 +175,9 @@ class Pnet(nn.Module):
         """The planning MLP's last hidden layer (B, pnet_hidden[-1]), which the mixture's heads read."""
         return self.body(torch.cat([z, current, goal], dim=1))
 
-    def forward(self, z: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def forward(
+        self, z: torch.Tensor, current: torch.Tensor, goal: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         return self.mixture(self.features(z, current, goal))
 
     def mixture(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -164,7 +188,9 @@ class Pnet(nn.Module):
         return log_w, means, sigmas
 
 
-def mixture_log_likelihood(log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
+def mixture_log_likelihood(
+    log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tensor, x: torch.Tensor
+) -> torch.Tensor:
     """log Σ_k α_k N(x; μ_k, σ_k² I), shape (B,), by logsumexp. x (B, d)."""
     d = x.shape[1]
     sq = ((x[:, None, :] - means) ** 2).sum(dim=2)
@@ -177,10 +203,20 @@ def temper_weights(log_w: torch.Tensor, temperature: float) -> torch.Tensor:
     them, ``math.inf`` makes them equal."""
     if temperature == 1.0:
         return log_w
-    return torch.log_softmax(log_w / temperature, dim=-1) if math.isfinite(temperature) else torch.full_like(log_w, -math.log(log_w.shape[-1]))
+    return (
+        torch.log_softmax(log_w / temperature, dim=-1)
+        if math.isfinite(temperature)
+        else torch.full_like(log_w, -math.log(log_w.shape[-1]))
+    )
 
 
-def sample_mixture(log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tensor, num_samples: int, generator: torch.Generator | None = None) -> torch.Tensor:
+def sample_mixture(
+    log_w: torch.Tensor,
+    means: torch.Tensor,
+    sigmas: torch.Tensor,
+    num_samples: int,
+    generator: torch.Generator | None = None,
+) -> torch.Tensor:
     """Draw ``num_samples`` from each of B mixtures: (B, S, d)."""
     b, k, d = means.shape
     comp = torch.multinomial(log_w.exp(), num_samples, replacement=True, generator=generator)  # (B, S)
@@ -190,7 +226,9 @@ def sample_mixture(log_w: torch.Tensor, means: torch.Tensor, sigmas: torch.Tenso
     return mu + sd * noise
 
 
-def relaxed_winner_takes_all(means: torch.Tensor, target: torch.Tensor, epsilon: float = 0.05) -> torch.Tensor:
+def relaxed_winner_takes_all(
+    means: torch.Tensor, target: torch.Tensor, epsilon: float = 0.05
+) -> torch.Tensor:
     """The relaxed winner-takes-all loss of multiple-hypothesis prediction (Rupprecht et al., ICCV 2017): the mean
     over B tuples of (1 - ε) ||μ_k* - y||² for the mean nearest the target plus ε/(K - 1) Σ ||μ_k - y||² for the
     others, means (B, K, d) and target (B, d) normalized. It moves each mode toward the targets it is nearest to,
@@ -211,7 +249,9 @@ class OccupancyHead(nn.Module):
 
     def __init__(self, config: MNPConfig) -> None:
         super().__init__()
-        self.mlp = _mlp([config.latent_dim + config.workspace_dim, *config.occupancy_hidden, 1], final_activation=False)
+        self.mlp = _mlp(
+            [config.latent_dim + config.workspace_dim, *config.occupancy_hidden, 1], final_activation=False
+        )
         self.cloud_scale = float(config.cloud_scale)
 
     def forward(self, z: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
@@ -225,7 +265,9 @@ class ProbeHead(nn.Module):
 
     def __init__(self, config: MNPConfig) -> None:
         super().__init__()
-        self.mlp = _mlp([config.pnet_hidden[-1] + config.dim, *config.probe_hidden, 1], final_activation=False)
+        self.mlp = _mlp(
+            [config.pnet_hidden[-1] + config.dim, *config.probe_hidden, 1], final_activation=False
+        )
 
     def forward(self, h: torch.Tensor, offsets: torch.Tensor) -> torch.Tensor:
         hh = h[:, None, :].expand(-1, offsets.shape[1], -1)
@@ -272,12 +314,27 @@ class MNPModel(nn.Module):
         self.probe = ProbeHead(config) if config.probe_hidden else None
         self.cspace = ConfigurationOccupancyHead(config) if config.cspace_hidden else None
 
-    def losses(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor,
-               occupancy_points: torch.Tensor | None = None, occupancy_labels: torch.Tensor | None = None,
-               probe_offsets: torch.Tensor | None = None, probe_labels: torch.Tensor | None = None,
-               cspace_configs: torch.Tensor | None = None, cspace_labels: torch.Tensor | None = None,
-               mode_edge_points: int = 0, mode_batch: int = 64, mode_cross_entropy: bool = False, mode_means_only: bool = False,
-               mode_keep_sides: bool = False, mode_sigma_points: bool = False, wta: bool = False) -> MNPLosses:
+    def losses(
+        self,
+        clouds: torch.Tensor,
+        env_index: torch.Tensor,
+        current: torch.Tensor,
+        goal: torch.Tensor,
+        target: torch.Tensor,
+        occupancy_points: torch.Tensor | None = None,
+        occupancy_labels: torch.Tensor | None = None,
+        probe_offsets: torch.Tensor | None = None,
+        probe_labels: torch.Tensor | None = None,
+        cspace_configs: torch.Tensor | None = None,
+        cspace_labels: torch.Tensor | None = None,
+        mode_edge_points: int = 0,
+        mode_batch: int = 64,
+        mode_cross_entropy: bool = False,
+        mode_means_only: bool = False,
+        mode_keep_sides: bool = False,
+        mode_sigma_points: bool = False,
+        wta: bool = False,
+    ) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
         (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
         and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
@@ -293,21 +350,52 @@ class MNPModel(nn.Module):
         log_w, means, sigmas = self.pnet.mixture(h)
         nll = -mixture_log_likelihood(log_w, means, sigmas, target).mean()
         bce = nn.functional.binary_cross_entropy_with_logits
-        occupancy = None if occupancy_points is None or self.occupancy is None else bce(self.occupancy(z_env, occupancy_points), occupancy_labels)
-        probe = None if probe_offsets is None or self.probe is None else bce(self.probe(h, probe_offsets), probe_labels)
-        cspace = None if cspace_configs is None or self.cspace is None else bce(self.cspace(z_env, cspace_configs), cspace_labels)
+        occupancy = (
+            None
+            if occupancy_points is None or self.occupancy is None
+            else bce(self.occupancy(z_env, occupancy_points), occupancy_labels)
+        )
+        probe = (
+            None
+            if probe_offsets is None or self.probe is None
+            else bce(self.probe(h, probe_offsets), probe_labels)
+        )
+        cspace = (
+            None
+            if cspace_configs is None or self.cspace is None
+            else bce(self.cspace(z_env, cspace_configs), cspace_labels)
+        )
         modes = None
         if mode_edge_points > 0 and self.cspace is not None:
             pick = torch.arange(0, len(current), max(len(current) // mode_batch, 1))[:mode_batch]
-            modes = self.colliding_mode_weight(z_env[env_index[pick]], current[pick], log_w[pick], means[pick], mode_edge_points,
-                                               cross_entropy=mode_cross_entropy, means_only=mode_means_only,
-                                               goal=goal[pick] if mode_keep_sides else None,
-                                               sigmas=sigmas[pick] if mode_sigma_points else None).mean()
-        return MNPLosses(nll, occupancy, probe, cspace, modes, relaxed_winner_takes_all(means, target) if wta else None)
+            modes = self.colliding_mode_weight(
+                z_env[env_index[pick]],
+                current[pick],
+                log_w[pick],
+                means[pick],
+                mode_edge_points,
+                cross_entropy=mode_cross_entropy,
+                means_only=mode_means_only,
+                goal=goal[pick] if mode_keep_sides else None,
+                sigmas=sigmas[pick] if mode_sigma_points else None,
+            ).mean()
+        return MNPLosses(
+            nll, occupancy, probe, cspace, modes, relaxed_winner_takes_all(means, target) if wta else None
+        )
 
-    def colliding_mode_weight(self, z: torch.Tensor, current: torch.Tensor, log_w: torch.Tensor, means: torch.Tensor,
-                              edge_points: int, *, cross_entropy: bool = False, means_only: bool = False,
-                              goal: torch.Tensor | None = None, sigmas: torch.Tensor | None = None) -> torch.Tensor:
+    def colliding_mode_weight(
+        self,
+        z: torch.Tensor,
+        current: torch.Tensor,
+        log_w: torch.Tensor,
+        means: torch.Tensor,
+        edge_points: int,
+        *,
+        cross_entropy: bool = False,
+        means_only: bool = False,
+        goal: torch.Tensor | None = None,
+        sigmas: torch.Tensor | None = None,
+    ) -> torch.Tensor:
         """Σ_k α_k P(edge c_t → μ_k collides) (B,), an edge's probability the head's largest at ``edge_points``
         evenly spaced configurations of it (μ_k among them), with the head's weights and z (B, Z) held fixed:
         its gradient moves the mixture's weight and modes off what the head predicts colliding and leaves the
@@ -328,28 +416,52 @@ class MNPModel(nn.Module):
         ends = means[:, :, None, :]  # (B, K, S, d): S = 1, or 2d + 1 with the sigma points
         if sigmas is not None:
             eye = torch.eye(dim, dtype=means.dtype)
-            ends = ends + sigmas[:, :, None, None] * torch.cat([torch.zeros(1, dim, dtype=means.dtype), eye, -eye])[None, None]
+            ends = (
+                ends
+                + sigmas[:, :, None, None]
+                * torch.cat([torch.zeros(1, dim, dtype=means.dtype), eye, -eye])[None, None]
+            )
         s = torch.arange(1, edge_points + 1, dtype=means.dtype) / edge_points
-        points = current[:, None, None, None, :] + s[:, None] * (ends - current[:, None, None, :])[:, :, :, None, :]  # (B, K, S, P, d)
+        points = (
+            current[:, None, None, None, :]
+            + s[:, None] * (ends - current[:, None, None, :])[:, :, :, None, :]
+        )  # (B, K, S, P, d)
         frozen = {name: p.detach() for name, p in self.cspace.named_parameters()}
-        logits = torch.func.functional_call(self.cspace, frozen, (z.detach(), points.reshape(len(z), -1, dim)))
+        logits = torch.func.functional_call(
+            self.cspace, frozen, (z.detach(), points.reshape(len(z), -1, dim))
+        )
         worst = logits.reshape(points.shape[:4]).amax(dim=3)  # (B, K, S)
-        score = (nn.functional.softplus(worst) if cross_entropy else torch.sigmoid(worst)).mean(dim=2)  # (B, K)
+        score = (nn.functional.softplus(worst) if cross_entropy else torch.sigmoid(worst)).mean(
+            dim=2
+        )  # (B, K)
         w = (log_w.detach() if means_only else log_w).exp()
         if goal is not None:
             if means.shape[-1] != 2:
-                raise ValueError(f"goal: the sides of the line c_t -> goal need a planar configuration space, got dimension {means.shape[-1]}")
+                raise ValueError(
+                    f"goal: the sides of the line c_t -> goal need a planar configuration space, got dimension {means.shape[-1]}"
+                )
             d, offset = goal - current, means - current[:, None, :]
             left = (d[:, None, 0] * offset[..., 1] - d[:, None, 1] * offset[..., 0]) >= 0  # (B, K)
-            side_total = torch.where(left, (w * left).sum(dim=1, keepdim=True), (w * ~left).sum(dim=1, keepdim=True))
+            side_total = torch.where(
+                left, (w * left).sum(dim=1, keepdim=True), (w * ~left).sum(dim=1, keepdim=True)
+            )
             w = w / side_total * side_total.detach()
         return (w * score).sum(dim=1)
 
-    def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def forward(
+        self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         z = self.enet(clouds)[env_index]
         return self.pnet(z, current, goal)
 
-    def loss(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    def loss(
+        self,
+        clouds: torch.Tensor,
+        env_index: torch.Tensor,
+        current: torch.Tensor,
+        goal: torch.Tensor,
+        target: torch.Tensor,
+    ) -> torch.Tensor:
         """Mean negative log-likelihood of ``target`` (B, d)."""
         return self.losses(clouds, env_index, current, goal, target).nll
 
@@ -382,17 +494,29 @@ class MPNetConfig:
 
 
 MPNET_PRESETS: dict[str, dict] = {
-    "paper": dict(encoder_hidden=(512, 256, 128), latent_dim=28, pnet_hidden=(1280, 1024, 896, 768, 512, 384, 256, 256, 128, 64, 32)),
+    "paper": dict(
+        encoder_hidden=(512, 256, 128),
+        latent_dim=28,
+        pnet_hidden=(1280, 1024, 896, 768, 512, 384, 256, 256, 128, 64, 32),
+    ),
     "small": dict(encoder_hidden=(256, 128), latent_dim=28, pnet_hidden=(256, 256, 128, 64)),
     "tiny": dict(encoder_hidden=(32,), latent_dim=8, pnet_hidden=(32, 32)),
 }
 
 
-def mpnet_config(preset: str, *, dim: int, workspace_dim: int, num_points: int, cloud_scale: float, **overrides: object) -> MPNetConfig:
+def mpnet_config(
+    preset: str, *, dim: int, workspace_dim: int, num_points: int, cloud_scale: float, **overrides: object
+) -> MPNetConfig:
     """An MPNetConfig from a named preset with keyword overrides."""
     if preset not in MPNET_PRESETS:
         raise ValueError(f"preset: expected one of {', '.join(MPNET_PRESETS)}, got {preset!r}")
-    return MPNetConfig(dim=dim, workspace_dim=workspace_dim, num_points=num_points, cloud_scale=cloud_scale, **{**MPNET_PRESETS[preset], **overrides})
+    return MPNetConfig(
+        dim=dim,
+        workspace_dim=workspace_dim,
+        num_points=num_points,
+        cloud_scale=cloud_scale,
+        **{**MPNET_PRESETS[preset], **overrides},
+    )
 
 
 class MPNetModel(nn.Module):
@@ -404,9 +528,16 @@ class MPNetModel(nn.Module):
     def __init__(self, config: MPNetConfig) -> None:
         super().__init__()
         self.config = config
-        self.encoder = _mlp([config.num_points * config.workspace_dim, *config.encoder_hidden, config.latent_dim], final_activation=False)
+        self.encoder = _mlp(
+            [config.num_points * config.workspace_dim, *config.encoder_hidden, config.latent_dim],
+            final_activation=False,
+        )
         self.pnet = nn.Sequential(
-            _mlp([config.latent_dim + 2 * config.dim, *config.pnet_hidden], final_activation=True, dropout=config.dropout),
+            _mlp(
+                [config.latent_dim + 2 * config.dim, *config.pnet_hidden],
+                final_activation=True,
+                dropout=config.dropout,
+            ),
             nn.Linear(config.pnet_hidden[-1], config.dim),
         )
         self.cloud_scale = float(config.cloud_scale)
@@ -414,10 +545,19 @@ class MPNetModel(nn.Module):
     def encode(self, clouds: torch.Tensor) -> torch.Tensor:
         return self.encoder((clouds / self.cloud_scale).flatten(1))
 
-    def forward(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
+    def forward(
+        self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor
+    ) -> torch.Tensor:
         z = self.encode(clouds)[env_index]
         return self.pnet(torch.cat([z, current, goal], dim=1))
 
-    def loss(self, clouds: torch.Tensor, env_index: torch.Tensor, current: torch.Tensor, goal: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    def loss(
+        self,
+        clouds: torch.Tensor,
+        env_index: torch.Tensor,
+        current: torch.Tensor,
+        goal: torch.Tensor,
+        target: torch.Tensor,
+    ) -> torch.Tensor:
         """Mean squared error of the prediction."""
         return ((self(clouds, env_index, current, goal) - target) ** 2).sum(dim=1).mean()

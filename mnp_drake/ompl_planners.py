@@ -24,7 +24,15 @@ from ompl import util as ou
 
 from mnp_drake.collision import CollisionWorld, as_world
 from mnp_drake.paths import path_length, remove_duplicates, simplify
-from mnp_drake.planning import Planner, PlanningProblem, PlanResult, PlanStats, PlanStatus, as_problem, validate_time_limit
+from mnp_drake.planning import (
+    Planner,
+    PlanningProblem,
+    PlanResult,
+    PlanStats,
+    PlanStatus,
+    as_problem,
+    validate_time_limit,
+)
 from mnp_drake.robot import RobotSpec
 
 logger = logging.getLogger(__name__)
@@ -146,7 +154,9 @@ def _path_geometric(si: ob.SpaceInformation, path: np.ndarray) -> og.PathGeometr
     return out
 
 
-def _space_information(world: CollisionWorld, stats: PlanStats) -> tuple[ob.SpaceInformation, _DrakeMotionValidator]:
+def _space_information(
+    world: CollisionWorld, stats: PlanStats
+) -> tuple[ob.SpaceInformation, _DrakeMotionValidator]:
     """OMPL's view of ``world``: the joint-limit box, states and motions checked by Drake and counted in ``stats``.
     The motion validator is returned so that the caller keeps it alive while it uses the space information."""
     spec = world.robot
@@ -200,11 +210,13 @@ class OmplPlanner(Planner):
     ompl_class: ClassVar[type]
     optimizing: ClassVar[bool] = False
 
-    def __init__(self, options: OmplOptions = OmplOptions(), *, world: "CollisionWorld | object | None" = None) -> None:
+    def __init__(
+        self, options: OmplOptions = OmplOptions(), *, world: CollisionWorld | object | None = None
+    ) -> None:
         self.options = options
         self.world = as_world(world)
 
-    def with_options(self, **changes: object) -> "OmplPlanner":
+    def with_options(self, **changes: object) -> OmplPlanner:
         """A planner of the same kind with some options changed."""
         return type(self)(replace(self.options, **changes), world=self.world)
 
@@ -241,7 +253,9 @@ class OmplPlanner(Planner):
         result.stats.drake_configurations = problem.world.drake_configurations - by_drake
         return result
 
-    def connect(self, world: CollisionWorld, starts: np.ndarray, goals: np.ndarray, *, time_limit: float | None = None) -> PlanResult:
+    def connect(
+        self, world: CollisionWorld, starts: np.ndarray, goals: np.ndarray, *, time_limit: float | None = None
+    ) -> PlanResult:
         """Plan from any of ``starts`` (S, d) to any of ``goals`` (G, d), all collision-free configurations: the
         tree planners grow from every start (one tree with S roots) and toward every goal. The path begins at one
         of ``starts`` and ends at one of ``goals``, exactly. A learned planner's repair uses it to grow RRT from
@@ -253,12 +267,22 @@ class OmplPlanner(Planner):
             if a.ndim != 2 or a.shape[1] != d or len(a) == 0 or not np.all(np.isfinite(a)):
                 raise ValueError(f"{name}: expected a finite array (n, {d}) with n >= 1, got shape {a.shape}")
         checked, by_drake = world.configurations_checked, world.drake_configurations
-        result = self._solve(world, starts, goals, validate_time_limit(time_limit, self.options.time_limit), t0, PlanStats())
+        result = self._solve(
+            world, starts, goals, validate_time_limit(time_limit, self.options.time_limit), t0, PlanStats()
+        )
         result.stats.configurations = world.configurations_checked - checked
         result.stats.drake_configurations = world.drake_configurations - by_drake
         return result
 
-    def _solve(self, world: CollisionWorld, starts: np.ndarray, goals: np.ndarray, limit: float, t0: float, stats: PlanStats) -> PlanResult:
+    def _solve(
+        self,
+        world: CollisionWorld,
+        starts: np.ndarray,
+        goals: np.ndarray,
+        limit: float,
+        t0: float,
+        stats: PlanStats,
+    ) -> PlanResult:
         threshold = self.options.cost_threshold
         seed_ompl(self.options.seed)
         spec = world.robot
@@ -269,11 +293,13 @@ class OmplPlanner(Planner):
         for q in (*starts, *goals):
             states.append(si.allocState())
             _fill_state(states[-1], q)
-        if len(starts) == len(goals) == 1:  # a single goal state: what the informed samplers (BIT*, Informed-RRT*) need
+        if (
+            len(starts) == len(goals) == 1
+        ):  # a single goal state: what the informed samplers (BIT*, Informed-RRT*) need
             pdef.setStartAndGoalStates(states[0], states[1])
         else:
             goal_states = ob.GoalStates(si)
-            for state in states[len(starts):]:
+            for state in states[len(starts) :]:
                 goal_states.addState(state)
             for state in states[: len(starts)]:
                 pdef.addStartState(state)
@@ -322,13 +348,17 @@ class OmplPlanner(Planner):
         raw = np.array([state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())])
         path = raw
         if self.options.contract_first:
-            path = simplify(world, raw, count_edges=lambda n: setattr(stats, "edge_checks", stats.edge_checks + n))
+            path = simplify(
+                world, raw, count_edges=lambda n: setattr(stats, "edge_checks", stats.edge_checks + n)
+            )
         if self.options.simplify_time > 0:
             if self.options.contract_first:
                 solution = _path_geometric(si, path)
             simplifier = og.PathSimplifier(si)
             simplifier.simplify(solution, self.options.simplify_time)
-            path = np.array([state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())])
+            path = np.array(
+                [state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())]
+            )
         # OMPL keeps the exact start and goal states; make them exact to the last bit anyway.
         start = starts[np.argmin(np.linalg.norm(starts - raw[0], axis=1))]
         goal = goals[np.argmin(np.linalg.norm(goals - raw[-1], axis=1))]
@@ -337,7 +367,9 @@ class OmplPlanner(Planner):
         if hasattr(planner, "numIterations"):
             stats.iterations = int(planner.numIterations())
         stats.extra["raw_length"] = path_length(raw)
-        return PlanResult(PlanStatus.SOLVED, path, time.perf_counter() - t0, self.name, raw_path=raw, stats=stats)
+        return PlanResult(
+            PlanStatus.SOLVED, path, time.perf_counter() - t0, self.name, raw_path=raw, stats=stats
+        )
 
 
 class BITStar(OmplPlanner):

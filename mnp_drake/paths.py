@@ -64,8 +64,13 @@ def is_feasible(world: CollisionWorld, path: np.ndarray) -> bool:
     return bool(segment_feasibility(world, path).all())
 
 
-def simplify(world: CollisionWorld, path: np.ndarray, *, count_edges: Callable[[int], None] | None = None,
-             out_of_time: Callable[[], bool] | None = None) -> np.ndarray:
+def simplify(
+    world: CollisionWorld,
+    path: np.ndarray,
+    *,
+    count_edges: Callable[[int], None] | None = None,
+    out_of_time: Callable[[], bool] | None = None,
+) -> np.ndarray:
     """The paper's PathSimplify (lazy vertex contraction): from each kept waypoint, jump to the farthest later
     waypoint it connects to by a free straight segment, dropping those in between.
 

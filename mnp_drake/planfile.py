@@ -1,9 +1,9 @@
 """Plan files (JSON): one planned query with its scene, so that ``mnp-drake simulate`` can replay it.
 
-    {"format": "mnp_drake.plan", "version": 1, "robot": "panda", "welded_joints": {...},   # optional
-     "problem": {...one problem of the problem-file format, with its single query...},
-     "planner": "BIT*", "status": "solved", "planning_time": 0.41, "length": 3.2,
-     "path": [[...], ...]}
+{"format": "mnp_drake.plan", "version": 1, "robot": "panda", "welded_joints": {...},   # optional
+ "problem": {...one problem of the problem-file format, with its single query...},
+ "planner": "BIT*", "status": "solved", "planning_time": 0.41, "length": 3.2,
+ "path": [[...], ...]}
 """
 
 from __future__ import annotations
@@ -15,10 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
-from mnp_drake.planning import PlanResult, PlanStatus
-from mnp_drake.problems import SceneProblem, ProblemSet, problems_from_dict, problems_to_dict
 from mnp_drake.files import atomic_write_text
 from mnp_drake.paths import path_length
+from mnp_drake.planning import PlanResult, PlanStatus
+from mnp_drake.problems import ProblemSet, SceneProblem, problems_from_dict, problems_to_dict
 from mnp_drake.robot import RobotSpec
 
 PLAN_FORMAT = "mnp_drake.plan"
@@ -38,8 +38,16 @@ class PlanRecord:
     welded_joints: tuple[tuple[str, float], ...] = ()
 
     @classmethod
-    def from_result(cls, robot: RobotSpec, problem: SceneProblem, result: PlanResult) -> "PlanRecord":
-        return cls(robot.reference, problem, result.planner, result.status, result.planning_time, result.path, robot.welded_joints)
+    def from_result(cls, robot: RobotSpec, problem: SceneProblem, result: PlanResult) -> PlanRecord:
+        return cls(
+            robot.reference,
+            problem,
+            result.planner,
+            result.status,
+            result.planning_time,
+            result.path,
+            robot.welded_joints,
+        )
 
     def robot_spec(self) -> RobotSpec:
         """The robot as it was planned for (welded joints included)."""
@@ -75,23 +83,49 @@ def load_plan(path: str | os.PathLike) -> PlanRecord:
         raise ValueError(f"{path}: format: expected {PLAN_FORMAT!r}")
     if raw.get("version") != PLAN_VERSION:
         raise ValueError(f"{path}: version: expected {PLAN_VERSION}, got {raw.get('version')!r}")
-    expected = {"format", "version", "robot", "problem", "planner", "status", "planning_time", "length", "path"}
+    expected = {
+        "format",
+        "version",
+        "robot",
+        "problem",
+        "planner",
+        "status",
+        "planning_time",
+        "length",
+        "path",
+    }
     if not expected <= set(raw) <= expected | {"welded_joints"}:
-        raise ValueError(f"{path}: expected keys {sorted(expected)} (and optionally welded_joints), got {sorted(raw)}")
+        raise ValueError(
+            f"{path}: expected keys {sorted(expected)} (and optionally welded_joints), got {sorted(raw)}"
+        )
     problems = problems_from_dict(
-        {"format": "mnp_drake.problems", "version": 1, "robot": raw["robot"], "problems": [raw["problem"]],
-         **({"welded_joints": raw["welded_joints"]} if "welded_joints" in raw else {})},
+        {
+            "format": "mnp_drake.problems",
+            "version": 1,
+            "robot": raw["robot"],
+            "problems": [raw["problem"]],
+            **({"welded_joints": raw["welded_joints"]} if "welded_joints" in raw else {}),
+        },
         path.resolve().parent,
     )
     try:
         status = PlanStatus(raw["status"])
     except ValueError:
-        raise ValueError(f"{path}: status: expected one of {[s.value for s in PlanStatus]}, got {raw['status']!r}") from None
+        raise ValueError(
+            f"{path}: status: expected one of {[s.value for s in PlanStatus]}, got {raw['status']!r}"
+        ) from None
     plan_path = None
     if raw["path"] is not None:
         plan_path = np.asarray(raw["path"], dtype=float)
         d = len(problems.problems[0].queries[0].start)
         if plan_path.ndim != 2 or plan_path.shape[1] != d:
             raise ValueError(f"{path}: path: expected a list of {d}-number waypoints")
-    return PlanRecord(problems.robot, problems.problems[0], str(raw["planner"]), status, float(raw["planning_time"]), plan_path,
-                      problems.welded_joints)
+    return PlanRecord(
+        problems.robot,
+        problems.problems[0],
+        str(raw["planner"]),
+        status,
+        float(raw["planning_time"]),
+        plan_path,
+        problems.welded_joints,
+    )

@@ -64,7 +64,7 @@ class PlanningProblem:
             return PlanStatus.GOAL_IN_COLLISION
         return None
 
-    def endpoint_failure(self, planner: str, stats: "PlanStats", elapsed: float) -> "PlanResult | None":
+    def endpoint_failure(self, planner: str, stats: PlanStats, elapsed: float) -> PlanResult | None:
         """The result of a query whose start or goal collides, naming what collides; None when both are free."""
         stats.config_checks += 2
         status = self.endpoint_status()
@@ -74,10 +74,15 @@ class PlanningProblem:
         q = self.start if which == "start" else self.goal
         try:
             pairs = self.world.colliding_pairs(q)
-        except (RuntimeError, SystemExit):  # a distance query Drake cannot answer (two boxes touching exactly)
+        except (
+            RuntimeError,
+            SystemExit,
+        ):  # a distance query Drake cannot answer (two boxes touching exactly)
             pairs = []
         detail = describe_pairs(pairs[:3]) or "pairs not measurable"
-        return PlanResult(status, None, elapsed, planner, stats=stats, message=f"{which} in collision: {detail}")
+        return PlanResult(
+            status, None, elapsed, planner, stats=stats, message=f"{which} in collision: {detail}"
+        )
 
 
 @dataclass
@@ -153,14 +158,20 @@ class PlanResult:
         without a path."""
         from mnp_drake.trajectory import SmoothOptions, smooth_trajectory
 
-        return None if self.path is None else smooth_trajectory(self.path, robot, world, options or SmoothOptions())[0]
+        return (
+            None
+            if self.path is None
+            else smooth_trajectory(self.path, robot, world, options or SmoothOptions())[0]
+        )
 
     def timed_trajectory(self, robot, options=None):
         """The path timed under ``robot`` 's (a RobotSpec) velocity and acceleration limits, stopping at each
         waypoint (see :func:`mnp_drake.trajectory.timed_trajectory`); None without a path."""
         from mnp_drake.trajectory import TrajectoryOptions, timed_trajectory
 
-        return None if self.path is None else timed_trajectory(self.path, robot, options or TrajectoryOptions())
+        return (
+            None if self.path is None else timed_trajectory(self.path, robot, options or TrajectoryOptions())
+        )
 
     @property
     def length(self) -> float:
@@ -186,7 +197,7 @@ class Planner(abc.ABC):
     @abc.abstractmethod
     def plan(
         self,
-        problem: "PlanningProblem | np.ndarray",
+        problem: PlanningProblem | np.ndarray,
         goal: np.ndarray | None = None,
         *,
         time_limit: float | None = None,
@@ -197,13 +208,13 @@ class Planner(abc.ABC):
         one; the others plan on the collision checker alone."""
 
     @abc.abstractmethod
-    def with_options(self, **changes: object) -> "Planner":
+    def with_options(self, **changes: object) -> Planner:
         """The same planner, on the same world, with some options changed."""
 
 
 def as_problem(
     world: CollisionWorld | None,
-    problem_or_start: "PlanningProblem | np.ndarray",
+    problem_or_start: PlanningProblem | np.ndarray,
     goal: np.ndarray | None = None,
     point_cloud: np.ndarray | None = None,
 ) -> PlanningProblem:
@@ -213,7 +224,9 @@ def as_problem(
             raise ValueError("goal: give a PlanningProblem or a start and a goal, not both")
         return problem_or_start
     if world is None:
-        raise ValueError("problem: this planner has no world; pass a PlanningProblem, or make the planner with world=...")
+        raise ValueError(
+            "problem: this planner has no world; pass a PlanningProblem, or make the planner with world=..."
+        )
     if goal is None:
         raise ValueError("goal: expected a goal configuration after the start")
     return PlanningProblem(world, problem_or_start, goal, point_cloud)

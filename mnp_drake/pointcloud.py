@@ -11,10 +11,21 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.geometry import Box, Capsule, Cylinder, GeometryInstance, ProximityProperties, Role, SceneGraph, Shape, Sphere
+from pydrake.geometry import (
+    Box,
+    Capsule,
+    Cylinder,
+    GeometryInstance,
+    ProximityProperties,
+    Role,
+    SceneGraph,
+    Shape,
+    Sphere,
+)
 from pydrake.math import RigidTransform
 
 from mnp_drake.collision import CollisionWorld
+
 
 def default_num_points(world: CollisionWorld) -> int:
     """The robot's ``cloud_points`` (the paper's sizes: 1400 planar, 1000 in 3-D, 500 for the Panda)."""
@@ -59,7 +70,9 @@ def _area(shape: Shape) -> float:
     if isinstance(shape, Capsule):
         r, h = shape.radius(), shape.length()
         return 2 * math.pi * r * h + 4 * math.pi * r**2
-    raise ValueError(f"obstacle shape: {type(shape).__name__} is not supported; expected Box, Sphere, Cylinder or Capsule")
+    raise ValueError(
+        f"obstacle shape: {type(shape).__name__} is not supported; expected Box, Sphere, Cylinder or Capsule"
+    )
 
 
 def _unit_vectors(rng: np.random.Generator, n: int) -> np.ndarray:
@@ -99,7 +112,9 @@ def _sample_shape(shape: Shape, n: int, rng: np.random.Generator) -> np.ndarray:
             u[:, 2] += np.sign(u[:, 2]) * h / 2
             pts[~on_side] = u
         return pts
-    raise ValueError(f"obstacle shape: {type(shape).__name__} is not supported; expected Box, Sphere, Cylinder or Capsule")
+    raise ValueError(
+        f"obstacle shape: {type(shape).__name__} is not supported; expected Box, Sphere, Cylinder or Capsule"
+    )
 
 
 def _cross_section(shape: Shape, X_WG: RigidTransform) -> tuple[str, np.ndarray, float] | None:
@@ -148,7 +163,9 @@ def _sample_section(section: tuple[str, np.ndarray, float], n: int, rng: np.rand
     return data[which] + t * edges[which]
 
 
-def sample_surface_points(world: CollisionWorld, num_points: int | None = None, *, seed: int | np.random.Generator = 0) -> np.ndarray:
+def sample_surface_points(
+    world: CollisionWorld, num_points: int | None = None, *, seed: int | np.random.Generator = 0
+) -> np.ndarray:
     """Area-weighted samples on the obstacles' surfaces (or, for planar robots, on the boundary of their
     section with z = 0).
 
@@ -230,10 +247,10 @@ def depth_camera_points(
         RenderEngineVtkParams,
     )
     from pydrake.math import RotationMatrix
+    from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.perception import BaseField, DepthImageToPointCloud
     from pydrake.systems.framework import DiagramBuilder
     from pydrake.systems.sensors import CameraInfo, RgbdSensor
-    from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
 
     from mnp_drake.collision import add_robot_and_scene
 
@@ -256,16 +273,16 @@ def depth_camera_points(
     x = x / np.linalg.norm(x) if np.linalg.norm(x) > 1e-9 else np.array([0.0, 1.0, 0.0])
     y = np.cross(z, x)
     X_WC = RigidTransform(RotationMatrix(np.column_stack([x, y, z])), eye)
-    sensor = builder.AddSystem(
-        RgbdSensor(scene_graph.world_frame_id(), X_WC, color_camera, depth_camera)
-    )
+    sensor = builder.AddSystem(RgbdSensor(scene_graph.world_frame_id(), X_WC, color_camera, depth_camera))
     builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
     to_cloud = builder.AddSystem(DepthImageToPointCloud(info, fields=BaseField.kXYZs))
     builder.Connect(sensor.depth_image_32F_output_port(), to_cloud.depth_image_input_port())
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
     plant.SetPositions(plant.GetMyMutableContextFromRoot(context), instance, q)
-    label = sensor.label_image_output_port().Eval(sensor.GetMyContextFromRoot(context)).data[:, :, 0].reshape(-1)
+    label = (
+        sensor.label_image_output_port().Eval(sensor.GetMyContextFromRoot(context)).data[:, :, 0].reshape(-1)
+    )
     to_cloud_context = to_cloud.GetMyContextFromRoot(context)
     to_cloud.camera_pose_input_port().FixValue(to_cloud_context, X_WC)
     xyz = to_cloud.point_cloud_output_port().Eval(to_cloud_context).xyzs().T

@@ -95,12 +95,16 @@ def _expect_keys(obj: object, field_name: str, required: set[str], optional: set
         raise ValueError(f"{field_name}: missing keys {sorted(missing)}")
     unknown = set(obj) - required - set(optional)
     if unknown:
-        raise ValueError(f"{field_name}: unknown keys {sorted(unknown)}; expected {sorted(required | set(optional))}")
+        raise ValueError(
+            f"{field_name}: unknown keys {sorted(unknown)}; expected {sorted(required | set(optional))}"
+        )
     return obj
 
 
 def _numbers(value: object, field_name: str, n: int | None = None) -> list[float]:
-    if not isinstance(value, list) or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+    if not isinstance(value, list) or not all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) for v in value
+    ):
         raise ValueError(f"{field_name}: expected a list of numbers, got {value!r}")
     if n is not None and len(value) != n:
         raise ValueError(f"{field_name}: expected {n} numbers, got {len(value)}")
@@ -112,7 +116,9 @@ def _parse_obstacle(raw: object, field_name: str) -> Obstacle:
     try:
         kind = ShapeKind(ob["type"])
     except ValueError:
-        raise ValueError(f"{field_name}.type: expected one of {[k.value for k in ShapeKind]}, got {ob['type']!r}") from None
+        raise ValueError(
+            f"{field_name}.type: expected one of {[k.value for k in ShapeKind]}, got {ob['type']!r}"
+        ) from None
     try:
         return Obstacle(
             kind,
@@ -126,10 +132,14 @@ def _parse_obstacle(raw: object, field_name: str) -> Obstacle:
 
 
 def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> SceneProblem:
-    pr = _expect_keys(raw, field_name, {"name", "obstacles", "queries"}, {"family", "index", "seed", "point_cloud"})
+    pr = _expect_keys(
+        raw, field_name, {"name", "obstacles", "queries"}, {"family", "index", "seed", "point_cloud"}
+    )
     if not isinstance(pr["obstacles"], list):
         raise ValueError(f"{field_name}.obstacles: expected a list")
-    obstacles = tuple(_parse_obstacle(o, f"{field_name}.obstacles[{i}]") for i, o in enumerate(pr["obstacles"]))
+    obstacles = tuple(
+        _parse_obstacle(o, f"{field_name}.obstacles[{i}]") for i, o in enumerate(pr["obstacles"])
+    )
     try:
         scene = Scene(obstacles, pr.get("family"), pr.get("index"), pr.get("seed"))
     except ValueError as exc:
@@ -137,7 +147,12 @@ def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> SceneProble
     cloud = None
     if pr.get("point_cloud") is not None:
         cloud = np.asarray(pr["point_cloud"], dtype=float) if isinstance(pr["point_cloud"], list) else None
-        if cloud is None or cloud.ndim != 2 or cloud.shape[1] != spec.workspace_dim or not np.all(np.isfinite(cloud)):
+        if (
+            cloud is None
+            or cloud.ndim != 2
+            or cloud.shape[1] != spec.workspace_dim
+            or not np.all(np.isfinite(cloud))
+        ):
             raise ValueError(
                 f"{field_name}.point_cloud: expected a list of finite [x, y{', z' if spec.workspace_dim == 3 else ''}] "
                 f"points ({spec.workspace_dim}-D for {spec.name})"
@@ -179,7 +194,9 @@ def problems_from_dict(raw: object, base_dir: Path | None = None) -> ProblemSet:
         raise ValueError(f"version: this mnp_drake reads version {FORMAT_VERSION}, got {top['version']!r}")
     spec = get_robot(_resolve_robot(top["robot"], base_dir))
     welded = top.get("welded_joints") or {}
-    if not isinstance(welded, dict) or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in welded.values()):
+    if not isinstance(welded, dict) or not all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) for v in welded.values()
+    ):
         raise ValueError(f"welded_joints: expected an object of joint name to position, got {welded!r}")
     welded = tuple((str(k), float(v)) for k, v in welded.items())
     spec = spec.with_welded_joints(dict(welded))
@@ -216,7 +233,9 @@ def load_problems(path: str | os.PathLike) -> ProblemSet:
     try:
         raw = json.loads(path.read_text())
     except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: not valid JSON (line {exc.lineno}, column {exc.colno}): {exc.msg}") from None
+        raise ValueError(
+            f"{path}: not valid JSON (line {exc.lineno}, column {exc.colno}): {exc.msg}"
+        ) from None
     try:
         return problems_from_dict(raw, path.resolve().parent)
     except ValueError as exc:
@@ -240,12 +259,18 @@ def _mbm_scene(path: Path) -> Scene:
         for k, (prim, pose) in enumerate(zip(obj["primitives"], obj["primitive_poses"])):
             kind = _MBM_SHAPES.get(prim["type"])
             if kind is None:
-                raise ValueError(f"{path}: primitive type {prim['type']!r} of {obj['id']}; expected box, cylinder or sphere")
+                raise ValueError(
+                    f"{path}: primitive type {prim['type']!r} of {obj['id']}; expected box, cylinder or sphere"
+                )
             dims = [float(v) for v in prim["dimensions"]]
-            size = (dims[1], dims[0]) if kind is ShapeKind.CYLINDER else tuple(dims)  # MoveIt: [height, radius]
+            size = (
+                (dims[1], dims[0]) if kind is ShapeKind.CYLINDER else tuple(dims)
+            )  # MoveIt: [height, radius]
             x, y, z, w = (float(v) for v in pose["orientation"])
             name = obj["id"] if len(obj["primitives"]) == 1 else f"{obj['id']}_{k}"
-            obstacles.append(Obstacle(kind, size, tuple(float(v) for v in pose["position"]), (w, x, y, z), str(name)))
+            obstacles.append(
+                Obstacle(kind, size, tuple(float(v) for v in pose["position"]), (w, x, y, z), str(name))
+            )
     return Scene(tuple(obstacles))
 
 
@@ -261,13 +286,16 @@ def _mbm_query(path: Path, spec: RobotSpec) -> Query:
     js = raw["start_state"]["joint_state"]
     by_name = dict(zip(js["name"], js["position"]))
     start = [float(by_name[j]) for j in spec.joint_names]
-    goal_by_name = {c["joint_name"]: float(c["position"]) for c in raw["goal_constraints"][0]["joint_constraints"]}
+    goal_by_name = {
+        c["joint_name"]: float(c["position"]) for c in raw["goal_constraints"][0]["joint_constraints"]
+    }
     goal = [goal_by_name[j] for j in spec.joint_names]
     # Requests sit on the joint limits to the last digit; clip rounding (< 1e-6) into the limits.
     lo, hi = spec.lower_array, spec.upper_array
     start_arr, goal_arr = (np.clip(np.asarray(v), lo, hi) for v in (start, goal))
     return Query(
-        spec.validate_configuration(start_arr, f"{path}: start"), spec.validate_configuration(goal_arr, f"{path}: goal")
+        spec.validate_configuration(start_arr, f"{path}: start"),
+        spec.validate_configuration(goal_arr, f"{path}: goal"),
     )
 
 
@@ -279,7 +307,9 @@ def load_motionbenchmaker(set_dir: str | os.PathLike, *, limit: int | None = Non
     spec = get_robot("panda")
     scenes = sorted(set_dir.glob("scene*.yaml"))
     if not scenes:
-        raise ValueError(f"{set_dir}: no sceneNNNN.yaml files; expected a MotionBenchMaker problem set folder")
+        raise ValueError(
+            f"{set_dir}: no sceneNNNN.yaml files; expected a MotionBenchMaker problem set folder"
+        )
     problems, welded = [], None
     for scene_path in scenes[:limit]:
         number = scene_path.stem.removeprefix("scene")
@@ -288,7 +318,13 @@ def load_motionbenchmaker(set_dir: str | os.PathLike, *, limit: int | None = Non
             raise ValueError(f"{set_dir}: {scene_path.name} has no {request_path.name}")
         opening = _mbm_welded(request_path, spec)
         if welded is not None and opening != welded:
-            raise ValueError(f"{request_path}: start_state: finger positions {dict(opening)} differ from the set's {dict(welded)}")
+            raise ValueError(
+                f"{request_path}: start_state: finger positions {dict(opening)} differ from the set's {dict(welded)}"
+            )
         welded = opening
-        problems.append(SceneProblem(f"{set_dir.name}/{number}", _mbm_scene(scene_path), (_mbm_query(request_path, spec),)))
+        problems.append(
+            SceneProblem(
+                f"{set_dir.name}/{number}", _mbm_scene(scene_path), (_mbm_query(request_path, spec),)
+            )
+        )
     return ProblemSet("panda", tuple(problems), welded or ())

@@ -16,7 +16,9 @@ def _ignore_interrupts() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def run_in_processes(fn: Callable[..., T], tasks: Iterable[tuple[Any, ...]], workers: int) -> Iterator[tuple[tuple[Any, ...], T]]:
+def run_in_processes(
+    fn: Callable[..., T], tasks: Iterable[tuple[Any, ...]], workers: int
+) -> Iterator[tuple[tuple[Any, ...], T]]:
     """Yield (task, fn(*task)) as each finishes, ``workers`` processes at a time, each process running one task
     (a fresh process per task: no state leaks between them). On Ctrl-C the workers are stopped at once; on an
     error (a task's exception, or ``BrokenProcessPool`` when a worker died, as when Drake aborts) the tasks not

@@ -14,7 +14,9 @@ from mnp_drake.scenes import ShapeKind
 logger = logging.getLogger(__name__)
 
 
-def sample_free_configurations(world: CollisionWorld, n: int, rng: np.random.Generator, *, batch: int = 256, max_batches: int = 1000) -> np.ndarray:
+def sample_free_configurations(
+    world: CollisionWorld, n: int, rng: np.random.Generator, *, batch: int = 256, max_batches: int = 1000
+) -> np.ndarray:
     """``n`` collision-free configurations uniform in the joint limits, shape (n, d); batch-checked in Drake.
 
     Raises ValueError if ``max_batches`` batches did not give ``n`` (the scene is almost fully blocked).
@@ -29,7 +31,9 @@ def sample_free_configurations(world: CollisionWorld, n: int, rng: np.random.Gen
         found.append(free)
         total += len(free)
     if total < n:
-        raise ValueError(f"world: found only {total} of {n} free configurations in {max_batches * batch} samples")
+        raise ValueError(
+            f"world: found only {total} of {n} free configurations in {max_batches * batch} samples"
+        )
     return np.concatenate(found)[:n]
 
 
@@ -108,9 +112,17 @@ def grasp_approach(name: str) -> tuple[str, ...]:
     return ("above",) if name.startswith("can_top") else ("side",)
 
 
-def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.random.Generator, *, attempts: int = 20,
-                        position_tolerance: float = 0.01, angle_tolerance: float = 0.15,
-                        approaches: tuple[str, ...] = GRASP_APPROACHES, height: float = 0.0) -> np.ndarray | None:
+def grasp_configuration(
+    world: CollisionWorld,
+    target: np.ndarray,
+    rng: np.random.Generator,
+    *,
+    attempts: int = 20,
+    position_tolerance: float = 0.01,
+    angle_tolerance: float = 0.15,
+    approaches: tuple[str, ...] = GRASP_APPROACHES,
+    height: float = 0.0,
+) -> np.ndarray | None:
     """A collision-free Panda configuration with the hand around a vertical object of ``height`` (m) centred at
     ``target`` (3,) (m): the fingers closing horizontally (within ``angle_tolerance`` rad), the hand approaching
     as each of ``approaches`` (see :data:`GRASP_APPROACHES`) in turn, within :data:`APPROACH_TOLERANCE` of its
@@ -131,8 +143,11 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
     side /= max(np.linalg.norm(side), 1e-9)
     directions = {"side": side, "above": -up, "diagonal": (side - up) / np.sqrt(2.0)}
     centre = np.asarray(target, dtype=float)
-    aims = {"side": centre + max(height / 2 - SIDE_GRASP_BELOW_TOP, 0.0) * up - SIDE_GRASP_STANDOFF * side,
-            "above": centre + height / 2 * up, "diagonal": centre + height / 4 * up}
+    aims = {
+        "side": centre + max(height / 2 - SIDE_GRASP_BELOW_TOP, 0.0) * up - SIDE_GRASP_STANDOFF * side,
+        "above": centre + height / 2 * up,
+        "diagonal": centre + height / 4 * up,
+    }
     spec = world.robot
     for attempt in range(attempts):
         name = approaches[attempt % len(approaches)]
@@ -141,12 +156,26 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
         ik = InverseKinematics(plant, context, with_joint_limits=True)
         tol = np.full(3, position_tolerance)
         ik.AddPositionConstraint(hand, [0.0, 0.0, TCP_OFFSET], plant.world_frame(), aim - tol, aim + tol)
-        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), approach, hand, [0.0, 0.0, 1.0], 0.0, APPROACH_TOLERANCE[name])
+        ik.AddAngleBetweenVectorsConstraint(
+            plant.world_frame(), approach, hand, [0.0, 0.0, 1.0], 0.0, APPROACH_TOLERANCE[name]
+        )
         if name == "side":  # it may turn about the vertical, not tilt
-            ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), up, hand, [0.0, 0.0, 1.0],
-                                                np.pi / 2 - SIDE_GRASP_TILT, np.pi / 2 + SIDE_GRASP_TILT)
-        ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), up, hand, [0.0, 1.0, 0.0],
-                                            np.pi / 2 - angle_tolerance, np.pi / 2 + angle_tolerance)
+            ik.AddAngleBetweenVectorsConstraint(
+                plant.world_frame(),
+                up,
+                hand,
+                [0.0, 0.0, 1.0],
+                np.pi / 2 - SIDE_GRASP_TILT,
+                np.pi / 2 + SIDE_GRASP_TILT,
+            )
+        ik.AddAngleBetweenVectorsConstraint(
+            plant.world_frame(),
+            up,
+            hand,
+            [0.0, 1.0, 0.0],
+            np.pi / 2 - angle_tolerance,
+            np.pi / 2 + angle_tolerance,
+        )
         guess = spec.sample_uniform(rng, 1)[0]
         result = Solve(ik.prog(), guess)
         if not result.is_success():
@@ -157,7 +186,9 @@ def grasp_configuration(world: CollisionWorld, target: np.ndarray, rng: np.rando
     return None
 
 
-def grasp_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 50) -> list[Query]:
+def grasp_queries(
+    world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 50
+) -> list[Query]:
     """Seeded MotionBenchMaker-like queries for the Panda among scenes with cans (obstacles named ``can*``): the
     start is the ready configuration (a random free one where it collides), the goal a grasp of one of the cans
     (:func:`grasp_configuration`, approaching as :func:`grasp_approach` says); trivial pairs (straight segment
@@ -175,7 +206,13 @@ def grasp_queries(world: CollisionWorld, num_queries: int, seed: int | np.random
             return queries
         can = cans[int(rng.integers(len(cans)))]
         height = float(can.size[1]) if can.kind is ShapeKind.CYLINDER else 0.0
-        goal = grasp_configuration(world, np.asarray(can.position, dtype=float), rng, approaches=grasp_approach(can.name), height=height)
+        goal = grasp_configuration(
+            world,
+            np.asarray(can.position, dtype=float),
+            rng,
+            approaches=grasp_approach(can.name),
+            height=height,
+        )
         if goal is None:
             continue
         start = READY if world.is_free(READY) else sample_free_configurations(world, 1, rng)[0]
@@ -183,11 +220,19 @@ def grasp_queries(world: CollisionWorld, num_queries: int, seed: int | np.random
             continue
         queries.append(Query(start.copy(), goal))
     if len(queries) < num_queries:
-        raise ValueError(f"world: found {len(queries)} of {num_queries} grasp queries in {max_attempts} attempts")
+        raise ValueError(
+            f"world: found {len(queries)} of {num_queries} grasp queries in {max_attempts} attempts"
+        )
     return queries
 
 
-def blocked_state(world: CollisionWorld, rng: np.random.Generator, gap: float = 1.5, behind: float = 5.0, margin: float = 0.5) -> tuple[np.ndarray, np.ndarray] | None:
+def blocked_state(
+    world: CollisionWorld,
+    rng: np.random.Generator,
+    gap: float = 1.5,
+    behind: float = 5.0,
+    margin: float = 0.5,
+) -> tuple[np.ndarray, np.ndarray] | None:
     """For the 2-D point robot (configuration (x, y), metres) among box obstacles: a free c_t ``gap`` in front of one
     face of a block and a free goal ``behind`` past the opposite face, both at least ``margin`` inside the joint
     limits, the straight line between them through the block (two routes around it), or None. Blocks, axes and
@@ -208,7 +253,9 @@ def blocked_state(world: CollisionWorld, rng: np.random.Generator, gap: float = 
 
 def _check_point_robot(world: CollisionWorld) -> None:
     if world.robot.joint_names != ("x", "y") or world.robot.workspace_dim != 2:
-        raise ValueError(f"world: blocked states need the 2-D point robot (joints x, y), got {world.robot.name} with joints {world.robot.joint_names}")
+        raise ValueError(
+            f"world: blocked states need the 2-D point robot (joints x, y), got {world.robot.name} with joints {world.robot.joint_names}"
+        )
     if world.scene is None or not all(o.kind is ShapeKind.BOX for o in world.scene.obstacles):
         raise ValueError("world: blocked states need a scene of box obstacles")
 
@@ -220,7 +267,9 @@ BLOCKED_BEHIND = (2.0, 8.0)
 """Range (m) of :func:`blocked_queries`' distance from the block's far face to the goal, drawn uniformly."""
 
 
-def blocked_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 1000) -> list[Query]:
+def blocked_queries(
+    world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 1000
+) -> list[Query]:
     """Queries of the 2-D point robot straight through a block: the start in front of one face of a random block, the
     goal behind the opposite face (:func:`blocked_state`, its gap and distance behind drawn from
     :data:`BLOCKED_GAP` and :data:`BLOCKED_BEHIND`), so that two routes around the block are about as short. An
@@ -231,11 +280,15 @@ def blocked_queries(world: CollisionWorld, num_queries: int, seed: int | np.rand
     for _ in range(max_attempts):
         if len(queries) == num_queries:
             break
-        state = blocked_state(world, rng, gap=float(rng.uniform(*BLOCKED_GAP)), behind=float(rng.uniform(*BLOCKED_BEHIND)))  # checks the robot
+        state = blocked_state(
+            world, rng, gap=float(rng.uniform(*BLOCKED_GAP)), behind=float(rng.uniform(*BLOCKED_BEHIND))
+        )  # checks the robot
         if state is not None:
             queries.append(Query(*state))
     if len(queries) < num_queries:
-        raise ValueError(f"world: found {len(queries)} of {num_queries} blocked queries in {max_attempts} attempts")
+        raise ValueError(
+            f"world: found {len(queries)} of {num_queries} blocked queries in {max_attempts} attempts"
+        )
     return queries
 
 
@@ -243,7 +296,9 @@ FAMILY_QUERIES = {"panda_mbm": grasp_queries}
 """Query samplers of the scene families whose queries are not uniform (family name -> sampler)."""
 
 
-def family_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0) -> list[Query]:
+def family_queries(
+    world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0
+) -> list[Query]:
     """The queries of the world's scene family: its sampler in :data:`FAMILY_QUERIES` (grasp goals for
     ``panda_mbm``), else :func:`sample_queries`. Where a family sampler finds too few (an environment with no
     reachable grasp), the rest are uniform."""

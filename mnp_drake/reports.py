@@ -10,8 +10,8 @@ import numpy as np
 
 from mnp_drake import __version__
 from mnp_drake.benchmark import INVALID_QUERY, load_records
-from mnp_drake.planners import PLANNERS
 from mnp_drake.files import atomic_write_text
+from mnp_drake.planners import PLANNERS
 
 
 def _label(name: str) -> str:
@@ -31,17 +31,28 @@ def summarize(records: list[dict]) -> dict:
     table: dict = {}
     names = {r["planner"] for r in records}
     reference = next((n for n in ("bitstar", "bitstar_10", "bitstar_40") if n in names), "bitstar")
-    bit = {(r["robot"], r["split"], r["env"], r["query"]): r["length"] for r in records if r["planner"] == reference and r["solved"]}
+    bit = {
+        (r["robot"], r["split"], r["env"], r["query"]): r["length"]
+        for r in records
+        if r["planner"] == reference and r["solved"]
+    }
     for key in sorted({(r["robot"], r["split"], r["planner"]) for r in records}):
         every = [r for r in records if (r["robot"], r["split"], r["planner"]) == key]
         rs = [r for r in every if r.get("status") not in INVALID_QUERY]
         solved = [r for r in rs if r["solved"]]
         times = [r["time"] for r in solved]
         first = [r["time_to_first_solution"] for r in solved if r.get("time_to_first_solution") is not None]
-        rel = [r["length"] / bit[(r["robot"], r["split"], r["env"], r["query"])] for r in solved
-               if (r["robot"], r["split"], r["env"], r["query"]) in bit]
+        rel = [
+            r["length"] / bit[(r["robot"], r["split"], r["env"], r["query"])]
+            for r in solved
+            if (r["robot"], r["split"], r["env"], r["query"]) in bit
+        ]
         checks = [r["edge_checks"] for r in rs if r.get("edge_checks") is not None]
-        searched = [r["edge_checks"] - r["shortcut_edge_checks"] for r in rs if r.get("shortcut_edge_checks") is not None]
+        searched = [
+            r["edge_checks"] - r["shortcut_edge_checks"]
+            for r in rs
+            if r.get("shortcut_edge_checks") is not None
+        ]
         configurations = [r["configurations"] for r in rs if r.get("configurations") is not None]
         table[key] = {
             "runs": len(rs),
@@ -78,13 +89,25 @@ def markdown_tables(records: list[dict]) -> str:
             ("success", "Success rate", "{:.3f}"),
             ("mean_time", "Mean planning time (s) of solved queries", "{:.4f}"),
             ("median_time", "Median planning time (s) of solved queries", "{:.4f}"),
-            ("median_first_solution", "Median time (s) to the first solution of solved queries (OMPL planners: the search alone)", "{:.4f}"),
+            (
+                "median_first_solution",
+                "Median time (s) to the first solution of solved queries (OMPL planners: the search alone)",
+                "{:.4f}",
+            ),
             ("relative_length", "Mean path length relative to BIT*", "{:.3f}"),
             ("mean_edge_checks", "Mean edge checks a query (solved or not)", "{:.1f}"),
             ("median_edge_checks", "Median edge checks a query (solved or not)", "{:.1f}"),
-            ("mean_edge_checks_before_shortcut", "Mean edge checks a query before the shortcutting (solved or not; the "
-             "planners of this project's online planner)", "{:.1f}"),
-            ("mean_configurations", "Mean configurations Drake checked a query, along edges and alone (solved or not)", "{:.0f}"),
+            (
+                "mean_edge_checks_before_shortcut",
+                "Mean edge checks a query before the shortcutting (solved or not; the "
+                "planners of this project's online planner)",
+                "{:.1f}",
+            ),
+            (
+                "mean_configurations",
+                "Mean configurations Drake checked a query, along edges and alone (solved or not)",
+                "{:.0f}",
+            ),
         ):
             out.append(f"### {title}: {split} environments\n")
             out.append("| robot | " + " | ".join(_label(p) for p in planners) + " |")
@@ -93,13 +116,18 @@ def markdown_tables(records: list[dict]) -> str:
                 cells = []
                 for p in planners:
                     entry = summary.get((robot, split, p))
-                    cells.append("-" if entry is None or np.isnan(entry[metric]) else fmt.format(entry[metric]))
+                    cells.append(
+                        "-" if entry is None or np.isnan(entry[metric]) else fmt.format(entry[metric])
+                    )
                 out.append(f"| {robot} | " + " | ".join(cells) + " |")
             out.append("")
         invalid = {k[0]: v["invalid"] for k, v in summary.items() if k[1] == split and v["invalid"]}
         if invalid:
-            out.append(f"Queries left out above because their start or goal is in collision for our robot ({split}): "
-                       + ", ".join(f"{robot}: {n}" for robot, n in sorted(invalid.items())) + "\n")
+            out.append(
+                f"Queries left out above because their start or goal is in collision for our robot ({split}): "
+                + ", ".join(f"{robot}: {n}" for robot, n in sorted(invalid.items()))
+                + "\n"
+            )
     return "\n".join(out)
 
 
@@ -117,7 +145,11 @@ def plot_results(records: list[dict], out_dir: str | Path) -> list[Path]:
     planners = [p for p in PLANNERS if any(r["planner"] == p for r in records)]
     for robot in robots:
         fig, ax = plt.subplots(figsize=(7, 4))
-        data = [[r["time"] for r in records if r["robot"] == robot and r["planner"] == p and r["solved"]] or [np.nan] for p in planners]
+        data = [
+            [r["time"] for r in records if r["robot"] == robot and r["planner"] == p and r["solved"]]
+            or [np.nan]
+            for p in planners
+        ]
         ax.boxplot(data, showfliers=True)
         ax.set_xticks(range(1, len(planners) + 1), [_label(p) for p in planners], rotation=20)
         ax.set_yscale("log")
@@ -130,7 +162,9 @@ def plot_results(records: list[dict], out_dir: str | Path) -> list[Path]:
     fig, ax = plt.subplots(figsize=(8, 4))
     width = 0.8 / max(len(planners), 1)
     for i, p in enumerate(planners):
-        vals = [_pooled_success([v for k, v in summary.items() if (k[0], k[2]) == (robot, p)]) for robot in robots]
+        vals = [
+            _pooled_success([v for k, v in summary.items() if (k[0], k[2]) == (robot, p)]) for robot in robots
+        ]
         ax.bar(np.arange(len(robots)) + i * width, vals, width, label=_label(p))
     ax.set_xticks(np.arange(len(robots)) + 0.4 - width / 2, robots)
     ax.set_ylim(0, 1.05)
@@ -167,7 +201,10 @@ def write_ompl_logs(records: list[dict], config: dict, out_dir: str | Path) -> l
     database). Each query of each environment is one run of every planner."""
     out_dir = Path(out_dir)
     written = []
-    learned_limit, baseline_limit = config.get("learned_time_limit", 0.0), config.get("baseline_time_limit", 0.0)
+    learned_limit, baseline_limit = (
+        config.get("learned_time_limit", 0.0),
+        config.get("baseline_time_limit", 0.0),
+    )
     for robot, split in sorted({(r["robot"], r["split"]) for r in records}):
         rs = [r for r in records if (r["robot"], r["split"]) == (robot, split)]
         planners = list(dict.fromkeys(r["planner"] for r in rs))
@@ -177,7 +214,9 @@ def write_ompl_logs(records: list[dict], config: dict, out_dir: str | Path) -> l
             f"Experiment {robot}_{split}",
             "Running on localhost",
             f"Starting at {time.strftime('%Y-%m-%d %H:%M:%S')}",
-            "<<<|", json.dumps(config), "|>>>",
+            "<<<|",
+            json.dumps(config),
+            "|>>>",
             f"{config.get('seed', 0)} is the random seed",
             f"{max(learned_limit, baseline_limit):g} seconds per run",
             "0 MB per run",
@@ -190,12 +229,22 @@ def write_ompl_logs(records: list[dict], config: dict, out_dir: str | Path) -> l
         for planner in planners:
             mine = sorted((r for r in rs if r["planner"] == planner), key=lambda r: (r["env"], r["query"]))
             limit = learned_limit if planner in PLANNERS and PLANNERS[planner].learned else baseline_limit
-            lines += [_label(planner), "1 common properties", f"time_limit REAL = {limit:g}", f"{len(_LOG_PROPERTIES)} properties for each run"]
+            lines += [
+                _label(planner),
+                "1 common properties",
+                f"time_limit REAL = {limit:g}",
+                f"{len(_LOG_PROPERTIES)} properties for each run",
+            ]
             lines += [name for name, _ in _LOG_PROPERTIES]
             lines.append(f"{len(mine)} runs")
             for r in mine:
                 values = [value(r) for _, value in _LOG_PROPERTIES]
-                lines.append("".join(("" if v is None else f"{v:.9g}" if isinstance(v, float) else str(v)) + "; " for v in values))
+                lines.append(
+                    "".join(
+                        ("" if v is None else f"{v:.9g}" if isinstance(v, float) else str(v)) + "; "
+                        for v in values
+                    )
+                )
             lines.append(".")
         path = out_dir / f"{robot}_{split}.log"
         atomic_write_text(path, "\n".join(lines) + "\n")

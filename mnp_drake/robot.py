@@ -128,9 +128,13 @@ class RobotSpec:
         if self.cloud_points <= 0:
             object.__setattr__(self, "cloud_points", DEFAULT_CLOUD_POINTS[self.workspace_dim])
         if not (np.isfinite(self.workspace_extent) and self.workspace_extent > 0):
-            raise ValueError(f"workspace_extent: expected a positive half-width in metres, got {self.workspace_extent!r}")
+            raise ValueError(
+                f"workspace_extent: expected a positive half-width in metres, got {self.workspace_extent!r}"
+            )
         if not (np.isfinite(self.planner_range) and self.planner_range >= 0):
-            raise ValueError(f"planner_range: expected a step >= 0 in configuration units (0: OMPL's default), got {self.planner_range!r}")
+            raise ValueError(
+                f"planner_range: expected a step >= 0 in configuration units (0: OMPL's default), got {self.planner_range!r}"
+            )
 
     @property
     def is_shipped(self) -> bool:
@@ -156,7 +160,9 @@ class RobotSpec:
         leaves without an actuator (a URDF joint without a transmission) one with the joint's effort limit, as
         a simulated controller needs."""
         if self.model_path is None:
-            raise ValueError(f"robot: {self.name} was read from a caller's plant and has no model file to add to another")
+            raise ValueError(
+                f"robot: {self.name} was read from a caller's plant and has no model file to add to another"
+            )
         before = set(plant.GetConstraintIds())
         (instance,) = Parser(plant).AddModels(str(self.model_path))
         _drop_mimic_constraints(plant, before)
@@ -169,16 +175,20 @@ class RobotSpec:
             driven = {a.joint().name() for a in actuators if a.model_instance() == instance}
             for name, effort in zip(self.joint_names, self.effort_limits):
                 if name not in driven:
-                    plant.AddJointActuator(f"{name}_actuator", plant.GetJointByName(name, instance), float(effort))
+                    plant.AddJointActuator(
+                        f"{name}_actuator", plant.GetJointByName(name, instance), float(effort)
+                    )
         return instance
 
-    def with_welded_joints(self, positions: Mapping[str, float]) -> "RobotSpec":
+    def with_welded_joints(self, positions: Mapping[str, float]) -> RobotSpec:
         """The same robot with some welded joints at other positions (m or rad), e.g. the Panda's fingers at
         MotionBenchMaker's 0.065 m: ``spec.with_welded_joints({"panda_finger_joint1": 0.065, ...})``."""
         current = dict(self.welded_joints)
         for name, value in positions.items():
             if name not in current:
-                raise ValueError(f"welded_joints: {self.name} has no welded joint {name!r}; expected one of {sorted(current) or 'none'}")
+                raise ValueError(
+                    f"welded_joints: {self.name} has no welded joint {name!r}; expected one of {sorted(current) or 'none'}"
+                )
             if not np.isfinite(value):
                 raise ValueError(f"welded_joints.{name}: expected a finite position, got {value!r}")
             current[name] = float(value)
@@ -245,7 +255,9 @@ def _weld_joint(plant: MultibodyPlant, joint: Joint, position: float) -> None:
     elif isinstance(joint, RevoluteJoint):
         X_FM = RigidTransform(AngleAxis(position, np.asarray(joint.revolute_axis())), np.zeros(3))
     else:
-        raise ValueError(f"welded_joints: joint {joint.name()} is a {type(joint).__name__}; expected a prismatic or revolute joint")
+        raise ValueError(
+            f"welded_joints: joint {joint.name()} is a {type(joint).__name__}; expected a prismatic or revolute joint"
+        )
     lo, hi = float(joint.position_lower_limits()[0]), float(joint.position_upper_limits()[0])
     if not lo - 1e-9 <= position <= hi + 1e-9:
         logger.debug("welding joint %s at %g, outside its limits [%g, %g]", joint.name(), position, lo, hi)
@@ -266,7 +278,9 @@ def robots_root() -> importlib.resources.abc.Traversable:
 
 def available_robots() -> tuple[str, ...]:
     """Names of the robots shipped in ``robots/`` (each a folder with a ``spec.yaml``)."""
-    return tuple(sorted(p.name for p in robots_root().iterdir() if p.is_dir() and (p / "spec.yaml").is_file()))
+    return tuple(
+        sorted(p.name for p in robots_root().iterdir() if p.is_dir() and (p / "spec.yaml").is_file())
+    )
 
 
 def _as_float_tuple(values: object, n: int, field: str) -> tuple[float, ...]:
@@ -319,9 +333,17 @@ def _urdf_joints(model_path: Path) -> dict[str, _UrdfJoint]:
         limit, mimic = j.find("limit"), j.find("mimic")
         number = lambda el, key, default: float(el.get(key, default)) if el is not None else float(default)
         out[j.get("name", "?")] = _UrdfJoint(
-            j.get("name", "?"), j.get("type", "fixed"), j.find("parent").get("link", ""), j.find("child").get("link", ""),
-            number(limit, "lower", "nan"), number(limit, "upper", "nan"), number(limit, "effort", "inf"),
-            None if mimic is None else (mimic.get("joint", ""), number(mimic, "multiplier", 1.0), number(mimic, "offset", 0.0)))
+            j.get("name", "?"),
+            j.get("type", "fixed"),
+            j.find("parent").get("link", ""),
+            j.find("child").get("link", ""),
+            number(limit, "lower", "nan"),
+            number(limit, "upper", "nan"),
+            number(limit, "effort", "inf"),
+            None
+            if mimic is None
+            else (mimic.get("joint", ""), number(mimic, "multiplier", 1.0), number(mimic, "offset", 0.0)),
+        )
     return out
 
 
@@ -343,7 +365,9 @@ def _srdf_group(path: Path, group: str, joints: Mapping[str, _UrdfJoint]) -> lis
             chain, link = [], element.get("tip_link")
             while link != element.get("base_link"):
                 if link not in parent_joint:
-                    raise ValueError(f"group: {path.name}: chain {element.get('base_link')} -> {element.get('tip_link')} is not a chain of the model")
+                    raise ValueError(
+                        f"group: {path.name}: chain {element.get('base_link')} -> {element.get('tip_link')} is not a chain of the model"
+                    )
                 chain.append(parent_joint[link].name)
                 link = parent_joint[link].parent
             out.extend(reversed(chain))
@@ -352,7 +376,9 @@ def _srdf_group(path: Path, group: str, joints: Mapping[str, _UrdfJoint]) -> lis
     return [n for n in dict.fromkeys(out) if n in joints and joints[n].kind not in ("fixed", "floating")]
 
 
-def _joint_plan(joints: Mapping[str, _UrdfJoint], facts: Mapping[str, object], model_name: str) -> dict[str, float]:
+def _joint_plan(
+    joints: Mapping[str, _UrdfJoint], facts: Mapping[str, object], model_name: str
+) -> dict[str, float]:
     """The joints welded (name → position) for the planning group the facts give: every movable joint outside
     ``joints`` (or the SRDF ``group``) at its ``welded_joints`` value, else at zero clipped into its limits; a
     mimic joint at its leader's welded position times its multiplier plus its offset."""
@@ -368,8 +394,10 @@ def _joint_plan(joints: Mapping[str, _UrdfJoint], facts: Mapping[str, object], m
     if group is not None:
         for n in group:
             if n not in joints or joints[n].kind not in ("revolute", "prismatic", "continuous"):
-                raise ValueError(f"joints: {model_name} has no revolute, prismatic or continuous joint {n!r}; "
-                                 f"expected some of {[j.name for j in movable]}")
+                raise ValueError(
+                    f"joints: {model_name} has no revolute, prismatic or continuous joint {n!r}; "
+                    f"expected some of {[j.name for j in movable]}"
+                )
     out: dict[str, float] = {}
 
     def default(j: _UrdfJoint) -> float:
@@ -382,7 +410,9 @@ def _joint_plan(joints: Mapping[str, _UrdfJoint], facts: Mapping[str, object], m
         planned = j.name not in welded and (group is None or j.name in group)
         if j.mimic is not None:
             if group is not None and j.name in group:
-                raise ValueError(f"joints: {j.name!r} mimics {j.mimic[0]!r}; it cannot be planned on its own (leave it out)")
+                raise ValueError(
+                    f"joints: {j.name!r} mimics {j.mimic[0]!r}; it cannot be planned on its own (leave it out)"
+                )
             leader, multiplier, offset = j.mimic
             if j.name in welded:
                 out[j.name] = welded[j.name]
@@ -390,15 +420,28 @@ def _joint_plan(joints: Mapping[str, _UrdfJoint], facts: Mapping[str, object], m
                 out[j.name] = multiplier * out[leader] + offset
             else:
                 out[j.name] = default(j)
-                logger.warning("%s: joint %r mimics %r, which is planned; it is welded at %g (give --weld %s=VALUE)",
-                               model_name, j.name, leader, out[j.name], j.name)
+                logger.warning(
+                    "%s: joint %r mimics %r, which is planned; it is welded at %g (give --weld %s=VALUE)",
+                    model_name,
+                    j.name,
+                    leader,
+                    out[j.name],
+                    j.name,
+                )
             continue
         if not planned:
             out[j.name] = welded.get(j.name, default(j))
     return out
 
 
-def _step_and_reach(plant: MultibodyPlant, instance: ModelInstanceIndex, inspector, lower: np.ndarray, upper: np.ndarray, motion: float) -> tuple[float, float]:
+def _step_and_reach(
+    plant: MultibodyPlant,
+    instance: ModelInstanceIndex,
+    inspector,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    motion: float,
+) -> tuple[float, float]:
     """From the plant's motion bounds: the edge step (configuration units) at which no point of the robot's
     collision geometry moves farther than ``motion`` (m) between two checked configurations, and the reach (m):
     the largest distance of a robot point from a joint axis."""
@@ -410,44 +453,66 @@ def _step_and_reach(plant: MultibodyPlant, instance: ModelInstanceIndex, inspect
     return (motion / worst if worst > 0 else 0.05), (reach if reach > 0 else 1.0)
 
 
-def _planned_joints(plant: MultibodyPlant, instance: ModelInstanceIndex, model_path: Path,
-                    continuous_range: float = DEFAULT_CONTINUOUS_RANGE) -> tuple[list[str], list[float], list[float], list[float], list[float]]:
+def _planned_joints(
+    plant: MultibodyPlant,
+    instance: ModelInstanceIndex,
+    model_path: Path,
+    continuous_range: float = DEFAULT_CONTINUOUS_RANGE,
+) -> tuple[list[str], list[float], list[float], list[float], list[float]]:
     """Names, position limits, velocity and effort limits of the robot's one-dof joints, in configuration order;
     ValueError naming the joint or body for a model that cannot be planned."""
-    floating = [plant.get_body(b).name() for b in plant.GetFloatingBaseBodies() if plant.get_body(b).model_instance() == instance]
+    floating = [
+        plant.get_body(b).name()
+        for b in plant.GetFloatingBaseBodies()
+        if plant.get_body(b).model_instance() == instance
+    ]
     if floating:
-        raise ValueError(f"model: {model_path.name}: body {floating[0]!r} has a floating base; weld it (base_frame, "
-                         f"--base-frame NAME) or add a fixed joint to the world in the file")
+        raise ValueError(
+            f"model: {model_path.name}: body {floating[0]!r} has a floating base; weld it (base_frame, "
+            f"--base-frame NAME) or add a fixed joint to the world in the file"
+        )
     names, lower, upper, vel = [], [], [], []
     for idx in plant.GetJointIndices(instance):
         joint = plant.get_joint(idx)
         if joint.num_positions() == 0:
             continue
         if joint.num_positions() != 1:
-            raise ValueError(f"model: {model_path.name}: joint {joint.name()!r} is a {type(joint).__name__} with {joint.num_positions()} positions; expected one-dof joints")
+            raise ValueError(
+                f"model: {model_path.name}: joint {joint.name()!r} is a {type(joint).__name__} with {joint.num_positions()} positions; expected one-dof joints"
+            )
         lo, hi = float(joint.position_lower_limits()[0]), float(joint.position_upper_limits()[0])
         if not (np.isfinite(lo) and np.isfinite(hi)):
             if not isinstance(joint, RevoluteJoint):
-                raise ValueError(f"model: {model_path.name}: joint {joint.name()!r} has no position limits; "
-                                 f"give it <limit lower=... upper=...> or weld it (welded_joints, --weld)")
+                raise ValueError(
+                    f"model: {model_path.name}: joint {joint.name()!r} has no position limits; "
+                    f"give it <limit lower=... upper=...> or weld it (welded_joints, --weld)"
+                )
             lo, hi = max(lo, -continuous_range), min(hi, continuous_range)
         names.append(joint.name())
         lower.append(lo)
         upper.append(hi)
         vel.append(float(joint.velocity_upper_limits()[0]))
     if plant.num_positions() != len(names):
-        raise ValueError(f"model: {model_path.name}: the plant has {plant.num_positions()} positions, {len(names)} of them the robot's")
+        raise ValueError(
+            f"model: {model_path.name}: the plant has {plant.num_positions()} positions, {len(names)} of them the robot's"
+        )
     if not names:
         raise ValueError(f"model: {model_path.name} has no joint to plan")
-    effort_by_joint = {plant.get_joint_actuator(a).joint().name(): float(plant.get_joint_actuator(a).effort_limit())
-                       for a in plant.GetJointActuatorIndices(instance)}
+    effort_by_joint = {
+        plant.get_joint_actuator(a).joint().name(): float(plant.get_joint_actuator(a).effort_limit())
+        for a in plant.GetJointActuatorIndices(instance)
+    }
     effort = [effort_by_joint.get(n, np.inf) for n in names]
-    if not any(plant.GetCollisionGeometriesForBody(plant.get_body(b)) for b in plant.GetBodyIndices(instance)):
+    if not any(
+        plant.GetCollisionGeometriesForBody(plant.get_body(b)) for b in plant.GetBodyIndices(instance)
+    ):
         raise ValueError(f"model: {model_path.name} has no collision geometry; nothing could be checked")
     return names, lower, upper, vel, effort
 
 
-def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = None, *, reference: str | None = None) -> RobotSpec:
+def robot_from_model(
+    model: str | Path, facts: Mapping[str, object] | None = None, *, reference: str | None = None
+) -> RobotSpec:
     """A robot from its model file (URDF or SDF; meshes in OBJ, glTF or VTK, or STL and DAE, which are converted
     once to OBJ: :mod:`mnp_drake.meshes`) and ``facts``: the keys
     of a ``spec.yaml``, each optional (``srdf``: a file whose ``disable_collisions`` pairs are filtered;
@@ -473,7 +538,9 @@ def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = Non
     if not model_path.is_file():
         raise ValueError(f"model: no such file {model_path}")
     if model_path.suffix.lower() not in MODEL_SUFFIXES:
-        raise ValueError(f"model: {model_path.name}: expected a URDF or SDF file ({', '.join(MODEL_SUFFIXES)})")
+        raise ValueError(
+            f"model: {model_path.name}: expected a URDF or SDF file ({', '.join(MODEL_SUFFIXES)})"
+        )
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.systems.framework import DiagramBuilder
 
@@ -506,18 +573,34 @@ def robot_from_model(model: str | Path, facts: Mapping[str, object] | None = Non
             raise ValueError(f"welded_joints: {model_path.name} has no joint {name!r}")
         _weld_joint(plant, plant.GetJointByName(name, instance), position)
     plant.Finalize()
-    return _spec_from_plant(plant, scene_graph.model_inspector(), instance, facts, model_path=parsed,
-                            name=str(facts.get("name") or model_path.name.split(".")[0]), reference=reference or str(model_path),
-                            file_efforts=file_efforts)
+    return _spec_from_plant(
+        plant,
+        scene_graph.model_inspector(),
+        instance,
+        facts,
+        model_path=parsed,
+        name=str(facts.get("name") or model_path.name.split(".")[0]),
+        reference=reference or str(model_path),
+        file_efforts=file_efforts,
+    )
 
 
-def robot_from_plant(plant: MultibodyPlant, scene_graph_inspector, instance: ModelInstanceIndex, facts: Mapping[str, object] | None = None, *, name: str | None = None) -> RobotSpec:
+def robot_from_plant(
+    plant: MultibodyPlant,
+    scene_graph_inspector,
+    instance: ModelInstanceIndex,
+    facts: Mapping[str, object] | None = None,
+    *,
+    name: str | None = None,
+) -> RobotSpec:
     """A robot from a caller's finalized plant (for example a ``SceneGraphCollisionChecker`` 's), whose
     positions are exactly the robot's one-dof joints; ``facts`` as in :func:`robot_from_model`. The spec has no
     model file: it plans on that plant, but cannot be added to another (:meth:`RobotSpec.add_to_plant`)."""
     facts = dict(facts or {})
     label = name or plant.GetModelInstanceName(instance)
-    return _spec_from_plant(plant, scene_graph_inspector, instance, facts, model_path=None, name=label, reference=label)
+    return _spec_from_plant(
+        plant, scene_graph_inspector, instance, facts, model_path=None, name=label, reference=label
+    )
 
 
 def _welded_joints(facts: Mapping[str, object]) -> tuple[tuple[str, float], ...]:
@@ -528,8 +611,17 @@ def _welded_joints(facts: Mapping[str, object]) -> tuple[tuple[str, float], ...]
     return tuple((str(k), float(v)) for k, v in raw.items())
 
 
-def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIndex, facts: dict, *, model_path: Path | None, name: str, reference: str,
-                     file_efforts: Mapping[str, float] | None = None) -> RobotSpec:
+def _spec_from_plant(
+    plant: MultibodyPlant,
+    inspector,
+    instance: ModelInstanceIndex,
+    facts: dict,
+    *,
+    model_path: Path | None,
+    name: str,
+    reference: str,
+    file_efforts: Mapping[str, float] | None = None,
+) -> RobotSpec:
     label = Path(model_path.name) if model_path is not None else Path(name)
     continuous_range = float(facts.get("continuous_range", DEFAULT_CONTINUOUS_RANGE))
     if not (np.isfinite(continuous_range) and continuous_range > 0):
@@ -541,7 +633,9 @@ def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIn
         vel = list(_as_float_tuple(facts["velocity_limits"], d, "velocity_limits"))
     bad = [n for n, v in zip(names, vel) if not (np.isfinite(v) and v > 0)]
     if bad:
-        raise ValueError(f"velocity_limits: {label} gives no velocity limit for joint {bad[0]!r}; give velocity_limits")
+        raise ValueError(
+            f"velocity_limits: {label} gives no velocity limit for joint {bad[0]!r}; give velocity_limits"
+        )
     accel = facts.get("acceleration_limits", [DEFAULT_ACCELERATION_LIMIT] * d)
     filters = [tuple(map(str, pair)) for pair in facts.get("collision_filters", []) or []]
     bodies = {plant.get_body(b).name() for b in plant.GetBodyIndices(instance)}
@@ -554,12 +648,18 @@ def _spec_from_plant(plant: MultibodyPlant, inspector, instance: ModelInstanceIn
         pairs = _read_srdf(Path(str(facts["srdf"])))
         kept = [(a, b) for a, b in pairs if a in bodies and b in bodies]
         if len(kept) < len(pairs):
-            logger.warning("srdf: %d of its %d disable_collisions pairs name links %s does not have; they are ignored",
-                           len(pairs) - len(kept), len(pairs), label)
+            logger.warning(
+                "srdf: %d of its %d disable_collisions pairs name links %s does not have; they are ignored",
+                len(pairs) - len(kept),
+                len(pairs),
+                label,
+            )
         filters += kept
     env_pad = float(facts.get("env_collision_padding", DEFAULT_PADDING))
     self_pad = float(facts.get("self_collision_padding", facts.get("env_collision_padding", DEFAULT_PADDING)))
-    step, reach = _step_and_reach(plant, instance, inspector, np.asarray(lower), np.asarray(upper), 2.0 * max(env_pad, 1e-3))
+    step, reach = _step_and_reach(
+        plant, instance, inspector, np.asarray(lower), np.asarray(upper), 2.0 * max(env_pad, 1e-3)
+    )
     step = float(facts.get("edge_step_size", step))
     if not (np.isfinite(step) and step > 0):
         raise ValueError(f"edge_step_size: expected a positive step, got {step!r}")
@@ -605,8 +705,9 @@ def load_spec_file(path: Path, *, reference: str | None = None) -> RobotSpec:
     return robot_from_model(model, facts, reference=reference or str(path))
 
 
-def robot_reference(model: str | Path, *, srdf: str | Path | None = None, base_frame: str | None = None,
-                    **facts: object) -> str:
+def robot_reference(
+    model: str | Path, *, srdf: str | Path | None = None, base_frame: str | None = None, **facts: object
+) -> str:
     """The reference string of a user's robot (see the module docstring): the model file's absolute path, or an
     inline mapping when an SRDF, a base frame or other ``facts`` (keys of a robot YAML: ``package_paths``,
     ``xacro_args``, ``welded_joints``, ``joints``, ``group``, ...) go with it; empty facts are left out. A robot
@@ -624,7 +725,9 @@ def robot_reference(model: str | Path, *, srdf: str | Path | None = None, base_f
     if base_frame is not None:
         mapping["base_frame"] = base_frame
     if "package_paths" in extra:
-        extra["package_paths"] = {str(k): str(Path(v).resolve()) for k, v in dict(extra["package_paths"]).items()}
+        extra["package_paths"] = {
+            str(k): str(Path(v).resolve()) for k, v in dict(extra["package_paths"]).items()
+        }
     for key, value in extra.items():
         mapping[key] = list(value) if isinstance(value, tuple) else value
     return yaml.safe_dump(mapping, default_flow_style=True, width=10**6).strip()
@@ -652,5 +755,7 @@ def get_robot(reference: str) -> RobotSpec:
         return load_spec_file(path, reference=reference)
     if path.suffix.lower() in MODEL_SUFFIXES:
         return robot_from_model(path, reference=reference)
-    raise ValueError(f"robot: unknown robot {reference!r}; expected one of {', '.join(available_robots())}, "
-                     f"or a model file ({', '.join(MODEL_SUFFIXES)}) or robot YAML")
+    raise ValueError(
+        f"robot: unknown robot {reference!r}; expected one of {', '.join(available_robots())}, "
+        f"or a model file ({', '.join(MODEL_SUFFIXES)}) or robot YAML"
+    )

@@ -63,8 +63,10 @@ class RobotCheck:
         err = "-" if self.tracking_error is None else f"{self.tracking_error:.2g}"
         dur = "-" if self.duration is None else f"{self.duration:.2f} s"
         torque = "-" if self.torque_ratio is None else f"{self.torque_ratio:.2f}"
-        return (f"| {self.robot} | {self.joints} | {self.meshes} | {self.spheres} | {ms(self.rrtconnect_time)} | "
-                f"{ms(self.uninformed_time)} | {dur} | {err} | {torque} | {self.collision_free} |")
+        return (
+            f"| {self.robot} | {self.joints} | {self.meshes} | {self.spheres} | {ms(self.rrtconnect_time)} | "
+            f"{ms(self.uninformed_time)} | {dur} | {err} | {torque} | {self.collision_free} |"
+        )
 
 
 def boxes_around(world: CollisionWorld, rng: np.random.Generator, count: int = 4) -> Scene:
@@ -72,7 +74,10 @@ def boxes_around(world: CollisionWorld, rng: np.random.Generator, count: int = 4
     into the limits, else the middle of the limits, else a random free one): clear of every leaf sphere of its
     sphere model by 1 cm, or, for a robot without one, by Drake's check of a world with the box."""
     spec = world.robot
-    candidates = [np.clip(np.zeros(spec.dim), spec.lower_array, spec.upper_array), 0.5 * (spec.lower_array + spec.upper_array)]
+    candidates = [
+        np.clip(np.zeros(spec.dim), spec.lower_array, spec.upper_array),
+        0.5 * (spec.lower_array + spec.upper_array),
+    ]
     candidates += list(spec.sample_uniform(rng, 200))
     home = next((q for q in candidates if world.is_free(q)), candidates[0])
     plant, instance = world.plant, world.model_instance
@@ -115,7 +120,9 @@ def _query(world: CollisionWorld, rng: np.random.Generator) -> tuple[np.ndarray,
     qs = spec.sample_uniform(rng, 600)
     free = qs[world.are_free(qs)]
     if len(free) < 2:
-        raise ValueError(f"robot {spec.name}: fewer than 2 of 600 random configurations are free among the boxes")
+        raise ValueError(
+            f"robot {spec.name}: fewer than 2 of 600 random configurations are free among the boxes"
+        )
     limit = 0.2 * float(np.linalg.norm(spec.upper_array - spec.lower_array))
     best = None
     for a in free[:40]:
@@ -130,7 +137,9 @@ def _query(world: CollisionWorld, rng: np.random.Generator) -> tuple[np.ndarray,
     return best[1], best[2]
 
 
-def check_robot(spec: RobotSpec, *, seed: int = 0, time_limit: float = 10.0, html: str | Path | None = None) -> RobotCheck:
+def check_robot(
+    spec: RobotSpec, *, seed: int = 0, time_limit: float = 10.0, html: str | Path | None = None
+) -> RobotCheck:
     """Plan, time and simulate ``spec`` among a few seeded boxes (see the module docstring)."""
     rng = np.random.default_rng(seed)
     empty = make_world(spec)
@@ -140,14 +149,21 @@ def check_robot(spec: RobotSpec, *, seed: int = 0, time_limit: float = 10.0, htm
     inspector = world.diagram.scene_graph().model_inspector()
     from pydrake.geometry import Convex, Mesh
 
-    meshes = sum(isinstance(inspector.GetShape(g), (Convex, Mesh)) for b in world.plant.GetBodyIndices(world.model_instance)
-                 for g in world.plant.GetCollisionGeometriesForBody(world.plant.get_body(b)))
+    meshes = sum(
+        isinstance(inspector.GetShape(g), (Convex, Mesh))
+        for b in world.plant.GetBodyIndices(world.model_instance)
+        for g in world.plant.GetCollisionGeometriesForBody(world.plant.get_body(b))
+    )
     start, goal = _query(world, rng)
     t = time.perf_counter()
     rrt = RRTConnect(OmplOptions(seed=seed, time_limit=time_limit), world=world).plan(start, goal)
     rrt_time = time.perf_counter() - t if rrt else None
-    uninformed = UninformedPlanner(spec, UninformedSampler(step=0.1, sigma=0.05),
-                                   NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner="rrtconnect"), world=world)
+    uninformed = UninformedPlanner(
+        spec,
+        UninformedSampler(step=0.1, sigma=0.05),
+        NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner="rrtconnect"),
+        world=world,
+    )
     t = time.perf_counter()
     free_planner = uninformed.plan(start, goal)
     free_time = time.perf_counter() - t if free_planner else None
@@ -156,10 +172,31 @@ def check_robot(spec: RobotSpec, *, seed: int = 0, time_limit: float = 10.0, htm
         # a description's acceleration limits are often missing (the default is 10 rad/s²): slow the timing down
         # until the simulated torques stay within the effort limits, as a user tuning the robot's YAML would
         for scale in (1.0, 0.5, 0.25, 0.125, 0.0625):
-            trajectory = timed_trajectory(rrt.path, spec, TrajectoryOptions(velocity_scale=min(1.0, 2 * scale), acceleration_scale=scale))
+            trajectory = timed_trajectory(
+                rrt.path,
+                spec,
+                TrajectoryOptions(velocity_scale=min(1.0, 2 * scale), acceleration_scale=scale),
+            )
             report = simulate(world, trajectory, html=html, path=rrt.path)
             if report.max_torque_ratio <= 1.0:
                 break
-        duration, error, ratio, free_sim = trajectory.end_time(), report.max_tracking_error, report.max_torque_ratio, report.collision_free
-    return RobotCheck(spec.name, spec.dim, int(meshes), 0 if fast is None else sum(r[2] for r in fast.table.rows),
-                      len(scene.obstacles), (start, goal), rrt_time, free_time, duration, error, ratio, free_sim)
+        duration, error, ratio, free_sim = (
+            trajectory.end_time(),
+            report.max_tracking_error,
+            report.max_torque_ratio,
+            report.collision_free,
+        )
+    return RobotCheck(
+        spec.name,
+        spec.dim,
+        int(meshes),
+        0 if fast is None else sum(r[2] for r in fast.table.rows),
+        len(scene.obstacles),
+        (start, goal),
+        rrt_time,
+        free_time,
+        duration,
+        error,
+        ratio,
+        free_sim,
+    )

@@ -61,10 +61,14 @@ class Obstacle:
             )
         pos = tuple(float(p) for p in self.position)
         if len(pos) != 3 or not all(math.isfinite(p) for p in pos):
-            raise ValueError(f"obstacle {self.name!r}: position must be 3 finite numbers, got {self.position}")
+            raise ValueError(
+                f"obstacle {self.name!r}: position must be 3 finite numbers, got {self.position}"
+            )
         quat = np.asarray(self.quaternion, dtype=float)
         if quat.shape != (4,) or not np.all(np.isfinite(quat)) or np.linalg.norm(quat) < 1e-9:
-            raise ValueError(f"obstacle {self.name!r}: quaternion must be 4 finite numbers (w, x, y, z), not all zero")
+            raise ValueError(
+                f"obstacle {self.name!r}: quaternion must be 4 finite numbers (w, x, y, z), not all zero"
+            )
         quat = quat / np.linalg.norm(quat)
         object.__setattr__(self, "size", size)
         object.__setattr__(self, "position", pos)
@@ -100,11 +104,11 @@ class Scene:
         return f"{self.family}/{self.index}" if self.family is not None else "custom"
 
 
-def box_obstacle(name: str, center: tuple[float, float, float], size: tuple[float, float, float], yaw: float = 0.0) -> Obstacle:
+def box_obstacle(
+    name: str, center: tuple[float, float, float], size: tuple[float, float, float], yaw: float = 0.0
+) -> Obstacle:
     """A box with full extents ``size`` (m) rotated by ``yaw`` (rad) about the world z axis."""
-    return Obstacle(
-        ShapeKind.BOX, size, center, (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)), name
-    )
+    return Obstacle(ShapeKind.BOX, size, center, (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)), name)
 
 
 class SceneFamily(ABC):
@@ -121,13 +125,17 @@ class SceneFamily(ABC):
     num_seen: int = 900
     num_unseen: int = 100
 
-    def check_robot(self, robot: "RobotSpec") -> None:
+    def check_robot(self, robot: RobotSpec) -> None:
         """ValueError unless ``robot`` may plan in this family: a shipped robot must be one the family names (a
         family of any robot takes every one), a user's robot must share its workspace dimension."""
         if robot.is_shipped and self.robots and robot.name not in self.robots:
-            raise ValueError(f"robot: family {self.name} is meant for {', '.join(self.robots)}, not {robot.name}")
+            raise ValueError(
+                f"robot: family {self.name} is meant for {', '.join(self.robots)}, not {robot.name}"
+            )
         if robot.workspace_dim != self.workspace_dim:
-            raise ValueError(f"robot: family {self.name} is {self.workspace_dim}-D, robot {robot.name} plans in {robot.workspace_dim}-D")
+            raise ValueError(
+                f"robot: family {self.name} is {self.workspace_dim}-D, robot {robot.name} plans in {robot.workspace_dim}-D"
+            )
 
     def default_robot(self) -> str:
         """The robot a command uses when none is named: the family's first; ValueError for a family of any robot."""
@@ -182,7 +190,8 @@ class Simple2D(SceneFamily):
         centres = rng.uniform(-self.centre_range, self.centre_range, size=(self.num_blocks, 2))
         s = self.block_size
         return [
-            box_obstacle(f"block{i}", (float(c[0]), float(c[1]), 0.0), (s, s, self.height)) for i, c in enumerate(centres)
+            box_obstacle(f"block{i}", (float(c[0]), float(c[1]), 0.0), (s, s, self.height))
+            for i, c in enumerate(centres)
         ]
 
 
@@ -197,7 +206,10 @@ class Complex3D(SceneFamily):
     def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
         centres = rng.uniform(-15.0, 15.0, size=(self.num_blocks, 3))
         sizes = rng.uniform(2.0, 8.0, size=(self.num_blocks, 3))
-        return [box_obstacle(f"box{i}", tuple(map(float, c)), tuple(map(float, s))) for i, (c, s) in enumerate(zip(centres, sizes))]
+        return [
+            box_obstacle(f"box{i}", tuple(map(float, c)), tuple(map(float, s)))
+            for i, (c, s) in enumerate(zip(centres, sizes))
+        ]
 
 
 def _table(top_z: float = 0.0) -> Obstacle:
@@ -227,7 +239,12 @@ class PandaCubes(SceneFamily):
                     z = rng.uniform(z_lo, z_hi)
                     side = rng.uniform(0.07, 0.08)
                     obstacles.append(
-                        box_obstacle(f"cube{octant}", (x, y, z), (side, side, side), yaw=float(rng.uniform(-math.pi, math.pi)))
+                        box_obstacle(
+                            f"cube{octant}",
+                            (x, y, z),
+                            (side, side, side),
+                            yaw=float(rng.uniform(-math.pi, math.pi)),
+                        )
                     )
                     octant += 1
         return obstacles
@@ -269,9 +286,13 @@ class PandaShelves(SceneFamily):
             boards = int(rng.integers(2, 5))
             for side, dy in (("left", -width / 2), ("right", width / 2)):
                 x, y = local(0.0, dy)
-                obstacles.append(box_obstacle(f"shelf_{side}", (x, y, table_z + height / 2), (depth, t, height), yaw))
+                obstacles.append(
+                    box_obstacle(f"shelf_{side}", (x, y, table_z + height / 2), (depth, t, height), yaw)
+                )
             x, y = local(depth / 2, 0.0)
-            obstacles.append(box_obstacle("shelf_back", (x, y, table_z + height / 2), (t, width, height), yaw))
+            obstacles.append(
+                box_obstacle("shelf_back", (x, y, table_z + height / 2), (t, width, height), yaw)
+            )
             for b in range(boards):
                 z = table_z + height * (b + 1) / (boards + 1) if b < boards - 1 else table_z + height
                 x, y = local(0.0, 0.0)
@@ -298,7 +319,9 @@ class PandaShelves(SceneFamily):
             obstacles.append(box_obstacle("cubby_back", (x, y, base + height / 2), (t, width, height), yaw))
             for c in range(cols + 1):
                 x, y = local(0.0, -width / 2 + width * c / cols)
-                obstacles.append(box_obstacle(f"cubby_wall{c}", (x, y, base + height / 2), (depth, t, height), yaw))
+                obstacles.append(
+                    box_obstacle(f"cubby_wall{c}", (x, y, base + height / 2), (depth, t, height), yaw)
+                )
             for r in range(rows + 1):
                 x, y = local(0.0, 0.0)
                 z = base + r * cell_h
@@ -307,13 +330,22 @@ class PandaShelves(SceneFamily):
                     surfaces.append((z + t / 2, depth / 2))
         for i in range(int(rng.integers(1, 5))):
             top, half_depth = surfaces[int(rng.integers(len(surfaces)))]
-            x, y = local(float(rng.uniform(-half_depth, half_depth) * 0.6), float(rng.uniform(-0.35, 0.35) * width))
+            x, y = local(
+                float(rng.uniform(-half_depth, half_depth) * 0.6), float(rng.uniform(-0.35, 0.35) * width)
+            )
             if rng.random() < 0.5:
                 r, h = float(rng.uniform(0.02, 0.04)), float(rng.uniform(0.08, 0.2))
                 obstacles.append(Obstacle(ShapeKind.CYLINDER, (r, h), (x, y, top + h / 2), name=f"object{i}"))
             else:
                 s = rng.uniform(0.04, 0.1, size=3)
-                obstacles.append(box_obstacle(f"object{i}", (x, y, top + s[2] / 2), tuple(map(float, s)), float(rng.uniform(-math.pi, math.pi))))
+                obstacles.append(
+                    box_obstacle(
+                        f"object{i}",
+                        (x, y, top + s[2] / 2),
+                        tuple(map(float, s)),
+                        float(rng.uniform(-math.pi, math.pi)),
+                    )
+                )
         return obstacles
 
 
@@ -362,12 +394,18 @@ class PandaMBM(SceneFamily):
         def sides(z_lo: float, z_hi: float) -> None:
             for side, dy in (("left", -width / 2), ("right", width / 2)):
                 x, y = local(0.0, dy)
-                obstacles.append(box_obstacle(f"side_{side}", (x, y, (z_lo + z_hi) / 2), (depth, t, z_hi - z_lo), yaw))
+                obstacles.append(
+                    box_obstacle(f"side_{side}", (x, y, (z_lo + z_hi) / 2), (depth, t, z_hi - z_lo), yaw)
+                )
 
         if kind in ("bookshelf_small", "bookshelf_tall", "bookshelf_thin"):
             gap = {"bookshelf_small": 0.3, "bookshelf_tall": 0.3, "bookshelf_thin": 0.25}[kind]
-            boards = {"bookshelf_small": 2, "bookshelf_tall": int(rng.integers(4, 6)), "bookshelf_thin": 5}[kind]
-            z0 = float(rng.uniform(0.15, 0.3)) if kind == "bookshelf_small" else float(rng.uniform(-0.3, 0.05))
+            boards = {"bookshelf_small": 2, "bookshelf_tall": int(rng.integers(4, 6)), "bookshelf_thin": 5}[
+                kind
+            ]
+            z0 = (
+                float(rng.uniform(0.15, 0.3)) if kind == "bookshelf_small" else float(rng.uniform(-0.3, 0.05))
+            )
             for b in range(boards):
                 board(f"shelf_{b}", z0 + b * gap)
                 if b < boards - 1:
@@ -376,7 +414,14 @@ class PandaMBM(SceneFamily):
                 for leg, (dx, dy) in enumerate(((-1, -1), (-1, 1), (1, -1), (1, 1))):
                     x, y = local(dx * (depth / 2 - 0.02), dy * (width / 2 - 0.02))
                     z_lo = min(z0, -0.6)
-                    obstacles.append(box_obstacle(f"leg_{leg}", (x, y, (z_lo + z0 + (boards - 1) * gap) / 2), (0.04, 0.04, z0 + (boards - 1) * gap - z_lo), yaw))
+                    obstacles.append(
+                        box_obstacle(
+                            f"leg_{leg}",
+                            (x, y, (z_lo + z0 + (boards - 1) * gap) / 2),
+                            (0.04, 0.04, z0 + (boards - 1) * gap - z_lo),
+                            yaw,
+                        )
+                    )
             else:
                 sides(z0, z0 + (boards - 1) * gap)
         elif kind == "box":
@@ -393,24 +438,48 @@ class PandaMBM(SceneFamily):
             qw, qy = math.cos(lid_pitch / 2), math.sin(lid_pitch / 2)
             cz, sz = math.cos(yaw / 2), math.sin(yaw / 2)
             quaternion = (cz * qw, -sz * qy, cz * qy, sz * qw)  # yaw about z, then pitch about the box's y
-            obstacles.append(Obstacle(ShapeKind.BOX, (depth, width, t), (x, y, base + height + 0.2), quaternion, "box_lid"))
+            obstacles.append(
+                Obstacle(ShapeKind.BOX, (depth, width, t), (x, y, base + height + 0.2), quaternion, "box_lid")
+            )
             surfaces.append(base + t / 2)
         else:  # table_pick
             top = float(rng.uniform(0.1, 0.25))
             board("table_top", top)
             for leg, (dx, dy) in enumerate(((-1, -1), (-1, 1), (1, -1), (1, 1))):
                 x, y = local(dx * (depth / 2 - 0.05), dy * (width / 2 - 0.05))
-                obstacles.append(box_obstacle(f"table_leg_{leg}", (x, y, (top - 0.7) / 2), (0.05, 0.05, top + 0.7), yaw))
+                obstacles.append(
+                    box_obstacle(f"table_leg_{leg}", (x, y, (top - 0.7) / 2), (0.05, 0.05, top + 0.7), yaw)
+                )
             surfaces.append(top + t / 2)
             for i in range(int(rng.integers(2, 6))):
-                x, y = local(float(rng.uniform(-depth / 2 + 0.1, depth / 2 - 0.1)), float(rng.uniform(-width / 2 + 0.1, width / 2 - 0.1)))
+                x, y = local(
+                    float(rng.uniform(-depth / 2 + 0.1, depth / 2 - 0.1)),
+                    float(rng.uniform(-width / 2 + 0.1, width / 2 - 0.1)),
+                )
                 if rng.random() < 0.5:
                     r, h = float(rng.uniform(0.03, 0.06)), float(rng.uniform(0.2, 0.4))
-                    obstacles.append(Obstacle(ShapeKind.CYLINDER, (r, h), (x, y, top + t / 2 + h / 2), name=f"object{i}"))
+                    obstacles.append(
+                        Obstacle(ShapeKind.CYLINDER, (r, h), (x, y, top + t / 2 + h / 2), name=f"object{i}")
+                    )
                 else:
-                    size = (float(rng.uniform(0.02, 0.25)), float(rng.uniform(0.02, 0.25)), float(rng.uniform(0.2, 0.4)))
-                    obstacles.append(box_obstacle(f"object{i}", (x, y, top + t / 2 + size[2] / 2), size, float(rng.uniform(-math.pi, math.pi))))
-        cans = int(rng.integers(1, 4)) if kind in ("bookshelf_small", "box", "table_pick") else int(rng.integers(4, 10))
+                    size = (
+                        float(rng.uniform(0.02, 0.25)),
+                        float(rng.uniform(0.02, 0.25)),
+                        float(rng.uniform(0.2, 0.4)),
+                    )
+                    obstacles.append(
+                        box_obstacle(
+                            f"object{i}",
+                            (x, y, top + t / 2 + size[2] / 2),
+                            size,
+                            float(rng.uniform(-math.pi, math.pi)),
+                        )
+                    )
+        cans = (
+            int(rng.integers(1, 4))
+            if kind in ("bookshelf_small", "box", "table_pick")
+            else int(rng.integers(4, 10))
+        )
         for i in range(cans):
             z = surfaces[int(rng.integers(len(surfaces)))]
             # a hand's width (0.21 m) from the sides, so that it fits around the can; as deep as the sets' grasped
@@ -426,7 +495,9 @@ class PandaMBM(SceneFamily):
         return obstacles
 
 
-FAMILIES: dict[str, SceneFamily] = {f.name: f for f in (Simple2D(), Complex3D(), PandaCubes(), PandaShelves(), PandaMBM())}
+FAMILIES: dict[str, SceneFamily] = {
+    f.name: f for f in (Simple2D(), Complex3D(), PandaCubes(), PandaShelves(), PandaMBM())
+}
 
 
 def get_family(name: str) -> SceneFamily:
@@ -438,7 +509,9 @@ def get_family(name: str) -> SceneFamily:
         from mnp_drake.family_files import load_family
 
         return load_family(name)
-    raise ValueError(f"family: unknown scene family {name!r}; expected one of {', '.join(FAMILIES)} or a family file (.yaml)")
+    raise ValueError(
+        f"family: unknown scene family {name!r}; expected one of {', '.join(FAMILIES)} or a family file (.yaml)"
+    )
 
 
 def make_scene(family: str, index: int) -> Scene:

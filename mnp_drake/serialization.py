@@ -90,7 +90,9 @@ def same_config(stored: object, config: object, ignore: tuple[str, ...] = ()) ->
     a job runs, not what it makes) are left out."""
     made = to_dict(from_dict(type(config), stored))
     wanted = to_dict(config)
-    return {k: v for k, v in made.items() if k not in ignore} == {k: v for k, v in wanted.items() if k not in ignore}
+    return {k: v for k, v in made.items() if k not in ignore} == {
+        k: v for k, v in wanted.items() if k not in ignore
+    }
 
 
 def load_yaml(cls: type[T], path: str | Path) -> T:

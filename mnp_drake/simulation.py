@@ -115,7 +115,9 @@ def simulate(
     builder, plant, instance = build_visual_diagram(spec, scene, meshcat, time_step=options.time_step)
     control_plant = _robot_only_plant(world)
     controller = builder.AddSystem(
-        InverseDynamicsController(control_plant, np.full(d, options.kp), np.full(d, options.ki), np.full(d, options.kd), True)
+        InverseDynamicsController(
+            control_plant, np.full(d, options.kp), np.full(d, options.ki), np.full(d, options.kd), True
+        )
     )
     source = builder.AddSystem(TrajectorySource(trajectory, output_derivative_order=2))
     split = builder.AddSystem(Demultiplexer([2 * d, d]))
@@ -177,7 +179,12 @@ def simulate(
             add_point_cloud(meshcat, point_cloud)
         if path is not None:
             add_polyline(meshcat, end_effector_positions(plant, instance, densify(path)), "planned_path")
-            add_polyline(meshcat, end_effector_positions(plant, instance, q[:: max(1, len(q) // 400)]), "simulated_path", Rgba(0.1, 0.7, 0.2, 1.0))
+            add_polyline(
+                meshcat,
+                end_effector_positions(plant, instance, q[:: max(1, len(q) // 400)]),
+                "simulated_path",
+                Rgba(0.1, 0.7, 0.2, 1.0),
+            )
         camera = camera_view(world, body_positions(plant, instance, q[:: max(1, len(q) // 50)]))
         atomic_write_text(html, static_html(meshcat, camera))
     return report

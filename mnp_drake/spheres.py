@@ -86,7 +86,7 @@ class ShapeCover:
         """The leaves' outer spheres (L, 4): together they cover the shape."""
         return self.spheres[self.children[:, 1] == 0, :4]
 
-    def transformed(self, rotation: np.ndarray, translation: np.ndarray) -> "ShapeCover":
+    def transformed(self, rotation: np.ndarray, translation: np.ndarray) -> ShapeCover:
         """The same tree in another frame, X = (rotation (3, 3), translation (3,))."""
         s = self.spheres.copy()
         s[:, 0:3] = s[:, 0:3] @ rotation.T + translation
@@ -107,8 +107,11 @@ class _Tree:
         return len(self.rows) - 1
 
     def cover(self, roots: int) -> ShapeCover:
-        return ShapeCover(np.asarray(self.rows, dtype=float).reshape(-1, 8),
-                          np.asarray(self.kids, dtype=np.int64).reshape(-1, 2), roots)
+        return ShapeCover(
+            np.asarray(self.rows, dtype=float).reshape(-1, 8),
+            np.asarray(self.kids, dtype=np.int64).reshape(-1, 2),
+            roots,
+        )
 
 
 def _hull_of(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -139,7 +142,9 @@ def _shape_polytopes(shape, fit: SphereFit) -> tuple[np.ndarray, np.ndarray, np.
     the inner polytope's planes, a subset of it."""
     if isinstance(shape, Box):
         half = 0.5 * np.array([shape.width(), shape.depth(), shape.height()])
-        vertices, planes = _hull_of(np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * half)
+        vertices, planes = _hull_of(
+            np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * half
+        )
         return vertices, planes, planes
     if isinstance(shape, Cylinder):
         h = 0.5 * shape.length()
@@ -205,7 +210,11 @@ def _enclosing_ball(points, centre, iterations):
     for i in range(iterations + 1):
         far, far_d = 0, -1.0
         for k in range(points.shape[0]):
-            d = (points[k, 0] - centre[0]) ** 2 + (points[k, 1] - centre[1]) ** 2 + (points[k, 2] - centre[2]) ** 2
+            d = (
+                (points[k, 0] - centre[0]) ** 2
+                + (points[k, 1] - centre[1]) ** 2
+                + (points[k, 2] - centre[2]) ** 2
+            )
             if d > far_d:
                 far, far_d = k, d
         r = np.sqrt(far_d)
@@ -228,7 +237,9 @@ def _grid_counts(extents: np.ndarray, budget: int) -> np.ndarray:
     return np.ones(3, dtype=int)
 
 
-def _cover_polytope(vertices: np.ndarray, planes: np.ndarray, inner_planes: np.ndarray, fit: SphereFit) -> ShapeCover:
+def _cover_polytope(
+    vertices: np.ndarray, planes: np.ndarray, inner_planes: np.ndarray, fit: SphereFit
+) -> ShapeCover:
     mean = vertices.mean(axis=0)
     _, _, axes = np.linalg.svd(vertices - mean, full_matrices=True)
     local = (vertices - mean) @ axes.T
@@ -265,8 +276,12 @@ def _cover_polytope(vertices: np.ndarray, planes: np.ndarray, inner_planes: np.n
         for parent, c_lo, c_hi, part in frontier:
             extent = c_hi - c_lo
             split = extent > 0.5 * extent.max()
-            pieces = [[(c_lo[a], c_hi[a])] if not split[a] else
-                      [(c_lo[a], 0.5 * (c_lo[a] + c_hi[a])), (0.5 * (c_lo[a] + c_hi[a]), c_hi[a])] for a in range(3)]
+            pieces = [
+                [(c_lo[a], c_hi[a])]
+                if not split[a]
+                else [(c_lo[a], 0.5 * (c_lo[a] + c_hi[a])), (0.5 * (c_lo[a] + c_hi[a]), c_hi[a])]
+                for a in range(3)
+            ]
             first = len(tree.rows)
             for x in pieces[0]:
                 for y in pieces[1]:
@@ -306,7 +321,12 @@ def _cover_capsule(radius: float, length: float, fit: SphereFit) -> ShapeCover:
 
 def _capsule_piece(radius: float, z0: float, z1: float) -> tuple[tuple, tuple]:
     mid = 0.5 * (z0 + z1)
-    return (0.0, 0.0, mid, float(np.hypot(radius, 0.5 * (z1 - z0))) + _TIGHT), (0.0, 0.0, mid, radius - _TIGHT)
+    return (0.0, 0.0, mid, float(np.hypot(radius, 0.5 * (z1 - z0))) + _TIGHT), (
+        0.0,
+        0.0,
+        mid,
+        radius - _TIGHT,
+    )
 
 
 def _shape_key(shape, fit: SphereFit) -> str:

@@ -54,13 +54,20 @@ def _segment_profile(length: float, v_max: float, a_max: float) -> list[tuple[fl
         t_acc = v_max / a_max
         d_acc = 0.5 * v_max * t_acc
         t_cruise = (length - 2 * d_acc) / v_max
-        return [(0.0, 0.0, 0.0), (t_acc, d_acc, v_max), (t_acc + t_cruise, length - d_acc, v_max), (2 * t_acc + t_cruise, length, 0.0)]
+        return [
+            (0.0, 0.0, 0.0),
+            (t_acc, d_acc, v_max),
+            (t_acc + t_cruise, length - d_acc, v_max),
+            (2 * t_acc + t_cruise, length, 0.0),
+        ]
     v_peak = math.sqrt(length * a_max)
     t_acc = v_peak / a_max
     return [(0.0, 0.0, 0.0), (t_acc, length / 2, v_peak), (2 * t_acc, length, 0.0)]
 
 
-def timed_trajectory(path: np.ndarray, robot: RobotSpec, options: TrajectoryOptions = TrajectoryOptions()) -> PiecewisePolynomial:
+def timed_trajectory(
+    path: np.ndarray, robot: RobotSpec, options: TrajectoryOptions = TrajectoryOptions()
+) -> PiecewisePolynomial:
     """A trajectory q(t) that follows the path's straight segments and stops at each waypoint, within the
     robot's (scaled) joint velocity and acceleration limits. Starts at t = 0.
 
@@ -69,7 +76,9 @@ def timed_trajectory(path: np.ndarray, robot: RobotSpec, options: TrajectoryOpti
     """
     path = remove_duplicates(as_path(path, robot.dim))
     if len(path) == 1:
-        return PiecewisePolynomial.CubicHermite([0.0, 1e-6], np.repeat(path.T, 2, axis=1), np.zeros((robot.dim, 2)))
+        return PiecewisePolynomial.CubicHermite(
+            [0.0, 1e-6], np.repeat(path.T, 2, axis=1), np.zeros((robot.dim, 2))
+        )
     v_lim = np.asarray(robot.velocity_limits) * options.velocity_scale
     a_lim = np.asarray(robot.acceleration_limits) * options.acceleration_scale
     times, positions, velocities = [0.0], [path[0]], [np.zeros(robot.dim)]
@@ -87,7 +96,9 @@ def timed_trajectory(path: np.ndarray, robot: RobotSpec, options: TrajectoryOpti
             positions.append(b if k == len(knots) - 1 else a + s * u)
             velocities.append(sd * u)
         t0 = times[-1]
-    return PiecewisePolynomial.CubicHermite(np.asarray(times), np.asarray(positions).T, np.asarray(velocities).T)
+    return PiecewisePolynomial.CubicHermite(
+        np.asarray(times), np.asarray(positions).T, np.asarray(velocities).T
+    )
 
 
 def sample_trajectory(traj: PiecewisePolynomial, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -117,7 +128,9 @@ class SmoothOptions:
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.deviation) and self.deviation >= 0):
-            raise ValueError(f"deviation: expected a distance >= 0 in configuration units, got {self.deviation!r}")
+            raise ValueError(
+                f"deviation: expected a distance >= 0 in configuration units, got {self.deviation!r}"
+            )
         for name in ("velocity_scale", "acceleration_scale"):
             v = getattr(self, name)
             if not (0 < v <= 1):
@@ -147,7 +160,9 @@ class SmoothReport:
     compute_time: float
 
 
-def _blended_path(path: np.ndarray, lengths: np.ndarray) -> tuple[PiecewisePolynomial, list[tuple[float, float]]]:
+def _blended_path(
+    path: np.ndarray, lengths: np.ndarray
+) -> tuple[PiecewisePolynomial, list[tuple[float, float]]]:
     """The polyline with each interior corner i replaced by a quadratic blend from p_a = q_i - ℓ_i u_in to
     p_b = q_i + ℓ_i u_out (control point q_i; its farthest point from q_i is ℓ_i |u_out - u_in| / 4 away), as a
     cubic Hermite in a path parameter of unit speed on the straight parts; ℓ_i = 0 makes the path stop at q_i.
@@ -176,10 +191,14 @@ def _blended_path(path: np.ndarray, lengths: np.ndarray) -> tuple[PiecewisePolyn
     breaks.append(breaks[-1] + float(np.linalg.norm(path[-1] - knots[-1])))
     knots.append(path[-1])
     tangents.append(directions[-1])
-    return PiecewisePolynomial.CubicHermite(np.asarray(breaks), np.asarray(knots).T, np.asarray(tangents).T), blends
+    return PiecewisePolynomial.CubicHermite(
+        np.asarray(breaks), np.asarray(knots).T, np.asarray(tangents).T
+    ), blends
 
 
-def smooth_trajectory(path: np.ndarray, robot: RobotSpec, world=None, options: SmoothOptions = SmoothOptions()):
+def smooth_trajectory(
+    path: np.ndarray, robot: RobotSpec, world=None, options: SmoothOptions = SmoothOptions()
+):
     """A trajectory q(t) that blends the path's corners within ``options.deviation`` and is timed by Drake's
     ``Toppra`` under the robot's (scaled) velocity and acceleration limits, starting and ending at rest.
 
@@ -198,7 +217,9 @@ def smooth_trajectory(path: np.ndarray, robot: RobotSpec, world=None, options: S
     start = time.perf_counter()
     path = remove_duplicates(as_path(path, robot.dim))
     if len(path) < 2:
-        return timed_trajectory(path, robot), SmoothReport(0.0, 0.0, 0.0, 1.0, 0, 0, 0, time.perf_counter() - start)
+        return timed_trajectory(path, robot), SmoothReport(
+            0.0, 0.0, 0.0, 1.0, 0, 0, 0, time.perf_counter() - start
+        )
     segment = np.linalg.norm(np.diff(path, axis=0), axis=1)
     directions = np.diff(path, axis=0) / segment[:, None]
     lengths = np.zeros(len(path))
@@ -249,13 +270,23 @@ def smooth_trajectory(path: np.ndarray, robot: RobotSpec, world=None, options: S
         trajectory = PathParameterizedTrajectory(timed, clock)
         ratios = _limit_ratios(trajectory, v, a, options.check_rate)
     stopped = int(sum(1 for i in range(1, len(path) - 1) if lengths[i] == 0 and segment[i - 1] > 0))
-    report = SmoothReport(float(trajectory.end_time()), ratios[0], ratios[1], float(stretch), len(path) - 2,
-                          len(shrunk), stopped, time.perf_counter() - start)
+    report = SmoothReport(
+        float(trajectory.end_time()),
+        ratios[0],
+        ratios[1],
+        float(stretch),
+        len(path) - 2,
+        len(shrunk),
+        stopped,
+        time.perf_counter() - start,
+    )
     return trajectory, report
 
 
 def _limit_ratios(trajectory, v: np.ndarray, a: np.ndarray, rate: float) -> tuple[float, float]:
-    ts = np.append(np.arange(trajectory.start_time(), trajectory.end_time(), 1.0 / rate), trajectory.end_time())
+    ts = np.append(
+        np.arange(trajectory.start_time(), trajectory.end_time(), 1.0 / rate), trajectory.end_time()
+    )
     qd = np.asarray(trajectory.MakeDerivative(1).vector_values(ts)).T
     qdd = np.asarray(trajectory.MakeDerivative(2).vector_values(ts)).T
     return float(np.max(np.abs(qd) / v)), float(np.max(np.abs(qdd) / a))

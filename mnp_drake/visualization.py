@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 from pydrake.geometry import (
@@ -17,10 +17,10 @@ from pydrake.geometry import (
     Role,
     Sphere,
 )
-from pydrake.perception import PointCloud as DrakePointCloud
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex
+from pydrake.perception import PointCloud as DrakePointCloud
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from mnp_drake.collision import CollisionWorld, add_robot_and_scene
@@ -72,7 +72,9 @@ def plot_scene_2d(
 
     spec = world.robot
     if spec.workspace_dim != 2:
-        raise ValueError(f"robot: plot_scene_2d draws planar robots; {spec.name} is 3-D (use write_scene_html)")
+        raise ValueError(
+            f"robot: plot_scene_2d draws planar robots; {spec.name} is 3-D (use write_scene_html)"
+        )
     fig, ax = plt.subplots(figsize=(6, 6))
     for ob in world.scene.obstacles if world.scene is not None else ():
         if ob.kind is ShapeKind.BOX:
@@ -119,15 +121,25 @@ def build_visual_diagram(
     instance = add_robot_and_scene(plant, spec, scene, actuated=True)
     declaration = CollisionFilterDeclaration()
     for a, b in spec.collision_filters:
-        declaration.ExcludeBetween(GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName(a, instance))),
-                                   GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName(b, instance))))
+        declaration.ExcludeBetween(
+            GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName(a, instance))),
+            GeometrySet(plant.GetCollisionGeometriesForBody(plant.GetBodyByName(b, instance))),
+        )
     scene_graph.collision_filter_manager().Apply(declaration)
     if meshcat is not None:
-        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration))
+        MeshcatVisualizer.AddToBuilder(
+            builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
+        )
     return builder, plant, instance
 
 
-def add_point_cloud(meshcat: Meshcat, points: np.ndarray, path: str = "point_cloud", rgba: Rgba = Rgba(0.1, 0.1, 0.9, 1.0), size: float | None = None) -> None:
+def add_point_cloud(
+    meshcat: Meshcat,
+    points: np.ndarray,
+    path: str = "point_cloud",
+    rgba: Rgba = Rgba(0.1, 0.1, 0.9, 1.0),
+    size: float | None = None,
+) -> None:
     """Show a (N, 3) cloud; (N, 2) clouds are drawn in the z = 0 plane."""
     pts = np.asarray(points, dtype=float)
     if pts.shape[1] == 2:
@@ -138,7 +150,9 @@ def add_point_cloud(meshcat: Meshcat, points: np.ndarray, path: str = "point_clo
     meshcat.SetObject(path, cloud, point_size=size or max(0.005, extent / 200), rgba=rgba)
 
 
-def add_polyline(meshcat: Meshcat, points: np.ndarray, path: str, rgba: Rgba = Rgba(0.9, 0.2, 0.1, 1.0)) -> None:
+def add_polyline(
+    meshcat: Meshcat, points: np.ndarray, path: str, rgba: Rgba = Rgba(0.9, 0.2, 0.1, 1.0)
+) -> None:
     """A line through (K, 3) points."""
     meshcat.SetLine(path, np.asarray(points, dtype=float).T, line_width=3.0, rgba=rgba)
 
@@ -160,7 +174,11 @@ def camera_view(world: CollisionWorld, robot_points: np.ndarray) -> tuple[np.nda
     them all."""
     from mnp_drake.pointcloud import sample_surface_points
 
-    obstacles = sample_surface_points(world, 2000, seed=0) if world.scene is not None and world.scene.obstacles else np.zeros((0, 3))
+    obstacles = (
+        sample_surface_points(world, 2000, seed=0)
+        if world.scene is not None and world.scene.obstacles
+        else np.zeros((0, 3))
+    )
     if obstacles.shape[1] == 2:
         obstacles = np.column_stack([obstacles, np.zeros(len(obstacles))])
     points = np.concatenate([np.asarray(robot_points, dtype=float).reshape(-1, 3), obstacles])
@@ -236,11 +254,16 @@ def write_scene_html(
     marker = 0.015 * world.robot.workspace_extent
     for i, q in enumerate(queries):
         ends = end_effector_positions(plant, instance, np.stack([q.start, q.goal]))
-        for name, p, rgba in (("start", ends[0], Rgba(0.1, 0.8, 0.1, 1)), ("goal", ends[1], Rgba(0.9, 0.6, 0.0, 1))):
+        for name, p, rgba in (
+            ("start", ends[0], Rgba(0.1, 0.8, 0.1, 1)),
+            ("goal", ends[1], Rgba(0.9, 0.6, 0.0, 1)),
+        ):
             meshcat.SetObject(f"queries/{i}/{name}", Sphere(marker), rgba)
             meshcat.SetTransform(f"queries/{i}/{name}", RigidTransform(p))
     for i, p in enumerate(paths):
         add_polyline(meshcat, end_effector_positions(plant, instance, densify(p)), f"paths/{i}")
     shown = [q.start for q in queries] + [q.goal for q in queries] + [w for p in paths for w in p]
-    camera = camera_view(world, body_positions(plant, instance, np.asarray(shown).reshape(-1, world.robot.dim)))
+    camera = camera_view(
+        world, body_positions(plant, instance, np.asarray(shown).reshape(-1, world.robot.dim))
+    )
     atomic_write_text(path, static_html(meshcat, camera))

@@ -36,8 +36,15 @@ def run_one(task: tuple[str, int, int, str, float]) -> dict:
     result = OMPL_PLANNERS[planner](OmplOptions(time_limit=limit, seed=1 + query, simplify_time=0.0)).plan(
         PlanningProblem(world, q.start, q.goal)
     )
-    return {"robot": robot, "env": env, "query": query, "planner": planner, "solved": bool(result),
-            "first": result.stats.time_to_first_solution, "history": result.stats.extra.get("cost_history", [])}
+    return {
+        "robot": robot,
+        "env": env,
+        "query": query,
+        "planner": planner,
+        "solved": bool(result),
+        "first": result.stats.time_to_first_solution,
+        "history": result.stats.extra.get("cost_history", []),
+    }
 
 
 def length_at(history: list, t: float) -> float:
@@ -47,19 +54,36 @@ def length_at(history: list, t: float) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--robots", nargs="*", default=["point2d", "rigid2d", "link2", "link3", "point3d", "panda"])
-    parser.add_argument("--queries", type=int, default=10, help="queries per robot (one per unseen environment)")
+    parser.add_argument(
+        "--robots", nargs="*", default=["point2d", "rigid2d", "link2", "link3", "point3d", "panda"]
+    )
+    parser.add_argument(
+        "--queries", type=int, default=10, help="queries per robot (one per unseen environment)"
+    )
     parser.add_argument("--time-limit", type=float, default=10.0)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", help="write the per-run records (JSON)")
     args = parser.parse_args()
-    tasks = [(r, e, 0, p, args.time_limit) for r in args.robots for e in range(args.queries) for p in ("bitstar", "informed_rrtstar")]
-    done = dict(tqdm(run_in_processes(run_one, [(t,) for t in tasks], args.workers), total=len(tasks), desc="baseline runs"))
+    tasks = [
+        (r, e, 0, p, args.time_limit)
+        for r in args.robots
+        for e in range(args.queries)
+        for p in ("bitstar", "informed_rrtstar")
+    ]
+    done = dict(
+        tqdm(
+            run_in_processes(run_one, [(t,) for t in tasks], args.workers),
+            total=len(tasks),
+            desc="baseline runs",
+        )
+    )
     records = [done[(t,)] for t in tasks]
     if args.out:
         with open(args.out, "w") as f:
             json.dump(records, f)
-    print(f"| robot | planner | solved | first solution (s, median) | length @1 s / best | length @{args.time_limit:g} s / best | time to 1.1x best (s, median) |")
+    print(
+        f"| robot | planner | solved | first solution (s, median) | length @1 s / best | length @{args.time_limit:g} s / best | time to 1.1x best (s, median) |"
+    )
     print("|---|---|---|---|---|---|---|")
     for robot in args.robots:
         best = {}
@@ -70,12 +94,26 @@ def main() -> None:
             rs = [r for r in records if r["robot"] == robot and r["planner"] == planner]
             solved = [r for r in rs if r["solved"]]
             first = np.median([r["first"] for r in solved]) if solved else float("nan")
-            l1 = np.nanmean([length_at(r["history"], 1.0) / best[r["env"]] for r in solved]) if solved else float("nan")
-            l10 = np.nanmean([length_at(r["history"], args.time_limit) / best[r["env"]] for r in solved]) if solved else float("nan")
+            l1 = (
+                np.nanmean([length_at(r["history"], 1.0) / best[r["env"]] for r in solved])
+                if solved
+                else float("nan")
+            )
+            l10 = (
+                np.nanmean([length_at(r["history"], args.time_limit) / best[r["env"]] for r in solved])
+                if solved
+                else float("nan")
+            )
             t11 = [next((s for s, c in r["history"] if c <= 1.1 * best[r["env"]]), np.inf) for r in solved]
             reached = [t for t in t11 if np.isfinite(t)]
-            t11s = f"{np.median(reached):.3f} ({len(reached)}/{len(rs)} reach it)" if reached else f"- (0/{len(rs)})"
-            print(f"| {robot} | {planner} | {len(solved)}/{len(rs)} | {first:.3f} | {l1:.3f} | {l10:.3f} | {t11s} |")
+            t11s = (
+                f"{np.median(reached):.3f} ({len(reached)}/{len(rs)} reach it)"
+                if reached
+                else f"- (0/{len(rs)})"
+            )
+            print(
+                f"| {robot} | {planner} | {len(solved)}/{len(rs)} | {first:.3f} | {l1:.3f} | {l10:.3f} | {t11s} |"
+            )
 
 
 if __name__ == "__main__":

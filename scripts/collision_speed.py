@@ -44,17 +44,25 @@ def edge_table(label: str, spec, scene, rng: np.random.Generator, n: int = 300) 
     t = time.perf_counter()
     cert_free = [certified.edge_is_free(a, b) for a, b in zip(starts, ends)]
     t_cert = (time.perf_counter() - t) / len(starts)
-    return (f"| {label} | {len(starts)} | {np.mean(fixed_free):.2f} / {np.mean(cert_free):.2f} | {steps:.1f} | {1e6 * t_fixed:,.0f} | "
-            f"{stats.queries / stats.edges:.1f} | {1e6 * t_cert:,.0f} | {t_fixed / t_cert:.2f}x |")
+    return (
+        f"| {label} | {len(starts)} | {np.mean(fixed_free):.2f} / {np.mean(cert_free):.2f} | {steps:.1f} | {1e6 * t_fixed:,.0f} | "
+        f"{stats.queries / stats.edges:.1f} | {1e6 * t_cert:,.0f} | {t_fixed / t_cert:.2f}x |"
+    )
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--threads", type=int, default=1, help="threads for the batch calls")
-    parser.add_argument("--mbm", type=Path, default=None, help="folder holding the MotionBenchMaker Panda sets")
+    parser.add_argument(
+        "--mbm", type=Path, default=None, help="folder holding the MotionBenchMaker Panda sets"
+    )
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    print(f"| robot | family | edge step | single config checks/s | batch config checks/s | batch edge checks/s (edge length) |")
+    print(
+        "| robot | family | edge step | single config checks/s | batch config checks/s | batch edge checks/s (edge length) |"
+    )
     print("|---|---|---|---|---|---|")
     for name in available_robots():
         spec = get_robot(name)
@@ -66,21 +74,41 @@ def main() -> None:
         # edges of 10 edge steps (so each edge check is about 11 configuration checks)
         length = 10 * spec.edge_step_size
         d = rng.normal(size=qs.shape)
-        ends = np.clip(qs + length * d / np.linalg.norm(d, axis=1, keepdims=True), spec.lower_array, spec.upper_array)
+        ends = np.clip(
+            qs + length * d / np.linalg.norm(d, axis=1, keepdims=True), spec.lower_array, spec.upper_array
+        )
         edges = rate(lambda: world.edges_are_free(qs[:500], ends[:500]), 500)
-        print(f"| {name} | {spec.default_family} | {spec.edge_step_size} | {single:,.0f} | {batch:,.0f} | {edges:,.0f} ({length:g}) |")
+        print(
+            f"| {name} | {spec.default_family} | {spec.edge_step_size} | {single:,.0f} | {batch:,.0f} | {edges:,.0f} ({length:g}) |"
+        )
     print()
-    print("| robot / scene | edges | free (fixed / certified) | fixed: configurations per edge | fixed: us per edge | "
-          "certified: distance queries per edge | certified: us per edge | speed-up |")
+    print(
+        "| robot / scene | edges | free (fixed / certified) | fixed: configurations per edge | fixed: us per edge | "
+        "certified: distance queries per edge | certified: us per edge | speed-up |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for name in available_robots():
         spec = get_robot(name)
-        print(edge_table(f"{name} / {spec.default_family} 0", spec, make_scene(spec.default_family, 0), np.random.default_rng(1)))
+        print(
+            edge_table(
+                f"{name} / {spec.default_family} 0",
+                spec,
+                make_scene(spec.default_family, 0),
+                np.random.default_rng(1),
+            )
+        )
     if args.mbm is not None:
         from mnp_drake.problems import load_motionbenchmaker
 
         problems = load_motionbenchmaker(args.mbm / "bookshelf_tall", limit=1)
-        print(edge_table("panda / MotionBenchMaker bookshelf_tall 0001", problems.robot_spec(), problems.problems[0].scene, np.random.default_rng(1)))
+        print(
+            edge_table(
+                "panda / MotionBenchMaker bookshelf_tall 0001",
+                problems.robot_spec(),
+                problems.problems[0].scene,
+                np.random.default_rng(1),
+            )
+        )
 
 
 if __name__ == "__main__":

@@ -31,7 +31,9 @@ def clutter(n: int, rng: np.random.Generator) -> Scene:
     while len(boxes) < n:
         p = rng.uniform([-0.8, -0.8, 0.0], [0.8, 0.8, 1.2])
         if np.linalg.norm(p[:2]) > 0.2:
-            boxes.append(box_obstacle(f"box{len(boxes)}", tuple(p), (0.04, 0.04, 0.04), float(rng.uniform(0, np.pi))))
+            boxes.append(
+                box_obstacle(f"box{len(boxes)}", tuple(p), (0.04, 0.04, 0.04), float(rng.uniform(0, np.pi)))
+            )
     return Scene(tuple(boxes))
 
 
@@ -60,18 +62,29 @@ def row(label: str, spec, scene, n_configs: int, n_edges: int) -> str:
     spheres = sum(r[2] for r in checker.table.rows)
     n = len(qs)
     m = len(starts)
-    return (f"| {label} | {spheres} | {1e6 * t_drake / n:.1f} | {1e6 * t_fast / n:.2f} | {t_drake / t_fast:.1f}x | "
-            f"{config_share:.3f} | {1e6 * te_drake / m:,.0f} | {1e6 * te_fast / m:,.0f} | {te_drake / te_fast:.1f}x | "
-            f"{edge_share:.3f} | {int(np.sum(got != expected)) + int(np.sum(edges_got != edges_expected))} |")
+    return (
+        f"| {label} | {spheres} | {1e6 * t_drake / n:.1f} | {1e6 * t_fast / n:.2f} | {t_drake / t_fast:.1f}x | "
+        f"{config_share:.3f} | {1e6 * te_drake / m:,.0f} | {1e6 * te_fast / m:,.0f} | {te_drake / te_fast:.1f}x | "
+        f"{edge_share:.3f} | {int(np.sum(got != expected)) + int(np.sum(edges_got != edges_expected))} |"
+    )
 
 
 def certified_row(label: str, spec, scene, n_edges: int) -> str:
     """Certified edges (spheres, Drake behind them) against Drake's certified walk and both fixed-step checks, on
     the same planner-like edges; and the edges called free that collide at a tenth of the step, unpadded."""
-    worlds = {(edge, collision): make_world(spec, scene, parallelism=1, edge_check=edge, collision=collision)
-              for edge in ("certified", "fixed_step") for collision in ("spheres", "drake")}
-    fine = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0,
-                      self_collision_padding=0.0, collision="drake")
+    worlds = {
+        (edge, collision): make_world(spec, scene, parallelism=1, edge_check=edge, collision=collision)
+        for edge in ("certified", "fixed_step")
+        for collision in ("spheres", "drake")
+    }
+    fine = make_world(
+        spec,
+        scene,
+        edge_step_size=spec.edge_step_size / 10,
+        env_collision_padding=0.0,
+        self_collision_padding=0.0,
+        collision="drake",
+    )
     rng = np.random.default_rng(1)
     starts, ends = planner_like_edges(worlds["fixed_step", "drake"], n_edges, rng, oversample=20)
     times, answers = {}, {}
@@ -81,23 +94,31 @@ def certified_row(label: str, spec, scene, n_edges: int) -> str:
     proven = np.mean(worlds["certified", "spheres"].sphere_checker().certify_edges(starts, ends, 2e-5) == 0)
     wrong = int(np.sum(answers["certified", "spheres"] & ~fine.edges_are_free(starts, ends)))
     us = {k: 1e6 * t / len(starts) for k, t in times.items()}
-    return (f"| {label} | {len(starts)} | {us['certified', 'spheres']:,.0f} | {us['certified', 'drake']:,.0f} | "
-            f"{us['fixed_step', 'spheres']:,.0f} | {us['fixed_step', 'drake']:,.0f} | {proven:.2f} | "
-            f"{answers['certified', 'spheres'].mean():.2f} / {answers['certified', 'drake'].mean():.2f} | {wrong} |")
+    return (
+        f"| {label} | {len(starts)} | {us['certified', 'spheres']:,.0f} | {us['certified', 'drake']:,.0f} | "
+        f"{us['fixed_step', 'spheres']:,.0f} | {us['fixed_step', 'drake']:,.0f} | {proven:.2f} | "
+        f"{answers['certified', 'spheres'].mean():.2f} / {answers['certified', 'drake'].mean():.2f} | {wrong} |"
+    )
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--configs", type=int, default=20000)
     parser.add_argument("--edges", type=int, default=300)
     parser.add_argument("--out", type=Path, default=None, help="also write the table to this markdown file")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    lines = ["| robot / scene | leaf spheres | Drake us/config | spheres us/config | ratio | Drake share | "
-             "Drake us/edge | spheres us/edge | ratio | Drake share | answers that differ |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "| robot / scene | leaf spheres | Drake us/config | spheres us/config | ratio | Drake share | "
+        "Drake us/edge | spheres us/edge | ratio | Drake share | answers that differ |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     print("\n".join(lines), flush=True)
-    cases = [(name, get_robot(name), make_scene(get_robot(name).default_family, 0)) for name in available_robots()]
+    cases = [
+        (name, get_robot(name), make_scene(get_robot(name).default_family, 0)) for name in available_robots()
+    ]
     panda = get_robot("panda")
     cases.append(("panda / panda_mbm 0", panda, make_scene("panda_mbm", 0)))
     for n in (10, 100, 1000):
@@ -105,12 +126,17 @@ def main() -> None:
     for label, spec, scene in cases:
         if label == spec.name:
             label = f"{spec.name} / {spec.default_family} 0"
-        line = row(label, spec, scene, args.configs if spec.name != "panda" else args.configs // 4, args.edges)
+        line = row(
+            label, spec, scene, args.configs if spec.name != "panda" else args.configs // 4, args.edges
+        )
         print(line, flush=True)
         lines.append(line)
-    certified = ["", "| robot / scene | edges | certified, spheres us/edge | certified, Drake us/edge | fixed step, spheres | "
-                 "fixed step, Drake | proven by the spheres alone | free (spheres / Drake certified) | free but colliding finely |",
-                 "|---|---|---|---|---|---|---|---|---|"]
+    certified = [
+        "",
+        "| robot / scene | edges | certified, spheres us/edge | certified, Drake us/edge | fixed step, spheres | "
+        "fixed step, Drake | proven by the spheres alone | free (spheres / Drake certified) | free but colliding finely |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     print("\n".join(certified), flush=True)
     for label, spec, scene in cases[: len(available_robots()) + 1]:
         if label == spec.name:

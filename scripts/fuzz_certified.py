@@ -21,9 +21,13 @@ from mnp_drake.scenes import make_scene
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--edges", type=int, default=10000, help="edges per robot (default 10000)")
-    parser.add_argument("--envs", type=int, default=5, help="environments per robot, the edges split among them (default 5)")
+    parser.add_argument(
+        "--envs", type=int, default=5, help="environments per robot, the edges split among them (default 5)"
+    )
     parser.add_argument("--robots", nargs="+", default=list(available_robots()), help="robots (default: all)")
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
     args = parser.parse_args()
@@ -37,10 +41,19 @@ def main() -> None:
         for env in tqdm(range(args.envs), desc=name):
             scene = make_scene(spec.default_family, env)
             world = make_world(spec, scene, edge_check="certified")
-            reference = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0, self_collision_padding=0.0)
+            reference = make_world(
+                spec,
+                scene,
+                edge_step_size=spec.edge_step_size / 10,
+                env_collision_padding=0.0,
+                self_collision_padding=0.0,
+            )
             result = fuzz_edges(world, reference, args.edges // args.envs, rng)
             called, false = called + result.called_free, false + result.false_free
-        print(f"| {name} | {args.envs} | {args.envs * (args.edges // args.envs)} | {called} | {false} |", flush=True)
+        print(
+            f"| {name} | {args.envs} | {args.envs * (args.edges // args.envs)} | {called} | {false} |",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """Which MotionBenchMaker start and goal states our Panda model finds in collision (not a test).
 
-    python scripts/mbm_validity.py PATH/TO/motionbenchmaker/panda
+python scripts/mbm_validity.py PATH/TO/motionbenchmaker/panda
 """
 
 from __future__ import annotations
@@ -20,7 +20,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("root", type=Path, help="folder holding the MotionBenchMaker Panda sets")
     logging.getLogger("drake").setLevel(logging.WARNING)
-    parser.add_argument("--padding", type=float, default=None, help="environment padding (m); default: the Panda spec's")
+    parser.add_argument(
+        "--padding", type=float, default=None, help="environment padding (m); default: the Panda spec's"
+    )
     args = parser.parse_args()
     padding = get_robot("panda").env_collision_padding if args.padding is None else args.padding
     total = invalid = 0
@@ -34,11 +36,17 @@ def main() -> None:
                 total += 1
                 if not world.is_free(q):
                     bad += 1
-                    rows.append(f"  {problem.name} {which}: {describe_pairs(world.colliding_pairs(q, padding))}")
+                    rows.append(
+                        f"  {problem.name} {which}: {describe_pairs(world.colliding_pairs(q, padding))}"
+                    )
         invalid += bad
-        print(f"{set_dir.name}: {2 * len(problems.problems) - bad} of {2 * len(problems.problems)} states free")
-    print(f"all sets: {total - invalid} of {total} states free ({100 * (total - invalid) / total:.1f}%) "
-          f"with the checker's {1e3 * padding:g} mm padding; the pairs closer than it:")
+        print(
+            f"{set_dir.name}: {2 * len(problems.problems) - bad} of {2 * len(problems.problems)} states free"
+        )
+    print(
+        f"all sets: {total - invalid} of {total} states free ({100 * (total - invalid) / total:.1f}%) "
+        f"with the checker's {1e3 * padding:g} mm padding; the pairs closer than it:"
+    )
     print("\n".join(rows))
 
 

@@ -17,8 +17,12 @@ from mnp_drake.scenes import get_family
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--model", default="point2d", help="a shipped 2-D point model's name or an MNP checkpoint (.pt)")
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument(
+        "--model", default="point2d", help="a shipped 2-D point model's name or an MNP checkpoint (.pt)"
+    )
     parser.add_argument("--envs", type=int, default=10, help="the first unseen environments")
     parser.add_argument("--queries", type=int, default=10, help="queries per environment")
     parser.add_argument("--time-limit", type=float, default=1.0, help="each planner's budget a query (s)")
@@ -32,10 +36,16 @@ def main() -> int:
         return 1
     ratio = np.array([r.length_ratio for r in rows])
     other = np.array([bool(r.obstacles_between) for r in rows])
-    print(f"{len(rows)} queries solved by both MNP(RRT) and Uninformed(RRT); on another side of a block: {other.sum()}")
-    print(f"MNP's length over the Gaussian's: mean {ratio.mean():.3f}; where the sides agree {ratio[~other].mean() if (~other).any() else float('nan'):.3f}, "
-          f"where they differ {ratio[other].mean() if other.any() else float('nan'):.3f}")
-    print(f"MNP's paths over 1.3x the Gaussian's: {(ratio > 1.3).sum()}, of them on another side: {(other & (ratio > 1.3)).sum()}")
+    print(
+        f"{len(rows)} queries solved by both MNP(RRT) and Uninformed(RRT); on another side of a block: {other.sum()}"
+    )
+    print(
+        f"MNP's length over the Gaussian's: mean {ratio.mean():.3f}; where the sides agree {ratio[~other].mean() if (~other).any() else float('nan'):.3f}, "
+        f"where they differ {ratio[other].mean() if other.any() else float('nan'):.3f}"
+    )
+    print(
+        f"MNP's paths over 1.3x the Gaussian's: {(ratio > 1.3).sum()}, of them on another side: {(other & (ratio > 1.3)).sum()}"
+    )
     return 0
 
 

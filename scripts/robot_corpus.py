@@ -20,7 +20,9 @@ from mnp_drake.robot_check import check_robot
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--names", nargs="+", help="only these entries")
     parser.add_argument("--html-dir", type=Path, help="write each robot's replay here")
     parser.add_argument("--out", type=Path, help="also write the table to this markdown file")
@@ -29,8 +31,11 @@ def main() -> None:
     logging.getLogger("drake").setLevel(logging.ERROR)
     corpus = yaml.safe_load((importlib.resources.files("mnp_drake.robots") / "corpus.yaml").read_text())
     root = Path(importlib.metadata.distribution(corpus["package"]).locate_file(corpus["folder"]))
-    lines = ["| robot (vendor) | joints | collision meshes | leaf spheres | RRT-Connect | network-free | trajectory | "
-             "tracking error | torque / limit | collision-free | load and check |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "| robot (vendor) | joints | collision meshes | leaf spheres | RRT-Connect | network-free | trajectory | "
+        "tracking error | torque / limit | collision-free | load and check |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     print("\n".join(lines), flush=True)
     for entry in corpus["robots"]:
         if args.names and entry["name"] not in args.names:

@@ -62,20 +62,26 @@ def simplify_obj(source: Path, target: Path, keep: float) -> tuple[int, int]:
         local = np.searchsorted(used, faces)
         v, f = verts[used], local
         if len(f) > 50:
-            v, f = fast_simplification.simplify(v.astype(np.float64), f.astype(np.int64), target_reduction=1.0 - keep)
+            v, f = fast_simplification.simplify(
+                v.astype(np.float64), f.astype(np.int64), target_reduction=1.0 - keep
+            )
         before, after = before + len(faces), after + len(f)
         if material:
             lines.append(f"usemtl {material}")
         lines += [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in v]
         lines += [f"vn {x:.4f} {y:.4f} {z:.4f}" for x, y, z in vertex_normals(v, f)]
-        lines += [f"f {a + o}//{a + o} {b + o}//{b + o} {c + o}//{c + o}" for a, b, c in f for o in (1 + offset,)]
+        lines += [
+            f"f {a + o}//{a + o} {b + o}//{b + o} {c + o}//{c + o}" for a, b, c in f for o in (1 + offset,)
+        ]
         offset += len(v)
     target.write_text("\n".join(lines) + "\n")
     return before, after
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("source", type=Path, help="folder of .obj (+ .mtl) files")
     parser.add_argument("target", type=Path, help="output folder")
     parser.add_argument("--keep", type=float, default=0.15, help="share of the triangles to keep")
@@ -86,7 +92,9 @@ def main() -> None:
         mtl = obj.with_suffix(".mtl")
         if mtl.is_file() and mtl.resolve() != (args.target / mtl.name).resolve():
             shutil.copyfile(mtl, args.target / mtl.name)
-        print(f"{obj.name}: {before} -> {after} triangles, {obj.stat().st_size / 1e6:.2f} -> {(args.target / obj.name).stat().st_size / 1e6:.2f} MB")
+        print(
+            f"{obj.name}: {before} -> {after} triangles, {obj.stat().st_size / 1e6:.2f} -> {(args.target / obj.name).stat().st_size / 1e6:.2f} MB"
+        )
 
 
 if __name__ == "__main__":

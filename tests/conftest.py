@@ -28,8 +28,17 @@ def tiny_data(tmp_path_factory):
         key = (robot, envs, paths)
         if key not in made:
             config = GenerateConfig(
-                robot=robot, family=get_robot(robot).default_family, env_start=0, env_stop=envs, paths_per_env=paths,
-                time_limit=0.1, runs=2, max_ratio=100.0, envs_per_shard=envs, workers=1, seed=3,
+                robot=robot,
+                family=get_robot(robot).default_family,
+                env_start=0,
+                env_stop=envs,
+                paths_per_env=paths,
+                time_limit=0.1,
+                runs=2,
+                max_ratio=100.0,
+                envs_per_shard=envs,
+                workers=1,
+                seed=3,
             )
             made[key] = generate(config, tmp_path_factory.mktemp(f"data_{robot}"), progress=False)
         return made[key]
@@ -47,8 +56,21 @@ def tiny_checkpoint(tiny_data, tmp_path_factory):
 
     def make(robot: str, kind: str = "mnp"):
         if (robot, kind) not in made:
-            config = TrainConfig(kind=kind, preset="tiny", epochs=4, envs_per_batch=2, tuples_per_env=32, learning_rate=3e-3, validation_fraction=0.34)
-            made[(robot, kind)] = train(config, load_dataset(tiny_data(robot)), tmp_path_factory.mktemp(f"run_{robot}_{kind}"), progress=False)
+            config = TrainConfig(
+                kind=kind,
+                preset="tiny",
+                epochs=4,
+                envs_per_batch=2,
+                tuples_per_env=32,
+                learning_rate=3e-3,
+                validation_fraction=0.34,
+            )
+            made[(robot, kind)] = train(
+                config,
+                load_dataset(tiny_data(robot)),
+                tmp_path_factory.mktemp(f"run_{robot}_{kind}"),
+                progress=False,
+            )
         return made[(robot, kind)]
 
     return make

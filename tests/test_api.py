@@ -14,13 +14,24 @@ def test_public_names_import_from_the_package_and_the_import_stays_cheap():
     for name in mnp_drake.__all__:
         assert getattr(mnp_drake, name) is not None, name
     probe = "import sys, mnp_drake; print(any(m in sys.modules for m in ('torch', 'pydrake', 'ompl')))"
-    assert subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout.strip() == "False"
+    assert (
+        subprocess.run(
+            [sys.executable, "-c", probe], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        == "False"
+    )
 
 
 def test_inference_code_never_imports_training():
     for path in PACKAGE.glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
-            names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else [node.module or ""]
+                if isinstance(node, ast.ImportFrom)
+                else []
+            )
             assert not any(n.startswith("mnp_drake.training") for n in names), f"{path.name} imports {names}"
 
 
@@ -28,14 +39,40 @@ def test_inference_code_never_imports_training():
 # planner -> trajectory -> simulation/benchmark. A module may import only modules of its own stage or before.
 # (Trajectories share the planning types' stage: a PlanResult hands its path out as a PiecewisePolynomial.)
 STAGES = {
-    "__init__": 0, "files": 0, "serialization": 0, "processes": 0,
-    "robot": 1, "scenes": 1, "family_files": 1, "kinematics": 1, "meshes": 1, "spheres": 1, "descriptions": 1,
-    "collision": 2, "certified": 2, "paths": 2, "fastcheck": 2,
-    "pointcloud": 3, "queries": 3, "problems": 3,
-    "planning": 4, "trajectory": 4, "ompl_planners": 4,
-    "networks": 5, "checkpoint": 5, "models": 5,
-    "learned_planners": 6, "planners": 6, "planfile": 6,
-    "simulation": 7, "visualization": 7, "benchmark": 7, "reports": 7, "multimodality": 7, "audit": 7, "robot_check": 7,
+    "__init__": 0,
+    "files": 0,
+    "serialization": 0,
+    "processes": 0,
+    "robot": 1,
+    "scenes": 1,
+    "family_files": 1,
+    "kinematics": 1,
+    "meshes": 1,
+    "spheres": 1,
+    "descriptions": 1,
+    "collision": 2,
+    "certified": 2,
+    "paths": 2,
+    "fastcheck": 2,
+    "pointcloud": 3,
+    "queries": 3,
+    "problems": 3,
+    "planning": 4,
+    "trajectory": 4,
+    "ompl_planners": 4,
+    "networks": 5,
+    "checkpoint": 5,
+    "models": 5,
+    "learned_planners": 6,
+    "planners": 6,
+    "planfile": 6,
+    "simulation": 7,
+    "visualization": 7,
+    "benchmark": 7,
+    "reports": 7,
+    "multimodality": 7,
+    "audit": 7,
+    "robot_check": 7,
     "cli": 8,
 }
 
@@ -45,11 +82,19 @@ def test_no_module_imports_a_later_stage():
     assert modules == set(STAGES), f"give every module a stage: {sorted(modules ^ set(STAGES))}"
     for path in PACKAGE.glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
-            names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else [node.module or ""]
+                if isinstance(node, ast.ImportFrom)
+                else []
+            )
             for name in names:
                 other = name.split(".")[1] if name.startswith("mnp_drake.") else None
                 if other in STAGES:
-                    assert STAGES[other] <= STAGES[path.stem], f"{path.stem} (stage {STAGES[path.stem]}) imports {other} (stage {STAGES[other]}), line {node.lineno}"
+                    assert STAGES[other] <= STAGES[path.stem], (
+                        f"{path.stem} (stage {STAGES[path.stem]}) imports {other} (stage {STAGES[other]}), line {node.lineno}"
+                    )
 
 
 def test_training_and_robots_are_installed_where_their_import_names_say():
@@ -64,7 +109,9 @@ def test_training_and_robots_are_installed_where_their_import_names_say():
     for path in Path(mnp_drake.training.__file__).parent.glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-                assert not node.module.startswith(("training", "robots")), f"{path.name}: import {node.module} (use mnp_drake.{node.module})"
+                assert not node.module.startswith(("training", "robots")), (
+                    f"{path.name}: import {node.module} (use mnp_drake.{node.module})"
+                )
 
 
 def test_cli_takes_negative_configurations_and_reports_its_version(capsys):
@@ -72,10 +119,29 @@ def test_cli_takes_negative_configurations_and_reports_its_version(capsys):
 
     from mnp_drake.cli import main
 
-    code = main(["plan", "--family", "simple2d", "--index", "3", "--robot", "point2d", "--planner", "rrtconnect",
-                 "--start", "-19.5,-19.5", "--goal", "19.5,-19.5", "--time-limit", "5"])
+    code = main(
+        [
+            "plan",
+            "--family",
+            "simple2d",
+            "--index",
+            "3",
+            "--robot",
+            "point2d",
+            "--planner",
+            "rrtconnect",
+            "--start",
+            "-19.5,-19.5",
+            "--goal",
+            "19.5,-19.5",
+            "--time-limit",
+            "5",
+        ]
+    )
     out = capsys.readouterr().out
-    assert code in (0, 1) and "point2d RRT-Connect" in out  # parsed and planned (or the query is in collision)
+    assert (
+        code in (0, 1) and "point2d RRT-Connect" in out
+    )  # parsed and planned (or the query is in collision)
     with pytest.raises(SystemExit):
         main(["--version"])
     assert mnp_drake.__version__ in capsys.readouterr().out
@@ -109,7 +175,17 @@ def test_every_command_has_a_description_and_every_option_a_help_text_with_its_d
 
     parser = build_parser()
     commands = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-    assert {"plan", "simulate", "benchmark", "generate", "train", "publish", "scene", "export", "demo"} <= set(commands.choices)
+    assert {
+        "plan",
+        "simulate",
+        "benchmark",
+        "generate",
+        "train",
+        "publish",
+        "scene",
+        "export",
+        "demo",
+    } <= set(commands.choices)
     for name, sub in commands.choices.items():
         assert sub.description and "\n" not in sub.description, name
         for action in sub._actions:
@@ -117,7 +193,16 @@ def test_every_command_has_a_description_and_every_option_a_help_text_with_its_d
                 continue
             assert action.help, f"{name} {action.option_strings or action.dest}: no help text"
         text = " ".join(sub.format_help().split())
-        shown = [a for a in sub._actions if a.default is not None and a.default is not False and a.default is not argparse.SUPPRESS
-                 and a.default != [] and "%(default)" not in (a.help or "")]
+        shown = [
+            a
+            for a in sub._actions
+            if a.default is not None
+            and a.default is not False
+            and a.default is not argparse.SUPPRESS
+            and a.default != []
+            and "%(default)" not in (a.help or "")
+        ]
         for a in shown:
-            assert f"(default: {a.default})" in text, f"{name} {a.option_strings}: default {a.default!r} not shown"
+            assert f"(default: {a.default})" in text, (
+                f"{name} {a.option_strings}: default {a.default!r} not shown"
+            )

@@ -59,7 +59,9 @@ def test_cost_threshold_stops_optimizing_planners_early(cls):
     problem = PlanningProblem(world, q.start, q.goal)
     full = cls(OmplOptions(time_limit=1.0)).plan(problem)
     assert full
-    stopped = cls(OmplOptions(time_limit=1.0, cost_threshold=1.1 * full.stats.extra["raw_length"])).plan(problem)
+    stopped = cls(OmplOptions(time_limit=1.0, cost_threshold=1.1 * full.stats.extra["raw_length"])).plan(
+        problem
+    )
     assert stopped and stopped.stats.time_to_threshold is not None
     assert stopped.stats.iterations < full.stats.iterations
     assert stopped.planning_time < full.planning_time
@@ -72,7 +74,10 @@ def test_the_robots_planner_range_bounds_the_tree_steps():
     world = make_world(spec, make_scene("simple2d", 1))
     q = sample_queries(world, 1, seed=3)[0]
     steps = {}
-    for name, options in (("robot's", OmplOptions(seed=1, simplify_time=0.0)), ("option's", OmplOptions(seed=1, simplify_time=0.0, range=4.0))):
+    for name, options in (
+        ("robot's", OmplOptions(seed=1, simplify_time=0.0)),
+        ("option's", OmplOptions(seed=1, simplify_time=0.0, range=4.0)),
+    ):
         result = RRTConnect(options, world=world).plan(PlanningProblem(world, q.start, q.goal))
         assert result, result.status
         steps[name] = np.linalg.norm(np.diff(result.raw_path, axis=0), axis=1)
@@ -85,13 +90,20 @@ def test_endpoints_in_collision_are_statuses():
     world = world_for("point2d")
     inside = np.array(world.scene.obstacles[0].position[:2])
     free = query_for("point2d").start
-    for start, goal, status in ((inside, free, PlanStatus.START_IN_COLLISION), (free, inside, PlanStatus.GOAL_IN_COLLISION)):
+    for start, goal, status in (
+        (inside, free, PlanStatus.START_IN_COLLISION),
+        (free, inside, PlanStatus.GOAL_IN_COLLISION),
+    ):
         result = BITStar().plan(PlanningProblem(world, start, goal), time_limit=0.2)
         assert result.status is status and not result and result.path is None
         # the message names the robot body and the obstacle it is inside (negative distance)
         which = "start" if status is PlanStatus.START_IN_COLLISION else "goal"
         obstacle = world.scene.obstacles[0].name
-        assert result.message.startswith(f"{which} in collision: ") and obstacle in result.message and "(-" in result.message
+        assert (
+            result.message.startswith(f"{which} in collision: ")
+            and obstacle in result.message
+            and "(-" in result.message
+        )
 
 
 @pytest.mark.parametrize("cls", [RRTConnect, RRT])
@@ -113,7 +125,9 @@ def test_shortcut_shortens_a_free_path_and_keeps_its_ends():
     from mnp_drake.planning import PlanStats
 
     world = world_for("link2")
-    result = RRT(OmplOptions(seed=4, simplify_time=0.0)).plan(PlanningProblem(world, *(lambda q: (q.start, q.goal))(query_for("link2", seed=3))), time_limit=10.0)
+    result = RRT(OmplOptions(seed=4, simplify_time=0.0)).plan(
+        PlanningProblem(world, *(lambda q: (q.start, q.goal))(query_for("link2", seed=3))), time_limit=10.0
+    )
     assert result and len(result.raw_path) >= 3
     stats = PlanStats()
     shorter = shortcut(world, result.raw_path, 50, stats)
@@ -134,7 +148,11 @@ def test_simplify_never_lengthens_and_stays_feasible(robot):
     for seed in range(3):
         q = query_for(robot, seed=seed)
         # RRT returns at its first solution; the long limit only keeps a loaded machine from timing it out
-        raw = OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0)).plan(PlanningProblem(world, q.start, q.goal), time_limit=60.0).path
+        raw = (
+            OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0))
+            .plan(PlanningProblem(world, q.start, q.goal), time_limit=60.0)
+            .path
+        )
         dense = interpolate(raw, 4 * world.robot.edge_step_size)
         short = simplify(world, dense)
         assert path_length(short) <= path_length(dense) + 1e-9
@@ -169,18 +187,28 @@ def test_simplify_stops_contracting_when_out_of_time():
     line = np.linspace([-15.0, -19.5], [15.0, -19.5], 7)  # along the free bottom edge: every shortcut is free
     assert is_feasible(world, line[[0, -1]])
     np.testing.assert_array_equal(simplify(world, line), line[[0, -1]])
-    np.testing.assert_array_equal(simplify(world, line, out_of_time=lambda: True), line)  # no time: nothing dropped
+    np.testing.assert_array_equal(
+        simplify(world, line, out_of_time=lambda: True), line
+    )  # no time: nothing dropped
     batches = []
     one_batch = simplify(world, line, count_edges=batches.append, out_of_time=lambda: len(batches) >= 1)
     np.testing.assert_array_equal(one_batch, line[[0, -1]])  # the first batch already reached the goal
-    q = query_for("point2d")  # non-trivial: the straight line collides, so the first jump stops short of the goal
-    raw = OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0)).plan(PlanningProblem(world, q.start, q.goal), time_limit=60.0).path
+    q = query_for(
+        "point2d"
+    )  # non-trivial: the straight line collides, so the first jump stops short of the goal
+    raw = (
+        OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0))
+        .plan(PlanningProblem(world, q.start, q.goal), time_limit=60.0)
+        .path
+    )
     dense = interpolate(raw, 4 * world.robot.edge_step_size)
     batches.clear()
     out = simplify(world, dense, count_edges=batches.append, out_of_time=lambda: len(batches) >= 1)
     assert len(batches) == 1 and len(out) >= 3
     passed = int(np.flatnonzero((dense == out[1]).all(axis=1))[0])
-    np.testing.assert_array_equal(out, np.concatenate([dense[:1], dense[passed:]]))  # after one jump, every waypoint kept
+    np.testing.assert_array_equal(
+        out, np.concatenate([dense[:1], dense[passed:]])
+    )  # after one jump, every waypoint kept
     assert is_feasible(fine_world("point2d"), out)
 
 
@@ -259,8 +287,28 @@ def test_plan_file_round_trips(tmp_path):
 
 def test_plan_and_simulate_commands(tmp_path, capsys):
     plan, png = tmp_path / "plan.json", tmp_path / "plan.png"
-    assert main(["plan", "--family", "simple2d", "--robot", "rigid2d", "--index", "2", "--planner", "rrtconnect",
-                 "--time-limit", "2", "--json", str(plan), "--png", str(png)]) == 0
+    assert (
+        main(
+            [
+                "plan",
+                "--family",
+                "simple2d",
+                "--robot",
+                "rigid2d",
+                "--index",
+                "2",
+                "--planner",
+                "rrtconnect",
+                "--time-limit",
+                "2",
+                "--json",
+                str(plan),
+                "--png",
+                str(png),
+            ]
+        )
+        == 0
+    )
     assert plan.is_file() and png.stat().st_size > 1000
     assert main(["simulate", str(plan)]) == 0
     out = capsys.readouterr().out

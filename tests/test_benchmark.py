@@ -5,13 +5,22 @@ import numpy as np
 import pytest
 
 from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
-from mnp_drake.reports import markdown_tables, write_report
 from mnp_drake.problems import load_problems
+from mnp_drake.reports import markdown_tables, write_report
 
 
 def _config(ckpt, **kw):
-    base = dict(robots=("point2d",), planners=("mnp", "bitstar"), splits=("seen", "unseen"), envs_per_split=1,
-                queries_per_env=2, learned_time_limit=5.0, baseline_time_limit=2.0, models=(("point2d", str(ckpt)),), workers=1)
+    base = dict(
+        robots=("point2d",),
+        planners=("mnp", "bitstar"),
+        splits=("seen", "unseen"),
+        envs_per_split=1,
+        queries_per_env=2,
+        learned_time_limit=5.0,
+        baseline_time_limit=2.0,
+        models=(("point2d", str(ckpt)),),
+        workers=1,
+    )
     return BenchmarkConfig(**{**base, **kw})
 
 
@@ -20,7 +29,18 @@ def test_tiny_benchmark_records_tables_plots_and_resume(tiny_checkpoint, tmp_pat
     path = run_benchmark(config, tmp_path, progress=False)
     records = load_records(path)
     assert len(records) == 2 * 2 * 2  # 2 environments x 2 queries x 2 planners
-    keys = {"robot", "split", "env", "query", "planner", "status", "solved", "time", "length", "time_to_threshold"}
+    keys = {
+        "robot",
+        "split",
+        "env",
+        "query",
+        "planner",
+        "status",
+        "solved",
+        "time",
+        "length",
+        "time_to_threshold",
+    }
     assert all(keys <= set(r) for r in records)
     assert {r["split"] for r in records} == {"seen", "unseen"}
     by_query = {}
@@ -41,7 +61,9 @@ def test_tiny_benchmark_records_tables_plots_and_resume(tiny_checkpoint, tmp_pat
     lines = path.read_text().splitlines()
     path.write_text(lines[0] + "\n" + lines[1][: len(lines[1]) // 2])
     first_env = json.loads(lines[0])
-    run_benchmark(replace(config, workers=config.workers + 1), tmp_path, progress=False)  # another number of workers may resume it
+    run_benchmark(
+        replace(config, workers=config.workers + 1), tmp_path, progress=False
+    )  # another number of workers may resume it
     again = path.read_text().splitlines()
     assert len(again) == 2 and json.loads(again[0]) == first_env and len(load_records(path)) == 8
     with pytest.raises(ValueError, match="another config"):
@@ -72,19 +94,28 @@ def test_invalid_queries_are_counted_apart():
     from mnp_drake.reports import summarize
 
     base = {"robot": "panda", "split": "file", "planner": "mnp", "env": 0, "length": 1.0, "time": 0.1}
-    records = [{**base, "query": 0, "status": "solved", "solved": True},
-               {**base, "query": 1, "status": "timeout", "solved": False, "length": None},
-               {**base, "query": 2, "status": "goal_in_collision", "solved": False, "length": None}]
+    records = [
+        {**base, "query": 0, "status": "solved", "solved": True},
+        {**base, "query": 1, "status": "timeout", "solved": False, "length": None},
+        {**base, "query": 2, "status": "goal_in_collision", "solved": False, "length": None},
+    ]
     entry = summarize(records)[("panda", "file", "mnp")]
     assert entry["runs"] == 2 and entry["invalid"] == 1 and entry["success"] == 0.5
-    assert "start or goal is in collision" in markdown_tables(records) and "panda: 1" in markdown_tables(records)
+    assert "start or goal is in collision" in markdown_tables(records) and "panda: 1" in markdown_tables(
+        records
+    )
 
 
 def test_benchmark_reads_problem_files(tiny_checkpoint, tmp_path):
     from mnp_drake.cli import main
 
     problems = tmp_path / "p.json"
-    assert main(["scene", "--family", "simple2d", "--index", "960", "--queries", "2", "--problems", str(problems)]) == 0
+    assert (
+        main(
+            ["scene", "--family", "simple2d", "--index", "960", "--queries", "2", "--problems", str(problems)]
+        )
+        == 0
+    )
     config = _config(tiny_checkpoint("point2d"), problems=str(problems), planners=("mnp", "rrtconnect"))
     records = load_records(run_benchmark(config, tmp_path / "out", progress=False))
     assert len(records) == 4 and {r["split"] for r in records} == {"simple2d"}  # problems named simple2d/960
@@ -94,18 +125,57 @@ def test_benchmark_reads_problem_files(tiny_checkpoint, tmp_path):
 
 def test_malformed_problem_file_is_rejected_with_the_field(tiny_checkpoint, tmp_path):
     bad = tmp_path / "bad.json"
-    bad.write_text(json.dumps({"format": "mnp_drake.problems", "version": 1, "robot": "point2d",
-                               "problems": [{"name": "a", "obstacles": [], "queries": [{"start": [0, 0], "goal": [1]}]}]}))
+    bad.write_text(
+        json.dumps(
+            {
+                "format": "mnp_drake.problems",
+                "version": 1,
+                "robot": "point2d",
+                "problems": [{"name": "a", "obstacles": [], "queries": [{"start": [0, 0], "goal": [1]}]}],
+            }
+        )
+    )
     with pytest.raises(ValueError, match=r"problems\[0\]\.queries\[0\]\.goal"):
-        run_benchmark(_config(tiny_checkpoint("point2d"), problems=str(bad)), tmp_path / "out", progress=False)
+        run_benchmark(
+            _config(tiny_checkpoint("point2d"), problems=str(bad)), tmp_path / "out", progress=False
+        )
 
 
 def test_markdown_tables_shape():
     recs = [
-        {"robot": "point2d", "split": "unseen", "env": 0, "query": q, "planner": p, "solved": s, "time": t, "length": l}
+        {
+            "robot": "point2d",
+            "split": "unseen",
+            "env": 0,
+            "query": q,
+            "planner": p,
+            "solved": s,
+            "time": t,
+            "length": l,
+        }
         for q, (p, s, t, l) in enumerate([("mnp", True, 0.01, 11.0), ("bitstar", True, 0.5, 10.0)])
-    ] + [{"robot": "point2d", "split": "unseen", "env": 0, "query": 0, "planner": "bitstar", "solved": True, "time": 0.4, "length": 10.0},
-         {"robot": "point2d", "split": "unseen", "env": 0, "query": 1, "planner": "mnp", "solved": False, "time": 1.0, "length": None}]
+    ] + [
+        {
+            "robot": "point2d",
+            "split": "unseen",
+            "env": 0,
+            "query": 0,
+            "planner": "bitstar",
+            "solved": True,
+            "time": 0.4,
+            "length": 10.0,
+        },
+        {
+            "robot": "point2d",
+            "split": "unseen",
+            "env": 0,
+            "query": 1,
+            "planner": "mnp",
+            "solved": False,
+            "time": 1.0,
+            "length": None,
+        },
+    ]
     text = markdown_tables(recs)
     assert "### Success rate: unseen environments" in text
     row = [l for l in text.splitlines() if l.startswith("| point2d")][0]
@@ -120,8 +190,13 @@ def test_markdown_tables_shape():
         r["edge_checks"] = n
     mean = markdown_tables(recs).split("### Mean edge checks a query")[1].split("###")[0]
     assert "| point2d | 30.0 | 35.0 |" in mean  # MNP: (10 + 50) / 2 over its solved and failed query
-    recs[0]["shortcut_edge_checks"], recs[3]["shortcut_edge_checks"] = 6, 0  # MNP's; OMPL's planners record none
-    searched = markdown_tables(recs).split("### Mean edge checks a query before the shortcutting")[1].split("###")[0]
+    recs[0]["shortcut_edge_checks"], recs[3]["shortcut_edge_checks"] = (
+        6,
+        0,
+    )  # MNP's; OMPL's planners record none
+    searched = (
+        markdown_tables(recs).split("### Mean edge checks a query before the shortcutting")[1].split("###")[0]
+    )
     assert "| point2d | 27.0 | - |" in searched  # (10 - 6 + 50 - 0) / 2
 
 
@@ -129,12 +204,27 @@ def test_multimodality_command_writes_its_figure(tiny_checkpoint, tmp_path, caps
     from mnp_drake.cli import main
 
     png = tmp_path / "mm.png"
-    argv = ["multimodality", "--model", str(tiny_checkpoint("point2d")), "--mpnet-model", str(tiny_checkpoint("point2d", "mpnet")),
-            "--png", str(png), "--envs", "1", "--states", "4", "--blocked-states", "5"]
+    argv = [
+        "multimodality",
+        "--model",
+        str(tiny_checkpoint("point2d")),
+        "--mpnet-model",
+        str(tiny_checkpoint("point2d", "mpnet")),
+        "--png",
+        str(png),
+        "--envs",
+        "1",
+        "--states",
+        "4",
+        "--blocked-states",
+        "5",
+    ]
     assert main(argv) == 0
     assert png.stat().st_size > 1000
     out = capsys.readouterr().out
-    rates = [float(line.split("rate ")[1].split("%")[0]) for line in out.splitlines() if "collision rate" in line]
+    rates = [
+        float(line.split("rate ")[1].split("%")[0]) for line in out.splitlines() if "collision rate" in line
+    ]
     assert len(rates) == 2 and all(0.0 <= r <= 100.0 for r in rates)
     assert "MNP / MPNet:" in out and "blocked states:" in out
     assert "different datasets" not in out  # both tiny models were trained on the same tiny dataset
@@ -146,13 +236,21 @@ def test_the_expert_goes_both_ways_round_a_lone_block_and_one_way_where_a_side_i
     from mnp_drake.scenes import Scene, box_obstacle
     from mnp_drake.training.generate import GenerateConfig
 
-    expert = GenerateConfig(robot="point2d", family="simple2d", planner="rrtconnect", convergence=None).expert()
+    expert = GenerateConfig(
+        robot="point2d", family="simple2d", planner="rrtconnect", convergence=None
+    ).expert()
     lone = make_world("point2d", Scene((box_obstacle("block", (0.0, 0.0, 0.0), (4.0, 4.0, 2.0)),)))
-    against_the_limit = make_world("point2d", Scene((box_obstacle("block", (0.0, 17.5, 0.0), (4.0, 5.0, 2.0)),)))  # y 15-20: no way above it
+    against_the_limit = make_world(
+        "point2d", Scene((box_obstacle("block", (0.0, 17.5, 0.0), (4.0, 5.0, 2.0)),))
+    )  # y 15-20: no way above it
     states = list(study_blocked_states([lone, against_the_limit], 6, seed=1))
-    assert [k for k, *_ in states] == [k for k, *_ in study_blocked_states([lone, against_the_limit], 6, seed=1)]
+    assert [k for k, *_ in states] == [
+        k for k, *_ in study_blocked_states([lone, against_the_limit], 6, seed=1)
+    ]
     assert {k for k, *_ in states} == {0, 1}
-    shares = {k: expert_sides(expert, [world], 3, 8, seed=2) for k, world in enumerate((lone, against_the_limit))}
+    shares = {
+        k: expert_sides(expert, [world], 3, 8, seed=2) for k, world in enumerate((lone, against_the_limit))
+    }
     assert shares[0].shape == (3,) and np.all((shares[0] > 0) & (shares[0] <= 0.5))  # symmetric: both ways
     np.testing.assert_array_equal(shares[1], 0.0)  # only below it
 
@@ -166,8 +264,21 @@ def test_multimodality_command_notes_an_mpnet_trained_on_other_paths(tiny_checkp
     mpnet = tmp_path / "mpnet.pt"
     shutil.copy(tiny_checkpoint("point2d", "mpnet"), mpnet)
     update_checkpoint(mpnet, dataset={**load_checkpoint(mpnet).data["dataset"], "digest": "0" * 64})
-    argv = ["multimodality", "--model", str(tiny_checkpoint("point2d")), "--mpnet-model", str(mpnet),
-            "--png", str(tmp_path / "mm.png"), "--envs", "1", "--states", "2", "--blocked-states", "2"]
+    argv = [
+        "multimodality",
+        "--model",
+        str(tiny_checkpoint("point2d")),
+        "--mpnet-model",
+        str(mpnet),
+        "--png",
+        str(tmp_path / "mm.png"),
+        "--envs",
+        "1",
+        "--states",
+        "2",
+        "--blocked-states",
+        "2",
+    ]
     assert main(argv) == 0
     assert "trained on different datasets" in capsys.readouterr().out
     # a checkpoint has no MPNet beside it: the command asks for one instead of loading the MNP file as an MPNet
@@ -180,7 +291,10 @@ def test_paths_round_a_block_on_either_side_are_told_apart_and_the_study_pairs_p
     from mnp_drake.multimodality import obstacles_between, path_sides
     from mnp_drake.scenes import box_obstacle, get_family
 
-    block, far = box_obstacle("block", (0.0, 0.0, 0.0), (2.0, 2.0, 1.0)), box_obstacle("far", (0.0, 8.0, 0.0), (1.0, 1.0, 1.0))
+    block, far = (
+        box_obstacle("block", (0.0, 0.0, 0.0), (2.0, 2.0, 1.0)),
+        box_obstacle("far", (0.0, 8.0, 0.0), (1.0, 1.0, 1.0)),
+    )
     start, goal = [-4.0, 0.0], [4.0, 0.0]
     over = np.array([start, [-2.0, 3.0], [2.0, 3.0], goal])
     under = np.array([start, [-2.0, -3.0], [2.0, -3.0], goal])
@@ -209,7 +323,9 @@ def test_the_study_figure_draws_the_mixture_means_and_mpnets_dropout_free_mean(t
     from mnp_drake.scenes import get_family
 
     mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0))
-    mpnet = MPNetPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL))
+    mpnet = MPNetPlanner.from_pretrained(
+        "point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL)
+    )
     figure = multimodality_figure(mnp, mpnet, tmp_path / "mm.png", samples=50)
     assert (tmp_path / "mm.png").stat().st_size > 1000
     assert set(figure.colliding) == {"MNP (mixture density)", "MPNet (MSE, dropout)"}
@@ -221,7 +337,10 @@ def test_the_study_figure_draws_the_mixture_means_and_mpnets_dropout_free_mean(t
     cloud = sample_surface_points(world, 1400, seed=0)
     w, mu, _ = mnp.mixture(cloud, figure.start, figure.goal)
     assert np.allclose(np.sort(figure.mnp_weights), np.sort(w[w >= 0.01]))
-    assert np.allclose(figure.mnp_means[np.argsort(figure.mnp_weights)], mnp.robot.denormalize(mu[w >= 0.01])[np.argsort(w[w >= 0.01])])
+    assert np.allclose(
+        figure.mnp_means[np.argsort(figure.mnp_weights)],
+        mnp.robot.denormalize(mu[w >= 0.01])[np.argsort(w[w >= 0.01])],
+    )
     again = mpnet.prediction(cloud, figure.start, figure.goal)
     assert np.allclose(again, figure.mpnet_mean)  # dropout off: the same point on every call
     samples = mpnet.sample_next(cloud, figure.start, figure.goal, 20)
@@ -231,8 +350,17 @@ def test_the_study_figure_draws_the_mixture_means_and_mpnets_dropout_free_mean(t
 def test_collision_rate_ratio_and_its_interval_come_from_the_counts():
     from mnp_drake.multimodality import CollisionRates
 
-    rates = CollisionRates(np.array([2, 4, 0, 4]), np.array([4, 8, 4, 4]), np.array([10, 10, 10, 10]), np.array([1.0, 2.0, 0.0, 1.0]))
-    assert rates.mnp == pytest.approx(0.25) and rates.mpnet == pytest.approx(0.5) and rates.ratio == pytest.approx(0.5)
+    rates = CollisionRates(
+        np.array([2, 4, 0, 4]),
+        np.array([4, 8, 4, 4]),
+        np.array([10, 10, 10, 10]),
+        np.array([1.0, 2.0, 0.0, 1.0]),
+    )
+    assert (
+        rates.mnp == pytest.approx(0.25)
+        and rates.mpnet == pytest.approx(0.5)
+        and rates.ratio == pytest.approx(0.5)
+    )
     assert rates.colliding_modes == pytest.approx(0.1)
     lo, hi = rates.ratio_interval(resamples=500)
     assert 0.0 <= lo < 0.5 < hi <= 1.0  # the environments disagree (0 to 1), so the interval is wide
@@ -244,11 +372,32 @@ def test_import_mbm_writes_a_problem_file(mbm_root, tmp_path):
     from mnp_drake.cli import main
 
     out = tmp_path / "mbm.json"
-    assert main(["import-mbm", str(mbm_root / "box"), str(mbm_root / "table_pick"), "--limit", "2", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "import-mbm",
+                str(mbm_root / "box"),
+                str(mbm_root / "table_pick"),
+                "--limit",
+                "2",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     problems = load_problems(out)
-    assert problems.robot == "panda" and [p.name for p in problems.problems] == ["box/0001", "box/0002", "table_pick/0001", "table_pick/0002"]
+    assert problems.robot == "panda" and [p.name for p in problems.problems] == [
+        "box/0001",
+        "box/0002",
+        "table_pick/0001",
+        "table_pick/0002",
+    ]
     assert problems.problems[0].queries[0].start.shape == (7,)
-    assert dict(problems.welded_joints) == {"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065}  # MotionBenchMaker's opening
+    assert dict(problems.welded_joints) == {
+        "panda_finger_joint1": 0.065,
+        "panda_finger_joint2": 0.065,
+    }  # MotionBenchMaker's opening
 
 
 def test_collision_rates_count_the_shipped_models_screened_first_tries():
@@ -257,7 +406,9 @@ def test_collision_rates_count_the_shipped_models_screened_first_tries():
     from mnp_drake.scenes import get_family
 
     mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0))
-    mpnet = MPNetPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL))
+    mpnet = MPNetPlanner.from_pretrained(
+        "point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL)
+    )
     envs = list(get_family("simple2d").indices("unseen"))[:2]
     worlds, clouds = study_worlds("point2d", envs)
     rates = next_configuration_collision_rates(mnp, mpnet, envs, worlds, clouds, states_per_env=6)
@@ -268,9 +419,13 @@ def test_collision_rates_count_the_shipped_models_screened_first_tries():
     # a next configuration that collides makes its edge collide: the configuration count is the looser reading
     assert rates.configuration_hits.shape == (2, 2)
     assert np.all(rates.configuration_hits <= np.stack([rates.mnp_hits, rates.mpnet_hits], axis=1))
-    unscreened = next_configuration_collision_rates(mnp.with_options(screen_candidates=False), mpnet, envs, worlds, clouds, states_per_env=6)
+    unscreened = next_configuration_collision_rates(
+        mnp.with_options(screen_candidates=False), mpnet, envs, worlds, clouds, states_per_env=6
+    )
     assert unscreened.screened_hits is None
-    assert unscreened.mnp_hits.tolist() == rates.mnp_hits.tolist()  # counting the first tries leaves the paper's measure's draws alone
+    assert (
+        unscreened.mnp_hits.tolist() == rates.mnp_hits.tolist()
+    )  # counting the first tries leaves the paper's measure's draws alone
 
 
 def test_a_family_benchmark_plans_with_the_model_shipped_for_that_family(monkeypatch):
@@ -282,15 +437,29 @@ def test_a_family_benchmark_plans_with_the_model_shipped_for_that_family(monkeyp
 
     real, asked = planners.make_planner, []
 
-    def make_planner(name, *args, model=None, **kwargs):  # the real planners, with the model each was given noted
+    def make_planner(
+        name, *args, model=None, **kwargs
+    ):  # the real planners, with the model each was given noted
         asked.append((name, model))
         return real(name, *args, model=model, **kwargs)
 
     monkeypatch.setattr(planners, "make_planner", make_planner)
-    config = BenchmarkConfig(robots=("panda",), family="panda_mbm", planners=("uninformed_origin", "rrtconnect"), splits=("unseen",),
-                             envs_per_split=1, queries_per_env=1, learned_time_limit=0.5, baseline_time_limit=0.5, workers=1)
+    config = BenchmarkConfig(
+        robots=("panda",),
+        family="panda_mbm",
+        planners=("uninformed_origin", "rrtconnect"),
+        splits=("unseen",),
+        envs_per_split=1,
+        queries_per_env=1,
+        learned_time_limit=0.5,
+        baseline_time_limit=0.5,
+        workers=1,
+    )
     env = next(iter(get_family("panda_mbm").indices("unseen")))
     records = run_environment(to_dict(config), "panda", "unseen", env)
-    assert asked == [("uninformed_origin", "panda_mbm"), ("rrtconnect", None)]  # not the Panda's default, panda_cubes
+    assert asked == [
+        ("uninformed_origin", "panda_mbm"),
+        ("rrtconnect", None),
+    ]  # not the Panda's default, panda_cubes
     assert [r["planner"] for r in records] == ["uninformed_origin", "rrtconnect"]
     assert family_model("panda", "panda_cubes") == "panda_cubes" and family_model("panda", "simple2d") is None

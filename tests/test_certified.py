@@ -26,7 +26,10 @@ def _geometry_points(shape) -> np.ndarray:
         hull = shape.GetConvexHull()
         return np.array([hull.vertex(i) for i in range(hull.num_vertices())])
     r = shape.radius() if isinstance(shape, Sphere) else max(shape.radius(), 0.5 * shape.length())
-    dirs = np.array([[x, y, z] for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (-1, 0, 1) if (x, y, z) != (0, 0, 0)], dtype=float)
+    dirs = np.array(
+        [[x, y, z] for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (-1, 0, 1) if (x, y, z) != (0, 0, 0)],
+        dtype=float,
+    )
     return r * dirs / np.linalg.norm(dirs, axis=1, keepdims=True)
 
 
@@ -39,7 +42,10 @@ def test_bounds_from_the_plant_exceed_finite_difference_speeds(robot):
     points = {}
     for row, b in enumerate(bounds.bodies):
         body = plant.get_body(BodyIndex(int(b)))
-        pts = [inspector.GetPoseInFrame(g).multiply(_geometry_points(inspector.GetShape(g)).T).T for g in plant.GetCollisionGeometriesForBody(body)]
+        pts = [
+            inspector.GetPoseInFrame(g).multiply(_geometry_points(inspector.GetShape(g)).T).T
+            for g in plant.GetCollisionGeometriesForBody(body)
+        ]
         points[row] = (body, np.concatenate(pts))
     rng = np.random.default_rng(0)
     spec, h = world.robot, 1e-6
@@ -53,7 +59,13 @@ def test_bounds_from_the_plant_exceed_finite_difference_speeds(robot):
                 plant.SetPositions(context, q + dq)
                 after = plant.EvalBodyPoseInWorld(context, body).multiply(pts.T).T
                 speed = np.linalg.norm(after - before, axis=1).max() / h
-                assert speed <= bounds.rates[row, i] * (1 + 1e-6) + 1e-6, (robot, row, i, speed, bounds.rates[row, i])
+                assert speed <= bounds.rates[row, i] * (1 + 1e-6) + 1e-6, (
+                    robot,
+                    row,
+                    i,
+                    speed,
+                    bounds.rates[row, i],
+                )
                 if not bounds.ancestors[row, i]:
                     assert speed < 1e-6
 
@@ -80,7 +92,13 @@ def test_seeded_mini_fuzz_no_edge_called_free_collides(robot, edges):
     for env in (0, 1):
         scene = make_scene(spec.default_family, env)
         certified = make_world(spec, scene, edge_check="certified")
-        reference = make_world(spec, scene, edge_step_size=spec.edge_step_size / 10, env_collision_padding=0.0, self_collision_padding=0.0)
+        reference = make_world(
+            spec,
+            scene,
+            edge_step_size=spec.edge_step_size / 10,
+            env_collision_padding=0.0,
+            self_collision_padding=0.0,
+        )
         result = fuzz_edges(certified, reference, edges, rng)
         assert result.false_free == 0, (robot, env)
         called_free += result.called_free
@@ -104,18 +122,24 @@ def test_planners_on_certified_edges_report_no_path_solved_that_collides_when_re
 
     planners = ["rrtconnect", "mnp", "uninformed_origin"]
     # each planner returns at its first solution; the long limit only keeps a loaded machine from timing one out
-    result = certified_planning_fuzz("link2", planners, envs=1, queries_per_env=3, time_limit=20.0, seed=1, progress=False)
+    result = certified_planning_fuzz(
+        "link2", planners, envs=1, queries_per_env=3, time_limit=20.0, seed=1, progress=False
+    )
     assert result.queries == {name: 3 for name in planners}
     assert result.solved["rrtconnect"] == 3 and result.solved.get("mnp", 0) == 3
     assert sum(result.false_solved.values()) == 0
 
 
-def test_where_drake_cannot_measure_a_distance_the_walk_measures_beside_it_or_calls_the_edge_colliding(monkeypatch):
+def test_where_drake_cannot_measure_a_distance_the_walk_measures_beside_it_or_calls_the_edge_colliding(
+    monkeypatch,
+):
     from mnp_drake.collision import make_world
     from mnp_drake.queries import sample_queries
     from mnp_drake.scenes import make_scene
 
-    world = make_world("link2", make_scene("simple2d", 2), edge_check="certified", collision="drake")  # the Drake walk itself
+    world = make_world(
+        "link2", make_scene("simple2d", 2), edge_check="certified", collision="drake"
+    )  # the Drake walk itself
     certified = world.certified_checker()
     queries = sample_queries(world, 6, seed=3)
     expected = [world.edge_is_free(q.start, q.goal) for q in queries]
@@ -136,8 +160,10 @@ def test_where_drake_cannot_measure_a_distance_the_walk_measures_beside_it_or_ca
 # A link2 edge in simple2d environment 907 (found by scripts/fuzz_planning.py, Informed-RRT*): the arm's last link
 # slides along a block and grazes it from t = 0.56 to 0.71, while at the end Drake's box-box distance reports
 # 1.19 m where the gap is about 0.56 m, so a walk that trusted Drake jumped from the end over the collision.
-_LINK2_GRAZE = (np.array([-8.576756736274568, 3.367948239892324, 1.8886861007220188, 0.39436624934587716]),
-                np.array([-6.566643488722252, 3.2566672402966828, 1.8849293531591083, 0.30390461843868505]))
+_LINK2_GRAZE = (
+    np.array([-8.576756736274568, 3.367948239892324, 1.8886861007220188, 0.39436624934587716]),
+    np.array([-6.566643488722252, 3.2566672402966828, 1.8849293531591083, 0.30390461843868505]),
+)
 
 
 def test_an_edge_where_drakes_box_distance_is_too_large_is_not_called_free():

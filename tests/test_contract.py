@@ -32,7 +32,9 @@ def test_every_registry_planner_plans_one_seeded_query_through_the_same_call(nam
     stats = result.stats
     assert stats.config_checks >= 2 and stats.edge_checks >= 1
     assert stats.collision_checks == stats.edge_checks + stats.config_checks
-    assert stats.configurations > stats.edge_checks  # every fixed-step edge asks Drake about both ends at least
+    assert (
+        stats.configurations > stats.edge_checks
+    )  # every fixed-step edge asks Drake about both ends at least
     again = planner.plan(PlanningProblem(point2d_world, query.start, query.goal), time_limit=2.0)
     assert again.status.value in {s.value for s in type(result.status)}
 
@@ -59,7 +61,9 @@ def test_an_ompl_planner_plans_on_a_users_own_checker():
     world = make_world("link2", get_family("simple2d").make(3))
     query = sample_queries(world, 1, seed=2)[0]
     result = planner.plan(query.start, query.goal)
-    assert result and all(checker.CheckEdgeCollisionFree(a, b) for a, b in zip(result.path[:-1], result.path[1:]))
+    assert result and all(
+        checker.CheckEdgeCollisionFree(a, b) for a, b in zip(result.path[:-1], result.path[1:])
+    )
 
 
 def test_options_that_do_not_apply_are_errors(point2d_world):
@@ -77,12 +81,40 @@ def test_options_that_do_not_apply_are_errors(point2d_world):
 def test_a_model_for_another_robot_is_refused_the_same_way_in_every_command(capsys, tmp_path):
     from mnp_drake.cli import main
 
-    assert main(["plan", "--family", "simple2d", "--robot", "link2", "--planner", "mnp", "--model", "point2d"]) == 2
+    assert (
+        main(["plan", "--family", "simple2d", "--robot", "link2", "--planner", "mnp", "--model", "point2d"])
+        == 2
+    )
     plan_error = capsys.readouterr().err
-    assert main(["benchmark", "--robots", "link2", "--planners", "mnp", "--model", "link2=point2d", "--envs", "1",
-                 "--queries", "1", "--splits", "unseen", "--out", str(tmp_path / "b")]) == 2
+    assert (
+        main(
+            [
+                "benchmark",
+                "--robots",
+                "link2",
+                "--planners",
+                "mnp",
+                "--model",
+                "link2=point2d",
+                "--envs",
+                "1",
+                "--queries",
+                "1",
+                "--splits",
+                "unseen",
+                "--out",
+                str(tmp_path / "b"),
+            ]
+        )
+        == 2
+    )
     bench_error = capsys.readouterr().err
     for err in (plan_error, bench_error):
         assert "point2d" in err and "link2" in err and "Traceback" not in err
-    assert main(["benchmark", "--robots", "point2d", "--model", "panda=panda_cubes", "--out", str(tmp_path / "c")]) == 2
+    assert (
+        main(
+            ["benchmark", "--robots", "point2d", "--model", "panda=panda_cubes", "--out", str(tmp_path / "c")]
+        )
+        == 2
+    )
     assert "not one of the robots benchmarked" in capsys.readouterr().err

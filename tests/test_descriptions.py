@@ -13,14 +13,24 @@ INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="
 
 
 def _link(name: str, geometry: str = '<box size="0.1 0.1 0.3"/>', visual: str = "") -> str:
-    return (f'<link name="{name}">{INERTIAL}{visual}<collision><origin xyz="0 0 0.15"/><geometry>{geometry}</geometry>'
-            f"</collision></link>")
+    return (
+        f'<link name="{name}">{INERTIAL}{visual}<collision><origin xyz="0 0 0.15"/><geometry>{geometry}</geometry>'
+        f"</collision></link>"
+    )
 
 
-def _joint(name: str, parent: str, child: str, kind: str = "revolute", extra: str = "",
-           limit: str = 'lower="-1.5" upper="1.5"') -> str:
-    return (f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 0 0.3"/>'
-            f'<axis xyz="0 1 0"/><limit {limit} velocity="1" effort="5"/>{extra}</joint>')
+def _joint(
+    name: str,
+    parent: str,
+    child: str,
+    kind: str = "revolute",
+    extra: str = "",
+    limit: str = 'lower="-1.5" upper="1.5"',
+) -> str:
+    return (
+        f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 0 0.3"/>'
+        f'<axis xyz="0 1 0"/><limit {limit} velocity="1" effort="5"/>{extra}</joint>'
+    )
 
 
 def _write(path: Path, body: str) -> Path:
@@ -39,9 +49,11 @@ def _mesh_package(root: Path) -> Path:
     import trimesh
 
     (root / "my_arm" / "meshes").mkdir(parents=True)
-    (root / "my_arm" / "package.xml").write_text('<?xml version="1.0"?><package format="2"><name>my_arm</name>'
-                                                 "<version>1.0.0</version><description>d</description>"
-                                                 '<maintainer email="a@b.c">a</maintainer><license>BSD</license></package>')
+    (root / "my_arm" / "package.xml").write_text(
+        '<?xml version="1.0"?><package format="2"><name>my_arm</name>'
+        "<version>1.0.0</version><description>d</description>"
+        '<maintainer email="a@b.c">a</maintainer><license>BSD</license></package>'
+    )
     trimesh.creation.box(extents=(0.1, 0.1, 0.3)).export(root / "my_arm" / "meshes" / "link.STL")
     return root / "my_arm"
 
@@ -57,7 +69,9 @@ def test_package_uris_resolve_from_the_package_xml_above_the_model(tmp_path):
     assert spec.joint_names == ("j",) and make_world(spec).is_free(np.zeros(1))
 
 
-def test_package_uris_resolve_from_an_explicit_package_path_and_a_missing_one_names_what_was_searched(tmp_path):
+def test_package_uris_resolve_from_an_explicit_package_path_and_a_missing_one_names_what_was_searched(
+    tmp_path,
+):
     package = _mesh_package(tmp_path / "src")
     urdf = _mesh_arm(tmp_path / "elsewhere" / "arm.urdf")
     with pytest.raises(ValueError, match=r"no package 'my_arm'.*--package-path my_arm=FOLDER"):
@@ -68,17 +82,31 @@ def test_package_uris_resolve_from_an_explicit_package_path_and_a_missing_one_na
 
 def test_an_undefined_material_is_repaired_with_a_notice(tmp_path, caplog):
     visual = '<visual><geometry><box size="0.1 0.1 0.3"/></geometry><material name="black"/></visual>'
-    urdf = _write(tmp_path / "arm.urdf", '<link name="world"/>' + _link("a", visual=visual) + _joint("j", "world", "a"))
+    urdf = _write(
+        tmp_path / "arm.urdf", '<link name="world"/>' + _link("a", visual=visual) + _joint("j", "world", "a")
+    )
     with caplog.at_level(logging.WARNING, logger="mnp_drake.descriptions"):
         spec = robot_from_model(urdf)
     assert spec.model_path != urdf and "'black' is used but never defined" in caplog.text
 
 
 def test_a_mimic_joint_follows_its_welded_leader_and_a_planned_leader_leaves_it_welded(tmp_path):
-    body = ('<link name="world"/>' + _link("a") + _link("f1", '<box size="0.02 0.02 0.05"/>') + _link("f2", '<box size="0.02 0.02 0.05"/>')
-            + _joint("arm", "world", "a") + _joint("finger1", "a", "f1", "prismatic", limit='lower="0" upper="0.04"')
-            + _joint("finger2", "a", "f2", "prismatic", extra='<mimic joint="finger1" multiplier="-1" offset="0.01"/>',
-                     limit='lower="-0.04" upper="0.04"'))
+    body = (
+        '<link name="world"/>'
+        + _link("a")
+        + _link("f1", '<box size="0.02 0.02 0.05"/>')
+        + _link("f2", '<box size="0.02 0.02 0.05"/>')
+        + _joint("arm", "world", "a")
+        + _joint("finger1", "a", "f1", "prismatic", limit='lower="0" upper="0.04"')
+        + _joint(
+            "finger2",
+            "a",
+            "f2",
+            "prismatic",
+            extra='<mimic joint="finger1" multiplier="-1" offset="0.01"/>',
+            limit='lower="-0.04" upper="0.04"',
+        )
+    )
     urdf = _write(tmp_path / "gripper.urdf", body)
     spec = get_robot(robot_reference(urdf, joints=["arm"], welded_joints={"finger1": 0.03}))
     assert spec.joint_names == ("arm",)
@@ -91,7 +119,10 @@ def test_a_mimic_joint_follows_its_welded_leader_and_a_planned_leader_leaves_it_
 
 
 def test_a_continuous_joint_is_planned_over_a_stated_range(tmp_path):
-    urdf = _write(tmp_path / "spin.urdf", '<link name="world"/>' + _link("a") + _joint("spin", "world", "a", "continuous", limit=""))
+    urdf = _write(
+        tmp_path / "spin.urdf",
+        '<link name="world"/>' + _link("a") + _joint("spin", "world", "a", "continuous", limit=""),
+    )
     spec = robot_from_model(urdf)
     assert spec.lower == pytest.approx((-np.pi,)) and spec.upper == pytest.approx((np.pi,))
     narrow = robot_from_model(urdf, {"continuous_range": 1.0})
@@ -99,11 +130,20 @@ def test_a_continuous_joint_is_planned_over_a_stated_range(tmp_path):
 
 
 def test_joints_outside_the_planning_group_are_welded_and_an_srdf_group_names_them(tmp_path):
-    body = ('<link name="world"/>' + _link("a") + _link("b") + _link("c")
-            + _joint("j1", "world", "a") + _joint("j2", "a", "b") + _joint("j3", "b", "c"))
+    body = (
+        '<link name="world"/>'
+        + _link("a")
+        + _link("b")
+        + _link("c")
+        + _joint("j1", "world", "a")
+        + _joint("j2", "a", "b")
+        + _joint("j3", "b", "c")
+    )
     urdf = _write(tmp_path / "arm.urdf", body)
     srdf = tmp_path / "arm.srdf"
-    srdf.write_text('<robot name="r"><group name="first_two"><chain base_link="world" tip_link="b"/></group></robot>')
+    srdf.write_text(
+        '<robot name="r"><group name="first_two"><chain base_link="world" tip_link="b"/></group></robot>'
+    )
     spec = get_robot(robot_reference(urdf, srdf=srdf, group="first_two", welded_joints={"j3": 0.5}))
     assert spec.joint_names == ("j1", "j2") and dict(spec.welded_joints) == {"j3": 0.5}
     with pytest.raises(ValueError, match="no group 'arm'"):
@@ -114,14 +154,14 @@ def test_joints_outside_the_planning_group_are_welded_and_an_srdf_group_names_th
 
 def test_a_xacro_file_is_expanded_with_its_arguments(tmp_path):
     xacro = tmp_path / "arm.urdf.xacro"
-    xacro.write_text(f'''<?xml version="1.0"?>
+    xacro.write_text(f"""<?xml version="1.0"?>
 <robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:arg name="length" default="0.3"/>
   <link name="world"/>
   <link name="a">{INERTIAL}<collision><geometry><box size="0.1 0.1 $(arg length)"/></geometry></collision></link>
   <joint name="j" type="revolute"><parent link="world"/><child link="a"/><axis xyz="0 1 0"/>
     <limit lower="-1" upper="1" velocity="1" effort="5"/></joint>
-</robot>''')
+</robot>""")
     spec = get_robot(robot_reference(xacro, xacro_args={"length": "0.6"}))
     assert spec.joint_names == ("j",)
     assert "0.6" in Path(spec.model_path).read_text()
@@ -129,7 +169,10 @@ def test_a_xacro_file_is_expanded_with_its_arguments(tmp_path):
 
 def test_a_link_without_collision_geometry_can_collide_with_its_visual_geometry(tmp_path):
     visual = '<visual><geometry><box size="0.1 0.1 0.3"/></geometry></visual>'
-    urdf = _write(tmp_path / "arm.urdf", f'<link name="world"/><link name="a">{INERTIAL}{visual}</link>' + _joint("j", "world", "a"))
+    urdf = _write(
+        tmp_path / "arm.urdf",
+        f'<link name="world"/><link name="a">{INERTIAL}{visual}</link>' + _joint("j", "world", "a"),
+    )
     with pytest.raises(ValueError, match="no collision geometry"):
         robot_from_model(urdf)
     assert robot_from_model(urdf, {"collision_from_visual": True}).joint_names == ("j",)

@@ -31,11 +31,26 @@ def test_a_callers_checker_gives_its_obstacles_to_the_simulation():
     builder = RobotDiagramBuilder(time_step=0.0)
     plant = builder.plant()
     panda = get_robot("panda").add_to_plant(plant)
-    plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform([0.5, 0.0, 0.2]), Box(0.1, 0.2, 0.3), "crate", CoulombFriction(0.5, 0.5))
-    plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform([0.0, 0.6, 0.4]), Sphere(0.05), "ball", CoulombFriction(0.5, 0.5))
+    plant.RegisterCollisionGeometry(
+        plant.world_body(),
+        RigidTransform([0.5, 0.0, 0.2]),
+        Box(0.1, 0.2, 0.3),
+        "crate",
+        CoulombFriction(0.5, 0.5),
+    )
+    plant.RegisterCollisionGeometry(
+        plant.world_body(), RigidTransform([0.0, 0.6, 0.4]), Sphere(0.05), "ball", CoulombFriction(0.5, 0.5)
+    )
     plant.Finalize()
-    checker = SceneGraphCollisionChecker(model=builder.Build(), robot_model_instances=[panda], edge_step_size=0.01,
-                                         env_collision_padding=0.0, self_collision_padding=0.0)
+    checker = SceneGraphCollisionChecker(
+        model=builder.Build(),
+        robot_model_instances=[panda],
+        edge_step_size=0.01,
+        env_collision_padding=0.0,
+        self_collision_padding=0.0,
+    )
     scene = scene_from_checker(checker)
     kinds = sorted((o.kind, o.size, o.position) for o in scene.obstacles)
-    assert kinds == sorted([(ShapeKind.BOX, (0.1, 0.2, 0.3), (0.5, 0.0, 0.2)), (ShapeKind.SPHERE, (0.05,), (0.0, 0.6, 0.4))])
+    assert kinds == sorted(
+        [(ShapeKind.BOX, (0.1, 0.2, 0.3), (0.5, 0.0, 0.2)), (ShapeKind.SPHERE, (0.05,), (0.0, 0.6, 0.4))]
+    )

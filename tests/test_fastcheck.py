@@ -15,8 +15,13 @@ from mnp_drake.robot import get_robot, robots_root
 from mnp_drake.scenes import Scene, box_obstacle, make_scene
 from mnp_drake.spheres import SphereFit, cover_shape
 
-SMALL_ROBOTS = [("point2d", "simple2d"), ("rigid2d", "simple2d"), ("link2", "simple2d"), ("link3", "simple2d"),
-                ("point3d", "complex3d")]
+SMALL_ROBOTS = [
+    ("point2d", "simple2d"),
+    ("rigid2d", "simple2d"),
+    ("link2", "simple2d"),
+    ("link3", "simple2d"),
+    ("point3d", "complex3d"),
+]
 
 
 def _surface(shape, rng: np.random.Generator, n: int = 4000) -> np.ndarray:
@@ -65,20 +70,35 @@ def _surface(shape, rng: np.random.Generator, n: int = 4000) -> np.ndarray:
 PANDA_MESHES = ["link0", "link5", "hand", "finger"]
 
 
-@pytest.mark.parametrize("shape", [Box(2.5, 0.1, 0.1), Box(0.3, 0.2, 0.1), Cylinder(0.05, 0.3), Capsule(0.05, 0.4),
-                                   Ellipsoid(0.1, 0.2, 0.3), Sphere(0.1)] + PANDA_MESHES,
-                         ids=lambda s: s if isinstance(s, str) else type(s).__name__)
+@pytest.mark.parametrize(
+    "shape",
+    [
+        Box(2.5, 0.1, 0.1),
+        Box(0.3, 0.2, 0.1),
+        Cylinder(0.05, 0.3),
+        Capsule(0.05, 0.4),
+        Ellipsoid(0.1, 0.2, 0.3),
+        Sphere(0.1),
+    ]
+    + PANDA_MESHES,
+    ids=lambda s: s if isinstance(s, str) else type(s).__name__,
+)
 def test_sphere_cover_contains_each_shapes_surface(shape, tmp_path, monkeypatch):
     monkeypatch.setenv("MNP_DRAKE_CACHE", str(tmp_path))
     if isinstance(shape, str):
-        with importlib.resources.as_file(robots_root() / "panda" / "meshes" / "collision" / f"{shape}.obj") as path:
+        with importlib.resources.as_file(
+            robots_root() / "panda" / "meshes" / "collision" / f"{shape}.obj"
+        ) as path:
             shape = Convex(str(path))
     rng = np.random.default_rng(0)
     fit = SphereFit(max_spheres_per_shape=8, levels=2)
     cover = cover_shape(shape, fit)
     points = _surface(shape, rng)
     for level_spheres in (cover.leaves, cover.spheres[: cover.roots, :4]):
-        gap = np.linalg.norm(points[:, None, :] - level_spheres[None, :, :3], axis=2) - level_spheres[None, :, 3]
+        gap = (
+            np.linalg.norm(points[:, None, :] - level_spheres[None, :, :3], axis=2)
+            - level_spheres[None, :, 3]
+        )
         assert np.all(gap.min(axis=1) <= 0.0), "a surface point lies outside every sphere"
     inner = cover.spheres[cover.spheres[:, 7] >= 0][:, 4:]
     if len(inner) and not isinstance(shape, (Convex,)):
@@ -104,7 +124,9 @@ def test_fast_answers_equal_drakes_on_random_configurations_and_edges(robot, fam
     m = 60 if robot == "panda" else 300
     starts = fast.robot.sample_uniform(rng, m)
     span = fast.robot.upper_array - fast.robot.lower_array
-    ends = np.clip(starts + rng.normal(size=starts.shape) * 0.05 * span, fast.robot.lower_array, fast.robot.upper_array)
+    ends = np.clip(
+        starts + rng.normal(size=starts.shape) * 0.05 * span, fast.robot.lower_array, fast.robot.upper_array
+    )
     np.testing.assert_array_equal(fast.edges_are_free(starts, ends), drake.edges_are_free(starts, ends))
     assert fast.drake_configurations < fast.configurations_checked
 
@@ -124,7 +146,9 @@ def test_configurations_in_contact_are_left_to_drake_and_answered_as_drake_does(
 
 
 def test_an_edge_that_crosses_an_obstacle_between_its_ends_is_not_free():
-    world = make_world("point2d", Scene((box_obstacle("wall", (0.0, 0.0, 0.0), (0.4, 10.0, 1.0)),)), parallelism=1)
+    world = make_world(
+        "point2d", Scene((box_obstacle("wall", (0.0, 0.0, 0.0), (0.4, 10.0, 1.0)),)), parallelism=1
+    )
     a, b = np.array([-3.0, 0.0]), np.array([3.0, 0.0])
     assert world.is_free(a) and world.is_free(b)
     assert not world.edge_is_free(a, b)
@@ -151,12 +175,22 @@ def test_a_users_own_checker_gets_the_fast_path_with_drakes_answers():
     spec.add_to_plant(builder.plant())
     plant = builder.plant()
     for k, (x, y) in enumerate([(4.0, 0.0), (-3.0, 5.0), (0.0, -6.0)]):
-        plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform([x, y, 0.0]), Cylinder(1.5, 2.0), f"post{k}",
-                                        CoulombFriction(0.9, 0.8))
+        plant.RegisterCollisionGeometry(
+            plant.world_body(),
+            RigidTransform([x, y, 0.0]),
+            Cylinder(1.5, 2.0),
+            f"post{k}",
+            CoulombFriction(0.9, 0.8),
+        )
     plant.Finalize()
     diagram = builder.Build()
-    checker = SceneGraphCollisionChecker(model=diagram, robot_model_instances=[plant.GetModelInstanceByName("link2")],
-                                         edge_step_size=0.05, env_collision_padding=0.01, self_collision_padding=0.0)
+    checker = SceneGraphCollisionChecker(
+        model=diagram,
+        robot_model_instances=[plant.GetModelInstanceByName("link2")],
+        edge_step_size=0.05,
+        env_collision_padding=0.01,
+        self_collision_padding=0.0,
+    )
     world = world_from_checker(None, checker)
     assert world.collision is Collision.SPHERES and world.sphere_checker().num_obstacles == 3
     qs = world.robot.sample_uniform(np.random.default_rng(4), 2000)
@@ -170,9 +204,14 @@ def test_a_checker_with_its_own_metric_is_checked_by_drake_alone():
     get_robot("point2d").add_to_plant(builder.plant())
     builder.plant().Finalize()
     diagram = builder.Build()
-    checker = SceneGraphCollisionChecker(model=diagram, robot_model_instances=[diagram.plant().GetModelInstanceByName("point2d")],
-                                         edge_step_size=0.1, env_collision_padding=0.0, self_collision_padding=0.0,
-                                         configuration_distance_function=lambda a, b: 2.0 * float(np.linalg.norm(b - a)))
+    checker = SceneGraphCollisionChecker(
+        model=diagram,
+        robot_model_instances=[diagram.plant().GetModelInstanceByName("point2d")],
+        edge_step_size=0.1,
+        env_collision_padding=0.0,
+        self_collision_padding=0.0,
+        configuration_distance_function=lambda a, b: 2.0 * float(np.linalg.norm(b - a)),
+    )
     world = world_from_checker(None, checker)
     assert world.sphere_checker() is None and world.collision is Collision.DRAKE
     assert world.is_free(np.zeros(2))

@@ -5,13 +5,18 @@ import pytest
 from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 from pydrake.trajectories import PiecewisePolynomial
 
-from mnp_drake.checkpoint import load_checkpoint
+from mnp_drake.checkpoint import Checkpoint, load_checkpoint
 from mnp_drake.collision import add_obstacles, make_world, recheck_world
-from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner, pretrained_options
+from mnp_drake.learned_planners import (
+    MnpPlanner,
+    MPNetPlanner,
+    NeuralPlannerOptions,
+    Replanner,
+    pretrained_options,
+)
 from mnp_drake.networks import MNPModel, mnp_config
-from mnp_drake.checkpoint import Checkpoint
 from mnp_drake.paths import is_feasible
-from mnp_drake.planning import PlanningProblem, PlanStatus
+from mnp_drake.planning import PlanStatus
 from mnp_drake.queries import sample_queries
 from mnp_drake.robot import available_robots, get_robot
 from mnp_drake.scenes import Scene, box_obstacle, make_scene
@@ -47,13 +52,17 @@ def _untrained(robot, seed=0):
 
     torch.manual_seed(seed)
     spec = get_robot(robot)
-    model = MNPModel(mnp_config("tiny", dim=spec.dim, workspace_dim=spec.workspace_dim, cloud_scale=20.0)).eval()
+    model = MNPModel(
+        mnp_config("tiny", dim=spec.dim, workspace_dim=spec.workspace_dim, cloud_scale=20.0)
+    ).eval()
     return Checkpoint("mnp", robot, model, spec.lower_array, spec.upper_array, {})
 
 
 def test_mnp_origin_reports_infeasible_paths_as_a_status():
     world = unseen_world("link3")
-    origin = MnpPlanner(_untrained("link3"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=2), world=world)
+    origin = MnpPlanner(
+        _untrained("link3"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=2), world=world
+    )
     statuses = []
     for q in sample_queries(world, 6, seed=0):
         result = origin.plan(q.start, q.goal)
@@ -64,14 +73,23 @@ def test_mnp_origin_reports_infeasible_paths_as_a_status():
             assert result.status is PlanStatus.INFEASIBLE_PATH and not is_feasible(world, result.path)
     assert PlanStatus.INFEASIBLE_PATH in statuses
     fine = recheck_world(world)
-    for replanner in (Replanner.RRT, Replanner.RRT_CONNECT, Replanner.BKPIECE, Replanner.LBKPIECE):  # an untrained network: the repair does the work
+    for replanner in (
+        Replanner.RRT,
+        Replanner.RRT_CONNECT,
+        Replanner.BKPIECE,
+        Replanner.LBKPIECE,
+    ):  # an untrained network: the repair does the work
         for roots in (1, 16):  # from the colliding segment's ends, or from the free path on both sides of it
             repaired = origin.with_options(replanner=replanner, time_limit=10.0, repair_roots=roots)
             replanned = 0
             for q in sample_queries(world, 3, seed=0):
                 result = repaired.plan(q.start, q.goal)
                 assert result, result.status
-                assert is_feasible(fine, result.path) and np.array_equal(result.path[0], q.start) and np.array_equal(result.path[-1], q.goal)
+                assert (
+                    is_feasible(fine, result.path)
+                    and np.array_equal(result.path[0], q.start)
+                    and np.array_equal(result.path[-1], q.goal)
+                )
                 replanned += result.stats.replanned_segments
             assert replanned >= 1
     assert repaired.name == "MNP(LBKPIECE)" and origin.name == "MNP(Origin)"
@@ -83,14 +101,22 @@ def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_che
     ckpt = load_checkpoint(tiny_checkpoint("link3"), robot=get_robot("link3"))
     world = unseen_world("link3")
     fine = recheck_world(world)
-    plain = MnpPlanner(ckpt, NeuralPlannerOptions(time_limit=10.0, seed=3, sigma_scale=2.0, replanner=Replanner.NONE), world=world)
+    plain = MnpPlanner(
+        ckpt,
+        NeuralPlannerOptions(time_limit=10.0, seed=3, sigma_scale=2.0, replanner=Replanner.NONE),
+        world=world,
+    )
     shortened = plain.with_options(shortcut_steps=50)
     compared = 0
     for q in sample_queries(world, 4, seed=6):
         a, b = plain.plan(q.start, q.goal), shortened.plan(q.start, q.goal)
         assert bool(a) == bool(b)  # the same seeded search; shortcutting only follows a solution
         if b:
-            assert np.array_equal(b.path[0], q.start) and np.array_equal(b.path[-1], q.goal) and is_feasible(fine, b.path)
+            assert (
+                np.array_equal(b.path[0], q.start)
+                and np.array_equal(b.path[-1], q.goal)
+                and is_feasible(fine, b.path)
+            )
             assert b.length <= a.length + 1e-9 and b.stats.edge_checks >= a.stats.edge_checks
             # the shortcutting's own checks are all the two runs differ by
             assert a.stats.extra["shortcut_edge_checks"] == 0
@@ -103,14 +129,23 @@ def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_che
 
 def test_a_second_sampled_pass_only_adds_solutions():
     world = unseen_world("link3")
-    base = MnpPlanner(_untrained("link3"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=2, sigma_scale=2.0,
-                                                                rank_candidates=False), world=world)
+    base = MnpPlanner(
+        _untrained("link3"),
+        NeuralPlannerOptions(
+            replanner=Replanner.NONE, max_iterations=2, sigma_scale=2.0, rank_candidates=False
+        ),
+        world=world,
+    )
     rescued = 0
-    for i, q in enumerate(sample_queries(world, 8, seed=1)):  # fresh planners, one seed a query: the same first pass
+    for i, q in enumerate(
+        sample_queries(world, 8, seed=1)
+    ):  # fresh planners, one seed a query: the same first pass
         a = base.with_options(seed=i).plan(q.start, q.goal)
         b = base.with_options(seed=i, sampled_passes=2).plan(q.start, q.goal)
         assert bool(b) or not a  # the first pass is the same seeded pass
-        assert b.stats.extra["passes"] == (1 if a else 2)  # a second pass only where the first found no free path
+        assert b.stats.extra["passes"] == (
+            1 if a else 2
+        )  # a second pass only where the first found no free path
         assert b.stats.extra["steps"] >= a.stats.extra["steps"]
         rescued += bool(b) and not a
     assert rescued >= 1
@@ -121,8 +156,13 @@ def test_a_second_sampled_pass_only_adds_solutions():
 def test_trees_that_connect_through_a_colliding_step_get_another_pass():
     # one candidate a step: a step whose candidate collides keeps it, and the trees may still connect through it
     world = unseen_world("point2d")
-    base = MnpPlanner(_untrained("point2d"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=6, max_samples=1,
-                                                                  sigma_scale=2.0, rank_candidates=False), world=world)
+    base = MnpPlanner(
+        _untrained("point2d"),
+        NeuralPlannerOptions(
+            replanner=Replanner.NONE, max_iterations=6, max_samples=1, sigma_scale=2.0, rank_candidates=False
+        ),
+        world=world,
+    )
     fine = recheck_world(world)
     retried = 0
     for i, q in enumerate(sample_queries(world, 12, seed=3)):
@@ -130,7 +170,9 @@ def test_trees_that_connect_through_a_colliding_step_get_another_pass():
         b = base.with_options(seed=i, sampled_passes=4).plan(q.start, q.goal)
         assert a.stats.extra["passes"] == 1
         if a:
-            assert b and b.stats.extra["passes"] == 1 and np.array_equal(a.path, b.path)  # the same seeded first pass
+            assert (
+                b and b.stats.extra["passes"] == 1 and np.array_equal(a.path, b.path)
+            )  # the same seeded first pass
         elif a.stats.extra["connected"] and a.stats.extra.get("blocked_steps"):
             assert a.status is PlanStatus.INFEASIBLE_PATH and not is_feasible(world, a.path)
             assert b.stats.extra["passes"] > 1  # connected, yet not free: not the end of the search
@@ -148,7 +190,9 @@ def test_repair_roots_lie_along_the_free_path():
     run = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
     roots, follows = roots_along(run, 0.5, 100)
     assert len(roots) == 2 + 4 + 1 and np.array_equal(roots[-1], run[-1]) and follows[-1] == 2
-    for q, m in zip(roots, follows):  # each lies on the segment after waypoint m (the last: on the last waypoint)
+    for q, m in zip(
+        roots, follows
+    ):  # each lies on the segment after waypoint m (the last: on the last waypoint)
         a, b = run[m], run[min(m + 1, len(run) - 1)]
         assert np.isclose(np.linalg.norm(q - a) + np.linalg.norm(b - q), np.linalg.norm(b - a))
     thinned, _ = roots_along(run, 0.5, 3)
@@ -156,10 +200,19 @@ def test_repair_roots_lie_along_the_free_path():
 
 
 def test_budget_stops_an_unsolvable_query():
-    walls = Scene(tuple(
-        box_obstacle(f"wall{i}", c, s)
-        for i, (c, s) in enumerate([((0, 3, 0), (8, 1, 2)), ((0, -3, 0), (8, 1, 2)), ((3, 0, 0), (1, 8, 2)), ((-3, 0, 0), (1, 8, 2))])
-    ))
+    walls = Scene(
+        tuple(
+            box_obstacle(f"wall{i}", c, s)
+            for i, (c, s) in enumerate(
+                [
+                    ((0, 3, 0), (8, 1, 2)),
+                    ((0, -3, 0), (8, 1, 2)),
+                    ((3, 0, 0), (1, 8, 2)),
+                    ((-3, 0, 0), (1, 8, 2)),
+                ]
+            )
+        )
+    )
     world = make_world("point2d", walls)
     planner = MnpPlanner(_untrained("point2d"), NeuralPlannerOptions(time_limit=0.5), world=world)
     result = planner.plan(np.zeros(2), np.array([10.0, 10.0]))
@@ -170,7 +223,9 @@ def test_budget_stops_an_unsolvable_query():
 def test_mpnet_planners_solve_with_hybrid_replanning(tiny_checkpoint):
     ckpt = load_checkpoint(tiny_checkpoint("point2d", "mpnet"))
     world = unseen_world("point2d")
-    hybrid = MPNetPlanner(ckpt, NeuralPlannerOptions(replanner=Replanner.HYBRID, time_limit=10.0), world=world)
+    hybrid = MPNetPlanner(
+        ckpt, NeuralPlannerOptions(replanner=Replanner.HYBRID, time_limit=10.0), world=world
+    )
     neural = hybrid.with_options(replanner=Replanner.NEURAL)
     assert (hybrid.name, neural.name) == ("MPNet(HR)", "MPNet(NR)")
     for q in sample_queries(world, 2, seed=3):
@@ -184,11 +239,21 @@ def test_mpnet_planners_solve_with_hybrid_replanning(tiny_checkpoint):
 
 def test_plain_drake_script_with_its_own_diagram(tiny_checkpoint):
     builder = RobotDiagramBuilder(time_step=0.0)
-    panda = get_robot("panda").add_to_plant(builder.plant())  # the URDF, with the fingers welded at their opening
+    panda = get_robot("panda").add_to_plant(
+        builder.plant()
+    )  # the URDF, with the fingers welded at their opening
     add_obstacles(builder.plant(), Scene((box_obstacle("crate", (0.5, 0.0, 0.3), (0.2, 0.6, 0.6)),)))
     builder.plant().Finalize()
-    checker = SceneGraphCollisionChecker(model=builder.Build(), robot_model_instances=[panda], edge_step_size=0.01, env_collision_padding=0.005, self_collision_padding=0.0)
-    planner = MnpPlanner.from_pretrained(tiny_checkpoint("panda"), checker, NeuralPlannerOptions(time_limit=20.0))
+    checker = SceneGraphCollisionChecker(
+        model=builder.Build(),
+        robot_model_instances=[panda],
+        edge_step_size=0.01,
+        env_collision_padding=0.005,
+        self_collision_padding=0.0,
+    )
+    planner = MnpPlanner.from_pretrained(
+        tiny_checkpoint("panda"), checker, NeuralPlannerOptions(time_limit=20.0)
+    )
     start = np.array([-1.3, 0.3, 0.0, -1.5, 0.0, 1.8, 0.785])
     goal = np.array([1.3, 0.3, 0.0, -1.5, 0.0, 1.8, 0.785])
     assert not checker.CheckEdgeCollisionFree(start, goal)
@@ -203,7 +268,12 @@ def test_plain_drake_script_with_its_own_diagram(tiny_checkpoint):
     (arm,) = unwelded.parser().AddModels(str(get_robot("panda").model_path))  # fingers left free: 9 positions
     unwelded.plant().Finalize()
     with pytest.raises(ValueError, match="welds panda_finger_joint1"):
-        MnpPlanner.from_pretrained(tiny_checkpoint("panda"), SceneGraphCollisionChecker(model=unwelded.Build(), robot_model_instances=[arm], edge_step_size=0.01))
+        MnpPlanner.from_pretrained(
+            tiny_checkpoint("panda"),
+            SceneGraphCollisionChecker(
+                model=unwelded.Build(), robot_model_instances=[arm], edge_step_size=0.01
+            ),
+        )
 
 
 def test_bad_inputs_raise(tiny_checkpoint):
@@ -235,13 +305,21 @@ def test_every_shipped_model_loads():
         assert planner.robot.name == entry["robot"] and planner.options.sigma_scale == entry["sigma_scale"]
         assert planner.options.weight_temperature == entry.get("weight_temperature", 1.0)
         assert planner.options.rank_candidates is entry.get("rank_candidates", True)
-        assert planner.options.replanner.value == entry.get("replanner", "rrt")  # the repair models.yaml recommends
-        for field_name in set(PLANNER_FIELDS) - {"replanner"}:  # the other planner options models.yaml recommends, or the defaults
-            assert getattr(planner.options, field_name) == entry.get(field_name, getattr(NeuralPlannerOptions(), field_name))
+        assert planner.options.replanner.value == entry.get(
+            "replanner", "rrt"
+        )  # the repair models.yaml recommends
+        for field_name in set(PLANNER_FIELDS) - {
+            "replanner"
+        }:  # the other planner options models.yaml recommends, or the defaults
+            assert getattr(planner.options, field_name) == entry.get(
+                field_name, getattr(NeuralPlannerOptions(), field_name)
+            )
         assert pretrained_options(name, time_limit=3.0) == replace(planner.options, time_limit=3.0)
         if "mpnet" in entry:
             assert MPNetPlanner.from_pretrained(name, world).name == "MPNet(HR)"
-    panda = MnpPlanner.from_pretrained("panda", make_world("panda"))  # a robot name: its default family's model
+    panda = MnpPlanner.from_pretrained(
+        "panda", make_world("panda")
+    )  # a robot name: its default family's model
     assert panda.robot.name == "panda" and panda.options.sigma_scale == models["panda_cubes"]["sigma_scale"]
     assert panda.name == "MNP(LBKPIECE)"  # the repair that solved the most MotionBenchMaker problems
     with pytest.raises(ValueError, match="no shipped model"):
@@ -262,7 +340,9 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
     robot = get_robot("point2d")
     no_cloud = np.zeros((0, 2))
     # a spread of half the normalized box: many candidates fall beyond the joint limits and are clipped onto them
-    first = UninformedPlanner(robot, UninformedSampler(step=0.3, sigma=0.5), NeuralPlannerOptions(check_batch=40), world=world)
+    first = UninformedPlanner(
+        robot, UninformedSampler(step=0.3, sigma=0.5), NeuralPlannerOptions(check_batch=40), world=world
+    )
     shortest, clipped_last = first.with_options(shortest_of=2), first.with_options(clipped_last=True)
     z = first.encode(no_cloud)
     chose_differently = reordered = 0
@@ -273,24 +353,36 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
         assert free.any()
         a = first.with_options(seed=i)._steer(world, z, q.start, q.goal, PlanStats())
         b = shortest.with_options(seed=i)._steer(world, z, q.start, q.goal, PlanStats())
-        np.testing.assert_array_equal(a, drawn[np.flatnonzero(free)[0]])  # the paper's rule: the first free one
-        assert _via_length(q.start, b[None], q.goal)[0] == pytest.approx(_via_length(q.start, drawn[free], q.goal).min())
+        np.testing.assert_array_equal(
+            a, drawn[np.flatnonzero(free)[0]]
+        )  # the paper's rule: the first free one
+        assert _via_length(q.start, b[None], q.goal)[0] == pytest.approx(
+            _via_length(q.start, drawn[free], q.goal).min()
+        )
         chose_differently += not np.array_equal(a, b)
 
         ordered = clipped_last.with_options(seed=i).sample_next(no_cloud, q.start, q.goal, 40)
         on_limits = np.isclose(np.abs(robot.normalize(ordered)), 1.0).any(axis=1)
         assert on_limits.any() and not on_limits.all()
-        assert not (on_limits[:-1] & ~on_limits[1:]).any()  # no candidate on the limits before one inside them
+        assert not (
+            on_limits[:-1] & ~on_limits[1:]
+        ).any()  # no candidate on the limits before one inside them
         assert sorted(map(tuple, ordered)) == sorted(map(tuple, drawn))  # the same draws, reordered
         reordered += not np.array_equal(ordered, drawn)
     assert chose_differently >= 1 and reordered >= 1
 
     import torch
 
-    torch.manual_seed(0)  # MNP with a screen (an untrained head): its predicted-connecting candidates checked in pairs
+    torch.manual_seed(
+        0
+    )  # MNP with a screen (an untrained head): its predicted-connecting candidates checked in pairs
     model = MNPModel(mnp_config("tiny", dim=2, workspace_dim=2, cloud_scale=20.0, cspace_hidden=(16,))).eval()
     ckpt = Checkpoint("mnp", "point2d", model, robot.lower_array, robot.upper_array, {})
-    planner = MnpPlanner(ckpt, NeuralPlannerOptions(time_limit=10.0, seed=1, sigma_scale=2.0, shortest_of=2, clipped_last=True), world=world)
+    planner = MnpPlanner(
+        ckpt,
+        NeuralPlannerOptions(time_limit=10.0, seed=1, sigma_scale=2.0, shortest_of=2, clipped_last=True),
+        world=world,
+    )
     assert planner.screens_candidates
     fine = recheck_world(world)
     for q in sample_queries(world, 2, seed=4):

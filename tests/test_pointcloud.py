@@ -18,24 +18,31 @@ def signed_distances(world, points):
     query = sg.get_query_output_port().Eval(sg.GetMyContextFromRoot(context))
     inspector = query.inspector()
     robot_geoms = {
-        g for b in world.plant.GetBodyIndices(world.model_instance)
+        g
+        for b in world.plant.GetBodyIndices(world.model_instance)
         for g in world.plant.GetCollisionGeometriesForBody(world.plant.get_body(b))
     }
     out = []
     for p in points:
         p3 = np.append(p, 0.0) if len(p) == 2 else p
-        ds = [r.distance for r in query.ComputeSignedDistanceToPoint(p3, threshold=10.0) if r.id_G not in robot_geoms]
+        ds = [
+            r.distance
+            for r in query.ComputeSignedDistanceToPoint(p3, threshold=10.0)
+            if r.id_G not in robot_geoms
+        ]
         out.append(min(ds, key=abs))
     assert inspector.NumGeometriesWithRole(Role.kProximity) > 0
     return np.asarray(out)
 
 
-MIXED = Scene((
-    box_obstacle("box", (0.5, 0.2, 0.3), (0.2, 0.3, 0.1), yaw=0.4),
-    Obstacle(ShapeKind.SPHERE, (0.1,), (0.0, 0.5, 0.5), name="ball"),
-    Obstacle(ShapeKind.CYLINDER, (0.05, 0.3), (-0.4, 0.0, 0.4), (0.92, 0.38, 0.0, 0.0), name="can"),
-    Obstacle(ShapeKind.CAPSULE, (0.04, 0.2), (0.0, -0.5, 0.6), (0.7, 0.0, 0.7, 0.0), name="pill"),
-))
+MIXED = Scene(
+    (
+        box_obstacle("box", (0.5, 0.2, 0.3), (0.2, 0.3, 0.1), yaw=0.4),
+        Obstacle(ShapeKind.SPHERE, (0.1,), (0.0, 0.5, 0.5), name="ball"),
+        Obstacle(ShapeKind.CYLINDER, (0.05, 0.3), (-0.4, 0.0, 0.4), (0.92, 0.38, 0.0, 0.0), name="can"),
+        Obstacle(ShapeKind.CAPSULE, (0.04, 0.2), (0.0, -0.5, 0.6), (0.7, 0.0, 0.7, 0.0), name="pill"),
+    )
+)
 
 
 def test_surface_points_lie_on_every_primitive():
@@ -45,7 +52,10 @@ def test_surface_points_lie_on_every_primitive():
     assert np.abs(signed_distances(world, pts)).max() < 1e-6
 
 
-@pytest.mark.parametrize("robot, family, n", [("point2d", "simple2d", 1400), ("point3d", "complex3d", 1000), ("panda", "panda_shelves", 500)])
+@pytest.mark.parametrize(
+    "robot, family, n",
+    [("point2d", "simple2d", 1400), ("point3d", "complex3d", 1000), ("panda", "panda_shelves", 500)],
+)
 def test_family_clouds_default_size_reproducible_on_surfaces(robot, family, n):
     world = make_world(robot, make_scene(family, 7))
     a = sample_surface_points(world, seed=11)
@@ -66,7 +76,12 @@ def test_planar_cloud_is_the_section_boundary():
 
 
 def test_depth_camera_sees_obstacles_not_the_robot():
-    scene = Scene((box_obstacle("table", (0.5, 0.0, -0.02), (1.0, 1.0, 0.04)), box_obstacle("cube", (0.5, 0.3, 0.3), (0.1, 0.1, 0.1))))
+    scene = Scene(
+        (
+            box_obstacle("table", (0.5, 0.0, -0.02), (1.0, 1.0, 0.04)),
+            box_obstacle("cube", (0.5, 0.3, 0.3), (0.1, 0.1, 0.1)),
+        )
+    )
     world = make_world("panda", scene)
     q = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
     pts = depth_camera_points(world, q, num_points=300, seed=0)

@@ -7,11 +7,11 @@ from mnp_drake.collision import make_world, recheck_world
 from mnp_drake.learned_planners import MnpPlanner, pretrained_options
 from mnp_drake.ompl_planners import OmplOptions, RRTConnect
 from mnp_drake.paths import is_feasible
-from mnp_drake.planning import PlanResult, PlanStatus, PlanningProblem
+from mnp_drake.planning import PlanningProblem, PlanResult, PlanStatus
 from mnp_drake.problems import (
-    SceneProblem,
     ProblemSet,
     Query,
+    SceneProblem,
     load_motionbenchmaker,
     load_problems,
     problems_to_dict,
@@ -24,9 +24,17 @@ from mnp_drake.scenes import Obstacle, Scene, ShapeKind, make_scene
 
 def test_problem_file_round_trips(tmp_path):
     scene = make_scene("panda_shelves", 4)
-    extra = Scene(scene.obstacles + (Obstacle(ShapeKind.CAPSULE, (0.03, 0.1), (0.2, 0.2, 0.9), (0.9, 0.1, 0.0, 0.0), "pill"),), "panda_shelves", 4)
+    extra = Scene(
+        scene.obstacles
+        + (Obstacle(ShapeKind.CAPSULE, (0.03, 0.1), (0.2, 0.2, 0.9), (0.9, 0.1, 0.0, 0.0), "pill"),),
+        "panda_shelves",
+        4,
+    )
     cloud = np.random.default_rng(0).normal(size=(20, 3))
-    q = Query(np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]), np.array([0.5, 0.2, 0.0, -2.0, 0.0, 2.0, 0.0]))
+    q = Query(
+        np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]),
+        np.array([0.5, 0.2, 0.0, -2.0, 0.0, 2.0, 0.0]),
+    )
     ps = ProblemSet("panda", (SceneProblem("a", extra, (q, q), cloud), SceneProblem("b", Scene(()), (q,))))
     path = tmp_path / "problems.json"
     save_problems(ps, path)
@@ -42,8 +50,18 @@ def test_problem_file_round_trips(tmp_path):
 def _valid_file():
     q = {"start": [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785], "goal": [0.5, 0.2, 0.0, -2.0, 0.0, 2.0, 0.0]}
     return {
-        "format": "mnp_drake.problems", "version": 1, "robot": "panda",
-        "problems": [{"name": "p", "obstacles": [{"name": "b", "type": "box", "size": [0.1, 0.1, 0.1], "position": [0.5, 0, 0.5]}], "queries": [q]}],
+        "format": "mnp_drake.problems",
+        "version": 1,
+        "robot": "panda",
+        "problems": [
+            {
+                "name": "p",
+                "obstacles": [
+                    {"name": "b", "type": "box", "size": [0.1, 0.1, 0.1], "position": [0.5, 0, 0.5]}
+                ],
+                "queries": [q],
+            }
+        ],
     }
 
 
@@ -52,8 +70,14 @@ def _valid_file():
     [
         (lambda d: d.update(version=2), "version"),
         (lambda d: d.update(robot="ur5"), "unknown robot"),
-        (lambda d: d["problems"][0]["queries"][0].update(goal=[0.0] * 6), r"problems\[0\]\.queries\[0\]\.goal: expected shape \(7,\)"),
-        (lambda d: d["problems"][0]["queries"][0].update(start=[0, 0, 0, 0.5, 0, 0, 0]), r"queries\[0\]\.start\[3\].*panda_joint4"),
+        (
+            lambda d: d["problems"][0]["queries"][0].update(goal=[0.0] * 6),
+            r"problems\[0\]\.queries\[0\]\.goal: expected shape \(7,\)",
+        ),
+        (
+            lambda d: d["problems"][0]["queries"][0].update(start=[0, 0, 0, 0.5, 0, 0, 0]),
+            r"queries\[0\]\.start\[3\].*panda_joint4",
+        ),
         (lambda d: d["problems"][0]["obstacles"][0].update(type="cone"), r"obstacles\[0\]\.type"),
         (lambda d: d["problems"][0]["obstacles"][0].update(size=[0.1, 0.1]), r"obstacles\[0\].*size"),
         (lambda d: d["problems"][0].update(colour="red"), r"problems\[0\]: unknown keys \['colour'\]"),
@@ -85,8 +109,15 @@ def test_motionbenchmaker_problems_load(mbm_root):
         assert p.name == f"{name}/0001" and len(p.scene.obstacles) > 0
         world = make_world("panda", p.scene)
         assert world.is_free(p.queries[0].start) and world.is_free(p.queries[0].goal)
-    cylinders = [o for o in load_motionbenchmaker(mbm_root / "box", limit=1).problems[0].scene.obstacles if o.kind is ShapeKind.CYLINDER]
-    assert cylinders and cylinders[0].size == (0.03, 0.14)  # MoveIt's [height, radius] becomes (radius, length)
+    cylinders = [
+        o
+        for o in load_motionbenchmaker(mbm_root / "box", limit=1).problems[0].scene.obstacles
+        if o.kind is ShapeKind.CYLINDER
+    ]
+    assert cylinders and cylinders[0].size == (
+        0.03,
+        0.14,
+    )  # MoveIt's [height, radius] becomes (radius, length)
 
 
 def test_motionbenchmaker_grasp_goals_are_free_at_the_sets_finger_opening(mbm_root, tmp_path):
@@ -97,7 +128,9 @@ def test_motionbenchmaker_grasp_goals_are_free_at_the_sets_finger_opening(mbm_ro
     assert back.welded_joints == ps.welded_joints and back.robot_spec() == ps.robot_spec()
     for problem in ps.problems:
         world = make_world(ps.robot_spec(), problem.scene, env_collision_padding=0.0)
-        assert world.is_free(problem.queries[0].start) and world.is_free(problem.queries[0].goal), problem.name
+        assert world.is_free(problem.queries[0].start) and world.is_free(problem.queries[0].goal), (
+            problem.name
+        )
     with pytest.raises(ValueError, match="welded_joints: panda has no welded joint 'panda_joint1'"):
         get_robot("panda").with_welded_joints({"panda_joint1": 0.0})
 
@@ -106,17 +139,26 @@ def test_plan_in_a_bookshelf_rechecks_free_unpadded_at_a_quarter_step(mbm_root):
     ps = load_motionbenchmaker(mbm_root / "bookshelf_thin", limit=1)
     problem = ps.problems[0]
     world = make_world(ps.robot_spec(), problem.scene)
-    result = RRTConnect(OmplOptions(time_limit=20.0, seed=2)).plan(PlanningProblem(world, problem.queries[0].start, problem.queries[0].goal))
+    result = RRTConnect(OmplOptions(time_limit=20.0, seed=2)).plan(
+        PlanningProblem(world, problem.queries[0].start, problem.queries[0].goal)
+    )
     assert result, result.status
     assert is_feasible(recheck_world(world), result.path)
     # the planner a user gets for the Panda: MNP with the lazy bidirectional KPIECE repair
-    mnp = MnpPlanner.from_pretrained("panda_shelves", world, pretrained_options("panda_shelves", time_limit=20.0, seed=2))
-    result = mnp.plan(PlanningProblem(world, problem.queries[0].start, problem.queries[0].goal, problem.point_cloud))
+    mnp = MnpPlanner.from_pretrained(
+        "panda_shelves", world, pretrained_options("panda_shelves", time_limit=20.0, seed=2)
+    )
+    result = mnp.plan(
+        PlanningProblem(world, problem.queries[0].start, problem.queries[0].goal, problem.point_cloud)
+    )
     assert result, result.status
     assert result.planner == "MNP(LBKPIECE)" and is_feasible(recheck_world(world), result.path)
 
 
-@pytest.mark.parametrize("robot, family", [("point2d", "simple2d"), ("link3", "simple2d"), ("point3d", "complex3d"), ("panda", "panda_cubes")])
+@pytest.mark.parametrize(
+    "robot, family",
+    [("point2d", "simple2d"), ("link3", "simple2d"), ("point3d", "complex3d"), ("panda", "panda_cubes")],
+)
 def test_queries_are_valid_non_trivial_and_seeded(robot, family):
     world = make_world(robot, make_scene(family, 2))
     qs = sample_queries(world, 5, seed=4)

@@ -14,6 +14,8 @@ from mnp_drake.robot_check import check_robot
 
 CORPUS = yaml.safe_load((importlib.resources.files("mnp_drake.robots") / "corpus.yaml").read_text())
 ROOT = Path(importlib.metadata.distribution(CORPUS["package"]).locate_file(CORPUS["folder"]))
+
+
 def _marks(entry: dict) -> list:
     marks = [] if entry.get("quick") else [pytest.mark.corpus]
     if entry.get("known_issue"):

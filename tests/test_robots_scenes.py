@@ -34,10 +34,25 @@ def test_spec_limits_follow_the_urdf():
         ("point2d", one_box((0, 0, 0)), [(3.0, 0.0), (-10, 10)], [(0.0, 0.0), (0.99, -0.99)]),
         ("point3d", one_box((0, 0, 5)), [(0, 0, 0), (0, 0, 3.8)], [(0, 0, 5), (0.5, 0.5, 4.5)]),
         # a 2 x 4 rectangle: along y at theta = 0, along x at theta = pi/2
-        ("rigid2d", one_box((4, 0, 0)), [(1.8, 0, 0), (4, 4.2, math.pi / 2)], [(3.5, 0, math.pi / 2), (4, 2.9, 0)]),
+        (
+            "rigid2d",
+            one_box((4, 0, 0)),
+            [(1.8, 0, 0), (4, 4.2, math.pi / 2)],
+            [(3.5, 0, math.pi / 2), (4, 2.9, 0)],
+        ),
         # links of 2.5 m from the base along x at zero angles
-        ("link2", one_box((4.5, 0, 0), (1, 1, 1)), [(0, 0, math.pi / 2, 0), (0, 0, 0, 2.0)], [(0, 0, 0, 0), (2.5, -2.5, math.pi / 2, -math.pi / 2)]),
-        ("link3", one_box((7, 0, 0), (1, 1, 1)), [(0, 0, 0, 0, 1.0), (0, 1, 0, 0, 0)], [(0, 0, 0, 0, 0), (2, 2.5, -math.pi / 2, math.pi / 2, 0)]),
+        (
+            "link2",
+            one_box((4.5, 0, 0), (1, 1, 1)),
+            [(0, 0, math.pi / 2, 0), (0, 0, 0, 2.0)],
+            [(0, 0, 0, 0), (2.5, -2.5, math.pi / 2, -math.pi / 2)],
+        ),
+        (
+            "link3",
+            one_box((7, 0, 0), (1, 1, 1)),
+            [(0, 0, 0, 0, 1.0), (0, 1, 0, 0, 0)],
+            [(0, 0, 0, 0, 0), (2, 2.5, -math.pi / 2, math.pi / 2, 0)],
+        ),
     ],
 )
 def test_planar_and_point_robots_classify_known_configurations(robot, scene, free, colliding):
@@ -52,9 +67,13 @@ def test_the_world_counts_the_configurations_its_checks_cost():
     world = make_world("point2d", one_box((15, 15, 0)))
     step = world.edge_step_size()
     before = world.configurations_checked
-    assert world.edge_is_free(np.zeros(2), np.array([10.5 * step, 0.0]))  # 11 steps: 12 configurations, both ends
+    assert world.edge_is_free(
+        np.zeros(2), np.array([10.5 * step, 0.0])
+    )  # 11 steps: 12 configurations, both ends
     assert world.configurations_checked - before == 12
-    world.edges_are_free(np.zeros((2, 2)), np.array([[3 * step, 0.0], [0.0, 0.5 * step]]))  # 4, then 2 for a short one
+    world.edges_are_free(
+        np.zeros((2, 2)), np.array([[3 * step, 0.0], [0.0, 0.5 * step]])
+    )  # 4, then 2 for a short one
     world.is_free(np.ones(2))
     world.are_free(np.ones((3, 2)))
     assert world.configurations_checked - before == 12 + 6 + 1 + 3
@@ -157,6 +176,7 @@ def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
         plant.SetPositions(context, q.goal)
         hand = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName("panda_hand"))
         tcp = hand.multiply([0.0, 0.0, TCP_OFFSET])
+
         # the fingertips' midpoint at a can's top where the hand comes from above; from the side, near its top
         # and just short of its axis, as MotionBenchMaker's goals hold their cans
         def held(c):
@@ -166,7 +186,9 @@ def test_mbm_family_has_every_kind_and_grasp_goals_hold_a_can():
             radial = np.array([centre[0], centre[1], 0.0]) / np.linalg.norm(centre[:2])
             return centre + [0.0, 0.0, c.size[1] / 2 - SIDE_GRASP_BELOW_TOP] - SIDE_GRASP_STANDOFF * radial
 
-        distance, can = min((np.linalg.norm(tcp - held(c)), c.name) for c in scene.obstacles if c.name.startswith("can"))
+        distance, can = min(
+            (np.linalg.norm(tcp - held(c)), c.name) for c in scene.obstacles if c.name.startswith("can")
+        )
         assert distance < 0.02
         pointing = hand.rotation().matrix()[:, 2]  # the hand's approach axis
         if can.startswith("can_top"):  # in a box: from above, as MotionBenchMaker's box goals
@@ -191,7 +213,9 @@ def test_blocked_queries_go_straight_through_a_block_and_refuse_other_robots():
     span = np.linalg.norm(ends[:, 1] - ends[:, 0], axis=1)
     sizes = [min(o.size[:2]) for o in world.scene.obstacles]
     assert np.all(span >= BLOCKED_GAP[0] + BLOCKED_BEHIND[0] + min(sizes) - 1e-9)
-    assert [q.start.tolist() for q in blocked_queries(world, 12, seed=0)] == [q.start.tolist() for q in queries]
+    assert [q.start.tolist() for q in blocked_queries(world, 12, seed=0)] == [
+        q.start.tolist() for q in queries
+    ]
     with pytest.raises(ValueError, match="2-D point robot"):
         blocked_queries(make_world(get_robot("link2"), family.make(3)), 2)
 

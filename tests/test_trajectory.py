@@ -11,7 +11,9 @@ from mnp_drake.trajectory import SmoothOptions, smooth_trajectory, timed_traject
 
 
 def _samples(trajectory, rate=1000.0):
-    ts = np.append(np.arange(trajectory.start_time(), trajectory.end_time(), 1.0 / rate), trajectory.end_time())
+    ts = np.append(
+        np.arange(trajectory.start_time(), trajectory.end_time(), 1.0 / rate), trajectory.end_time()
+    )
     return ts, np.asarray([trajectory.value(t).ravel() for t in ts])
 
 
@@ -21,12 +23,18 @@ def test_a_right_angle_is_blended_within_the_deviation_and_within_every_limit():
     trajectory, report = smooth_trajectory(path, spec, options=SmoothOptions(deviation=0.5))
     ts, qs = _samples(trajectory)
     assert np.allclose(qs[0], path[0]) and np.allclose(qs[-1], path[-1])
-    assert np.linalg.norm(trajectory.EvalDerivative(ts[0], 1)) < 1e-6 and np.linalg.norm(trajectory.EvalDerivative(ts[-1], 1)) < 1e-6
+    assert (
+        np.linalg.norm(trajectory.EvalDerivative(ts[0], 1)) < 1e-6
+        and np.linalg.norm(trajectory.EvalDerivative(ts[-1], 1)) < 1e-6
+    )
     # the closest the trajectory comes to the corner: at most the deviation, and it does cut it
     closest = np.min(np.linalg.norm(qs - path[1], axis=1))
     assert 0.3 < closest <= 0.5 + 1e-6
     # never farther from the polyline than the deviation
-    off = np.minimum(np.abs(qs[:, 1] + 5.0) + np.maximum(qs[:, 0] - 5.0, 0), np.abs(qs[:, 0] - 5.0) + np.maximum(-5.0 - qs[:, 1], 0))
+    off = np.minimum(
+        np.abs(qs[:, 1] + 5.0) + np.maximum(qs[:, 0] - 5.0, 0),
+        np.abs(qs[:, 0] - 5.0) + np.maximum(-5.0 - qs[:, 1], 0),
+    )
     assert off.max() <= 0.5 + 1e-6
     v, a = np.asarray(spec.velocity_limits), np.asarray(spec.acceleration_limits)
     qd = np.asarray([trajectory.EvalDerivative(t, 1).ravel() for t in ts])

@@ -47,14 +47,16 @@ class ExpertDataset:
     def num_paths(self) -> int:
         return sum(len(e.paths) for e in self.environments)
 
-    def split(self, validation_fraction: float, seed: int) -> tuple["ExpertDataset", "ExpertDataset"]:
+    def split(self, validation_fraction: float, seed: int) -> tuple[ExpertDataset, ExpertDataset]:
         """Held-out environments (not paths) for validation."""
         rng = np.random.default_rng(seed)
         order = rng.permutation(len(self.environments))
         n_val = max(1, int(round(validation_fraction * len(order)))) if len(order) > 1 else 0
         val = sorted(order[:n_val].tolist())
         train = sorted(order[n_val:].tolist())
-        pick = lambda idx: ExpertDataset(self.robot, self.family, [self.environments[i] for i in idx], self.digest)
+        pick = lambda idx: ExpertDataset(
+            self.robot, self.family, [self.environments[i] for i in idx], self.digest
+        )
         return pick(train), pick(val)
 
 
@@ -68,7 +70,9 @@ def load_dataset(folder: str | Path) -> ExpertDataset:
     for k in range(len(config.shard_ranges())):
         path = shard_path(folder, k)
         if not path.is_file():
-            raise ValueError(f"{folder}: shard {path.name} is missing; run `mnp-drake generate` again to finish the job")
+            raise ValueError(
+                f"{folder}: shard {path.name} is missing; run `mnp-drake generate` again to finish the job"
+            )
         data = path.read_bytes()
         digest.update(data)
         try:
@@ -78,7 +82,11 @@ def load_dataset(folder: str | Path) -> ExpertDataset:
             raise ValueError(f"{path}: not a readable shard ({exc})") from None
         offsets = arrays["path_offsets"]
         waypoints = arrays["waypoints"]
-        clouds = arrays["cloud"] if "cloud" in arrays else [environment_cloud(config, int(e))[0] for e in arrays["env_index"]]
+        clouds = (
+            arrays["cloud"]
+            if "cloud" in arrays
+            else [environment_cloud(config, int(e))[0] for e in arrays["env_index"]]
+        )
         by_env = {int(e): EnvironmentData(int(e), c, []) for e, c in zip(arrays["env_index"], clouds)}
         for i, env in enumerate(arrays["path_env"]):
             by_env[int(env)].paths.append(waypoints[offsets[i] : offsets[i + 1]])
@@ -95,7 +103,9 @@ def merge_datasets(datasets: list[ExpertDataset]) -> ExpertDataset:
     first = datasets[0]
     for d in datasets[1:]:
         if (d.robot, d.family) != (first.robot, first.family):
-            raise ValueError(f"datasets: expected one robot and family, got {first.robot}/{first.family} and {d.robot}/{d.family}")
+            raise ValueError(
+                f"datasets: expected one robot and family, got {first.robot}/{first.family} and {d.robot}/{d.family}"
+            )
     if len(datasets) == 1:
         return first
     by_env: dict[int, EnvironmentData] = {}
@@ -171,8 +181,14 @@ class EnvironmentTuples:
     cspace_labels: np.ndarray | None = None
 
 
-def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *, max_step: float | None = None,
-                blocked_only: bool = False) -> list[EnvironmentTuples]:
+def make_tuples(
+    dataset: ExpertDataset,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    *,
+    max_step: float | None = None,
+    blocked_only: bool = False,
+) -> list[EnvironmentTuples]:
     """Tuples of every path step in both directions, per environment.
 
     Args:
@@ -191,22 +207,47 @@ def make_tuples(dataset: ExpertDataset, lower: np.ndarray, upper: np.ndarray, *,
             for way in (path, path[::-1]):
                 seq = interpolate(way, max_step) if max_step else way
                 keep = len(seq) - 1  # tuples: seq[i] -> seq[i + 1] for i < keep
-                if blocked_only:  # stop at the corner where the last straight segment starts (interpolation is per segment)
+                if (
+                    blocked_only
+                ):  # stop at the corner where the last straight segment starts (interpolation is per segment)
                     keep = len(interpolate(way[:-1], max_step)) - 1 if max_step else len(way) - 2
                 cur.append(seq[:keep])
                 nxt.append(seq[1 : keep + 1])
                 goal.append(np.repeat(seq[-1:], keep, axis=0))
         if cur:
-            out.append(EnvironmentTuples(env.env, env.cloud.astype(np.float32), scale(np.concatenate(cur)), scale(np.concatenate(goal)), scale(np.concatenate(nxt))))
+            out.append(
+                EnvironmentTuples(
+                    env.env,
+                    env.cloud.astype(np.float32),
+                    scale(np.concatenate(cur)),
+                    scale(np.concatenate(goal)),
+                    scale(np.concatenate(nxt)),
+                )
+            )
     return out
 
 
 def dataset_summary(dataset: ExpertDataset) -> str:
-    return json.dumps({"robot": dataset.robot, "family": dataset.family, "environments": len(dataset.environments), "paths": dataset.num_paths})
+    return json.dumps(
+        {
+            "robot": dataset.robot,
+            "family": dataset.family,
+            "environments": len(dataset.environments),
+            "paths": dataset.num_paths,
+        }
+    )
 
 
-def label_environments(envs: list[EnvironmentTuples], robot: str, family: str, *, seed: int, occupancy_points: int = 0,
-                       probes_per_tuple: int = 0, cspace_points: int = 0) -> None:
+def label_environments(
+    envs: list[EnvironmentTuples],
+    robot: str,
+    family: str,
+    *,
+    seed: int,
+    occupancy_points: int = 0,
+    probes_per_tuple: int = 0,
+    cspace_points: int = 0,
+) -> None:
     """Add the auxiliary objectives' labels to each environment's tuples, in place, building each environment's
     world once for all of them: ``occupancy_points`` workspace points (see ``_label_occupancy``),
     ``probes_per_tuple`` configurations around each c_t (``_label_probes``) and ``cspace_points`` configurations
@@ -258,9 +299,16 @@ def _label_probes(t: EnvironmentTuples, world, spec, per_tuple: int, rng: np.ran
     directions = np.stack([unit(step), unit(t.goal - t.current)], axis=1)  # (T, 2, d)
     kind = rng.integers(0, 3, size=(n, per_tuple))
     random_dirs = unit(rng.normal(size=(n, per_tuple, d)))
-    chosen = np.where((kind < 2)[..., None], directions[np.arange(n)[:, None], np.minimum(kind, 1)], random_dirs)
-    offsets = chosen * length * rng.uniform(0.3, 1.2, size=(n, per_tuple, 1)) + rng.normal(size=(n, per_tuple, d)) * 0.15 * length
-    t.probe_offsets = (np.clip(t.current[:, None, :] + offsets, -1.0, 1.0) - t.current[:, None, :]).astype(np.float32)
+    chosen = np.where(
+        (kind < 2)[..., None], directions[np.arange(n)[:, None], np.minimum(kind, 1)], random_dirs
+    )
+    offsets = (
+        chosen * length * rng.uniform(0.3, 1.2, size=(n, per_tuple, 1))
+        + rng.normal(size=(n, per_tuple, d)) * 0.15 * length
+    )
+    t.probe_offsets = (np.clip(t.current[:, None, :] + offsets, -1.0, 1.0) - t.current[:, None, :]).astype(
+        np.float32
+    )
     free = world.are_free(spec.denormalize(t.current[:, None, :] + t.probe_offsets).reshape(-1, d))
     t.probe_labels = (~free).reshape(n, per_tuple).astype(np.float32)
 

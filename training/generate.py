@@ -24,14 +24,13 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
+import yaml
 from tqdm import tqdm
 
-from mnp_drake.ompl_planners import ConvergenceStop
 from mnp_drake.files import atomic_write, atomic_write_text
+from mnp_drake.ompl_planners import ConvergenceStop
 from mnp_drake.processes import run_in_processes
 from mnp_drake.serialization import dump_yaml, from_dict, same_config, to_dict
-
-import yaml
 
 if TYPE_CHECKING:
     from mnp_drake.ompl_planners import OmplPlanner
@@ -118,7 +117,9 @@ class GenerateConfig:
         family.check_robot(get_robot(self.robot))
         total = family.num_seen + family.num_unseen
         if not (0 <= self.env_start < self.env_stop <= total):
-            raise ValueError(f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, {self.env_stop}")
+            raise ValueError(
+                f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, {self.env_stop}"
+            )
         from mnp_drake.ompl_planners import OMPL_PLANNERS
 
         if self.planner not in OMPL_PLANNERS:
@@ -136,27 +137,42 @@ class GenerateConfig:
 
         if self.queries not in QUERY_SAMPLERS:
             raise ValueError(f"queries: expected one of {sorted(QUERY_SAMPLERS)}, got {self.queries!r}")
-        if self.expert_padding is not None and not (np.isfinite(self.expert_padding) and self.expert_padding >= 0):
-            raise ValueError(f"expert_padding: expected a padding >= 0 in metres (or none), got {self.expert_padding!r}")
+        if self.expert_padding is not None and not (
+            np.isfinite(self.expert_padding) and self.expert_padding >= 0
+        ):
+            raise ValueError(
+                f"expert_padding: expected a padding >= 0 in metres (or none), got {self.expert_padding!r}"
+            )
 
     def expert_robot(self) -> RobotSpec:
         """The robot the expert plans with: the job's robot, at ``expert_padding`` if one is given."""
         from mnp_drake.robot import get_robot
 
         spec = get_robot(self.robot)
-        return spec if self.expert_padding is None else dataclasses.replace(spec, env_collision_padding=float(self.expert_padding))
+        return (
+            spec
+            if self.expert_padding is None
+            else dataclasses.replace(spec, env_collision_padding=float(self.expert_padding))
+        )
 
     def expert(self) -> OmplPlanner:
         """The job's expert planner."""
         from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
 
-        options = OmplOptions(time_limit=self.time_limit, simplify_time=self.simplify_time, convergence=self.convergence,
-                              contract_first=self.contract_first)
+        options = OmplOptions(
+            time_limit=self.time_limit,
+            simplify_time=self.simplify_time,
+            convergence=self.convergence,
+            contract_first=self.contract_first,
+        )
         return OMPL_PLANNERS[self.planner](options)
 
     def shard_ranges(self) -> list[tuple[int, int]]:
         """[start, stop) environment ranges of the shards."""
-        return [(s, min(s + self.envs_per_shard, self.env_stop)) for s in range(self.env_start, self.env_stop, self.envs_per_shard)]
+        return [
+            (s, min(s + self.envs_per_shard, self.env_stop))
+            for s in range(self.env_start, self.env_stop, self.envs_per_shard)
+        ]
 
 
 def versions() -> dict[str, str]:
@@ -252,9 +268,16 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
         "length": np.asarray(lengths),
         "run_lengths": np.asarray(all_runs),
         "meta": json.dumps(
-            {"shard": shard, "envs": [start, stop], "dropped_queries": dropped, "seconds": time.perf_counter() - t0,
-             "planner_runs": len(run_seconds), "median_run_seconds": float(np.median(run_seconds)) if run_seconds else None,
-             "ompl_seed": _seed(config.seed, shard, 1), "config": to_dict(config)}
+            {
+                "shard": shard,
+                "envs": [start, stop],
+                "dropped_queries": dropped,
+                "seconds": time.perf_counter() - t0,
+                "planner_runs": len(run_seconds),
+                "median_run_seconds": float(np.median(run_seconds)) if run_seconds else None,
+                "ompl_seed": _seed(config.seed, shard, 1),
+                "config": to_dict(config),
+            }
         ),
     }
 
@@ -273,7 +296,9 @@ def _check_or_write_header(config: GenerateConfig, out_dir: Path) -> None:
                 f"{header}: the folder holds a dataset made with another config; use a new folder or the same config"
             )
         return
-    atomic_write_text(header, yaml.safe_dump({"config": to_dict(config), "versions": versions()}, sort_keys=False))
+    atomic_write_text(
+        header, yaml.safe_dump({"config": to_dict(config), "versions": versions()}, sort_keys=False)
+    )
 
 
 SHARD_KEYS = ("env_index", "path_env", "path_offsets", "waypoints", "length", "run_lengths", "meta")
@@ -283,7 +308,9 @@ def shard_is_whole(path: Path) -> bool:
     """Whether ``path`` is a readable shard with every array (a truncated or foreign file is not)."""
     try:
         with np.load(path) as z:
-            return all(key in z.files for key in SHARD_KEYS) and len(z["path_offsets"]) == len(z["path_env"]) + 1
+            return (
+                all(key in z.files for key in SHARD_KEYS) and len(z["path_offsets"]) == len(z["path_env"]) + 1
+            )
     except Exception:  # noqa: BLE001  (any failure to read it means it must be made again)
         return False
 
@@ -301,7 +328,9 @@ def missing_shards(config: GenerateConfig, out_dir: Path) -> list[int]:
     return todo
 
 
-def generate(config: GenerateConfig, out_dir: str | Path, *, ray_address: str | None = None, progress: bool = True) -> Path:
+def generate(
+    config: GenerateConfig, out_dir: str | Path, *, ray_address: str | None = None, progress: bool = True
+) -> Path:
     """Run (or resume) an expert-data job into ``out_dir``; returns the folder."""
     from mnp_drake.robot import get_robot
 
@@ -311,12 +340,19 @@ def generate(config: GenerateConfig, out_dir: str | Path, *, ray_address: str | 
         stale.unlink()
     _check_or_write_header(config, out_dir)
     todo = missing_shards(config, out_dir)
-    bar = tqdm(total=len(config.shard_ranges()), initial=len(config.shard_ranges()) - len(todo), desc=f"{get_robot(config.robot).name} shards", disable=not progress)
+    bar = tqdm(
+        total=len(config.shard_ranges()),
+        initial=len(config.shard_ranges()) - len(todo),
+        desc=f"{get_robot(config.robot).name} shards",
+        disable=not progress,
+    )
     try:
         if ray_address is not None:
             _generate_ray(config, out_dir, todo, ray_address, bar)
         else:  # Ctrl-C stops the workers at once: their shards are lost, the written ones are whole
-            for (_, k), arrays in run_in_processes(generate_shard, [(to_dict(config), k) for k in todo], config.workers):
+            for (_, k), arrays in run_in_processes(
+                generate_shard, [(to_dict(config), k) for k in todo], config.workers
+            ):
                 write_shard(shard_path(out_dir, k), arrays)
                 bar.update(1)
     finally:
@@ -343,7 +379,9 @@ def load_config(out_dir: str | Path) -> GenerateConfig:
     """The config a dataset folder was made with."""
     header = Path(out_dir) / DATASET_FILE
     if not header.is_file():
-        raise ValueError(f"{out_dir}: no {DATASET_FILE}; expected a dataset folder made by mnp-drake generate")
+        raise ValueError(
+            f"{out_dir}: no {DATASET_FILE}; expected a dataset folder made by mnp-drake generate"
+        )
     return from_dict(GenerateConfig, yaml.safe_load(header.read_text())["config"], str(header))
 
 

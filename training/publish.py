@@ -84,8 +84,11 @@ class SamplingChoice:
     def describe(self) -> str:
         """The scores for a model card: ``scale/temperature/order: success, edge checks, configurations, relative
         length``."""
-        return ", ".join(f"{sampling_label(s, t, r)}: {v.success:.2f}, {v.edge_checks:.0f}, {v.configurations:.0f}, "
-                         f"{v.relative_length:.2f}" for (s, t, r), v in self.scores.items())
+        return ", ".join(
+            f"{sampling_label(s, t, r)}: {v.success:.2f}, {v.edge_checks:.0f}, {v.configurations:.0f}, "
+            f"{v.relative_length:.2f}"
+            for (s, t, r), v in self.scores.items()
+        )
 
     def label(self) -> str:
         """The chosen sampling as :meth:`describe` names it."""
@@ -97,9 +100,21 @@ def sampling_label(sigma_scale: float, weight_temperature: float, rank_candidate
     return f"{sigma_scale:g}/{weight_temperature:g}/{'ranked' if rank_candidates else 'sampled'}"
 
 
-def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int, sigma_scale: float, seed: int = 0,
-                   *, uninformed=None, weight_temperature: float = 1.0, rank_candidates: bool = True, replanner: str = "none",
-                   planner_options: dict | None = None) -> SamplingScore:
+def sampling_score(
+    checkpoint: Path | None,
+    robot: str,
+    family: str,
+    envs: list[int],
+    queries: int,
+    sigma_scale: float,
+    seed: int = 0,
+    *,
+    uninformed=None,
+    weight_temperature: float = 1.0,
+    rank_candidates: bool = True,
+    replanner: str = "none",
+    planner_options: dict | None = None,
+) -> SamplingScore:
     """MNP with ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` over ``queries`` queries in each of
     ``envs``, repaired by ``replanner`` (a :class:`~mnp_drake.learned_planners.Replanner` value; ``none``:
     MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's instead.
@@ -114,11 +129,19 @@ def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[
     from mnp_drake.queries import family_queries
     from mnp_drake.scenes import get_family
 
-    seed_ompl(seed)  # the shortcut and the repairs draw on OMPL's process-wide generator: seeded, a tuning run repeats
+    seed_ompl(
+        seed
+    )  # the shortcut and the repairs draw on OMPL's process-wide generator: seeded, a tuning run repeats
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
-    options = NeuralPlannerOptions(replanner=Replanner(replanner), sigma_scale=sigma_scale, weight_temperature=weight_temperature,
-                                   rank_candidates=rank_candidates, seed=seed, **(planner_options or {}))
+    options = NeuralPlannerOptions(
+        replanner=Replanner(replanner),
+        sigma_scale=sigma_scale,
+        weight_temperature=weight_temperature,
+        rank_candidates=rank_candidates,
+        seed=seed,
+        **(planner_options or {}),
+    )
     ok, checks, configurations, lengths = [], [], [], []
     for env in envs:
         world = make_world(robot, fam.make(env))
@@ -134,21 +157,36 @@ def sampling_score(checkpoint: Path | None, robot: str, family: str, envs: list[
             configurations.append(result.stats.configurations)
             if result:
                 lengths.append(result.length / float(np.linalg.norm(q.goal - q.start)))
-    return SamplingScore(float(np.mean(ok)), float(np.mean(checks)), float(np.mean(lengths)) if lengths else float("nan"),
-                         float(np.mean(configurations)))
+    return SamplingScore(
+        float(np.mean(ok)),
+        float(np.mean(checks)),
+        float(np.mean(lengths)) if lengths else float("nan"),
+        float(np.mean(configurations)),
+    )
 
 
-def choose_sampling(scores: dict[tuple[float, float, bool], SamplingScore], success_tolerance: float = 0.0, length_tolerance: float = math.inf,
-                    *, uninformed: bool = False, cost: SamplingCost = SamplingCost.EDGE_CHECKS) -> SamplingChoice:
+def choose_sampling(
+    scores: dict[tuple[float, float, bool], SamplingScore],
+    success_tolerance: float = 0.0,
+    length_tolerance: float = math.inf,
+    *,
+    uninformed: bool = False,
+    cost: SamplingCost = SamplingCost.EDGE_CHECKS,
+) -> SamplingChoice:
     """The sampling of least ``cost`` among those whose success is within ``success_tolerance`` (a fraction) of
     the best and whose relative path length is within ``length_tolerance`` (a fraction) of the shortest of those;
     ties go to the smaller scale, then the smaller temperature, then ranked."""
     cost = SamplingCost(cost)
     best = max(v.success for v in scores.values())
     eligible = [k for k, v in scores.items() if v.success >= best - success_tolerance - 1e-12]
-    shortest = min((scores[k].relative_length for k in eligible if np.isfinite(scores[k].relative_length)), default=math.nan)
+    shortest = min(
+        (scores[k].relative_length for k in eligible if np.isfinite(scores[k].relative_length)),
+        default=math.nan,
+    )
     if np.isfinite(shortest):
-        eligible = [k for k in eligible if scores[k].relative_length <= shortest * (1.0 + length_tolerance) + 1e-12]
+        eligible = [
+            k for k in eligible if scores[k].relative_length <= shortest * (1.0 + length_tolerance) + 1e-12
+        ]
     s, t, r = min(eligible, key=lambda k: (scores[k].cost(cost), k[0], k[1], not k[2]))
     return SamplingChoice(s, t, r, scores, uninformed)
 
@@ -158,52 +196,86 @@ def _samplings(scales: tuple[float, ...], temperatures: tuple[float, ...]) -> li
     return [(s, t, r) for s in scales for t in temperatures for r in ((True, False) if s != 1.0 else (True,))]
 
 
-def tune_sampling(checkpoint: Path | None, robot: str, family: str, envs: list[int], queries: int = 10, scales: tuple[float, ...] = SIGMA_SCALES,
-                  temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES, *, uninformed=None, success_tolerance: float = 0.0,
-                  length_tolerance: float = math.inf, cost: SamplingCost = SamplingCost.EDGE_CHECKS, replanner: str = "none",
-                  planner_options: dict | None = None) -> SamplingChoice:
+def tune_sampling(
+    checkpoint: Path | None,
+    robot: str,
+    family: str,
+    envs: list[int],
+    queries: int = 10,
+    scales: tuple[float, ...] = SIGMA_SCALES,
+    temperatures: tuple[float, ...] = WEIGHT_TEMPERATURES,
+    *,
+    uninformed=None,
+    success_tolerance: float = 0.0,
+    length_tolerance: float = math.inf,
+    cost: SamplingCost = SamplingCost.EDGE_CHECKS,
+    replanner: str = "none",
+    planner_options: dict | None = None,
+) -> SamplingChoice:
     """Tune MNP's ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` on ``envs`` (seen
     environments) by its success, its path length and its ``cost`` (:func:`choose_sampling`), planned with
     ``replanner`` (``none``: MNP(Origin)) and ``planner_options`` (:func:`sampling_score`); with ``uninformed`` (an
     UninformedSampler), the network-free ablation's scale and order by the same rule (its temperature is 1)."""
     temperatures = temperatures if uninformed is None else (1.0,)
-    scores = {(s, t, r): sampling_score(checkpoint, robot, family, envs, queries, s, uninformed=uninformed, weight_temperature=t,
-                                        rank_candidates=r, replanner=replanner, planner_options=planner_options)
-              for s, t, r in _samplings(scales, temperatures)}
-    return choose_sampling(scores, success_tolerance, length_tolerance, uninformed=uninformed is not None, cost=cost)
+    scores = {
+        (s, t, r): sampling_score(
+            checkpoint,
+            robot,
+            family,
+            envs,
+            queries,
+            s,
+            uninformed=uninformed,
+            weight_temperature=t,
+            rank_candidates=r,
+            replanner=replanner,
+            planner_options=planner_options,
+        )
+        for s, t, r in _samplings(scales, temperatures)
+    }
+    return choose_sampling(
+        scores, success_tolerance, length_tolerance, uninformed=uninformed is not None, cost=cost
+    )
 
 
-def _tuning_rule(options: "PublishOptions", entry: dict) -> dict:
+def _tuning_rule(options: PublishOptions, entry: dict) -> dict:
     """The keyword arguments of :func:`tune_sampling` that ``options`` set, for a model whose ``models.yaml`` entry
     is ``entry`` (empty for a user's robot): its repair is scored where ``tune_with_repair`` asks for it, and its
     other planner fields (:data:`~mnp_drake.models.PLANNER_FIELDS`) always, since they change what a sampling costs."""
     fields = {k: v for k, v in planner_fields(entry).items() if k != "replanner"}
-    return dict(success_tolerance=options.success_tolerance, length_tolerance=options.length_tolerance, cost=options.cost,
-                replanner=entry.get("replanner", "rrt") if options.tune_with_repair else "none", planner_options=fields)
+    return dict(
+        success_tolerance=options.success_tolerance,
+        length_tolerance=options.length_tolerance,
+        cost=options.cost,
+        replanner=entry.get("replanner", "rrt") if options.tune_with_repair else "none",
+        planner_options=fields,
+    )
 
 
 def write_registry(path: Path, models: dict) -> None:
     """Write ``models.yaml`` atomically with ``models``, keeping its comment header."""
-    header = "".join(line for line in Path(path).read_text().splitlines(keepends=True) if line.startswith("#"))
+    header = "".join(
+        line for line in Path(path).read_text().splitlines(keepends=True) if line.startswith("#")
+    )
     atomic_write_text(path, header + yaml.safe_dump({"models": models}, sort_keys=False))
 
 
 @dataclass(frozen=True)
 class PublishOptions:
     """Attributes:
-        tune_envs: seen environments used to tune the sampling spread.
-        eval_envs: unseen environments for the card's numbers.
-        queries: queries per environment.
-        time_limit: planning budget per query for the card (s).
-        success_tolerance: MNP(Origin) success (a fraction of the tuning queries) the tuner gives up for fewer edge
-            checks: it picks the sampling with the fewest among those within this of the best...
-        length_tolerance: ...and whose mean path length (over the straight-line distance) is within this fraction
-            of the shortest of those (fewer edge checks bought with wandering paths are not a better planner).
-        cost: what "fewest" counts (:class:`SamplingCost`): edge checks, or the configurations Drake checks along
-            them.
-        tune_with_repair: score the samplings with the repair the model plans with (its ``replanner`` in
-            ``robots/models.yaml``, else RRT: MNP(RRT)), so that the cost counts the queries the repair finishes;
-            False scores MNP(Origin), without repair.
+    tune_envs: seen environments used to tune the sampling spread.
+    eval_envs: unseen environments for the card's numbers.
+    queries: queries per environment.
+    time_limit: planning budget per query for the card (s).
+    success_tolerance: MNP(Origin) success (a fraction of the tuning queries) the tuner gives up for fewer edge
+        checks: it picks the sampling with the fewest among those within this of the best...
+    length_tolerance: ...and whose mean path length (over the straight-line distance) is within this fraction
+        of the shortest of those (fewer edge checks bought with wandering paths are not a better planner).
+    cost: what "fewest" counts (:class:`SamplingCost`): edge checks, or the configurations Drake checks along
+        them.
+    tune_with_repair: score the samplings with the repair the model plans with (its ``replanner`` in
+        ``robots/models.yaml``, else RRT: MNP(RRT)), so that the cost counts the queries the repair finishes;
+        False scores MNP(Origin), without repair.
     """
 
     tune_envs: int = 5
@@ -219,15 +291,28 @@ class PublishOptions:
         try:
             object.__setattr__(self, "cost", SamplingCost(self.cost))
         except ValueError:
-            raise ValueError(f"cost: expected one of {[c.value for c in SamplingCost]}, got {self.cost!r}") from None
+            raise ValueError(
+                f"cost: expected one of {[c.value for c in SamplingCost]}, got {self.cost!r}"
+            ) from None
         if not 0.0 <= self.success_tolerance <= 1.0:
-            raise ValueError(f"success_tolerance: expected a fraction in [0, 1], got {self.success_tolerance!r}")
+            raise ValueError(
+                f"success_tolerance: expected a fraction in [0, 1], got {self.success_tolerance!r}"
+            )
         if not self.length_tolerance >= 0.0:
             raise ValueError(f"length_tolerance: expected a fraction >= 0, got {self.length_tolerance!r}")
 
 
-def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = None, options: PublishOptions = PublishOptions(),
-            checkpoint: str = "best.pt", uninformed: dict | None = None, keep_sampling: bool = False) -> Path:
+def publish(
+    run: Path,
+    name: str,
+    robots_dir: Path,
+    *,
+    mpnet_run: Path | None = None,
+    options: PublishOptions = PublishOptions(),
+    checkpoint: str = "best.pt",
+    uninformed: dict | None = None,
+    keep_sampling: bool = False,
+) -> Path:
     """Ship ``checkpoint`` of ``run`` (a file in it: ``best.pt``, or an ``epoch_NNN.pt`` that ``training.select`` chose)
     and the best checkpoint of ``mpnet_run`` as model ``name``; returns the card's path. ``uninformed``: the
     network-free Gaussian's ``step`` and ``sigma`` where the checkpoint records none (a model given its ablation
@@ -241,7 +326,9 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     run = Path(run)
     chosen = run / checkpoint
     if chosen.parent != run or not chosen.is_file():
-        raise ValueError(f"checkpoint: expected a checkpoint file in {run} (such as best.pt), got {checkpoint!r}")
+        raise ValueError(
+            f"checkpoint: expected a checkpoint file in {run} (such as best.pt), got {checkpoint!r}"
+        )
     ckpt = load_checkpoint(chosen)
     robot = ckpt.robot
     digest_summary = json.loads(ckpt.data["dataset"]["summary"])
@@ -252,13 +339,23 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     spec = get_robot(robot)
     if spec.is_shipped:
         installed = installed_robots_dir().resolve()
-        if Path(robots_dir).resolve() != installed:  # the card's benchmark loads the model by name, from there
-            raise ValueError(f"robots_dir: a shipped robot's card is measured on the model loaded by name, which reads the "
-                             f"installed package's robots folder ({installed}); publish {name!r} there, not into {robots_dir}")
+        if (
+            Path(robots_dir).resolve() != installed
+        ):  # the card's benchmark loads the model by name, from there
+            raise ValueError(
+                f"robots_dir: a shipped robot's card is measured on the model loaded by name, which reads the "
+                f"installed package's robots folder ({installed}); publish {name!r} there, not into {robots_dir}"
+            )
     registry_path = Path(robots_dir) / "models.yaml"
-    entry = ((yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}).get(name) or {} if spec.is_shipped else {}
+    entry = (
+        ((yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}).get(name) or {}
+        if spec.is_shipped
+        else {}
+    )
     if keep_sampling and "uninformed" not in entry:
-        raise ValueError(f"keep_sampling: expected a shipped model with its ablation in {registry_path}, got {name!r}")
+        raise ValueError(
+            f"keep_sampling: expected a shipped model with its ablation in {registry_path}, got {name!r}"
+        )
     rule = _tuning_rule(options, entry)
     choice = tune_sampling(chosen, robot, family, tune_envs, options.queries, **rule)
     fit = uninformed or ckpt.data.get("uninformed")
@@ -267,17 +364,34 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     fit = {"step": float(fit["step"]), "sigma": float(fit["sigma"])}
     from mnp_drake.learned_planners import UninformedSampler
 
-    u_choice = tune_sampling(None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**fit), **rule)
+    u_choice = tune_sampling(
+        None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**fit), **rule
+    )
     kept_note = u_kept_note = ""
     if keep_sampling:  # what the model and its ablation plan with now, read as the planners read it
         from mnp_drake.learned_planners import NeuralPlannerOptions
         from mnp_drake.models import recommended_options
 
-        mine, u_mine = (recommended_options(name, NeuralPlannerOptions(), kind) for kind in ("mnp", "uninformed"))
-        shipped = replace(choice, sigma_scale=mine.sigma_scale, weight_temperature=mine.weight_temperature, rank_candidates=mine.rank_candidates)
+        mine, u_mine = (
+            recommended_options(name, NeuralPlannerOptions(), kind) for kind in ("mnp", "uninformed")
+        )
+        shipped = replace(
+            choice,
+            sigma_scale=mine.sigma_scale,
+            weight_temperature=mine.weight_temperature,
+            rank_candidates=mine.rank_candidates,
+        )
         u_shipped = replace(u_choice, sigma_scale=u_mine.sigma_scale, rank_candidates=u_mine.rank_candidates)
-        kept_note = f" (kept as shipped; the rule chose {choice.label()})" if shipped.label() != choice.label() else ""
-        u_kept_note = f" (kept as shipped; the rule chose {u_choice.label()})" if u_shipped.label() != u_choice.label() else ""
+        kept_note = (
+            f" (kept as shipped; the rule chose {choice.label()})"
+            if shipped.label() != choice.label()
+            else ""
+        )
+        u_kept_note = (
+            f" (kept as shipped; the rule chose {u_choice.label()})"
+            if u_shipped.label() != u_choice.label()
+            else ""
+        )
         choice, u_choice = shipped, u_shipped
     files = {"mnp": f"mnp_{family}.pt"}
     if spec.is_shipped:  # into robots/ and its registry, loadable by name
@@ -290,21 +404,46 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
             files["mpnet"] = entry["mpnet"]
         # read again after the minutes of tuning: another publish may have written its model meanwhile
         models = (yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}
-        kept = {k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_FIELDS}  # chosen by a benchmark, not here
-        models[name] = {"robot": robot, "family": family, **files, **choice.recommended(), "card": f"{robot}/{name}.md",
-                        "uninformed": {**fit, **u_choice.recommended()}, **kept}
+        kept = {
+            k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_FIELDS
+        }  # chosen by a benchmark, not here
+        models[name] = {
+            "robot": robot,
+            "family": family,
+            **files,
+            **choice.recommended(),
+            "card": f"{robot}/{name}.md",
+            "uninformed": {**fit, **u_choice.recommended()},
+            **kept,
+        }
         write_registry(registry_path, dict(sorted(models.items())))
         model_ref, mpnet_ref = name, name if "mpnet" in files else None
     else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
         target_dir = run
         update_checkpoint(chosen, recommended={**choice.recommended(), **u_choice.recommended("uninformed_")})
-        model_ref, mpnet_ref = str(chosen), str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None
-    planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (("mpnet_nr", "mpnet_hr") if mpnet_ref is not None else ())
+        model_ref, mpnet_ref = (
+            str(chosen),
+            str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None,
+        )
+    planners = ("mnp_origin", "mnp", "uninformed_origin", "uninformed") + (
+        ("mpnet_nr", "mpnet_hr") if mpnet_ref is not None else ()
+    )
     bench_dir = run / "card_benchmark"
-    if mpnet_ref is not None and mpnet_ref != model_ref:  # the benchmark takes one model per robot: MPNet's separately
+    if (
+        mpnet_ref is not None and mpnet_ref != model_ref
+    ):  # the benchmark takes one model per robot: MPNet's separately
         planners = planners[:4]
-    config = BenchmarkConfig(robots=(robot,), family=family, planners=planners, splits=("unseen",), envs_per_split=options.eval_envs,
-                             queries_per_env=options.queries, learned_time_limit=options.time_limit, models=((spec.name, model_ref),), workers=1)
+    config = BenchmarkConfig(
+        robots=(robot,),
+        family=family,
+        planners=planners,
+        splits=("unseen",),
+        envs_per_split=options.eval_envs,
+        queries_per_env=options.queries,
+        learned_time_limit=options.time_limit,
+        models=((spec.name, model_ref),),
+        workers=1,
+    )
     if bench_dir.exists():
         shutil.rmtree(bench_dir)
     run_benchmark(config, bench_dir, progress=False)
@@ -312,7 +451,11 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
     history = ckpt.data["history"]
     train_seconds = sum(h["seconds"] for h in history)
     init_from = ckpt.data["train_config"].get("init_from")
-    stage = f" (a fine-tuning stage from the weights of `{init_from}`, whose own epochs are not counted here)" if init_from else ""
+    stage = (
+        f" (a fine-tuning stage from the weights of `{init_from}`, whose own epochs are not counted here)"
+        if init_from
+        else ""
+    )
     best_nll = "-" if ckpt.data.get("validation_loss") is None else f"{ckpt.data['validation_loss']:.3f}"
     lines = [
         f"# Model card: {name}",
@@ -329,7 +472,9 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"({'with its ' + rule['replanner'] + ' repair' if rule['replanner'] != 'none' else 'MNP(Origin)'}"
         f"{''.join(f', {k} {v}' for k, v in rule['planner_options'].items())}) and "
         f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: success, mean edge "
-        "checks, mean configurations checked, mean path length over the straight-line distance: " + choice.describe() + ").",
+        "checks, mean configurations checked, mean path length over the straight-line distance: "
+        + choice.describe()
+        + ").",
         f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
         "",
         "| planner | success | median time (s) | mean time (s) |",
@@ -339,7 +484,9 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
 
     for p in planners:
         entry = summary[(spec.name, "unseen", p)]
-        lines.append(f"| {PLANNERS[p].label} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |")
+        lines.append(
+            f"| {PLANNERS[p].label} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |"
+        )
     from mnp_drake.audit import AuditConfig, audit
 
     report = audit(str(chosen), AuditConfig(envs=options.eval_envs, queries=options.queries), progress=False)
@@ -350,7 +497,9 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         f"Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the target, "
         f"step {fit['step']:.4f} and sigma {fit['sigma']:.4f} in normalized units, fitted to the "
         f"training tuples; its spread and order tuned by the same rule: `sigma_scale = {u_choice.sigma_scale:g}`, "
-        f"`rank_candidates = {u_choice.rank_candidates}`{u_kept_note}: " + u_choice.describe() + f"). The rows above use each at its {'shipped' if keep_sampling else 'tuned'} sampling.",
+        f"`rank_candidates = {u_choice.rank_candidates}`{u_kept_note}: "
+        + u_choice.describe()
+        + f"). The rows above use each at its {'shipped' if keep_sampling else 'tuned'} sampling.",
         "",
         f"Does the model use the scene? Unseen environments, both samplers at `sigma_scale` 1 "
         f"(`python scripts/ablation.py {f'robots/{robot}/' + files['mnp'] if spec.is_shipped else chosen}`):",
@@ -359,7 +508,10 @@ def publish(run: Path, name: str, robots_dir: Path, *, mpnet_run: Path | None = 
         "",
         f"NLL curve: ![loss]({name + '_loss.png' if target_dir != run else 'loss.png'})",
     ]
-    lines += ["", f"Made by `mnp-drake publish` in {time.perf_counter() - t0:.0f} s; see training/configs for the data and training configs."]
+    lines += [
+        "",
+        f"Made by `mnp-drake publish` in {time.perf_counter() - t0:.0f} s; see training/configs for the data and training configs.",
+    ]
     card = target_dir / f"{name}.md"
     atomic_write_text(card, "\n".join(lines) + "\n")
     return card
@@ -382,11 +534,26 @@ def refresh(name: str, options: PublishOptions = PublishOptions(), *, keep_sampl
         run = Path(tmp)
         shutil.copyfile(folder / entry["mnp"], run / entry["mnp"])
         shutil.copyfile(folder / f"{name}_loss.png", run / "loss.png")
-        return publish(run, name, robots_dir, options=options, checkpoint=entry["mnp"], uninformed=entry.get("uninformed"),
-                       keep_sampling=keep_sampling)
+        return publish(
+            run,
+            name,
+            robots_dir,
+            options=options,
+            checkpoint=entry["mnp"],
+            uninformed=entry.get("uninformed"),
+            keep_sampling=keep_sampling,
+        )
 
 
-def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: int = 20, paths_per_env: int = 10, options: PublishOptions = PublishOptions()) -> dict:
+def calibrate_uninformed(
+    name: str,
+    robots_dir: Path,
+    data_dir: Path,
+    *,
+    envs: int = 20,
+    paths_per_env: int = 10,
+    options: PublishOptions = PublishOptions(),
+) -> dict:
     """Give the shipped model ``name`` its network-free ablation, for a model published before the ablation
     existed: make a small expert dataset of its family's seen environments (the converged expert), fit the
     sampler to its tuples, tune its spread by the rule ``sigma_scale`` is tuned by, and record it in
@@ -401,16 +568,37 @@ def calibrate_uninformed(name: str, robots_dir: Path, data_dir: Path, *, envs: i
     entry = pretrained_models()[name]
     robot, family = entry["robot"], entry["family"]
     fam = get_family(family)
-    config = GenerateConfig(robot=robot, family=family, env_start=0, env_stop=min(envs, fam.num_seen), paths_per_env=paths_per_env,
-                            envs_per_shard=5, workers=1, seed=11)
+    config = GenerateConfig(
+        robot=robot,
+        family=family,
+        env_start=0,
+        env_stop=min(envs, fam.num_seen),
+        paths_per_env=paths_per_env,
+        envs_per_shard=5,
+        workers=1,
+        seed=11,
+    )
     dataset = load_dataset(generate(config, Path(data_dir) / f"calibration_{name}", progress=False))
     spec = get_robot(robot)
     tuples = make_tuples(dataset, spec.lower_array, spec.upper_array)
-    sampler = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in tuples]) for k in ("current", "goal", "target")))
-    choice = tune_sampling(None, robot, family, list(fam.indices("seen"))[: options.tune_envs], options.queries, uninformed=sampler,
-                           **_tuning_rule(options, entry))
+    sampler = UninformedSampler.fit(
+        *(np.concatenate([getattr(t, k) for t in tuples]) for k in ("current", "goal", "target"))
+    )
+    choice = tune_sampling(
+        None,
+        robot,
+        family,
+        list(fam.indices("seen"))[: options.tune_envs],
+        options.queries,
+        uninformed=sampler,
+        **_tuning_rule(options, entry),
+    )
     registry_path = Path(robots_dir) / "models.yaml"
     registry = yaml.safe_load(registry_path.read_text())
-    registry["models"][name]["uninformed"] = {"step": sampler.step, "sigma": sampler.sigma, **choice.recommended()}
+    registry["models"][name]["uninformed"] = {
+        "step": sampler.step,
+        "sigma": sampler.sigma,
+        **choice.recommended(),
+    }
     write_registry(registry_path, registry["models"])
     return registry["models"][name]["uninformed"]

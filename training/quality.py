@@ -20,10 +20,10 @@ logger = logging.getLogger(__name__)
 @dataclass(frozen=True)
 class ExpertQuality:
     """Attributes:
-        queries: queries compared (both planners solved them).
-        unsolved: queries the expert did not solve.
-        ratios: expert length / reference length per query, shape (queries,).
-        expert_seconds, reference_seconds: planning time per query (s), shape (queries,).
+    queries: queries compared (both planners solved them).
+    unsolved: queries the expert did not solve.
+    ratios: expert length / reference length per query, shape (queries,).
+    expert_seconds, reference_seconds: planning time per query (s), shape (queries,).
     """
 
     queries: int
@@ -34,12 +34,16 @@ class ExpertQuality:
 
     def summary(self) -> str:
         r, t = self.ratios, self.expert_seconds
-        return (f"{self.queries} queries ({self.unsolved} unsolved by the expert): length / reference median "
-                f"{np.median(r):.4f}, p90 {np.quantile(r, 0.9):.4f}, max {r.max():.4f}; expert time median "
-                f"{np.median(t) * 1e3:.1f} ms, p90 {np.quantile(t, 0.9) * 1e3:.1f} ms")
+        return (
+            f"{self.queries} queries ({self.unsolved} unsolved by the expert): length / reference median "
+            f"{np.median(r):.4f}, p90 {np.quantile(r, 0.9):.4f}, max {r.max():.4f}; expert time median "
+            f"{np.median(t) * 1e3:.1f} ms, p90 {np.quantile(t, 0.9) * 1e3:.1f} ms"
+        )
 
 
-def expert_quality(config: GenerateConfig, queries: int, reference_time: float, *, seed: int = 0, progress: bool = True) -> ExpertQuality:
+def expert_quality(
+    config: GenerateConfig, queries: int, reference_time: float, *, seed: int = 0, progress: bool = True
+) -> ExpertQuality:
     """Plan ``queries`` queries of ``config`` 's environments (one per environment, cycling) with its expert and
     with BIT* for ``reference_time`` seconds (no convergence stop), and compare the lengths (the reference is
     the shorter of the two, so a ratio is at least 1)."""
@@ -57,7 +61,9 @@ def expert_quality(config: GenerateConfig, queries: int, reference_time: float, 
     rng = np.random.default_rng(seed)
     envs = list(range(config.env_start, config.env_stop))
     ratios, t_expert, t_ref, unsolved = [], [], [], 0
-    for k in tqdm(range(queries), desc=f"{get_robot(config.robot).name} expert quality", disable=not progress):
+    for k in tqdm(
+        range(queries), desc=f"{get_robot(config.robot).name} expert quality", disable=not progress
+    ):
         world = make_world(config.expert_robot(), family.make(envs[k % len(envs)]))
         q = family_queries(world, 1, rng)[0]
         problem = PlanningProblem(world, q.start, q.goal)
@@ -73,4 +79,3 @@ def expert_quality(config: GenerateConfig, queries: int, reference_time: float, 
         t_expert.append(sum(r.planning_time for r in runs))
         t_ref.append(ref.planning_time)
     return ExpertQuality(len(ratios), unsolved, np.asarray(ratios), np.asarray(t_expert), np.asarray(t_ref))
-

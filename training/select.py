@@ -59,34 +59,54 @@ def validation_envs(run_dir: str | Path, dataset: ExpertDataset) -> list[int]:
     split seed); raises ValueError when the run was trained on another dataset."""
     first = load_checkpoint(kept_epochs(run_dir)[0])
     if first.dataset_digest != dataset.digest:
-        raise ValueError(f"dataset: {run_dir} was trained on another dataset (digest {first.data.get('dataset', {}).get('digest')}, "
-                         f"this one {dataset.digest})")
+        raise ValueError(
+            f"dataset: {run_dir} was trained on another dataset (digest {first.data.get('dataset', {}).get('digest')}, "
+            f"this one {dataset.digest})"
+        )
     config = first.data["train_config"]
     return [e.env for e in dataset.split(config["validation_fraction"], split_seed(config))[1].environments]
 
 
-def score_epochs(run_dir: str | Path, dataset: ExpertDataset, mpnet_model: str | Path, *, states_per_env: int = 50,
-                 blocked_states: int = 200, seed: int = 0, progress: bool = True) -> list[EpochScore]:
+def score_epochs(
+    run_dir: str | Path,
+    dataset: ExpertDataset,
+    mpnet_model: str | Path,
+    *,
+    states_per_env: int = 50,
+    blocked_states: int = 200,
+    seed: int = 0,
+    progress: bool = True,
+) -> list[EpochScore]:
     """The multimodality study (MNP at ``sigma_scale`` 1 against ``mpnet_model``) of every kept epoch of a 2-D
     point run, on its held-out environments, with the same states for every epoch."""
     from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
     from mnp_drake.multimodality import blocked_state_modes, next_configuration_collision_rates, study_worlds
 
     if dataset.robot != "point2d":
-        raise ValueError(f"dataset: the multimodality study is on the 2-D point; this dataset is for {dataset.robot}")
+        raise ValueError(
+            f"dataset: the multimodality study is on the 2-D point; this dataset is for {dataset.robot}"
+        )
     envs = validation_envs(run_dir, dataset)
     worlds, clouds = study_worlds("point2d", envs, seed)
-    mpnet = MPNetPlanner.from_pretrained(mpnet_model, None, NeuralPlannerOptions(seed=seed, replanner=Replanner.NEURAL))
+    mpnet = MPNetPlanner.from_pretrained(
+        mpnet_model, None, NeuralPlannerOptions(seed=seed, replanner=Replanner.NEURAL)
+    )
     if mpnet.checkpoint.dataset_digest != dataset.digest:
-        logger.warning("mpnet_model: trained on another dataset than this run's; the paper compares MNP with an MPNet "
-                       "trained on the same expert paths")
+        logger.warning(
+            "mpnet_model: trained on another dataset than this run's; the paper compares MNP with an MPNet "
+            "trained on the same expert paths"
+        )
     scores = []
     for path in tqdm(kept_epochs(run_dir), desc="score epochs", disable=not progress):
         mnp = MnpPlanner.from_pretrained(path, None, NeuralPlannerOptions(seed=seed, sigma_scale=1.0))
-        rates = next_configuration_collision_rates(mnp, mpnet.with_options(), envs, worlds, clouds, states_per_env, seed)
+        rates = next_configuration_collision_rates(
+            mnp, mpnet.with_options(), envs, worlds, clouds, states_per_env, seed
+        )
         heavy, two_sided = blocked_state_modes(mnp, worlds, clouds, blocked_states, seed)
         data = mnp.checkpoint.data
-        scores.append(EpochScore(int(data["epoch"]), path, data.get("validation_loss"), rates.ratio, two_sided, heavy))
+        scores.append(
+            EpochScore(int(data["epoch"]), path, data.get("validation_loss"), rates.ratio, two_sided, heavy)
+        )
         logger.info("epoch %d: ratio %.2f, two-sided %.0f %%", scores[-1].epoch, rates.ratio, 100 * two_sided)
     return scores
 

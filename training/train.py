@@ -21,13 +21,19 @@ import torch
 from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
-from mnp_drake.learned_planners import UninformedSampler
-from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config
 from mnp_drake.files import atomic_write, atomic_write_text
+from mnp_drake.learned_planners import UninformedSampler
 from mnp_drake.models import check_model_robot, load_pretrained
+from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.serialization import dump_yaml, to_dict
-from mnp_drake.training.dataset import EnvironmentTuples, ExpertDataset, dataset_summary, label_environments, make_tuples
+from mnp_drake.training.dataset import (
+    EnvironmentTuples,
+    ExpertDataset,
+    dataset_summary,
+    label_environments,
+    make_tuples,
+)
 from mnp_drake.training.generate import versions
 
 logger = logging.getLogger(__name__)
@@ -165,20 +171,40 @@ class TrainConfig:
         for name in ("occupancy_weight", "probe_weight", "cspace_weight"):
             weight = getattr(self, name)
             if weight < 0 or (weight > 0 and self.kind != "mnp"):
-                raise ValueError(f"{name}: expected a weight >= 0, and 0 for mpnet; got {weight} for {self.kind}")
+                raise ValueError(
+                    f"{name}: expected a weight >= 0, and 0 for mpnet; got {weight} for {self.kind}"
+                )
         if self.mode_weight < 0 or (self.mode_weight > 0 and self.cspace_weight == 0):
-            raise ValueError(f"mode_weight: expected a weight >= 0, and 0 without cspace_weight (the objective asks its head); got {self.mode_weight}")
-        for name in ("probe_per_tuple", "cspace_points", "cspace_batch", "occupancy_points", "occupancy_batch", "mode_edge_points", "mode_batch"):
+            raise ValueError(
+                f"mode_weight: expected a weight >= 0, and 0 without cspace_weight (the objective asks its head); got {self.mode_weight}"
+            )
+        for name in (
+            "probe_per_tuple",
+            "cspace_points",
+            "cspace_batch",
+            "occupancy_points",
+            "occupancy_batch",
+            "mode_edge_points",
+            "mode_batch",
+        ):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
         if self.mode_keep_sides and self.mode_weight == 0:
-            raise ValueError("mode_keep_sides: expected a mode objective to keep the sides of (mode_weight > 0)")
+            raise ValueError(
+                "mode_keep_sides: expected a mode objective to keep the sides of (mode_weight > 0)"
+            )
         if self.mode_sigma_points and self.mode_weight == 0:
-            raise ValueError("mode_sigma_points: expected a mode objective to score the sigma points in (mode_weight > 0)")
+            raise ValueError(
+                "mode_sigma_points: expected a mode objective to score the sigma points in (mode_weight > 0)"
+            )
         if self.wta_weight < 0 or (self.wta_weight > 0 and self.kind != "mnp"):
-            raise ValueError(f"wta_weight: expected a weight >= 0, and 0 for mpnet; got {self.wta_weight} for {self.kind}")
+            raise ValueError(
+                f"wta_weight: expected a weight >= 0, and 0 for mpnet; got {self.wta_weight} for {self.kind}"
+            )
         if not 0 <= self.validation_fraction < 1:
-            raise ValueError(f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}")
+            raise ValueError(
+                f"validation_fraction: expected a fraction in [0, 1), got {self.validation_fraction}"
+            )
 
 
 def split_seed(config: dict) -> int:
@@ -203,11 +229,19 @@ def build_model(config: TrainConfig, robot: RobotSpec, num_points: int) -> torch
             extra["point_frequencies"] = config.point_frequencies
         if config.latent_norm is not None:
             extra["latent_norm"] = config.latent_norm
-        return MNPModel(mnp_config(config.preset, dim=dim, workspace_dim=workspace_dim, cloud_scale=scale, **extra))
-    return MPNetModel(mpnet_config(config.preset, dim=dim, workspace_dim=workspace_dim, num_points=num_points, cloud_scale=scale))
+        return MNPModel(
+            mnp_config(config.preset, dim=dim, workspace_dim=workspace_dim, cloud_scale=scale, **extra)
+        )
+    return MPNetModel(
+        mpnet_config(
+            config.preset, dim=dim, workspace_dim=workspace_dim, num_points=num_points, cloud_scale=scale
+        )
+    )
 
 
-def _initial_weights(config: TrainConfig, model: torch.nn.Module, robot: RobotSpec, dataset: ExpertDataset) -> dict:
+def _initial_weights(
+    config: TrainConfig, model: torch.nn.Module, robot: RobotSpec, dataset: ExpertDataset
+) -> dict:
     """Load ``config.init_from`` into ``model``; returns what the checkpoint records of where it came from."""
     check_model_robot(config.init_from, robot, "init_from")
     try:
@@ -217,20 +251,36 @@ def _initial_weights(config: TrainConfig, model: torch.nn.Module, robot: RobotSp
     expected, found = model.config.to_dict(), start.model.config.to_dict()
     differ = sorted(k for k in expected.keys() | found.keys() if expected.get(k) != found.get(k))
     if differ:
-        raise ValueError(f"init_from: {config.init_from} has other network sizes than this config builds ({', '.join(differ)})")
+        raise ValueError(
+            f"init_from: {config.init_from} has other network sizes than this config builds ({', '.join(differ)})"
+        )
     trained = start.data.get("train_config", {})
     same_data = start.dataset_digest == dataset.digest
-    if same_data and (trained.get("validation_fraction"), split_seed(trained)) != (config.validation_fraction, config.held_out_seed):
-        raise ValueError(f"init_from: {config.init_from} was trained on this dataset with another split (validation_fraction "
-                         f"{trained.get('validation_fraction')}, split seed {split_seed(trained)}); its training environments "
-                         f"would be held out here (set split_seed: {split_seed(trained)} to repeat it with another seed)")
+    if same_data and (trained.get("validation_fraction"), split_seed(trained)) != (
+        config.validation_fraction,
+        config.held_out_seed,
+    ):
+        raise ValueError(
+            f"init_from: {config.init_from} was trained on this dataset with another split (validation_fraction "
+            f"{trained.get('validation_fraction')}, split seed {split_seed(trained)}); its training environments "
+            f"would be held out here (set split_seed: {split_seed(trained)} to repeat it with another seed)"
+        )
     model.load_state_dict(start.model.state_dict())
-    return {"source": str(config.init_from), "dataset_digest": start.dataset_digest,
-            "epoch": start.data.get("epoch"), "validation_loss": start.data.get("validation_loss")}
+    return {
+        "source": str(config.init_from),
+        "dataset_digest": start.dataset_digest,
+        "epoch": start.data.get("epoch"),
+        "validation_loss": start.data.get("validation_loss"),
+    }
 
 
-def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator,
-           probes: bool = False) -> tuple[tuple[torch.Tensor, ...], dict[str, torch.Tensor]]:
+def _batch(
+    envs: list[EnvironmentTuples],
+    chosen: np.ndarray,
+    per_env: int,
+    rng: np.random.Generator,
+    probes: bool = False,
+) -> tuple[tuple[torch.Tensor, ...], dict[str, torch.Tensor]]:
     """((clouds, env_index, current, goal, target), and with ``probes`` {probe_offsets, probe_labels} of the
     same tuples) for the chosen environments."""
     clouds, idx, cur, goal, tgt, offsets, labels = [], [], [], [], [], [], []
@@ -245,8 +295,21 @@ def _batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng:
         if probes:
             offsets.append(t.probe_offsets[pick])
             labels.append(t.probe_labels[pick])
-    tensors = (np.stack(clouds), np.concatenate(idx), np.concatenate(cur), np.concatenate(goal), np.concatenate(tgt))
-    extra = {"probe_offsets": torch.from_numpy(np.concatenate(offsets)), "probe_labels": torch.from_numpy(np.concatenate(labels))} if probes else {}
+    tensors = (
+        np.stack(clouds),
+        np.concatenate(idx),
+        np.concatenate(cur),
+        np.concatenate(goal),
+        np.concatenate(tgt),
+    )
+    extra = (
+        {
+            "probe_offsets": torch.from_numpy(np.concatenate(offsets)),
+            "probe_labels": torch.from_numpy(np.concatenate(labels)),
+        }
+        if probes
+        else {}
+    )
     return tuple(torch.from_numpy(a) for a in tensors), extra
 
 
@@ -260,8 +323,9 @@ def _scene_labels(t: EnvironmentTuples, kind: str) -> tuple[np.ndarray, np.ndarr
     return getattr(t, _SCENE_LABEL_INPUTS[kind]), getattr(t, f"{kind}_labels")
 
 
-def _labelled_batch(envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator,
-                    kind: str) -> tuple[torch.Tensor, torch.Tensor]:
+def _labelled_batch(
+    envs: list[EnvironmentTuples], chosen: np.ndarray, per_env: int, rng: np.random.Generator, kind: str
+) -> tuple[torch.Tensor, torch.Tensor]:
     """(inputs (E, M, ·), labels (E, M)) of per-environment labels for the chosen environments: ``kind``
     ``occupancy`` (workspace points) or ``cspace`` (configurations)."""
     pairs = [_scene_labels(envs[e], kind) for e in chosen]
@@ -321,33 +385,56 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
     ckpt = load_pretrained(checkpoint, "mnp")
     model, config = ckpt.model.eval(), ckpt.data["train_config"]
     if ckpt.dataset_digest != dataset.digest:
-        raise ValueError(f"dataset: {checkpoint} was trained on another dataset (digest {ckpt.data['dataset']['digest'][:12]})")
+        raise ValueError(
+            f"dataset: {checkpoint} was trained on another dataset (digest {ckpt.data['dataset']['digest'][:12]})"
+        )
     robot = get_robot(dataset.robot)
     _, held_out = dataset.split(config["validation_fraction"], split_seed(config))
-    envs = make_tuples(held_out, robot.lower_array, robot.upper_array, max_step=config.get("max_step"), blocked_only=True)[:max_envs]
+    envs = make_tuples(
+        held_out, robot.lower_array, robot.upper_array, max_step=config.get("max_step"), blocked_only=True
+    )[:max_envs]
     order = [e.env for e in dataset.environments]
     if not envs or len(order) < 2:
-        raise ValueError(f"dataset: needs a held-out environment with blocked states and another environment, has {len(envs)} of {len(order)}")
+        raise ValueError(
+            f"dataset: needs a held-out environment with blocked states and another environment, has {len(envs)} of {len(order)}"
+        )
     encode = lambda cloud: model.enet(torch.from_numpy(np.asarray(cloud, dtype=np.float32)[None]))[0]
     if model.cspace is not None:
         label_environments(envs, dataset.robot, dataset.family, seed=config["seed"] + 1, cspace_points=4096)
     own, swapped, count, cspace_own, cspace_swapped = 0.0, 0.0, 0, 0.0, 0.0
     bce = torch.nn.functional.binary_cross_entropy_with_logits
     for t in envs:
-        other = dataset.environments[(order.index(t.env) + 1) % len(order)]  # the next environment of the dataset
+        other = dataset.environments[
+            (order.index(t.env) + 1) % len(order)
+        ]  # the next environment of the dataset
         cur, goal, tgt = (torch.from_numpy(a) for a in (t.current, t.goal, t.target))
-        nll = lambda latent: -mixture_log_likelihood(*model.pnet(latent[None].expand(len(cur), -1), cur, goal), tgt).sum().item()
+        nll = lambda latent: (
+            -mixture_log_likelihood(*model.pnet(latent[None].expand(len(cur), -1), cur, goal), tgt)
+            .sum()
+            .item()
+        )
         own += nll(encode(t.cloud))
         swapped += nll(encode(other.cloud))
         count += len(cur)
         if model.cspace is not None:
-            configs, labels = torch.from_numpy(t.cspace_configs[None]), torch.from_numpy(t.cspace_labels[None])
+            configs, labels = (
+                torch.from_numpy(t.cspace_configs[None]),
+                torch.from_numpy(t.cspace_labels[None]),
+            )
             cspace_own += float(bce(model.cspace(encode(t.cloud)[None], configs), labels))
             cspace_swapped += float(bce(model.cspace(encode(other.cloud)[None], configs), labels))
     if model.cspace is None:
         return CloudSwapNLL(len(envs), count, own / count, swapped / count)
     base = float(np.mean([t.cspace_labels.mean() for t in envs]))
-    return CloudSwapNLL(len(envs), count, own / count, swapped / count, cspace_own / len(envs), cspace_swapped / len(envs), base)
+    return CloudSwapNLL(
+        len(envs),
+        count,
+        own / count,
+        swapped / count,
+        cspace_own / len(envs),
+        cspace_swapped / len(envs),
+        base,
+    )
 
 
 @torch.no_grad()
@@ -359,13 +446,21 @@ def evaluate_scene_head(model: MNPModel, envs: list[EnvironmentTuples], kind: st
     for t in envs:
         inputs, labels = _scene_labels(t, kind)
         logits = head(model.enet(torch.from_numpy(t.cloud[None])), torch.from_numpy(inputs[None]))
-        total += float(torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(labels[None])))
+        total += float(
+            torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(labels[None]))
+        )
     return total / max(len(envs), 1)
 
 
 @torch.no_grad()
-def evaluate_modes(model: MNPModel, envs: list[EnvironmentTuples], edge_points: int, cross_entropy: bool, per_env: int = 32,
-                   sigma_points: bool = False) -> float:
+def evaluate_modes(
+    model: MNPModel,
+    envs: list[EnvironmentTuples],
+    edge_points: int,
+    cross_entropy: bool,
+    per_env: int = 32,
+    sigma_points: bool = False,
+) -> float:
     """Mean mode objective (:meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`) over ``per_env`` tuples of
     each of ``envs``, evenly spaced through its tuples (the same ones every call; eval mode); ``sigma_points``
     scores each mode's sigma points too, as ``TrainConfig.mode_sigma_points``."""
@@ -376,8 +471,17 @@ def evaluate_modes(model: MNPModel, envs: list[EnvironmentTuples], edge_points: 
         cur, goal = torch.from_numpy(t.current[pick]), torch.from_numpy(t.goal[pick])
         z = model.enet(torch.from_numpy(t.cloud[None])).expand(len(pick), -1)
         log_w, means, sigmas = model.pnet.mixture(model.pnet.features(z, cur, goal))
-        total += float(model.colliding_mode_weight(z, cur, log_w, means, edge_points, cross_entropy=cross_entropy,
-                                                   sigmas=sigmas if sigma_points else None).sum())
+        total += float(
+            model.colliding_mode_weight(
+                z,
+                cur,
+                log_w,
+                means,
+                edge_points,
+                cross_entropy=cross_entropy,
+                sigmas=sigmas if sigma_points else None,
+            ).sum()
+        )
         count += len(pick)
     return total / max(count, 1)
 
@@ -391,7 +495,9 @@ def evaluate_probes(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
         z = model.enet(torch.from_numpy(t.cloud[None])).expand(len(t.current), -1)
         h = model.pnet.features(z, torch.from_numpy(t.current), torch.from_numpy(t.goal))
         logits = model.probe(h, torch.from_numpy(t.probe_offsets))
-        total += float(torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(t.probe_labels)))
+        total += float(
+            torch.nn.functional.binary_cross_entropy_with_logits(logits, torch.from_numpy(t.probe_labels))
+        )
     return total / max(len(envs), 1)
 
 
@@ -436,7 +542,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     robot = get_robot(dataset.robot)
     train_set, val_set = dataset.split(config.validation_fraction, config.held_out_seed)
     lower, upper = robot.lower_array, robot.upper_array
-    train_envs = make_tuples(train_set, lower, upper, max_step=config.max_step, blocked_only=config.blocked_only)
+    train_envs = make_tuples(
+        train_set, lower, upper, max_step=config.max_step, blocked_only=config.blocked_only
+    )
     val_envs = make_tuples(val_set, lower, upper, max_step=config.max_step, blocked_only=config.blocked_only)
     if not train_envs:
         raise ValueError("dataset: no training tuples (is the dataset empty?)")
@@ -445,16 +553,25 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     cspace = config.kind == "mnp" and config.cspace_weight > 0
     modes = cspace and config.mode_weight > 0
     wta = config.wta_weight > 0
-    label_environments(train_envs + val_envs, robot.name, dataset.family, seed=config.seed,
-                       occupancy_points=config.occupancy_points if occupancy else 0,
-                       probes_per_tuple=config.probe_per_tuple if probes else 0,
-                       cspace_points=config.cspace_points if cspace else 0)
-    uninformed = UninformedSampler.fit(*(np.concatenate([getattr(t, k) for t in train_envs]) for k in ("current", "goal", "target")))
+    label_environments(
+        train_envs + val_envs,
+        robot.name,
+        dataset.family,
+        seed=config.seed,
+        occupancy_points=config.occupancy_points if occupancy else 0,
+        probes_per_tuple=config.probe_per_tuple if probes else 0,
+        cspace_points=config.cspace_points if cspace else 0,
+    )
+    uninformed = UninformedSampler.fit(
+        *(np.concatenate([getattr(t, k) for t in train_envs]) for k in ("current", "goal", "target"))
+    )
     num_points = train_envs[0].cloud.shape[0]
     torch.manual_seed(config.seed)
     model = build_model(config, robot, num_points)
     initial = _initial_weights(config, model, robot, dataset) if config.init_from is not None else None
-    optimizer = torch.optim.Adam(model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay)
+    optimizer = torch.optim.Adam(
+        model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay
+    )
     n_tuples = sum(len(t.current) for t in train_envs)
     batch = config.envs_per_batch * config.tuples_per_env
     steps_per_epoch = max(1, math.ceil(n_tuples / batch))
@@ -474,7 +591,10 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     }
     if last_path.exists():
         previous = load_checkpoint(last_path, robot=robot, kind=config.kind)
-        recorded = {**to_dict(TrainConfig()), **previous.data["train_config"]}  # a field added since: its default then
+        recorded = {
+            **to_dict(TrainConfig()),
+            **previous.data["train_config"],
+        }  # a field added since: its default then
         if previous.dataset_digest != dataset.digest or recorded != to_dict(config):
             raise ValueError(f"{last_path}: made from another dataset or config; use a new output folder")
         model.load_state_dict(previous.model.state_dict())
@@ -486,23 +606,57 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         logger.info("resuming %s at epoch %d", out_dir, start_epoch)
     atomic_write_text(out_dir / "train.yaml", dump_yaml(config))
     rng = np.random.default_rng([config.seed, start_epoch])
-    bar = tqdm(range(start_epoch, config.epochs), desc=f"train {config.kind} {robot.name}", disable=not progress)
-    loss_plot, plot_title, last_plot = out_dir / "loss.png", f"{config.kind} {robot.name} ({dataset.family})", time.perf_counter()
+    bar = tqdm(
+        range(start_epoch, config.epochs), desc=f"train {config.kind} {robot.name}", disable=not progress
+    )
+    loss_plot, plot_title, last_plot = (
+        out_dir / "loss.png",
+        f"{config.kind} {robot.name} ({dataset.family})",
+        time.perf_counter(),
+    )
     for epoch in bar:
         if since_best >= config.patience:
             break
         model.train()
-        t0, running, running_occ, running_probe, running_cspace, running_modes, running_wta = time.perf_counter(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+        t0, running, running_occ, running_probe, running_cspace, running_modes, running_wta = (
+            time.perf_counter(),
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        )
         for _ in range(steps_per_epoch):
-            chosen = rng.choice(len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False)
+            chosen = rng.choice(
+                len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False
+            )
             batch_tensors, probe_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng, probes)
             if occupancy or probes or cspace or wta:
-                occ_tensors = _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy") if occupancy else (None, None)
-                cspace_tensors = _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace") if cspace else (None, None)
-                parts = model.losses(*batch_tensors, *occ_tensors, **probe_tensors, cspace_configs=cspace_tensors[0], cspace_labels=cspace_tensors[1],
-                                     mode_edge_points=config.mode_edge_points if modes else 0, mode_batch=config.mode_batch,
-                                     mode_cross_entropy=config.mode_cross_entropy, mode_means_only=config.mode_means_only,
-                                     mode_keep_sides=config.mode_keep_sides, mode_sigma_points=config.mode_sigma_points, wta=wta)
+                occ_tensors = (
+                    _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy")
+                    if occupancy
+                    else (None, None)
+                )
+                cspace_tensors = (
+                    _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace")
+                    if cspace
+                    else (None, None)
+                )
+                parts = model.losses(
+                    *batch_tensors,
+                    *occ_tensors,
+                    **probe_tensors,
+                    cspace_configs=cspace_tensors[0],
+                    cspace_labels=cspace_tensors[1],
+                    mode_edge_points=config.mode_edge_points if modes else 0,
+                    mode_batch=config.mode_batch,
+                    mode_cross_entropy=config.mode_cross_entropy,
+                    mode_means_only=config.mode_means_only,
+                    mode_keep_sides=config.mode_keep_sides,
+                    mode_sigma_points=config.mode_sigma_points,
+                    wta=wta,
+                )
                 loss, total = parts.nll, parts.nll
                 if occupancy:
                     total = total + config.occupancy_weight * parts.occupancy
@@ -528,25 +682,55 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
             running += loss.item()
         train_loss = running / steps_per_epoch
         val_loss = evaluate(model, val_envs) if val_envs else None
-        val_modes = (evaluate_modes(model, val_envs, config.mode_edge_points, config.mode_cross_entropy, sigma_points=config.mode_sigma_points)
-                     if modes and val_envs else None)
+        val_modes = (
+            evaluate_modes(
+                model,
+                val_envs,
+                config.mode_edge_points,
+                config.mode_cross_entropy,
+                sigma_points=config.mode_sigma_points,
+            )
+            if modes and val_envs
+            else None
+        )
         seconds = time.perf_counter() - t0
-        history.append({"epoch": epoch, "train": train_loss, "validation": val_loss, "seconds": seconds, "samples_per_second": steps_per_epoch * batch / seconds,
-                        "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
-                        "validation_occupancy_bce": evaluate_scene_head(model, val_envs, "occupancy") if occupancy and val_envs else None,
-                        "probe_bce": running_probe / steps_per_epoch if probes else None,
-                        "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None,
-                        "cspace_bce": running_cspace / steps_per_epoch if cspace else None,
-                        "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace") if cspace and val_envs else None,
-                        "colliding_mode_weight": running_modes / steps_per_epoch if modes else None,
-                        "validation_colliding_mode_weight": val_modes,
-                        "wta": running_wta / steps_per_epoch if wta else None})
+        history.append(
+            {
+                "epoch": epoch,
+                "train": train_loss,
+                "validation": val_loss,
+                "seconds": seconds,
+                "samples_per_second": steps_per_epoch * batch / seconds,
+                "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
+                "validation_occupancy_bce": evaluate_scene_head(model, val_envs, "occupancy")
+                if occupancy and val_envs
+                else None,
+                "probe_bce": running_probe / steps_per_epoch if probes else None,
+                "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None,
+                "cspace_bce": running_cspace / steps_per_epoch if cspace else None,
+                "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace")
+                if cspace and val_envs
+                else None,
+                "colliding_mode_weight": running_modes / steps_per_epoch if modes else None,
+                "validation_colliding_mode_weight": val_modes,
+                "wta": running_wta / steps_per_epoch if wta else None,
+            }
+        )
         # the planning net's objective on held-out environments picks best.pt (and counts patience)
-        score = (val_loss if val_loss is not None else train_loss) + (config.mode_weight * val_modes if val_modes is not None else 0.0)
+        score = (val_loss if val_loss is not None else train_loss) + (
+            config.mode_weight * val_modes if val_modes is not None else 0.0
+        )
         improved = score < best
         best, since_best = (score, 0) if improved else (best, since_best + 1)
-        state = {**meta, "history": history, "epoch": epoch, "best": best, "since_best": since_best,
-                 "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict()}
+        state = {
+            **meta,
+            "history": history,
+            "epoch": epoch,
+            "best": best,
+            "since_best": since_best,
+            "optimizer": optimizer.state_dict(),
+            "scheduler": scheduler.state_dict(),
+        }
         snapshot = {**meta, "history": history, "epoch": epoch, "validation_loss": val_loss}
         if improved:
             save_checkpoint(best_path, model, robot, **snapshot)
@@ -571,10 +755,24 @@ def export_program(checkpoint_path: str | Path, out_path: str | Path) -> Path:
     model = load_checkpoint(checkpoint_path).model.eval()
     cfg = model.config
     n = getattr(cfg, "num_points", 64)
-    example = (torch.zeros(2, n, cfg.workspace_dim), torch.zeros(3, dtype=torch.long), torch.zeros(3, cfg.dim), torch.zeros(3, cfg.dim))
-    envs, queries = torch.export.Dim("clouds", min=1, max=1 << 16), torch.export.Dim("queries", min=1, max=1 << 24)
-    cloud_dims = {0: envs} if hasattr(cfg, "num_points") else {0: envs, 1: torch.export.Dim("points", min=2, max=1 << 24)}
+    example = (
+        torch.zeros(2, n, cfg.workspace_dim),
+        torch.zeros(3, dtype=torch.long),
+        torch.zeros(3, cfg.dim),
+        torch.zeros(3, cfg.dim),
+    )
+    envs, queries = (
+        torch.export.Dim("clouds", min=1, max=1 << 16),
+        torch.export.Dim("queries", min=1, max=1 << 24),
+    )
+    cloud_dims = (
+        {0: envs}
+        if hasattr(cfg, "num_points")
+        else {0: envs, 1: torch.export.Dim("points", min=2, max=1 << 24)}
+    )
     with torch.no_grad():
-        program = torch.export.export(model, example, dynamic_shapes=(cloud_dims, {0: queries}, {0: queries}, {0: queries}))
+        program = torch.export.export(
+            model, example, dynamic_shapes=(cloud_dims, {0: queries}, {0: queries}, {0: queries})
+        )
     atomic_write(out_path, lambda f: torch.export.save(program, f))
     return Path(out_path)
