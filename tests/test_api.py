@@ -97,6 +97,21 @@ def test_no_module_imports_a_later_stage():
                     )
 
 
+def test_nothing_installed_imports_the_experiments():
+    root = Path(__file__).parents[1]
+    for folder in (PACKAGE, root / "training", root / "robots", root / "scripts", root / "examples"):
+        for path in folder.rglob("*.py"):
+            for node in ast.walk(ast.parse(path.read_text())):
+                names = (
+                    [a.name for a in node.names]
+                    if isinstance(node, ast.Import)
+                    else [node.module or ""]
+                    if isinstance(node, ast.ImportFrom)
+                    else []
+                )
+                assert not any(n.split(".")[0] == "experiments" for n in names), f"{path} imports {names}"
+
+
 def test_training_and_robots_are_installed_where_their_import_names_say():
     """training/ and robots/ sit beside mnp_drake/ on disk but are installed as mnp_drake.training and
     mnp_drake.robots (pyproject's package-dir); the remap must hold in an installed package too."""

@@ -4,19 +4,20 @@ config:
   env_start: 0
   env_stop: 900
   paths_per_env: 40
-  planner: bitstar
+  planner: rrtconnect
   time_limit: 1.0
-  convergence:
-    rel_improvement: 0.005
-    window: 0.5
-    min_time: 0.01
+  simplify_time: 0.1
+  contract_first: false
+  convergence: null
   runs: 1
   max_ratio: 1.3
   num_points: null
   envs_per_shard: 50
   store_clouds: false
   seed: 0
-  workers: 1
+  workers: 2
+  query_batch: 1
+  expert_padding: null
 versions:
   mnp-drake: 0.1.0
   drake: 1.51.1

@@ -1,8 +1,4 @@
-# Expert data for the link2 model: the whole seen split, 900 environments x 20 paths (the converged expert costs
-# about 0.6 s a path here, so 900 x 40 would be about 6 core-hours: the issue's allowance of 900 x 20 where 40
-# would take more than three hours). BIT* stops each run once its length has improved by less than 0.5 % over the
-# last half of its elapsed time (at most 2 s). Clouds are remade from the seeds when the data is read, so the
-# shards are small enough to commit (data/link2). Rebuild or resume with:
+# Expert paths for the shipped `link2` model (link2, scene family simple2d). Build or resume with:
 #   mnp-drake generate --config training/configs/link2_data.yaml --out data/link2
 robot: link2
 family: simple2d

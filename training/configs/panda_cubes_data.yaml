@@ -1,7 +1,4 @@
-# Expert data for the panda_cubes model on the mesh Panda: the family's 10 seen environments (the paper's Panda
-# protocol: 10 environments) x 250 paths; a second job at seed 1 (panda_cubes_seed1_data.yaml) adds 250 more per
-# environment, 5,000 paths in all. BIT* stops each run once its length has improved by less than 0.5 % over the
-# last half of its elapsed time (at most 2 s). Queries are drawn 16 at a time. Rebuild or resume with:
+# Expert paths for the shipped `panda_cubes` model (panda, scene family panda_cubes). Build or resume with:
 #   mnp-drake generate --config training/configs/panda_cubes_data.yaml --out data/panda_cubes
 robot: panda
 family: panda_cubes

@@ -1,5 +1,5 @@
-# Expert data for the shipped panda_shelves model: 40 environments x 6 paths (the paper: 900 x 400), BIT* at 0.5 s a run,
-# best of two runs. Rebuild with: mnp-drake generate --config training/configs/panda_shelves_data.yaml --out data/panda_shelves
+# Expert paths for the shipped `panda_shelves` model (panda, scene family panda_shelves). Build or resume with:
+#   mnp-drake generate --config training/configs/panda_shelves_data.yaml --out data/panda_shelves
 robot: panda
 family: panda_shelves
 env_start: 0

@@ -1,7 +1,4 @@
-# Expert data for the point3d model: the whole seen split, 900 environments x 40 paths (a tenth of the paper's
-# 900 x 400). BIT* stops each run once its length has improved by less than 0.5 % over the last half of its
-# elapsed time (at most 2 s). Clouds are remade from the seeds when the data is read, so the shards are small
-# enough to commit (data/point3d). Rebuild or resume with:
+# Expert paths for the shipped `point3d` model (point3d, scene family complex3d). Build or resume with:
 #   mnp-drake generate --config training/configs/point3d_data.yaml --out data/point3d
 robot: point3d
 family: complex3d

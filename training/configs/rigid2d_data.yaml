@@ -1,7 +1,4 @@
-# Expert data for the rigid2d model: the whole seen split, 900 environments x 40 paths (a tenth of the paper's
-# 900 x 400). BIT* stops each run once its length has improved by less than 0.5 % over the last half of its
-# elapsed time (at most 2 s). Clouds are remade from the seeds when the data is read, so the shards are small
-# enough to commit (data/rigid2d). Rebuild or resume with:
+# Expert paths for the shipped `rigid2d` model (rigid2d, scene family simple2d). Build or resume with:
 #   mnp-drake generate --config training/configs/rigid2d_data.yaml --out data/rigid2d
 robot: rigid2d
 family: simple2d

@@ -1,0 +1,21 @@
+# Expert data for the point2d model: the whole seen split, 900 environments x 40 paths (a tenth of the paper's
+# 900 x 400). BIT* stops each run once its length has improved by less than 0.5 % over the last half of its
+# elapsed time (at most 1 s). Clouds are remade from the seeds when the data is read, so the shards are small
+# enough to commit (data/point2d). Rebuild or resume with:
+#   mnp-drake generate --config training/configs/point2d_data.yaml --out data/point2d
+robot: point2d
+family: simple2d
+env_start: 0
+env_stop: 900
+paths_per_env: 40
+planner: bitstar
+time_limit: 1.0
+convergence:
+  rel_improvement: 0.005
+  window: 0.5
+  min_time: 0.01
+runs: 1
+envs_per_shard: 50
+store_clouds: false
+seed: 0
+workers: 1

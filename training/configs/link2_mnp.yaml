@@ -1,0 +1,20 @@
+# The MNP network of the shipped `link2` model. Train with:
+#   mnp-drake train --data data/link2 --config training/configs/link2_mnp.yaml --out runs/link2_mnp
+kind: mnp
+preset: small
+epochs: 60
+envs_per_batch: 8
+tuples_per_env: 64
+learning_rate: 0.001
+validation_fraction: 0.1
+patience: 12
+blocked_only: true
+point_frequencies: 6
+occupancy_weight: 1.0
+occupancy_points: 2048
+occupancy_batch: 256
+cspace_weight: 1.0
+cspace_points: 4096
+cspace_batch: 256
+seed: 0
+threads: 1

@@ -1,0 +1,29 @@
+# The MNP network of the shipped `point2d` model (the fine-tuning stage; `init_from` is the run of point2d_mnp.yaml). Train with:
+#   mnp-drake train --data data/point2d --config training/configs/point2d_mnp_finetune.yaml --out runs/point2d_mnp_finetune
+kind: mnp
+preset: small
+epochs: 6
+envs_per_batch: 8
+tuples_per_env: 64
+learning_rate: 0.0003
+validation_fraction: 0.1
+patience: 15
+blocked_only: true
+point_frequencies: 6
+occupancy_weight: 1.0
+occupancy_points: 2048
+occupancy_batch: 256
+seed: 0
+threads: 1
+cspace_weight: 1.0
+cspace_points: 4096
+cspace_batch: 256
+mode_weight: 1.0
+mode_keep_sides: true
+mode_sigma_points: true
+mode_edge_points: 16
+mode_batch: 64
+mode_cross_entropy: true
+init_from: runs/point2d_mnp/best.pt
+num_components: 4
+keep_epochs: true
