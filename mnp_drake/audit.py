@@ -120,14 +120,14 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     robot = get_robot(ckpt.robot)
     family = get_family(json.loads(ckpt.data["dataset"]["summary"])["family"])
     envs = list(family.indices("unseen"))[: config.envs]
-    options = NeuralPlannerOptions(
+    options = NeuralPlannerOptions.from_fields(
         replanner=Replanner.NONE,
         sigma_scale=config.sigma_scale,
         seed=config.seed,
         time_limit=config.time_limit,
         max_iterations=config.max_iterations,
     )
-    mnp = MnpPlanner(ckpt, replace(options, weight_temperature=config.weight_temperature))
+    mnp = MnpPlanner(ckpt, options.updated(weight_temperature=config.weight_temperature))
     ablation = UninformedPlanner.from_pretrained(checkpoint_path, None, options)
     worlds = [make_world(robot, family.make(e)) for e in envs]
     clouds = [
@@ -148,7 +148,7 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
         runs.append(
             (
                 "Uninformed(Origin), screened by the model's head",
-                UninformedPlanner(robot, ablation.sampler, options, screen=ckpt.model),
+                UninformedPlanner(robot, ablation.fit, options, screen=ckpt.model),
                 False,
             )
         )
@@ -166,9 +166,7 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
                 result = planner.plan(PlanningProblem(world, q.start, q.goal, cloud))
                 ok[name].append(bool(result))
                 checks[name].append(result.stats.collision_checks)
-                steps[name].append(
-                    (result.stats.extra.get("steps", 0), result.stats.extra.get("blocked_steps", 0))
-                )
+                steps[name].append((result.stats.steps, result.stats.blocked_steps))
                 lengths[name].append(result.length if result else np.nan)
     solved_by_all = np.all(np.isfinite(np.array(list(lengths.values()))), axis=0)
     mean_length = {
@@ -250,13 +248,13 @@ def compare_sampling(
 
     planners = [
         (UninformedPlanner if v.uninformed else MnpPlanner).from_pretrained(
-            model, None, NeuralPlannerOptions(seed=seed, **v.options)
+            model, None, NeuralPlannerOptions.from_fields(seed=seed, **v.options)
         )
         for v in variants
     ]
     mnp = next((p for p in planners if isinstance(p, MnpPlanner)), None) or MnpPlanner.from_pretrained(model)
     planners = [
-        UninformedPlanner(p.robot, p.sampler, p.options, screen=mnp.model) if v.screened else p
+        UninformedPlanner(p.robot, p.fit, p.options, screen=mnp.model) if v.screened else p
         for v, p in zip(variants, planners)
     ]
     family = get_family(json.loads(mnp.checkpoint.data["dataset"]["summary"])["family"])

@@ -825,10 +825,12 @@ def _multimodality(args: argparse.Namespace) -> int:
             "pass the MPNet checkpoint trained on the same expert paths"
         )
     mnp = MnpPlanner.from_pretrained(
-        args.model, None, NeuralPlannerOptions(seed=args.seed, sigma_scale=args.sigma_scale)
+        args.model, None, NeuralPlannerOptions.from_fields(seed=args.seed, sigma_scale=args.sigma_scale)
     )
     mpnet = MPNetPlanner.from_pretrained(
-        args.mpnet_model or args.model, None, NeuralPlannerOptions(seed=args.seed, replanner=Replanner.NEURAL)
+        args.mpnet_model or args.model,
+        None,
+        NeuralPlannerOptions.from_fields(seed=args.seed, replanner=Replanner.NEURAL),
     )
     if mnp.robot.name != "point2d":
         raise ValueError(
@@ -870,7 +872,7 @@ def _multimodality(args: argparse.Namespace) -> int:
     )
     if rates.screened is not None:
         print(
-            f"MNP's planner, its first try (the first of {mnp.options.max_samples} samples in the order of its configuration-space "
+            f"MNP's planner, its first try (the first of {mnp.options.steps.max_samples} samples in the order of its configuration-space "
             f"screen): collision rate {100 * rates.screened:.1f}%, {rates.screened / (rates.mpnet or np.nan):.2f} of MPNet's"
         )
     lo, hi = rates.ratio_interval()

@@ -1,19 +1,19 @@
-"""The shipped models: ``robots/models.yaml`` names each trained model (robot, scene family, network files, the
-recommended ``sigma_scale`` and the network-free ablation's calibration); this module reads it."""
+"""The shipped models and their profiles: ``robots/models.yaml`` names each trained model (robot, scene family,
+network files) with its :class:`ModelProfile` (the sampling and planner fields it plans with, the network-free
+ablation's fitted Gaussian); this module reads it, and the profile a published checkpoint records."""
 
 from __future__ import annotations
 
 import importlib.resources
-from dataclasses import replace
+from dataclasses import dataclass
 from pathlib import Path
-from typing import TypeVar
 
+import numpy as np
 import yaml
 
 from mnp_drake.checkpoint import Checkpoint, load_checkpoint
+from mnp_drake.options import NeuralPlannerOptions, SamplingOptions
 from mnp_drake.robot import RobotSpec, available_robots, get_robot, robots_root
-
-OptionsT = TypeVar("OptionsT")
 
 
 def shipped_model_name(name: str | Path) -> str | None:
@@ -45,43 +45,59 @@ def family_model(robot: str, family: str | None) -> str | None:
     )
 
 
-SAMPLING_FIELDS = {
-    "mnp": ("sigma_scale", "weight_temperature", "rank_candidates"),
-    "uninformed": ("sigma_scale", "rank_candidates"),
-}
-"""The sampling options a published model recommends, by planner kind (tuned on seen environments)."""
+@dataclass(frozen=True)
+class UninformedSampler:
+    """The network-free ablation's fitted Gaussian: centred one fixed step from the current configuration
+    toward the target (the target itself when it is nearer).
+
+    Fitted by :meth:`fit` to the same expert tuples a model is trained on, it is the best scene-blind,
+    one-component sampler of that data: what the network must beat.
+
+    Attributes:
+        step: step length, in normalized configuration units (each joint's limits mapped to [-1, 1]).
+        sigma: standard deviation per coordinate at ``sigma_scale`` 1, in normalized units.
+    """
+
+    step: float
+    sigma: float
+
+    def __post_init__(self) -> None:
+        for name in ("step", "sigma"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and np.isfinite(v) and v > 0):
+                raise ValueError(f"{name}: expected a positive number (normalized units), got {v!r}")
+
+    @staticmethod
+    def centres(current: np.ndarray, target: np.ndarray, step: float) -> np.ndarray:
+        """Points ``step`` from ``current`` toward ``target`` (or ``target`` when nearer); (B, d) each."""
+        delta = target - current
+        dist = np.linalg.norm(delta, axis=-1, keepdims=True)
+        return current + delta * np.minimum(1.0, step / np.maximum(dist, 1e-12))
+
+    @classmethod
+    def fit(cls, current: np.ndarray, goal: np.ndarray, target: np.ndarray) -> UninformedSampler:
+        """Maximum-likelihood spread for training tuples (T, d) each, normalized: c_t, c_goal, c_{t+1}. The step
+        is the median expert step length."""
+        current, goal, target = (np.asarray(a, dtype=float) for a in (current, goal, target))
+        if (
+            current.ndim != 2
+            or len(current) == 0
+            or current.shape != goal.shape
+            or current.shape != target.shape
+        ):
+            raise ValueError(
+                "current, goal, target: expected three (T, d) arrays with T >= 1, got "
+                f"{current.shape}, {goal.shape}, {target.shape}"
+            )
+        step = float(np.median(np.linalg.norm(target - current, axis=1)))
+        residual = target - cls.centres(current, goal, step)
+        sigma = float(np.sqrt(np.mean(np.sum(residual**2, axis=1)) / current.shape[1]))
+        return cls(step=max(step, 1e-6), sigma=max(sigma, 1e-6))
 
 
-def recommended_options(name: str | Path, options: OptionsT, kind: str = "mnp") -> OptionsT:
-    """``options`` with the model's recommended sampling for ``kind`` (``mnp``: ``sigma_scale``,
-    ``weight_temperature`` and ``rank_candidates``; ``uninformed``: its ``sigma_scale`` and ``rank_candidates``;
-    each where recorded): a shipped model's from ``models.yaml``, a checkpoint's from what ``publish`` recorded in
-    it; unchanged for an MPNet or a checkpoint never published. ValueError for a recorded order that is not a
-    boolean."""
-    if kind not in SAMPLING_FIELDS:
-        return options
-    if isinstance(name, Path) or str(name).endswith(".pt"):
-        recommended = load_checkpoint(name).data.get("recommended") or {}
-        prefix = "" if kind == "mnp" else f"{kind}_"
-        found = {f: recommended[prefix + f] for f in SAMPLING_FIELDS[kind] if prefix + f in recommended}
-    else:
-        model = shipped_model_name(name)
-        entry = pretrained_models()[model] if model else None
-        if entry is not None and kind == "uninformed":
-            entry = entry.get("uninformed")
-        found = {f: entry[f] for f in SAMPLING_FIELDS[kind] if f in entry} if entry else {}
-    if not isinstance(found.get("rank_candidates", False), bool):
-        raise ValueError(
-            f"rank_candidates: expected true or false in {name}'s recommended sampling, got {found['rank_candidates']!r}"
-        )
-    return (
-        replace(options, **{k: v if k == "rank_candidates" else float(v) for k, v in found.items()})
-        if found
-        else options
-    )
-
-
-PLANNER_FIELDS = (
+SAMPLING_KEYS = ("sigma_scale", "weight_temperature", "rank_candidates")
+"""The sampling a profile records for MNP (the ablation: ``sigma_scale`` and ``rank_candidates``)."""
+PLANNER_KEYS = (
     "replanner",
     "shortcut_steps",
     "sampled_passes",
@@ -90,40 +106,127 @@ PLANNER_FIELDS = (
     "clipped_last",
     "screen_edge_points",
 )
-"""The online planner's options a shipped model's entry may recommend, for MNP and its ablation alike (chosen by a
-benchmark, not by ``publish``): the repair (``lbkpiece`` for the Panda, which solved the most MotionBenchMaker
-problems), the shortcutting after it, the sampled passes before it, the candidates checked per Drake call
-(1 for the Panda, whose edge checks cost milliseconds each on one thread), how a step chooses among its free
-candidates (``shortest_of``, ``clipped_last``), and at how many configurations of each segment the screen asks the
-configuration-space head (``screen_edge_points``)."""
-
-_PLANNER_FLAGS = ("clipped_last",)
-"""The :data:`PLANNER_FIELDS` that are true or false; ``replanner`` is a name, the rest are counts."""
+"""The online planner's fields a profile may set, for MNP and its ablation alike."""
 
 
-def recommended_planner_options(name: str | Path) -> dict:
-    """The :data:`PLANNER_FIELDS` a shipped model's entry in ``models.yaml`` sets; empty for a checkpoint path.
-    ValueError for a count (every field but ``replanner`` and the flags) that is not an integer (the options check
-    the range), or a flag (``clipped_last``) that is not true or false."""
+@dataclass(frozen=True)
+class ModelProfile:
+    """What a model plans with: MNP's sampling, the planner fields its entry sets, and the ablation's fitted
+    Gaussian with its own sampling. Serialised as a ``robots/models.yaml`` entry holds it (``sigma_scale``,
+    ``weight_temperature``, ``rank_candidates``, the :data:`PLANNER_KEYS`, and ``uninformed: {step, sigma,
+    sigma_scale, rank_candidates}``); a published checkpoint records the same dict as ``profile``.
+
+    Attributes:
+        sampling: MNP's sampling (the tuned spread, weight temperature and candidate order).
+        planner: the :data:`PLANNER_KEYS` the profile sets (the rest keep their defaults).
+        uninformed: the ablation's Gaussian; None where the model records none.
+        uninformed_sampling: the ablation's tuned spread and order.
+    """
+
+    sampling: SamplingOptions = SamplingOptions()
+    planner: tuple[tuple[str, object], ...] = ()
+    uninformed: UninformedSampler | None = None
+    uninformed_sampling: SamplingOptions = SamplingOptions()
+
+    def options(self, kind: str = "mnp") -> NeuralPlannerOptions:
+        """The options ``kind`` plans with: ``mnp`` and ``uninformed`` at their sampling and the planner
+        fields; ``mpnet`` at the defaults with the hybrid repair (MPNet(HR))."""
+        if kind == "mpnet":
+            return NeuralPlannerOptions.from_fields(replanner="hybrid")
+        if kind not in ("mnp", "uninformed"):
+            raise ValueError(f"kind: expected mnp, uninformed or mpnet, got {kind!r}")
+        sampling = self.sampling if kind == "mnp" else self.uninformed_sampling
+        return NeuralPlannerOptions.from_fields(sampling=sampling).updated(**dict(self.planner))
+
+    def to_entry(self) -> dict:
+        """The profile as a ``models.yaml`` entry (and a checkpoint's ``profile``) records it."""
+        out: dict = {k: getattr(self.sampling, k) for k in SAMPLING_KEYS}
+        out.update(dict(self.planner))
+        if self.uninformed is not None:
+            out["uninformed"] = {
+                "step": self.uninformed.step,
+                "sigma": self.uninformed.sigma,
+                "sigma_scale": self.uninformed_sampling.sigma_scale,
+                "rank_candidates": self.uninformed_sampling.rank_candidates,
+            }
+        return out
+
+    @classmethod
+    def from_entry(cls, entry: dict, where: str) -> ModelProfile:
+        """The profile a ``models.yaml`` entry or a checkpoint's ``profile`` records; ValueError naming the field
+        and ``where`` for a value of the wrong type."""
+        sampling = _sampling(entry, SAMPLING_KEYS, where)
+        planner = {k: entry[k] for k in PLANNER_KEYS if k in entry}
+        for key, value in planner.items():
+            if key == "clipped_last" and not isinstance(value, bool):
+                raise ValueError(f"{key}: expected true or false in {where}, got {value!r}")
+            if key not in ("replanner", "clipped_last") and (
+                isinstance(value, bool) or not isinstance(value, int)
+            ):
+                raise ValueError(f"{key}: expected an integer in {where}, got {value!r}")
+        try:
+            NeuralPlannerOptions.from_fields(**planner)
+        except ValueError as exc:
+            raise ValueError(f"{exc} (in {where})") from None
+        u = entry.get("uninformed")
+        fit = None if u is None else UninformedSampler(step=float(u["step"]), sigma=float(u["sigma"]))
+        u_sampling = _sampling(u or {}, ("sigma_scale", "rank_candidates"), f"{where}, uninformed")
+        return cls(sampling, tuple(sorted(planner.items())), fit, u_sampling)
+
+
+def _sampling(entry: dict, keys: tuple[str, ...], where: str) -> SamplingOptions:
+    found = {k: entry[k] for k in keys if k in entry}
+    if not isinstance(found.get("rank_candidates", False), bool):
+        raise ValueError(
+            f"rank_candidates: expected true or false in {where}, got {found['rank_candidates']!r}"
+        )
+    for k in ("sigma_scale", "weight_temperature"):
+        if k in found:
+            found[k] = float(found[k])
+    return SamplingOptions(**found)
+
+
+def _legacy_profile(data: dict) -> dict:
+    """A checkpoint published before profiles: its ``recommended`` fields (``uninformed_``-prefixed for the
+    ablation) and training's ``uninformed`` fit, as a profile entry."""
+    recommended = data.get("recommended") or {}
+    entry = {k: recommended[k] for k in SAMPLING_KEYS if k in recommended}
+    if data.get("uninformed") is not None:
+        entry["uninformed"] = {**data["uninformed"]} | {
+            k: recommended["uninformed_" + k]
+            for k in ("sigma_scale", "rank_candidates")
+            if "uninformed_" + k in recommended
+        }
+    return entry
+
+
+def model_profile(name: str | Path) -> ModelProfile:
+    """The profile of a shipped model (as :func:`shipped_model_name` reads ``name``) or of a checkpoint path (what
+    ``publish`` recorded in it, else the ablation fit training recorded and the defaults). A name that is neither
+    gives the defaults."""
+    if isinstance(name, Path) or str(name).endswith(".pt"):
+        data = load_checkpoint(name).data
+        entry = dict(data.get("profile") or _legacy_profile(data))
+        if "uninformed" not in entry and data.get("uninformed") is not None:
+            entry["uninformed"] = data["uninformed"]
+        return ModelProfile.from_entry(entry, f"checkpoint {name}")
     model = shipped_model_name(name)
-    return planner_fields(pretrained_models()[model], model) if model else {}
+    if model is None:
+        return ModelProfile()
+    return ModelProfile.from_entry(pretrained_models()[model], f"{model}'s entry of models.yaml")
 
 
-def planner_fields(entry: dict, model: str = "the model") -> dict:
-    """The :data:`PLANNER_FIELDS` that a ``models.yaml`` ``entry`` (of ``model``) sets, checked as
-    :func:`recommended_planner_options` checks them."""
-    found = {k: entry[k] for k in PLANNER_FIELDS if k in entry}
-    for field_name, value in found.items():
-        if field_name in _PLANNER_FLAGS:
-            if not isinstance(value, bool):
-                raise ValueError(
-                    f"{field_name}: expected true or false in {model}'s entry of models.yaml, got {value!r}"
-                )
-        elif field_name != "replanner" and (isinstance(value, bool) or not isinstance(value, int)):
-            raise ValueError(
-                f"{field_name}: expected an integer in {model}'s entry of models.yaml, got {value!r}"
-            )
-    return found
+def uninformed_fit(name: str | Path) -> tuple[RobotSpec, UninformedSampler]:
+    """The robot and the ablation's fitted Gaussian of a shipped model or a checkpoint path; ValueError where
+    none is recorded."""
+    profile = model_profile(name)
+    if profile.uninformed is None:
+        raise ValueError(
+            f"name: {name} records no uninformed calibration (train or publish it with this version)"
+        )
+    model = shipped_model_name(name)
+    robot = pretrained_models()[model]["robot"] if model else load_checkpoint(name).robot
+    return get_robot(robot), profile.uninformed
 
 
 def installed_robots_dir() -> Path:

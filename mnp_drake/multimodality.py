@@ -144,7 +144,7 @@ def next_configuration_collision_rates(
                 ~world.edges_are_free(np.repeat(q.start[None], len(means), axis=0), means)
             ].sum()
             if screening is not None:
-                first = screening.sample_next(cloud, q.start, q.goal, mnp.options.max_samples)[0]
+                first = screening.sample_next(cloud, q.start, q.goal, mnp.options.steps.max_samples)[0]
                 hits[i, 2] += not world.edge_is_free(q.start, first)
     return CollisionRates(
         hits[:, 0],

@@ -187,8 +187,7 @@ def shortcut(world: CollisionWorld, path: np.ndarray, steps: int, stats: PlanSta
     """``path`` (K, d) shortened by OMPL's ``PathSimplifier.partialShortcutPath``: up to ``steps`` attempts (each
     one Drake edge check, counted in ``stats``) to join two points on the path, vertices or not, by a free
     straight segment, stopping after ``steps`` failures in a row. The ends stay. OMPL takes the pieces it keeps of
-    the old segments as free; the caller re-checks the result (see :meth:`NeuralPlanner._shortcut
-    <mnp_drake.learned_planners.NeuralPlanner>`)."""
+    the old segments as free; the caller re-checks the result (see :meth:`mnp_drake.online.OnlinePlanner.shortcut`)."""
     if steps < 1 or len(path) < 3:
         return path
     d = world.robot.dim
@@ -317,10 +316,10 @@ class OmplPlanner(Planner):
 
         # Solve in growing slices: OMPL keeps its tree between calls, and the solution's cost after each slice
         # gives the time to the first solution and to the threshold (to within the slice: a quarter of the elapsed time, 2 ms to 100 ms), and
-        # the cost history [(seconds, raw path length)] in stats.extra["cost_history"].
+        # the cost history [(seconds, raw path length)] in stats.cost_history.
         # (The intermediate-solution callback is not usable from these bindings.)
         history: list[tuple[float, float]] = []
-        stats.extra["cost_history"] = history
+        stats.cost_history = history
         while True:
             remaining = limit - (time.perf_counter() - t0)
             if remaining <= 0:
@@ -340,7 +339,7 @@ class OmplPlanner(Planner):
                 stats.time_to_threshold = now
                 break
             if self.options.convergence is not None and self.options.convergence.converged(history, now):
-                stats.extra["converged_at"] = now
+                stats.converged_at = now
                 break
         if not pdef.hasExactSolution():
             return PlanResult(PlanStatus.TIMEOUT, None, time.perf_counter() - t0, self.name, stats=stats)
@@ -366,7 +365,7 @@ class OmplPlanner(Planner):
         raw = np.vstack([start, raw[1:-1], goal])
         if hasattr(planner, "numIterations"):
             stats.iterations = int(planner.numIterations())
-        stats.extra["raw_length"] = path_length(raw)
+        stats.raw_length = path_length(raw)
         return PlanResult(
             PlanStatus.SOLVED, path, time.perf_counter() - t0, self.name, raw_path=raw, stats=stats
         )
@@ -427,15 +426,3 @@ class LBKPIECE(OmplPlanner):
 
     name = "LBKPIECE"
     ompl_class = og.LBKPIECE1
-
-
-OMPL_PLANNERS: dict[str, type[OmplPlanner]] = {
-    "bitstar": BITStar,
-    "informed_rrtstar": InformedRRTStar,
-    "rrtstar": RRTStar,
-    "rrtconnect": RRTConnect,
-    "rrt": RRT,
-    "bkpiece": BKPIECE,
-    "lbkpiece": LBKPIECE,
-}
-"""Command-line names of the OMPL planners."""

@@ -7,7 +7,7 @@ world, or ``plan(problem)``).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import importlib
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -20,64 +20,61 @@ class PlannerRecord:
     """One planner of the registry.
 
     Attributes:
-        name: the registry name (``--planner NAME``, benchmark configs).
+        name: the registry name (``--planner NAME``, benchmark and data configs).
         label: the name in tables and plots.
         description: one line for ``--help`` and the README.
         optimizes: whether it keeps shortening its path until a time limit or cost threshold.
-        learned: whether it needs a model (a shipped model name or a checkpoint): the learned planners and the
-            network-free ablation, whose sampler is calibrated on a model's training data.
+        class_name: the planner class, in :mod:`mnp_drake.ompl_planners` for OMPL's planners and
+            :mod:`mnp_drake.learned_planners` for the learned ones (imported when the planner is made, so that the
+            registry loads without Drake, OMPL or torch).
+        replanner: the learned planners' repair (a :class:`~mnp_drake.options.Replanner` value); None for OMPL's.
         threshold_factor: the benchmark stops an optimizing planner once its path is within this factor of
             MNP(RRT)'s on the same query (None: the benchmark's ``threshold_factor``).
-        build: makes the planner: ``build(world, seed=..., time_limit=..., model=...)``.
     """
 
     name: str
     label: str
     description: str
     optimizes: bool
-    learned: bool
-    build: Callable[..., Planner]
+    class_name: str
+    replanner: str | None = None
     threshold_factor: float | None = None
 
+    @property
+    def learned(self) -> bool:
+        """Whether it needs a model (a shipped model name or a checkpoint): the learned planners and the
+        network-free ablation, whose Gaussian is fitted to a model's training data."""
+        return self.replanner is not None
 
-def _ompl(class_name: str) -> Callable[..., Planner]:
-    def build(world, *, seed: int, time_limit: float, model: str | None = None) -> Planner:
-        from mnp_drake import ompl_planners
+    def planner_class(self) -> type[Planner]:
+        """The planner class (importing its module)."""
+        module = "learned_planners" if self.learned else "ompl_planners"
+        return getattr(importlib.import_module(f"mnp_drake.{module}"), self.class_name)
 
-        if model is not None:
-            raise ValueError(f"model: {class_name} is an OMPL planner and takes no model")
-        return getattr(ompl_planners, class_name)(
-            ompl_planners.OmplOptions(time_limit=time_limit, seed=seed), world=world
-        )
+    def build(
+        self, world: object | None, *, seed: int, time_limit: float, model: str | None = None
+    ) -> Planner:
+        """The planner on ``world`` (see :func:`make_planner`)."""
+        cls = self.planner_class()
+        if not self.learned:
+            from mnp_drake.ompl_planners import OmplOptions
 
-    return build
-
-
-def _learned(class_name: str, replanner: str) -> Callable[..., Planner]:
-    def build(world, *, seed: int, time_limit: float, model: str | None = None) -> Planner:
-        from mnp_drake import learned_planners
-        from mnp_drake.models import recommended_options, recommended_planner_options
+            if model is not None:
+                raise ValueError(f"model: {self.label} is an OMPL planner and takes no model")
+            return cls(OmplOptions(time_limit=time_limit, seed=seed), world=world)
+        from mnp_drake.learned_planners import pretrained_options
 
         if model is None:
             if world is None or not hasattr(world, "robot"):
                 raise ValueError(
-                    f"model: {class_name} needs a model (a shipped model name or a .pt checkpoint)"
+                    f"model: {self.label} needs a model (a shipped model name or a .pt checkpoint)"
                 )
             model = world.robot.name
-        cls = getattr(learned_planners, class_name)
-        kind = {"MnpPlanner": "mnp", "MPNetPlanner": "mpnet", "UninformedPlanner": "uninformed"}[class_name]
-        # the registry name fixes the repair; MNP and its ablation take the model's other recommended planner options
-        planner_options = (
-            {k: v for k, v in recommended_planner_options(model).items() if k != "replanner"}
-            if kind != "mpnet"
-            else {}
+        # the registry name fixes the repair; the rest is the model's profile for the class's kind
+        options = pretrained_options(
+            model, cls.kind, time_limit=time_limit, seed=seed, replanner=self.replanner
         )
-        options = learned_planners.NeuralPlannerOptions(
-            time_limit=time_limit, seed=seed, replanner=replanner, **planner_options
-        )
-        return cls.from_pretrained(model, world, recommended_options(model, options, kind))
-
-    return build
+        return cls.from_pretrained(model, world, options)
 
 
 PLANNERS: dict[str, PlannerRecord] = {
@@ -88,118 +85,107 @@ PLANNERS: dict[str, PlannerRecord] = {
             "MNP(Origin)",
             "MNP without replanning: bidirectional MDN steps, then PathSimplify",
             False,
-            True,
-            _learned("MnpPlanner", "none"),
+            "MnpPlanner",
+            "none",
         ),
         PlannerRecord(
             "mnp",
             "MNP(RRT)",
             "MNP, colliding segments replanned by OMPL's RRT (complete)",
             False,
-            True,
-            _learned("MnpPlanner", "rrt"),
+            "MnpPlanner",
+            "rrt",
         ),
         PlannerRecord(
             "mnp_rrtconnect",
             "MNP(RRTConnect)",
             "MNP, colliding segments replanned by RRT-Connect",
             False,
-            True,
-            _learned("MnpPlanner", "rrtconnect"),
+            "MnpPlanner",
+            "rrtconnect",
         ),
         PlannerRecord(
             "mnp_lbkpiece",
             "MNP(LBKPIECE)",
             "MNP, colliding segments replanned by lazy bidirectional KPIECE",
             False,
-            True,
-            _learned("MnpPlanner", "lbkpiece"),
+            "MnpPlanner",
+            "lbkpiece",
         ),
         PlannerRecord(
             "uninformed_origin",
             "Uninformed(Origin)",
             "the network-free ablation of MNP(Origin)",
             False,
-            True,
-            _learned("UninformedPlanner", "none"),
+            "UninformedPlanner",
+            "none",
         ),
         PlannerRecord(
             "uninformed",
             "Uninformed(RRT)",
             "the network-free ablation of MNP(RRT)",
             False,
-            True,
-            _learned("UninformedPlanner", "rrt"),
+            "UninformedPlanner",
+            "rrt",
         ),
         PlannerRecord(
             "uninformed_rrtconnect",
             "Uninformed(RRTConnect)",
             "the network-free ablation of MNP(RRTConnect)",
             False,
-            True,
-            _learned("UninformedPlanner", "rrtconnect"),
+            "UninformedPlanner",
+            "rrtconnect",
         ),
         PlannerRecord(
             "uninformed_lbkpiece",
             "Uninformed(LBKPIECE)",
             "the network-free ablation of MNP(LBKPIECE)",
             False,
-            True,
-            _learned("UninformedPlanner", "lbkpiece"),
+            "UninformedPlanner",
+            "lbkpiece",
         ),
         PlannerRecord(
             "mpnet_nr",
             "MPNet(NR)",
             "MPNet (re-implemented), neural replanning",
             False,
-            True,
-            _learned("MPNetPlanner", "neural"),
+            "MPNetPlanner",
+            "neural",
         ),
         PlannerRecord(
             "mpnet_hr",
             "MPNet(HR)",
             "MPNet (re-implemented), neural then RRT replanning",
             False,
-            True,
-            _learned("MPNetPlanner", "hybrid"),
+            "MPNetPlanner",
+            "hybrid",
         ),
-        PlannerRecord(
-            "informed_rrtstar", "IRRT*", "OMPL's Informed RRT*", True, False, _ompl("InformedRRTStar")
-        ),
-        PlannerRecord("bitstar", "BIT*", "OMPL's BIT*", True, False, _ompl("BITStar")),
+        PlannerRecord("informed_rrtstar", "IRRT*", "OMPL's Informed RRT*", True, "InformedRRTStar"),
+        PlannerRecord("bitstar", "BIT*", "OMPL's BIT*", True, "BITStar"),
         PlannerRecord(
             "bitstar_40",
             "BIT*(40%)",
             "BIT*, stopped within 40 % of MNP(RRT)'s length in the benchmark",
             True,
-            False,
-            _ompl("BITStar"),
-            1.4,
+            "BITStar",
+            threshold_factor=1.4,
         ),
         PlannerRecord(
             "bitstar_10",
             "BIT*(10%)",
             "BIT*, stopped within 10 % of MNP(RRT)'s length in the benchmark",
             True,
-            False,
-            _ompl("BITStar"),
-            1.1,
+            "BITStar",
+            threshold_factor=1.1,
         ),
-        PlannerRecord("rrtstar", "RRT*", "OMPL's RRT*", True, False, _ompl("RRTStar")),
-        PlannerRecord("rrtconnect", "RRT-Connect", "OMPL's RRT-Connect", False, False, _ompl("RRTConnect")),
-        PlannerRecord("rrt", "RRT", "OMPL's RRT (the paper's replanner)", False, False, _ompl("RRT")),
-        PlannerRecord("bkpiece", "BKPIECE", "OMPL's bidirectional KPIECE", False, False, _ompl("BKPIECE")),
-        PlannerRecord(
-            "lbkpiece", "LBKPIECE", "OMPL's lazy bidirectional KPIECE", False, False, _ompl("LBKPIECE")
-        ),
+        PlannerRecord("rrtstar", "RRT*", "OMPL's RRT*", True, "RRTStar"),
+        PlannerRecord("rrtconnect", "RRT-Connect", "OMPL's RRT-Connect", False, "RRTConnect"),
+        PlannerRecord("rrt", "RRT", "OMPL's RRT (the paper's replanner)", False, "RRT"),
+        PlannerRecord("bkpiece", "BKPIECE", "OMPL's bidirectional KPIECE", False, "BKPIECE"),
+        PlannerRecord("lbkpiece", "LBKPIECE", "OMPL's lazy bidirectional KPIECE", False, "LBKPIECE"),
     )
 }
 """The registry, in the order tables list the planners."""
-
-
-def planner_names() -> list[str]:
-    """Every registry name, in table order."""
-    return list(PLANNERS)
 
 
 def planner_record(name: str) -> PlannerRecord:
@@ -207,6 +193,13 @@ def planner_record(name: str) -> PlannerRecord:
     if name not in PLANNERS:
         raise ValueError(f"planner: expected one of {', '.join(PLANNERS)}, got {name!r}")
     return PLANNERS[name]
+
+
+def ompl_planner_names() -> list[str]:
+    """The registry names of OMPL's own planners (what an expert-data config's ``planner`` takes)."""
+    return [
+        name for name, record in PLANNERS.items() if not record.learned and record.threshold_factor is None
+    ]
 
 
 def make_planner(

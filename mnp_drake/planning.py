@@ -109,7 +109,26 @@ class PlanStats:
     time_to_first_solution: float | None = None
     time_to_threshold: float | None = None
     iterations: int | None = None
-    extra: dict = field(default_factory=dict)
+    steps: int = 0
+    """Learned planners: bidirectional steps taken (each extends one tree)."""
+    blocked_steps: int = 0
+    """Learned planners: steps whose candidates all collided."""
+    passes: int = 0
+    """Learned planners: bidirectional passes made."""
+    connected: bool | None = None
+    """Learned planners: whether the last pass's two trees connected (None before a pass)."""
+    shortcut_edge_checks: int = 0
+    """Edge checks the shortcutting spent, its re-check included."""
+    encoder_time: float | None = None
+    """Learned planners: the encoder's time on the cloud (s), part of ``network_time``."""
+    sampler_time: float = 0.0
+    """A network-free sampler's time (s)."""
+    cost_history: list[tuple[float, float]] = field(default_factory=list)
+    """OMPL's optimizing planners: (seconds, raw path length) at each improvement."""
+    converged_at: float | None = None
+    """OMPL's planners with a convergence stop: when it stopped them (s)."""
+    raw_length: float | None = None
+    """OMPL's planners: the length of the path before simplification."""
 
     @property
     def collision_checks(self) -> int:

@@ -161,7 +161,7 @@ def check_robot(
     uninformed = UninformedPlanner(
         spec,
         UninformedSampler(step=0.1, sigma=0.05),
-        NeuralPlannerOptions(time_limit=time_limit, seed=seed, replanner="rrtconnect"),
+        NeuralPlannerOptions.from_fields(time_limit=time_limit, seed=seed, replanner="rrtconnect"),
         world=world,
     )
     t = time.perf_counter()

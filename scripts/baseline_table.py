@@ -22,7 +22,8 @@ def run_one(task: tuple[str, int, int, str, float]) -> dict:
 
     logging.getLogger("drake").setLevel(logging.WARNING)
     from mnp_drake.collision import make_world
-    from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
+    from mnp_drake.ompl_planners import OmplOptions
+    from mnp_drake.planners import PLANNERS
     from mnp_drake.planning import PlanningProblem
     from mnp_drake.queries import sample_queries
     from mnp_drake.robot import get_robot
@@ -33,8 +34,10 @@ def run_one(task: tuple[str, int, int, str, float]) -> dict:
     family = get_family(spec.default_family)
     world = make_world(spec, family.make(family.indices("unseen")[env]))
     q = sample_queries(world, query + 1, seed=env)[query]
-    result = OMPL_PLANNERS[planner](OmplOptions(time_limit=limit, seed=1 + query, simplify_time=0.0)).plan(
-        PlanningProblem(world, q.start, q.goal)
+    result = (
+        PLANNERS[planner]
+        .planner_class()(OmplOptions(time_limit=limit, seed=1 + query, simplify_time=0.0))
+        .plan(PlanningProblem(world, q.start, q.goal))
     )
     return {
         "robot": robot,
@@ -43,7 +46,7 @@ def run_one(task: tuple[str, int, int, str, float]) -> dict:
         "planner": planner,
         "solved": bool(result),
         "first": result.stats.time_to_first_solution,
-        "history": result.stats.extra.get("cost_history", []),
+        "history": result.stats.cost_history,
     }
 
 

@@ -47,13 +47,13 @@ def test_convergence_stop_ends_a_converged_run_and_not_one_still_improving():
     stopped = BITStar(OmplOptions(time_limit=limit, convergence=ConvergenceStop())).plan(
         world_problem(world, query)
     )
-    assert stopped and stopped.stats.extra["converged_at"] < limit
-    history = stopped.stats.extra["cost_history"]
-    assert ConvergenceStop().converged(history, stopped.stats.extra["converged_at"])
+    assert stopped and stopped.stats.converged_at < limit
+    history = stopped.stats.cost_history
+    assert ConvergenceStop().converged(history, stopped.stats.converged_at)
     # a rule that asks for more improvement than any run can give never fires: the run uses its whole budget
     strict = ConvergenceStop(rel_improvement=0.0, window=1.0, min_time=0.0)
     full = BITStar(OmplOptions(time_limit=0.3, convergence=strict)).plan(world_problem(world, query))
-    assert full and "converged_at" not in full.stats.extra and full.planning_time >= 0.3
+    assert full and full.stats.converged_at is None and full.planning_time >= 0.3
 
 
 def world_problem(world, query):
@@ -102,7 +102,7 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
     import shutil
 
     from mnp_drake.checkpoint import update_checkpoint
-    from mnp_drake.models import recommended_options
+    from mnp_drake.models import model_profile
     from mnp_drake.training.publish import (
         PublishOptions,
         SamplingCost,
@@ -204,12 +204,12 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
     # what a checkpoint records is what the planner options read back; a malformed order is refused by name
     ckpt = tmp_path / "published.pt"
     shutil.copyfile(tiny_checkpoint("point2d"), ckpt)
-    update_checkpoint(ckpt, recommended=loose.recommended())
-    options = recommended_options(ckpt, NeuralPlannerOptions(sigma_scale=3))
-    assert (options.sigma_scale, options.weight_temperature, options.rank_candidates) == (2.0, 1.0, False)
-    update_checkpoint(ckpt, recommended={"sigma_scale": 2.0, "rank_candidates": "no"})
+    update_checkpoint(ckpt, profile=loose.recommended())
+    sampling = model_profile(ckpt).options("mnp").sampling
+    assert (sampling.sigma_scale, sampling.weight_temperature, sampling.rank_candidates) == (2.0, 1.0, False)
+    update_checkpoint(ckpt, profile={"sigma_scale": 2.0, "rank_candidates": "no"})
     with pytest.raises(ValueError, match="rank_candidates"):
-        recommended_options(ckpt, NeuralPlannerOptions())
+        model_profile(ckpt)
 
 
 def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkpoint):
@@ -219,7 +219,7 @@ def test_uninformed_plans_through_the_registry_and_reports_its_stats(tiny_checkp
     planner = make_planner("uninformed", world, model=str(best), time_limit=10.0, seed=3)
     assert isinstance(planner, UninformedPlanner) and planner.name == "Uninformed(RRT)"
     calib = load_checkpoint(best).data["uninformed"]
-    assert planner.sampler == UninformedSampler(step=calib["step"], sigma=calib["sigma"])
+    assert planner.fit == UninformedSampler(step=calib["step"], sigma=calib["sigma"])
     for q in sample_queries(world, 3, seed=5):
         result = planner.plan(q.start, q.goal)
         assert result, result.status
@@ -261,15 +261,17 @@ def test_steps_whose_candidates_all_collide_are_counted():
 
     world = make_world("point2d", Scene((box_obstacle("b", (0.0, 0.0, 0.0), (4.0, 4.0, 1.0)),)))
     planner = UninformedPlanner(
-        get_robot("point2d"), UninformedSampler(step=0.05, sigma=0.01), NeuralPlannerOptions(seed=0)
+        get_robot("point2d"),
+        UninformedSampler(step=0.05, sigma=0.01),
+        NeuralPlannerOptions.from_fields(seed=0),
     )
     z, stats = torch.zeros(1, 0), PlanStats()
-    planner._steer(world, z, np.array([-10.0, -10.0]), np.array([-10.0, 10.0]), stats)  # open space
-    assert stats.extra["steps"] == 1 and "blocked_steps" not in stats.extra
-    inside = planner._steer(
+    planner.steer(world, z, np.array([-10.0, -10.0]), np.array([-10.0, 10.0]), stats)  # open space
+    assert stats.steps == 1 and stats.blocked_steps == 0
+    inside = planner.steer(
         world, z, np.array([0.0, 0.0]), np.array([10.0, 0.0]), stats
     )  # from inside the block
-    assert (stats.extra["steps"], stats.extra["blocked_steps"]) == (2, 1) and inside.shape == (2,)
+    assert (stats.steps, stats.blocked_steps) == (2, 1) and inside.shape == (2,)
 
 
 def test_occupancy_labels_come_from_the_obstacles():
@@ -453,7 +455,7 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     assert ckpt.model.cspace is not None and ckpt.model.probe is None and ckpt.model.occupancy is None
     cloud = ds.environments[0].cloud
     current, goal = spec.denormalize(np.array([-0.8, -0.8])), spec.denormalize(np.array([0.8, 0.8]))
-    screened = MnpPlanner(ckpt, NeuralPlannerOptions(sigma_scale=4, seed=3))
+    screened = MnpPlanner(ckpt, NeuralPlannerOptions.from_fields(sigma_scale=4, seed=3))
     plain = screened.with_options(screen_candidates=False)
     assert screened.screens_candidates and not plain.screens_candidates
     head_logits = lambda q: ckpt.model.cspace(
@@ -490,18 +492,20 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     with (
         torch.inference_mode()
     ):  # the screen comes with the candidates, in sampled order, and gives the same tiers a slice at a time
-        unscreened, screen = screened.with_options()._sample(screened.encode(cloud), current, goal, 40)
+        unscreened, screen = screened.with_options().sampler.propose(
+            screened.encode(cloud), current, goal, 40, False
+        )
         assert np.allclose(unscreened, y) and np.array_equal(screen.tiers(0, 40), tier)
         assert np.array_equal(
             np.concatenate([screen.tiers(lo, min(lo + 8, 40)) for lo in range(0, 40, 8)]), tier
         )
     sampler = UninformedSampler(**ckpt.data["uninformed"])
     gaussian = UninformedPlanner(
-        spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3), screen=ckpt.model
+        spec, sampler, NeuralPlannerOptions.from_fields(sigma_scale=4, seed=3), screen=ckpt.model
     )
     g, g_plain = (
         gaussian.sample_next(cloud, current, goal, 40),
-        UninformedPlanner(spec, sampler, NeuralPlannerOptions(sigma_scale=4, seed=3)).sample_next(
+        UninformedPlanner(spec, sampler, NeuralPlannerOptions.from_fields(sigma_scale=4, seed=3)).sample_next(
             cloud, current, goal, 40
         ),
     )
@@ -512,7 +516,7 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     g_tier = np.where(g_edge & g_link, 0, np.where(g_edge, 1, 2))
     assert (
         np.allclose(g, g_plain[np.argsort(g_tier, kind="stable")])
-        and gaussian.uses_network
+        and gaussian.sampler.uses_network
         and "screened" in gaussian.name
     )
     with pytest.raises(ValueError, match="screen"):
@@ -532,7 +536,9 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
         ckpt.model.cspace.mlp[-1].bias -= float(np.median(worst))
         likely_free = int(
             (
-                screened.with_options()._sample(screened.encode(cloud), current, near, 40)[1].tiers(0, 40)
+                screened.with_options()
+                .sampler.propose(screened.encode(cloud), current, near, 40, False)[1]
+                .tiers(0, 40)
                 == 0
             ).sum()
         )
@@ -544,9 +550,9 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     calls, check = [], world.edges_are_free
     world.edges_are_free = lambda a, b: (calls.append(b.copy()), check(a, b))[1]
     with torch.inference_mode():  # the first group one per Drake call, then batches, up to the first free one
-        step = screened.with_options()._steer(world, screened.encode(cloud), current, near, PlanStats())
+        step = screened.with_options().steer(world, screened.encode(cloud), current, near, PlanStats())
     del world.edges_are_free
-    starts = list(range(likely_free)) + list(range(likely_free, 40, screened.options.check_batch))
+    starts = list(range(likely_free)) + list(range(likely_free, 40, screened.options.steps.check_batch))
     first_free = int(np.flatnonzero(free)[0]) if free.any() else 39
     expected = [in_order[s:e] for s, e in zip(starts, starts[1:] + [40]) if s <= first_free]
     assert len(calls) == len(expected) and all(np.allclose(a, b) for a, b in zip(calls, expected))
@@ -565,7 +571,7 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     with pytest.raises(ValueError, match="cspace_weight"):
         TrainConfig(kind="mpnet", cspace_weight=1.0)
     with pytest.raises(ValueError, match="screen_edge_points"):
-        NeuralPlannerOptions(screen_edge_points=-1)
+        NeuralPlannerOptions.from_fields(screen_edge_points=-1)
 
 
 def test_the_mode_objective_moves_modes_off_what_the_head_predicts_colliding_and_leaves_the_head_alone():

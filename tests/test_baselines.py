@@ -3,7 +3,8 @@ import pytest
 
 from mnp_drake.cli import main
 from mnp_drake.collision import make_world, recheck_world
-from mnp_drake.ompl_planners import OMPL_PLANNERS, RRT, BITStar, InformedRRTStar, OmplOptions, RRTConnect
+from mnp_drake.ompl_planners import RRT, BITStar, InformedRRTStar, OmplOptions, RRTConnect
+from mnp_drake.planners import PLANNERS, ompl_planner_names
 from mnp_drake.paths import interpolate, is_feasible, path_length, segment_feasibility, simplify
 from mnp_drake.planfile import PlanRecord, load_plan, save_plan
 from mnp_drake.planning import PlanningProblem, PlanStatus
@@ -37,12 +38,14 @@ def query_for(robot, index=1, seed=0):
 
 
 @pytest.mark.parametrize("robot", sorted(available_robots()))
-@pytest.mark.parametrize("planner", sorted(OMPL_PLANNERS))
+@pytest.mark.parametrize("planner", ompl_planner_names())
 def test_baselines_solve_every_robot(robot, planner):
     q = query_for(robot)
     # a huge cost threshold stops the optimizing planners at their first solution
-    result = OMPL_PLANNERS[planner](OmplOptions(time_limit=10.0, cost_threshold=1e9)).plan(
-        PlanningProblem(world_for(robot), q.start, q.goal)
+    result = (
+        PLANNERS[planner]
+        .planner_class()(OmplOptions(time_limit=10.0, cost_threshold=1e9))
+        .plan(PlanningProblem(world_for(robot), q.start, q.goal))
     )
     assert result, result.status
     np.testing.assert_array_equal(result.path[0], q.start)
@@ -50,7 +53,7 @@ def test_baselines_solve_every_robot(robot, planner):
     assert is_feasible(fine_world(robot), result.path)
     assert is_feasible(fine_world(robot), result.raw_path)
     assert result.stats.time_to_first_solution is not None and result.stats.collision_checks > 0
-    assert result.length <= result.stats.extra["raw_length"] + 1e-9
+    assert result.length <= result.stats.raw_length + 1e-9
 
 
 @pytest.mark.parametrize("cls", [BITStar, InformedRRTStar])
@@ -59,9 +62,7 @@ def test_cost_threshold_stops_optimizing_planners_early(cls):
     problem = PlanningProblem(world, q.start, q.goal)
     full = cls(OmplOptions(time_limit=1.0)).plan(problem)
     assert full
-    stopped = cls(OmplOptions(time_limit=1.0, cost_threshold=1.1 * full.stats.extra["raw_length"])).plan(
-        problem
-    )
+    stopped = cls(OmplOptions(time_limit=1.0, cost_threshold=1.1 * full.stats.raw_length)).plan(problem)
     assert stopped and stopped.stats.time_to_threshold is not None
     assert stopped.stats.iterations < full.stats.iterations
     assert stopped.planning_time < full.planning_time
@@ -149,7 +150,7 @@ def test_simplify_never_lengthens_and_stays_feasible(robot):
         q = query_for(robot, seed=seed)
         # RRT returns at its first solution; the long limit only keeps a loaded machine from timing it out
         raw = (
-            OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0))
+            RRT(OmplOptions(simplify_time=0.0))
             .plan(PlanningProblem(world, q.start, q.goal), time_limit=60.0)
             .path
         )
@@ -197,7 +198,7 @@ def test_simplify_stops_contracting_when_out_of_time():
         "point2d"
     )  # non-trivial: the straight line collides, so the first jump stops short of the goal
     raw = (
-        OMPL_PLANNERS["rrt"](OmplOptions(simplify_time=0.0))
+        RRT(OmplOptions(simplify_time=0.0))
         .plan(PlanningProblem(world, q.start, q.goal), time_limit=60.0)
         .path
     )

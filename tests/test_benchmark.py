@@ -322,9 +322,9 @@ def test_the_study_figure_draws_the_mixture_means_and_mpnets_dropout_free_mean(t
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.scenes import get_family
 
-    mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0))
+    mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions.from_fields(seed=0))
     mpnet = MPNetPlanner.from_pretrained(
-        "point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL)
+        "point2d", None, NeuralPlannerOptions.from_fields(seed=0, replanner=Replanner.NEURAL)
     )
     figure = multimodality_figure(mnp, mpnet, tmp_path / "mm.png", samples=50)
     assert (tmp_path / "mm.png").stat().st_size > 1000
@@ -405,9 +405,9 @@ def test_collision_rates_count_the_shipped_models_screened_first_tries():
     from mnp_drake.multimodality import next_configuration_collision_rates, study_worlds
     from mnp_drake.scenes import get_family
 
-    mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions(seed=0))
+    mnp = MnpPlanner.from_pretrained("point2d", None, NeuralPlannerOptions.from_fields(seed=0))
     mpnet = MPNetPlanner.from_pretrained(
-        "point2d", None, NeuralPlannerOptions(seed=0, replanner=Replanner.NEURAL)
+        "point2d", None, NeuralPlannerOptions.from_fields(seed=0, replanner=Replanner.NEURAL)
     )
     envs = list(get_family("simple2d").indices("unseen"))[:2]
     worlds, clouds = study_worlds("point2d", envs)

@@ -35,7 +35,9 @@ def test_mnp_rrt_solves_every_robot_and_rechecks_free(robot, tiny_checkpoint):
     world = unseen_world(robot)
     fine = recheck_world(world)
     # sigma_scale > 1: the ranked first pass, and the sampled-order second pass where it does not connect
-    planner = MnpPlanner(ckpt, NeuralPlannerOptions(time_limit=10.0, seed=1, sigma_scale=4.0), world=world)
+    planner = MnpPlanner(
+        ckpt, NeuralPlannerOptions.from_fields(time_limit=10.0, seed=1, sigma_scale=4.0), world=world
+    )
     for q in sample_queries(world, 2, seed=2):
         result = planner.plan(q.start, q.goal)
         assert result, result.status
@@ -61,7 +63,9 @@ def _untrained(robot, seed=0):
 def test_mnp_origin_reports_infeasible_paths_as_a_status():
     world = unseen_world("link3")
     origin = MnpPlanner(
-        _untrained("link3"), NeuralPlannerOptions(replanner=Replanner.NONE, max_iterations=2), world=world
+        _untrained("link3"),
+        NeuralPlannerOptions.from_fields(replanner=Replanner.NONE, max_iterations=2),
+        world=world,
     )
     statuses = []
     for q in sample_queries(world, 6, seed=0):
@@ -94,7 +98,7 @@ def test_mnp_origin_reports_infeasible_paths_as_a_status():
             assert replanned >= 1
     assert repaired.name == "MNP(LBKPIECE)" and origin.name == "MNP(Origin)"
     with pytest.raises(ValueError, match="repair_roots"):
-        NeuralPlannerOptions(repair_roots=0)
+        NeuralPlannerOptions.from_fields(repair_roots=0)
 
 
 def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_checkpoint):
@@ -103,7 +107,7 @@ def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_che
     fine = recheck_world(world)
     plain = MnpPlanner(
         ckpt,
-        NeuralPlannerOptions(time_limit=10.0, seed=3, sigma_scale=2.0, replanner=Replanner.NONE),
+        NeuralPlannerOptions.from_fields(time_limit=10.0, seed=3, sigma_scale=2.0, replanner=Replanner.NONE),
         world=world,
     )
     shortened = plain.with_options(shortcut_steps=50)
@@ -119,19 +123,19 @@ def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_che
             )
             assert b.length <= a.length + 1e-9 and b.stats.edge_checks >= a.stats.edge_checks
             # the shortcutting's own checks are all the two runs differ by
-            assert a.stats.extra["shortcut_edge_checks"] == 0
-            assert b.stats.extra["shortcut_edge_checks"] == b.stats.edge_checks - a.stats.edge_checks > 0
+            assert a.stats.shortcut_edge_checks == 0
+            assert b.stats.shortcut_edge_checks == b.stats.edge_checks - a.stats.edge_checks > 0
             compared += 1
     assert compared >= 1
     with pytest.raises(ValueError, match="shortcut_steps"):
-        NeuralPlannerOptions(shortcut_steps=-1)
+        NeuralPlannerOptions.from_fields(shortcut_steps=-1)
 
 
 def test_a_second_sampled_pass_only_adds_solutions():
     world = unseen_world("link3")
     base = MnpPlanner(
         _untrained("link3"),
-        NeuralPlannerOptions(
+        NeuralPlannerOptions.from_fields(
             replanner=Replanner.NONE, max_iterations=2, sigma_scale=2.0, rank_candidates=False
         ),
         world=world,
@@ -143,14 +147,12 @@ def test_a_second_sampled_pass_only_adds_solutions():
         a = base.with_options(seed=i).plan(q.start, q.goal)
         b = base.with_options(seed=i, sampled_passes=2).plan(q.start, q.goal)
         assert bool(b) or not a  # the first pass is the same seeded pass
-        assert b.stats.extra["passes"] == (
-            1 if a else 2
-        )  # a second pass only where the first found no free path
-        assert b.stats.extra["steps"] >= a.stats.extra["steps"]
+        assert b.stats.passes == (1 if a else 2)  # a second pass only where the first found no free path
+        assert b.stats.steps >= a.stats.steps
         rescued += bool(b) and not a
     assert rescued >= 1
     with pytest.raises(ValueError, match="sampled_passes"):
-        NeuralPlannerOptions(sampled_passes=0)
+        NeuralPlannerOptions.from_fields(sampled_passes=0)
 
 
 def test_trees_that_connect_through_a_colliding_step_get_another_pass():
@@ -158,7 +160,7 @@ def test_trees_that_connect_through_a_colliding_step_get_another_pass():
     world = unseen_world("point2d")
     base = MnpPlanner(
         _untrained("point2d"),
-        NeuralPlannerOptions(
+        NeuralPlannerOptions.from_fields(
             replanner=Replanner.NONE, max_iterations=6, max_samples=1, sigma_scale=2.0, rank_candidates=False
         ),
         world=world,
@@ -168,24 +170,22 @@ def test_trees_that_connect_through_a_colliding_step_get_another_pass():
     for i, q in enumerate(sample_queries(world, 12, seed=3)):
         a = base.with_options(seed=i).plan(q.start, q.goal)
         b = base.with_options(seed=i, sampled_passes=4).plan(q.start, q.goal)
-        assert a.stats.extra["passes"] == 1
+        assert a.stats.passes == 1
         if a:
-            assert (
-                b and b.stats.extra["passes"] == 1 and np.array_equal(a.path, b.path)
-            )  # the same seeded first pass
-        elif a.stats.extra["connected"] and a.stats.extra.get("blocked_steps"):
+            assert b and b.stats.passes == 1 and np.array_equal(a.path, b.path)  # the same seeded first pass
+        elif a.stats.connected and a.stats.blocked_steps:
             assert a.status is PlanStatus.INFEASIBLE_PATH and not is_feasible(world, a.path)
-            assert b.stats.extra["passes"] > 1  # connected, yet not free: not the end of the search
+            assert b.stats.passes > 1  # connected, yet not free: not the end of the search
             retried += 1
         if b:
             assert is_feasible(fine, b.path)
         else:
-            assert b.stats.extra["passes"] == 4
+            assert b.stats.passes == 4
     assert retried >= 1
 
 
 def test_repair_roots_lie_along_the_free_path():
-    from mnp_drake.learned_planners import roots_along
+    from mnp_drake.repair import roots_along
 
     run = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
     roots, follows = roots_along(run, 0.5, 100)
@@ -214,7 +214,7 @@ def test_budget_stops_an_unsolvable_query():
         )
     )
     world = make_world("point2d", walls)
-    planner = MnpPlanner(_untrained("point2d"), NeuralPlannerOptions(time_limit=0.5), world=world)
+    planner = MnpPlanner(_untrained("point2d"), NeuralPlannerOptions.from_fields(time_limit=0.5), world=world)
     result = planner.plan(np.zeros(2), np.array([10.0, 10.0]))
     assert not result and result.status in (PlanStatus.TIMEOUT, PlanStatus.FAILED)
     assert result.planning_time < 0.5 + 1.0
@@ -224,7 +224,7 @@ def test_mpnet_planners_solve_with_hybrid_replanning(tiny_checkpoint):
     ckpt = load_checkpoint(tiny_checkpoint("point2d", "mpnet"))
     world = unseen_world("point2d")
     hybrid = MPNetPlanner(
-        ckpt, NeuralPlannerOptions(replanner=Replanner.HYBRID, time_limit=10.0), world=world
+        ckpt, NeuralPlannerOptions.from_fields(replanner=Replanner.HYBRID, time_limit=10.0), world=world
     )
     neural = hybrid.with_options(replanner=Replanner.NEURAL)
     assert (hybrid.name, neural.name) == ("MPNet(HR)", "MPNet(NR)")
@@ -252,7 +252,7 @@ def test_plain_drake_script_with_its_own_diagram(tiny_checkpoint):
         self_collision_padding=0.0,
     )
     planner = MnpPlanner.from_pretrained(
-        tiny_checkpoint("panda"), checker, NeuralPlannerOptions(time_limit=20.0)
+        tiny_checkpoint("panda"), checker, NeuralPlannerOptions.from_fields(time_limit=20.0)
     )
     start = np.array([-1.3, 0.3, 0.0, -1.5, 0.0, 1.8, 0.785])
     goal = np.array([1.3, 0.3, 0.0, -1.5, 0.0, 1.8, 0.785])
@@ -289,30 +289,31 @@ def test_bad_inputs_raise(tiny_checkpoint):
         MPNetPlanner(load_checkpoint(tiny_checkpoint("point2d")))
     for field in ("sigma_scale", "weight_temperature"):
         with pytest.raises(ValueError, match=f"{field}: expected a positive number"):
-            NeuralPlannerOptions(**{field: 0.0})
+            NeuralPlannerOptions.from_fields(**{field: 0.0})
     inside = np.array(world.scene.obstacles[0].position[:2])
     assert planner.plan(inside, sample_queries(world, 1, 0)[0].goal).status is PlanStatus.START_IN_COLLISION
 
 
 def test_every_shipped_model_loads():
-    from mnp_drake.models import PLANNER_FIELDS, pretrained_models
+    from mnp_drake.models import PLANNER_KEYS, pretrained_models
 
     models = pretrained_models()
     assert models, "robots/models.yaml lists no shipped model"
     for name, entry in models.items():
         world = make_world(entry["robot"])
         planner = MnpPlanner.from_pretrained(name, world)
-        assert planner.robot.name == entry["robot"] and planner.options.sigma_scale == entry["sigma_scale"]
-        assert planner.options.weight_temperature == entry.get("weight_temperature", 1.0)
-        assert planner.options.rank_candidates is entry.get("rank_candidates", True)
-        assert planner.options.replanner.value == entry.get(
+        assert (
+            planner.robot.name == entry["robot"]
+            and planner.options.sampling.sigma_scale == entry["sigma_scale"]
+        )
+        assert planner.options.sampling.weight_temperature == entry.get("weight_temperature", 1.0)
+        assert planner.options.sampling.rank_candidates is entry.get("rank_candidates", True)
+        assert planner.options.repair.replanner.value == entry.get(
             "replanner", "rrt"
         )  # the repair models.yaml recommends
-        for field_name in set(PLANNER_FIELDS) - {
-            "replanner"
-        }:  # the other planner options models.yaml recommends, or the defaults
-            assert getattr(planner.options, field_name) == entry.get(
-                field_name, getattr(NeuralPlannerOptions(), field_name)
+        for field_name in set(PLANNER_KEYS) - {"replanner"}:  # the other planner fields, or the defaults
+            assert planner.options.flat()[field_name] == entry.get(
+                field_name, NeuralPlannerOptions().flat()[field_name]
             )
         assert pretrained_options(name, time_limit=3.0) == replace(planner.options, time_limit=3.0)
         if "mpnet" in entry:
@@ -320,20 +321,25 @@ def test_every_shipped_model_loads():
     panda = MnpPlanner.from_pretrained(
         "panda", make_world("panda")
     )  # a robot name: its default family's model
-    assert panda.robot.name == "panda" and panda.options.sigma_scale == models["panda_cubes"]["sigma_scale"]
+    assert (
+        panda.robot.name == "panda"
+        and panda.options.sampling.sigma_scale == models["panda_cubes"]["sigma_scale"]
+    )
     assert panda.name == "MNP(LBKPIECE)"  # the repair that solved the most MotionBenchMaker problems
     with pytest.raises(ValueError, match="no shipped model"):
         MnpPlanner.from_pretrained("ur5")
-    from mnp_drake.models import planner_fields
+    from mnp_drake.models import ModelProfile
 
     with pytest.raises(ValueError, match="check_batch"):
-        planner_fields({"check_batch": 1.5}, "panda_cubes")
+        ModelProfile.from_entry({"check_batch": 1.5}, "panda_cubes")
     with pytest.raises(ValueError, match="screen_edge_points: expected an integer"):
-        planner_fields({"screen_edge_points": "4"}, "rigid2d")
+        ModelProfile.from_entry({"screen_edge_points": "4"}, "rigid2d")
+    with pytest.raises(ValueError, match="check_batch"):
+        ModelProfile.from_entry({"check_batch": 0}, "panda_cubes")
 
 
 def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
-    from mnp_drake.learned_planners import UninformedPlanner, UninformedSampler, _via_length
+    from mnp_drake.learned_planners import UninformedPlanner, UninformedSampler
     from mnp_drake.planning import PlanStats
 
     world = unseen_world("point2d")
@@ -341,7 +347,10 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
     no_cloud = np.zeros((0, 2))
     # a spread of half the normalized box: many candidates fall beyond the joint limits and are clipped onto them
     first = UninformedPlanner(
-        robot, UninformedSampler(step=0.3, sigma=0.5), NeuralPlannerOptions(check_batch=40), world=world
+        robot,
+        UninformedSampler(step=0.3, sigma=0.5),
+        NeuralPlannerOptions.from_fields(check_batch=40),
+        world=world,
     )
     shortest, clipped_last = first.with_options(shortest_of=2), first.with_options(clipped_last=True)
     z = first.encode(no_cloud)
@@ -351,14 +360,16 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
         drawn = first.with_options(seed=i).sample_next(no_cloud, q.start, q.goal, 40)
         free = world.edges_are_free(np.repeat(q.start[None], 40, axis=0), drawn)
         assert free.any()
-        a = first.with_options(seed=i)._steer(world, z, q.start, q.goal, PlanStats())
-        b = shortest.with_options(seed=i)._steer(world, z, q.start, q.goal, PlanStats())
+        a = first.with_options(seed=i).steer(world, z, q.start, q.goal, PlanStats())
+        b = shortest.with_options(seed=i).steer(world, z, q.start, q.goal, PlanStats())
         np.testing.assert_array_equal(
             a, drawn[np.flatnonzero(free)[0]]
         )  # the paper's rule: the first free one
-        assert _via_length(q.start, b[None], q.goal)[0] == pytest.approx(
-            _via_length(q.start, drawn[free], q.goal).min()
-        )
+
+        def via(x):
+            return np.linalg.norm(x - q.start, axis=1) + np.linalg.norm(q.goal - x, axis=1)
+
+        assert via(b[None])[0] == pytest.approx(via(drawn[free]).min())
         chose_differently += not np.array_equal(a, b)
 
         ordered = clipped_last.with_options(seed=i).sample_next(no_cloud, q.start, q.goal, 40)
@@ -380,7 +391,9 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
     ckpt = Checkpoint("mnp", "point2d", model, robot.lower_array, robot.upper_array, {})
     planner = MnpPlanner(
         ckpt,
-        NeuralPlannerOptions(time_limit=10.0, seed=1, sigma_scale=2.0, shortest_of=2, clipped_last=True),
+        NeuralPlannerOptions.from_fields(
+            time_limit=10.0, seed=1, sigma_scale=2.0, shortest_of=2, clipped_last=True
+        ),
         world=world,
     )
     assert planner.screens_candidates
@@ -390,8 +403,8 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
         assert result and is_feasible(fine, result.path)
         assert np.array_equal(result.path[0], q.start) and np.array_equal(result.path[-1], q.goal)
     with pytest.raises(ValueError, match="shortest_of"):
-        NeuralPlannerOptions(shortest_of=0)
-    from mnp_drake.models import planner_fields
+        NeuralPlannerOptions.from_fields(shortest_of=0)
+    from mnp_drake.models import ModelProfile
 
     with pytest.raises(ValueError, match="clipped_last"):
-        planner_fields({"clipped_last": 1}, "point2d")
+        ModelProfile.from_entry({"clipped_last": 1}, "point2d")

@@ -374,20 +374,19 @@ def test_the_readme_worked_example_runs_end_to_end(tmp_path, capsys):
         )
         == 0
     )
-    from mnp_drake.learned_planners import NeuralPlannerOptions
-    from mnp_drake.models import recommended_options
+    from mnp_drake.models import model_profile
 
-    recommended = load_checkpoint(run / "best.pt").data["recommended"]
-    options = recommended_options(str(run / "best.pt"), NeuralPlannerOptions())
-    assert (options.sigma_scale, options.weight_temperature, options.rank_candidates) == (
-        recommended["sigma_scale"],
-        recommended["weight_temperature"],
-        recommended["rank_candidates"],
+    recorded = load_checkpoint(run / "best.pt").data["profile"]
+    sampling = model_profile(str(run / "best.pt")).options("mnp").sampling
+    assert (sampling.sigma_scale, sampling.weight_temperature, sampling.rank_candidates) == (
+        recorded["sigma_scale"],
+        recorded["weight_temperature"],
+        recorded["rank_candidates"],
     )
-    u_options = recommended_options(str(run / "best.pt"), NeuralPlannerOptions(), kind="uninformed")
-    assert (u_options.sigma_scale, u_options.rank_candidates) == (
-        recommended["uninformed_sigma_scale"],
-        recommended["uninformed_rank_candidates"],
+    u_sampling = model_profile(str(run / "best.pt")).options("uninformed").sampling
+    assert (u_sampling.sigma_scale, u_sampling.rank_candidates) == (
+        recorded["uninformed"]["sigma_scale"],
+        recorded["uninformed"]["rank_candidates"],
     )
     card = (run / "arm4_workcell.md").read_text()
     assert (

@@ -53,7 +53,7 @@ class GenerateConfig:
         family: scene family (must be meant for the robot): a built-in family's name or a family file's path.
         env_start, env_stop: environment index range [start, stop) of the family.
         paths_per_env: expert paths per environment.
-        planner: the OMPL planner's name in :data:`~mnp_drake.ompl_planners.OMPL_PLANNERS` (``bitstar``,
+        planner: an OMPL planner's registry name (:func:`~mnp_drake.planners.ompl_planner_names`: ``bitstar``,
             ``rrtstar``, ...; a feasible planner such as ``rrtconnect`` gives near-optimal paths only with
             ``simplify_time`` and ``runs``).
         time_limit: seconds per planner run at most.
@@ -120,10 +120,12 @@ class GenerateConfig:
             raise ValueError(
                 f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, {self.env_stop}"
             )
-        from mnp_drake.ompl_planners import OMPL_PLANNERS
+        from mnp_drake.planners import ompl_planner_names
 
-        if self.planner not in OMPL_PLANNERS:
-            raise ValueError(f"planner: expected one of {sorted(OMPL_PLANNERS)}, got {self.planner!r}")
+        if self.planner not in ompl_planner_names():
+            raise ValueError(
+                f"planner: expected one of {', '.join(ompl_planner_names())}, got {self.planner!r}"
+            )
         for name in ("paths_per_env", "runs", "envs_per_shard", "workers", "query_batch"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name}: expected a positive integer, got {getattr(self, name)}")
@@ -157,7 +159,8 @@ class GenerateConfig:
 
     def expert(self) -> OmplPlanner:
         """The job's expert planner."""
-        from mnp_drake.ompl_planners import OMPL_PLANNERS, OmplOptions
+        from mnp_drake.ompl_planners import OmplOptions
+        from mnp_drake.planners import PLANNERS
 
         options = OmplOptions(
             time_limit=self.time_limit,
@@ -165,7 +168,7 @@ class GenerateConfig:
             convergence=self.convergence,
             contract_first=self.contract_first,
         )
-        return OMPL_PLANNERS[self.planner](options)
+        return PLANNERS[self.planner].planner_class()(options)
 
     def shard_ranges(self) -> list[tuple[int, int]]:
         """[start, stop) environment ranges of the shards."""

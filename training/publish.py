@@ -21,7 +21,7 @@ import yaml
 
 from mnp_drake.checkpoint import load_checkpoint, update_checkpoint
 from mnp_drake.files import atomic_write_text
-from mnp_drake.models import PLANNER_FIELDS, installed_robots_dir, planner_fields
+from mnp_drake.models import PLANNER_KEYS, ModelProfile, installed_robots_dir, model_profile
 from mnp_drake.robot import get_robot
 
 logger = logging.getLogger(__name__)
@@ -134,7 +134,7 @@ def sampling_score(
     )  # the shortcut and the repairs draw on OMPL's process-wide generator: seeded, a tuning run repeats
     ckpt = load_checkpoint(checkpoint) if uninformed is None else None
     fam = get_family(family)
-    options = NeuralPlannerOptions(
+    options = NeuralPlannerOptions.from_fields(
         replanner=Replanner(replanner),
         sigma_scale=sigma_scale,
         weight_temperature=weight_temperature,
@@ -241,8 +241,10 @@ def tune_sampling(
 def _tuning_rule(options: PublishOptions, entry: dict) -> dict:
     """The keyword arguments of :func:`tune_sampling` that ``options`` set, for a model whose ``models.yaml`` entry
     is ``entry`` (empty for a user's robot): its repair is scored where ``tune_with_repair`` asks for it, and its
-    other planner fields (:data:`~mnp_drake.models.PLANNER_FIELDS`) always, since they change what a sampling costs."""
-    fields = {k: v for k, v in planner_fields(entry).items() if k != "replanner"}
+    other planner fields (:data:`~mnp_drake.models.PLANNER_KEYS`) always, since they change what a sampling costs."""
+    fields = {
+        k: v for k, v in ModelProfile.from_entry(entry, "the model's entry").planner if k != "replanner"
+    }
     return dict(
         success_tolerance=options.success_tolerance,
         length_tolerance=options.length_tolerance,
@@ -362,19 +364,15 @@ def publish(
     if fit is None:
         raise ValueError(f"run: {chosen} records no uninformed calibration; retrain it with this version")
     fit = {"step": float(fit["step"]), "sigma": float(fit["sigma"])}
-    from mnp_drake.learned_planners import UninformedSampler
+    from mnp_drake.models import UninformedSampler
 
     u_choice = tune_sampling(
         None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**fit), **rule
     )
     kept_note = u_kept_note = ""
     if keep_sampling:  # what the model and its ablation plan with now, read as the planners read it
-        from mnp_drake.learned_planners import NeuralPlannerOptions
-        from mnp_drake.models import recommended_options
-
-        mine, u_mine = (
-            recommended_options(name, NeuralPlannerOptions(), kind) for kind in ("mnp", "uninformed")
-        )
+        profile = model_profile(name)
+        mine, u_mine = profile.sampling, profile.uninformed_sampling
         shipped = replace(
             choice,
             sigma_scale=mine.sigma_scale,
@@ -405,7 +403,7 @@ def publish(
         # read again after the minutes of tuning: another publish may have written its model meanwhile
         models = (yaml.safe_load(registry_path.read_text()) or {}).get("models") or {}
         kept = {
-            k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_FIELDS
+            k: v for k, v in (models.get(name) or {}).items() if k in PLANNER_KEYS
         }  # chosen by a benchmark, not here
         models[name] = {
             "robot": robot,
@@ -420,7 +418,9 @@ def publish(
         model_ref, mpnet_ref = name, name if "mpnet" in files else None
     else:  # a user's robot: the run folder keeps the model, which records its tuned spreads for --model PATH
         target_dir = run
-        update_checkpoint(chosen, recommended={**choice.recommended(), **u_choice.recommended("uninformed_")})
+        update_checkpoint(
+            chosen, profile={**choice.recommended(), "uninformed": {**fit, **u_choice.recommended()}}
+        )
         model_ref, mpnet_ref = (
             str(chosen),
             str(Path(mpnet_run) / "best.pt") if mpnet_run is not None else None,
@@ -558,7 +558,7 @@ def calibrate_uninformed(
     existed: make a small expert dataset of its family's seen environments (the converged expert), fit the
     sampler to its tuples, tune its spread by the rule ``sigma_scale`` is tuned by, and record it in
     ``models.yaml``. Returns the entry."""
-    from mnp_drake.learned_planners import UninformedSampler
+    from mnp_drake.models import UninformedSampler
     from mnp_drake.models import pretrained_models
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family

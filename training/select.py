@@ -89,7 +89,7 @@ def score_epochs(
     envs = validation_envs(run_dir, dataset)
     worlds, clouds = study_worlds("point2d", envs, seed)
     mpnet = MPNetPlanner.from_pretrained(
-        mpnet_model, None, NeuralPlannerOptions(seed=seed, replanner=Replanner.NEURAL)
+        mpnet_model, None, NeuralPlannerOptions.from_fields(seed=seed, replanner=Replanner.NEURAL)
     )
     if mpnet.checkpoint.dataset_digest != dataset.digest:
         logger.warning(
@@ -98,7 +98,9 @@ def score_epochs(
         )
     scores = []
     for path in tqdm(kept_epochs(run_dir), desc="score epochs", disable=not progress):
-        mnp = MnpPlanner.from_pretrained(path, None, NeuralPlannerOptions(seed=seed, sigma_scale=1.0))
+        mnp = MnpPlanner.from_pretrained(
+            path, None, NeuralPlannerOptions.from_fields(seed=seed, sigma_scale=1.0)
+        )
         rates = next_configuration_collision_rates(
             mnp, mpnet.with_options(), envs, worlds, clouds, states_per_env, seed
         )

@@ -22,7 +22,7 @@ from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.files import atomic_write, atomic_write_text
-from mnp_drake.learned_planners import UninformedSampler
+from mnp_drake.models import UninformedSampler
 from mnp_drake.models import check_model_robot, load_pretrained
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config
 from mnp_drake.robot import RobotSpec, get_robot
