@@ -8,8 +8,8 @@ os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 __version__ = "0.1.0"
 
-# The public API, imported on first use so that `import mnp_drake` stays cheap (no Drake, OMPL or torch until a
-# name that needs them is touched).
+# The public API, imported on first use so that `import mnp_drake` stays cheap (no Drake, OMPL or torch until
+# a name that needs them is touched).
 _PUBLIC = {
     "MnpPlanner": "mnp_drake.learned_planners",
     "MPNetPlanner": "mnp_drake.learned_planners",

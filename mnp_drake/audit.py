@@ -94,17 +94,17 @@ class AuditReport:
 
 
 def latent_spread(latents: np.ndarray) -> float:
-    """RMS distance of the latents (E, Z) from their mean, over their RMS norm: 0 when every environment gets the
-    same Z."""
+    """RMS distance of the latents (E, Z) from their mean, over their RMS norm: 0 when every environment gets
+    the same Z."""
     latents = np.asarray(latents, dtype=float)
     norm = float(np.sqrt(np.mean(np.sum(latents**2, axis=1))))
     return float(np.sqrt(np.mean(np.sum((latents - latents.mean(axis=0)) ** 2, axis=1)))) / max(norm, 1e-12)
 
 
 def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress: bool = True) -> AuditReport:
-    """Measure an MNP model (a checkpoint path or a shipped model name) against its ablation on unseen environments
-    of the family it was trained on; the ablation's calibration is the one its planner uses (the checkpoint's, or
-    ``robots/models.yaml``'s for a shipped model)."""
+    """Measure an MNP model (a checkpoint path or a shipped model name) against its ablation on unseen
+    environments of the family it was trained on; the ablation's calibration is the one its planner uses (the
+    checkpoint's, or ``robots/models.yaml``'s for a shipped model)."""
     import json
 
     from mnp_drake.collision import make_world
@@ -194,11 +194,12 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
 
 @dataclass(frozen=True)
 class SamplingVariant:
-    """One way to sample a model's candidates, compared by :func:`compare_sampling`. Attributes: ``label``; the
-    :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` fields it sets (``sigma_scale``,
-    ``weight_temperature``, ``rank_candidates``, ``screen_candidates``, ``screen_edge_points``, ``replanner``);
-    ``uninformed``: plan with the model's network-free ablation instead of its network; ``screened`` (with
-    ``uninformed``): the ablation's candidates screened by the model's configuration-space head."""
+    """One way to sample a model's candidates, compared by :func:`compare_sampling`. Attributes: ``label``;
+    the :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` fields it sets (``sigma_scale``,
+    ``weight_temperature``, ``rank_candidates``, ``screen_candidates``, ``screen_edge_points``,
+    ``replanner``); ``uninformed``: plan with the model's network-free ablation instead of its network;
+    ``screened`` (with ``uninformed``): the ablation's candidates screened by the model's configuration-space
+    head."""
 
     label: str
     options: dict = field(default_factory=dict)
@@ -208,8 +209,8 @@ class SamplingVariant:
 
 @dataclass(frozen=True)
 class SamplingResult:
-    """Per variant, over the same queries: success rate, mean edge checks a query, median planning time (s), and
-    mean path length over the queries every variant solved (the robot's configuration units)."""
+    """Per variant, over the same queries: success rate, mean edge checks a query, median planning time (s),
+    and mean path length over the queries every variant solved (the robot's configuration units)."""
 
     label: str
     success: float
@@ -235,8 +236,8 @@ def compare_sampling(
     progress: bool = True,
 ) -> list[SamplingResult]:
     """Plan the same seeded queries (the first ``envs`` environments of ``split`` of the model's family,
-    ``queries`` each) with every sampling variant of one MNP model (a shipped name or a checkpoint path) and of
-    its network-free ablation."""
+    ``queries`` each) with every sampling variant of one MNP model (a shipped name or a checkpoint path) and
+    of its network-free ablation."""
     import json
 
     from mnp_drake.collision import make_world
@@ -303,10 +304,10 @@ def certified_planning_fuzz(
     seed: int = 0,
     progress: bool = True,
 ) -> PlanningFuzzResult:
-    """Plan ``queries_per_env`` seeded queries in each of the first ``envs`` unseen environments of the robot's
-    family with every planner (registry names; the learned ones use the robot's shipped model) on a world whose
-    edges are certified, and re-check each solved path against the reference: the same scene, no padding, a
-    tenth of the robot's edge step."""
+    """Plan ``queries_per_env`` seeded queries in each of the first ``envs`` unseen environments of the
+    robot's family with every planner (registry names; the learned ones use the robot's shipped model) on a
+    world whose edges are certified, and re-check each solved path against the reference: the same scene, no
+    padding, a tenth of the robot's edge step."""
     from mnp_drake.collision import make_world
     from mnp_drake.ompl_planners import seed_ompl
     from mnp_drake.paths import is_feasible, segment_feasibility

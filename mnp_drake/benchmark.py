@@ -32,7 +32,8 @@ logger = logging.getLogger(__name__)
 INVALID_QUERY = ("start_in_collision", "goal_in_collision")
 """Statuses of queries that cannot be planned at all (counted apart in the tables)."""
 RUN_ONLY_FIELDS = ("workers",)
-"""BenchmarkConfig fields that change how a benchmark runs, not what it measures: it may resume with others."""
+"""BenchmarkConfig fields that change how a benchmark runs, not what it measures: it may resume with
+others."""
 
 
 @dataclass(frozen=True)
@@ -49,11 +50,12 @@ class BenchmarkConfig:
         learned_time_limit: budget of a learned planner per query (s).
         baseline_time_limit: budget of an OMPL planner per query (s).
         threshold_factor: IRRT* and BIT* stop within this factor of MNP(RRT)'s length.
-        models: (robot name, model) pairs: a shipped model name or checkpoint path for robots whose model is not
-            the default, the model shipped for the robot in ``family`` where there is one, else the robot's (a
-            user's robot has none: its learned planners need one).
-        family: the scene family of every robot (a built-in name or a family file); None: each robot's default.
-        problems: a problem file (JSON, see mnp_drake.problems) to plan instead of the families: its robot
+        models: (robot name, model) pairs: a shipped model name or checkpoint path for robots whose model is
+            not the default, the model shipped for the robot in ``family`` where there is one, else the
+            robot's (a user's robot has none: its learned planners need one).
+        family: the scene family of every robot (a built-in name or a family file); None: each robot's
+        default. problems: a problem file (JSON, see mnp_drake.problems) to plan instead of the families: its
+        robot
             replaces ``robots``, each of its problems is one "environment", reported under the split
             :func:`problem_group` gives its name.
         seed: seeds queries and planners.
@@ -141,8 +143,8 @@ def _record(robot: str, split: str, env: int, query: int, planner: str, result) 
 
 
 def seed_environment(seed: int, env: int) -> None:
-    """Seed OMPL's process-wide generator for environment ``env`` of a run seeded ``seed``, as the benchmark does
-    (:func:`~mnp_drake.ompl_planners.seed_ompl`: only a process's first seed takes)."""
+    """Seed OMPL's process-wide generator for environment ``env`` of a run seeded ``seed``, as the benchmark
+    does (:func:`~mnp_drake.ompl_planners.seed_ompl`: only a process's first seed takes)."""
     from mnp_drake.ompl_planners import seed_ompl
 
     seed_ompl(int(np.random.SeedSequence([seed, env]).generate_state(1)[0]))
@@ -303,7 +305,8 @@ def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: boo
             for (_, robot, split, env), records in run_in_processes(
                 run_environment, [(cfg, *t) for t in todo], config.workers
             ):
-                # one line per environment: a line torn by a kill is ignored on resume and the environment redone
+                # one line per environment: a line torn by a kill is ignored on resume and the environment
+                # redone
                 out.write(json.dumps({"robot": robot, "split": split, "env": env, "records": records}) + "\n")
                 out.flush()
                 bar.update(1)

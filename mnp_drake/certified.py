@@ -2,21 +2,22 @@
 advancement), instead of sampling it at a fixed step and hoping the padding covers the motion in between.
 
 At a configuration q with clearance d_B between robot body B and everything it may collide with, no point of B
-moves farther than Σ_i L_Bi·|Δq_i| when the configuration moves by Δq, where L_Bi bounds the speed of any point
-of B per unit of joint i (:func:`mnp_drake.kinematics.motion_bounds`, from the plant's kinematic tree and B's collision geometry;
-zero for joints that do not move B). So the walk along the segment may jump by the largest step that keeps every
-body's (and every self-collision pair's) motion below its clearance; it stops with "in collision" when a
-clearance falls to zero (the checker's padding, the safety margin, is taken off every distance). It walks from both ends in turn, so a collision near either end is
-found as early as by a fixed-step check. Each step stops :data:`MIN_GAP` (10 µm) short of touching, since Drake's
-box-box distance aborts on boxes that touch exactly, and an edge that comes within twice that of anything counts
-as colliding. Where Drake cannot measure a distance, the walk measures a hair along the segment and takes the
-motion in between off the clearances (:data:`NUDGE`); where it cannot there either, the edge is not certified and
-counts as colliding. (The first version checked the rest of such an edge at the fixed step, which is not a proof.)
+moves farther than Σ_i L_Bi·|Δq_i| when the configuration moves by Δq, where L_Bi bounds the speed of any
+point of B per unit of joint i (:func:`mnp_drake.kinematics.motion_bounds`, from the plant's kinematic tree
+and B's collision geometry; zero for joints that do not move B). So the walk along the segment may jump by the
+largest step that keeps every body's (and every self-collision pair's) motion below its clearance; it stops
+with "in collision" when a clearance falls to zero (the checker's padding, the safety margin, is taken off
+every distance). It walks from both ends in turn, so a collision near either end is found as early as by a
+fixed-step check. Each step stops :data:`MIN_GAP` (10 µm) short of touching, since Drake's box-box distance
+aborts on boxes that touch exactly, and an edge that comes within twice that of anything counts as colliding. Where Drake cannot measure a
+distance, the walk measures a hair along the segment and takes the motion in between off the clearances
+(:data:`NUDGE`); where it cannot there either, the edge is not certified and counts as colliding. (The first
+version checked the rest of such an edge at the fixed step, which is not a proof.)
 
 The clearances are proven lower bounds, not Drake's distances as they come: Drake's distance between two boxes
-(FCL's GJK) is sometimes too large, by up to a metre in the planning fuzz, and each distance is therefore capped by
-the gap between the two shapes along Drake's own normal (and, where that does not confirm it, along a few other
-directions), which no pair of shapes can undercut (:class:`_PairCertifier`).
+(FCL's GJK) is sometimes too large, by up to a metre in the planning fuzz, and each distance is therefore
+capped by the gap between the two shapes along Drake's own normal (and, where that does not confirm it, along
+a few other directions), which no pair of shapes can undercut (:class:`_PairCertifier`).
 """
 
 from __future__ import annotations
@@ -39,8 +40,9 @@ fraction of it) and takes the motion over that distance off every clearance."""
 
 MIN_GAP = 1e-5
 """Clearance (m) a walk keeps from touching: Drake's box-box distance aborts the process for boxes that touch
-exactly, which a step of the full certified motion reaches where the bound is tight (a box translating straight at
-a box). An edge that comes closer than twice this to anything counts as colliding (the conservative side)."""
+exactly, which a step of the full certified motion reaches where the bound is tight (a box translating
+straight at a box). An edge that comes closer than twice this to anything counts as colliding (the
+conservative side)."""
 
 
 @dataclass
@@ -59,8 +61,8 @@ bounds)."""
 
 
 def _support_points(shape) -> tuple[np.ndarray, float] | None:
-    """A shape as a superset of it: (vertices (k, 3) in the shape's frame, radius r), the set of points within r
-    of their convex hull; None for a half space (Drake's distances to it are analytic)."""
+    """A shape as a superset of it: (vertices (k, 3) in the shape's frame, radius r), the set of points within
+    r of their convex hull; None for a half space (Drake's distances to it are analytic)."""
     if isinstance(shape, Box):
         half = 0.5 * np.array([shape.width(), shape.depth(), shape.height()])
         return np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * half, 0.0
@@ -92,15 +94,16 @@ class _PairCertifier:
     """Proven lower bounds of the distances between the robot's geometries and everything they are checked
     against, from Drake's signed-distance queries.
 
-    Drake's distance between two boxes (and other convex pairs it hands to FCL's GJK) can come out too large: a
-    link2 box sliding along a block was reported 1.08 m away where it was 0.27 m, one 5 mm step after a correct
-    0.27 m (tests/test_certified.py keeps that edge). A walk that trusted it jumped over a collision. For any
-    unit vector n, the gap min over A of n·x − max over B of n·x is at most the distance between A and B, and it
-    is exact along the true closest points' normal; so each of Drake's distances is replaced by the smaller of it and the largest gap
-    along a few directions (Drake's normal, its witness points' difference, the centres' difference, the axes
-    of the two shapes), from the support functions of the shapes (or of supersets of them: a cylinder's prism,
-    an ellipsoid's box). A pair that Drake leaves out of a thresholded query (its distance, possibly too large, above
-    the threshold) but whose bounding spheres come within the threshold is queried alone and bounded the same way.
+    Drake's distance between two boxes (and other convex pairs it hands to FCL's GJK) can come out too large:
+    a link2 box sliding along a block was reported 1.08 m away where it was 0.27 m, one 5 mm step after a
+    correct 0.27 m (tests/test_certified.py keeps that edge). A walk that trusted it jumped over a collision.
+    For any unit vector n, the gap min over A of n·x − max over B of n·x is at most the distance between A and
+    B, and it is exact along the true closest points' normal; so each of Drake's distances is replaced by the
+    smaller of it and the largest gap along a few directions (Drake's normal, its witness points' difference,
+    the centres' difference, the axes of the two shapes), from the support functions of the shapes (or of
+    supersets of them: a cylinder's prism, an ellipsoid's box). A pair that Drake leaves out of a thresholded
+    query (its distance, possibly too large, above the threshold) but whose bounding spheres come within the
+    threshold is queried alone and bounded the same way.
 
     Each pair's bound goes to ``targets[k]``: a robot body's row (environment pairs) or ``len(rows)`` plus the
     index of a self-collision pair in ``self_pairs``.
@@ -179,8 +182,9 @@ class _PairCertifier:
         )
 
     def lower_bounds(self, query, influence: float) -> tuple[np.ndarray, np.ndarray] | None:
-        """(pair indices (n,), proven lower bounds of their distances, padding taken off (n,), m) for every pair
-        that may be within ``influence`` at the query's configuration; None where a bound cannot be had."""
+        """(pair indices (n,), proven lower bounds of their distances, padding taken off (n,), m) for every
+        pair that may be within ``influence`` at the query's configuration; None where a bound cannot be
+        had."""
         for slot, g in self._moving:
             X = query.GetPoseInWorld(g)
             self._rotations[slot], self._positions[slot] = X.rotation().matrix(), X.translation()
@@ -270,13 +274,15 @@ class CertifiedEdgeChecker:
     """Certifies segments free with a SceneGraphCollisionChecker's plant and SceneGraph.
 
     Args:
-        checker: the collision checker. Its collision filters are respected, and its padding is the safety margin:
-            ``CalcRobotClearance`` takes it off every distance, so a body closer than its padding to anything
-            counts as in collision (``make_world(..., edge_check="certified", safety_margin=...)`` sets it).
+        checker: the collision checker. Its collision filters are respected, and its padding is the safety
+            margin: ``CalcRobotClearance`` takes it off every distance, so a body closer than its padding to
+            anything counts as in collision (``make_world(..., edge_check="certified", safety_margin=...)``
+            sets it).
         instance: the robot's model instance (its positions are the configuration).
         lower, upper: joint limits (d,), for the travel of prismatic joints.
-        max_queries: distance queries per edge before it is given up as not certifiable (counted in collision).
-        max_influence: pairs farther apart than this (m) are not measured (Drake's influence distance): a
+        max_queries: distance queries per edge before it is given up as not certifiable (counted in
+        collision). max_influence: pairs farther apart than this (m) are not measured (Drake's influence
+        distance): a
             query then costs less, a step certifies at most this much motion.
     """
 
@@ -319,9 +325,9 @@ class CertifiedEdgeChecker:
 
     def clearances(self, q: np.ndarray, influence: float) -> tuple[np.ndarray, np.ndarray] | None:
         """(clearance of each robot body to the environment (B,), of each checked self pair (P,)), in metres,
-        each capped at ``influence``, at configuration ``q``, the checker's padding (the safety margin) taken off.
-        Each is a proven lower bound: Drake's distance, or less where the gap between the shapes is smaller
-        (see :class:`_PairCertifier`). None where Drake cannot measure a distance there (its box-box
+        each capped at ``influence``, at configuration ``q``, the checker's padding (the safety margin) taken
+        off. Each is a proven lower bound: Drake's distance, or less where the gap between the shapes is
+        smaller (see :class:`_PairCertifier`). None where Drake cannot measure a distance there (its box-box
         query asserts when two boxes touch exactly, for one)."""
         self.stats.queries += 1
         self._checker.UpdateContextPositions(self._context, q)
@@ -353,7 +359,8 @@ class CertifiedEdgeChecker:
         )  # one fixed step
         for _ in range(self.max_queries):
             t = lo if from_start else hi
-            # clearances beyond the motion left to certify cannot lengthen a step: measuring no farther is cheaper
+            # clearances beyond the motion left to certify cannot lengthen a step: measuring no farther is
+            # cheaper
             influence = min(max(fastest * (hi - lo) + 2 * MIN_GAP, 1e-3), self.max_influence)
             measured = self.clearances(a + t * (b - a), influence)
             if (
@@ -410,8 +417,8 @@ def planner_like_edges(
     oversample: int = 4,
 ) -> tuple[np.ndarray, np.ndarray]:
     """``edges`` edges (starts, ends), each (edges, d), from free configurations of ``world`` (drawn
-    ``oversample`` times as many at a time), each ``min_length`` to ``max_length`` of the joint-limit box's diagonal
-    long in a random direction, clipped to the limits: a planner's steps and connections."""
+    ``oversample`` times as many at a time), each ``min_length`` to ``max_length`` of the joint-limit box's
+    diagonal long in a random direction, clipped to the limits: a planner's steps and connections."""
     spec = world.robot
     span = float(np.linalg.norm(spec.upper_array - spec.lower_array))
     starts = np.zeros((0, spec.dim))
@@ -439,8 +446,9 @@ def fuzz_edges(
     max_length: float = 0.15,
 ) -> FuzzResult:
     """Draw ``edges`` edges from free configurations of ``world`` (a certified CollisionWorld), each
-    ``min_length`` to ``max_length`` of the joint-limit box's diagonal long (a planner's steps and connections), and
-    re-check every edge called free with ``reference`` (a fine, unpadded fixed-step world of the same scene)."""
+    ``min_length`` to ``max_length`` of the joint-limit box's diagonal long (a planner's steps and
+    connections), and re-check every edge called free with ``reference`` (a fine, unpadded fixed-step world of
+    the same scene)."""
     starts, ends = planner_like_edges(world, edges, rng, min_length=min_length, max_length=max_length)
     called = np.array([world.edge_is_free(a, b) for a, b in zip(starts, ends)], dtype=bool)
     truth = (

@@ -1,8 +1,8 @@
 """Model checkpoints: the state dict with everything needed to use it safely.
 
 A checkpoint (``torch.save`` of a plain dict, read with ``weights_only=True``) holds: format and version, the
-model kind (``mnp`` or ``mpnet``), the robot's name and joint limits (the normalization), the model config, the
-state dict, the dataset's digest and summary, the seed and training config, package versions, the loss
+model kind (``mnp`` or ``mpnet``), the robot's name and joint limits (the normalization), the model config,
+the state dict, the dataset's digest and summary, the seed and training config, package versions, the loss
 history, and for resuming the optimizer state and epoch.
 """
 
@@ -32,7 +32,8 @@ class Checkpoint:
 
     kind: str
     robot: str
-    """The robot's reference (:func:`mnp_drake.robot.get_robot` resolves it): a shipped name or the user's model."""
+    """The robot's reference (:func:`mnp_drake.robot.get_robot` resolves it): a shipped name or the user's
+    model."""
     model: torch.nn.Module
     lower: np.ndarray
     upper: np.ndarray
@@ -54,7 +55,8 @@ def model_kind(model: torch.nn.Module) -> str:
 def save_checkpoint(
     path: str | os.PathLike, model: torch.nn.Module, robot: RobotSpec, **metadata: Any
 ) -> None:
-    """Write a checkpoint atomically; ``metadata`` (dataset digest, seed, configs, history, optimizer...) is kept."""
+    """Write a checkpoint atomically; ``metadata`` (dataset digest, seed, configs, history, optimizer...) is
+    kept."""
     kind = model_kind(model)
     data = {
         "format": CHECKPOINT_FORMAT,
@@ -73,8 +75,8 @@ def save_checkpoint(
 
 
 def update_checkpoint(path: str | os.PathLike, **metadata: Any) -> None:
-    """Add or replace metadata entries of a checkpoint file in place (atomically), such as the sampling spreads
-    ``publish`` tunes (``recommended``); the model and the format keys are left as they are."""
+    """Add or replace metadata entries of a checkpoint file in place (atomically), such as the sampling
+    spreads ``publish`` tunes (``recommended``); the model and the format keys are left as they are."""
     data = load_checkpoint(
         path
     ).data  # the whole file as read (a readable checkpoint of this format, or ValueError)

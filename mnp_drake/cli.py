@@ -20,7 +20,8 @@ _COMMANDS: dict[str, tuple[Callable[[argparse.ArgumentParser], None], Command, s
 def command(
     name: str, help_text: str, add_arguments: Callable[[argparse.ArgumentParser], None]
 ) -> Callable[[Command], Command]:
-    """Register a subcommand: ``add_arguments`` fills its parser; the function runs it and returns the exit code."""
+    """Register a subcommand: ``add_arguments`` fills its parser; the function runs it and returns the exit
+    code."""
 
     def register(fn: Command) -> Command:
         _COMMANDS[name] = (add_arguments, fn, help_text)
@@ -30,7 +31,8 @@ def command(
 
 
 def add_robot_arguments(p: argparse.ArgumentParser, default: str = "the family's first robot") -> None:
-    """``--robot`` (a shipped robot) or ``--robot-model`` (the user's own, with ``--srdf`` and ``--base-frame``)."""
+    """``--robot`` (a shipped robot) or ``--robot-model`` (the user's own, with ``--srdf`` and
+    ``--base-frame``)."""
     group = p.add_argument_group("robot")
     group.add_argument("--robot", help=f"a shipped robot (`mnp-drake robots` lists them); default: {default}")
     group.add_argument(
@@ -151,7 +153,8 @@ def robot_from_arguments(args: argparse.Namespace) -> str | None:
 
 
 def family_argument(name: str | None) -> str | None:
-    """A --family value as the library takes it: a built-in name as it is, a family file as an absolute path."""
+    """A --family value as the library takes it: a built-in name as it is, a family file as an absolute
+    path."""
     if name is not None and name.endswith((".yaml", ".yml")):
         return str(Path(name).resolve())
     return name
@@ -168,6 +171,45 @@ def add_collision_argument(p: argparse.ArgumentParser) -> None:
 
 def _robots_args(p: argparse.ArgumentParser) -> None:
     pass
+
+
+def _planners_args(p: argparse.ArgumentParser) -> None:
+    del p  # no options
+
+
+@command(
+    "planners",
+    "list the planner registry: name, label, whether it optimizes or needs a model",
+    _planners_args,
+)
+def _planners(args: argparse.Namespace) -> int:
+    from mnp_drake.planners import PLANNERS
+
+    print("| name | label | optimizes | needs a model | what |")
+    print("|---|---|---|---|---|")
+    for r in PLANNERS.values():
+        print(f"| `{r.name}` | {r.label} | {r.optimizes} | {r.learned} | {r.description} |")
+    return 0
+
+
+def _report_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--results", default="docs/results", help="the folder of current runs (default: docs/results)"
+    )
+    p.add_argument("--out", default="docs/results.md", help="the page to write (default: docs/results.md)")
+
+
+@command("report", "write the results page from the current runs and the shipped models' cards", _report_args)
+def _report(args: argparse.Namespace) -> int:
+    from mnp_drake.files import atomic_write_text
+    from mnp_drake.models import pretrained_models
+    from mnp_drake.reports import results_page
+    from mnp_drake.robot import robots_root
+
+    cards = [Path(str(robots_root() / e["card"])) for e in pretrained_models().values() if "card" in e]
+    atomic_write_text(Path(args.out), results_page(args.results, cards))
+    print(f"wrote {args.out}")
+    return 0
 
 
 @command("robots", "list the robots with their dimension and joint limits", _robots_args)
@@ -342,7 +384,8 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
 
 
 def load_query_problem(args: argparse.Namespace):
-    """The (world, SceneProblem) that --family/--index, --problems/--problem/--query and --start/--goal describe."""
+    """The (world, SceneProblem) that --family/--index, --problems/--problem/--query and --start/--goal
+    describe."""
     from mnp_drake.collision import make_world
     from mnp_drake.problems import Query, SceneProblem, load_problems
     from mnp_drake.queries import family_queries
@@ -984,8 +1027,8 @@ def main(argv: list[str] | None = None) -> int:
         )
         sys.stdout.flush()
         sys.stderr.flush()
-        # every write is atomic, so nothing is lost by leaving now; a normal exit could wait on worker processes
-        # that were being started when the interrupt came
+        # every write is atomic, so nothing is lost by leaving now; a normal exit could wait on worker
+        # processes that were being started when the interrupt came
         os._exit(130)
 
 

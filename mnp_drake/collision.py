@@ -2,8 +2,8 @@
 
 Every collision query in the project goes through :class:`CollisionWorld`, which wraps Drake's
 ``SceneGraphCollisionChecker``. By default a compiled sphere model of the robot answers first
-(:mod:`mnp_drake.fastcheck`) and Drake decides whatever it cannot prove, so the answers are Drake's; batch calls
-(many configurations or edges in one call) are the fast path.
+(:mod:`mnp_drake.fastcheck`) and Drake decides whatever it cannot prove, so the answers are Drake's; batch
+calls (many configurations or edges in one call) are the fast path.
 """
 
 from __future__ import annotations
@@ -91,8 +91,8 @@ class Collision(str, enum.Enum):
 
     SPHERES = "spheres"
     """The robot's sphere model against the scene's exact shapes in compiled batches
-    (:mod:`mnp_drake.fastcheck`), Drake's checker wherever the spheres cannot prove the answer: Drake's answers
-    at compiled speed where there is clearance."""
+    (:mod:`mnp_drake.fastcheck`), Drake's checker wherever the spheres cannot prove the answer: Drake's
+    answers at compiled speed where there is clearance."""
     DRAKE = "drake"
     """Drake's ``SceneGraphCollisionChecker`` for every query: the reference."""
 
@@ -101,8 +101,8 @@ class EdgeCheck(str, enum.Enum):
     """How a world checks that a segment between two configurations is free."""
 
     FIXED_STEP = "fixed_step"
-    """Drake's ``CheckEdgeCollisionFree``: configurations at the edge step, each against the padded geometry; the
-    padding is meant to cover the motion between two of them (not a strict bound)."""
+    """Drake's ``CheckEdgeCollisionFree``: configurations at the edge step, each against the padded geometry;
+    the padding is meant to cover the motion between two of them (not a strict bound)."""
     CERTIFIED = "certified"
     """Conservative advancement on Drake's distance queries (:mod:`mnp_drake.certified`): no motion between
     checks is left unchecked; the padding is only the safety margin."""
@@ -120,12 +120,13 @@ class CollisionWorld:
         model_instance: the robot's model instance in the plant.
         edge_check: how segments are checked (every planner's edges go through :meth:`edge_is_free` and
             :meth:`edges_are_free`); with ``CERTIFIED`` the checker's padding is the safety margin.
-        collision: which check answers (:class:`Collision`); with ``SPHERES`` a model the compiled check cannot
-            represent (:class:`~mnp_drake.fastcheck.UnsupportedModel`) is checked by Drake alone, with a log line.
+        collision: which check answers (:class:`Collision`); with ``SPHERES`` a model the compiled check
+            cannot represent (:class:`~mnp_drake.fastcheck.UnsupportedModel`) is checked by Drake alone, with
+            a log line.
         configurations_checked: a running count of the configurations the world's checks have asked about:
-            one per configuration check, and per fixed-step edge ``ceil(length / edge_step) + 1`` (length in the
-            Euclidean configuration metric, Drake's default; at most, since a check stops at the first colliding
-            configuration). Certified edge checks are not counted. Planners report their share as
+            one per configuration check, and per fixed-step edge ``ceil(length / edge_step) + 1`` (length in
+            the Euclidean configuration metric, Drake's default; at most, since a check stops at the first
+            colliding configuration). Certified edge checks are not counted. Planners report their share as
             ``PlanStats.configurations``: an edge's cost grows with its length, which the edge count hides.
         drake_configurations: of those, the configurations Drake's checker was asked about (all of them with
             ``collision="drake"``; with spheres, those the sphere model could not decide).
@@ -149,8 +150,8 @@ class CollisionWorld:
         self.sphere_checker()
 
     def sphere_checker(self):
-        """The world's :class:`~mnp_drake.fastcheck.SphereChecker` (made on first use), or None where the world
-        checks with Drake alone."""
+        """The world's :class:`~mnp_drake.fastcheck.SphereChecker` (made on first use), or None where the
+        world checks with Drake alone."""
         if self.collision is not Collision.SPHERES:
             return None
         if self._fast is None:
@@ -244,8 +245,8 @@ class CollisionWorld:
         return free
 
     def _certified_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
-        """Certified edges: proven free by the sphere model's conservative advancement where it can, by Drake's
-        certified walk (:mod:`mnp_drake.certified`) for the rest."""
+        """Certified edges: proven free by the sphere model's conservative advancement where it can, by
+        Drake's certified walk (:mod:`mnp_drake.certified`) for the rest."""
         from mnp_drake.certified import MIN_GAP
 
         fast = self.sphere_checker()
@@ -275,9 +276,9 @@ class CollisionWorld:
         return float(self.checker.edge_step_size())
 
     def colliding_pairs(self, q: np.ndarray, padding: float | None = None) -> list[tuple[str, str, float]]:
-        """The checked pairs closer than their padding at configuration ``q`` (d,), closest first: (robot body,
-        other body or obstacle, signed distance in m). What makes the checker call ``q`` in collision. ``padding``
-        (m) overrides the checker's largest padding."""
+        """The checked pairs closer than their padding at configuration ``q`` (d,), closest first: (robot
+        body, other body or obstacle, signed distance in m). What makes the checker call ``q`` in collision.
+        ``padding`` (m) overrides the checker's largest padding."""
         plant, checker = self.plant, self.checker
         limit = checker.GetLargestPadding() if padding is None else float(padding)
         context = checker.MakeStandaloneModelContext()
@@ -313,9 +314,9 @@ _SCENE_KINDS = {
 
 
 def scene_from_checker(checker: SceneGraphCollisionChecker) -> Scene:
-    """The obstacles of a caller's checker as a :class:`~mnp_drake.scenes.Scene`: every proximity geometry of a
-    body that is not the robot's, at its pose, where it is a box, sphere, cylinder or capsule (what a simulation
-    or replay rebuilds; other shapes are left out, with a log line)."""
+    """The obstacles of a caller's checker as a :class:`~mnp_drake.scenes.Scene`: every proximity geometry of
+    a body that is not the robot's, at its pose, where it is a box, sphere, cylinder or capsule (what a
+    simulation or replay rebuilds; other shapes are left out, with a log line)."""
     plant = checker.plant()
     context = checker.MakeStandaloneModelContext().plant_context()
     inspector = checker.model().scene_graph().model_inspector()
@@ -417,8 +418,8 @@ def recheck_world(
     world: CollisionWorld, refine: int = 4, collision: Collision | str | None = None
 ) -> CollisionWorld:
     """The same robot and scene with no padding and an edge step ``refine`` times finer: what a plan is
-    re-checked against (by ``collision``, default the world's). The spec's padding covers the motion between two
-    checked configurations, so a path that is free in ``world`` is free here too."""
+    re-checked against (by ``collision``, default the world's). The spec's padding covers the motion between
+    two checked configurations, so a path that is free in ``world`` is free here too."""
     if world.scene is None:
         raise ValueError("world: recheck_world needs the world's scene (build it with make_world)")
     return make_world(
@@ -443,7 +444,8 @@ def world_from_diagram(
     parallelism: int | None = None,
     collision: Collision | str = Collision.SPHERES,
 ) -> CollisionWorld:
-    """Wrap a caller's own ``RobotDiagram`` (holding our robot model and any obstacles) in a CollisionWorld."""
+    """Wrap a caller's own ``RobotDiagram`` (holding our robot model and any obstacles) in a
+    CollisionWorld."""
     plant = diagram.plant()
     if plant.num_positions() != spec.dim:
         raise ValueError(
@@ -472,9 +474,9 @@ def world_from_checker(
     checker: SceneGraphCollisionChecker,
     collision: Collision | str = Collision.SPHERES,
 ) -> CollisionWorld:
-    """Wrap a caller's own ``SceneGraphCollisionChecker`` (its plant holding the robot and any obstacles). With
-    ``spec`` (our model of the robot) its collision filters are applied; with None the robot is read from the
-    checker's plant (its first robot model instance: joint names and limits, as
+    """Wrap a caller's own ``SceneGraphCollisionChecker`` (its plant holding the robot and any obstacles).
+    With ``spec`` (our model of the robot) its collision filters are applied; with None the robot is read from
+    the checker's plant (its first robot model instance: joint names and limits, as
     :func:`mnp_drake.robot.robot_from_plant`). With ``collision="spheres"`` (the default) the checker's robot
     and scene get the compiled sphere check, and the checker decides what the spheres cannot."""
     plant = checker.plant()

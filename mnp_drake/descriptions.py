@@ -1,21 +1,22 @@
-"""Robot descriptions as people have them (ROS packages, xacro, meshes in any case and format), made readable by
-Drake's parser.
+"""Robot descriptions as people have them (ROS packages, xacro, meshes in any case and format), made readable
+by Drake's parser.
 
 :func:`drake_readable_description` returns the model file itself when Drake reads it as it is, else a repaired
-copy in the cache (see :func:`mnp_drake.meshes.cache_dir`), keyed by the content of the file, its meshes and the
-options. Each repair logs one line (logger ``mnp_drake.descriptions``, level WARNING):
+copy in the cache (see :func:`mnp_drake.meshes.cache_dir`), keyed by the content of the file, its meshes and
+the options. Each repair logs one line (logger ``mnp_drake.descriptions``, level WARNING):
 
 - ``.xacro`` files are expanded (xacrodoc, no ROS needed) with the given ``xacro_args``;
-- ``package://NAME/...`` and ``model://NAME/...`` URIs are resolved through a Drake ``PackageMap``: the explicit
-  ``package_paths`` first, then every ``package.xml`` above the model file, then ``ROS_PACKAGE_PATH``; a missing
-  package is one error naming the URI and the folders searched;
+- ``package://NAME/...`` and ``model://NAME/...`` URIs are resolved through a Drake ``PackageMap``: the
+  explicit ``package_paths`` first, then every ``package.xml`` above the model file, then
+  ``ROS_PACKAGE_PATH``; a missing package is one error naming the URI and the folders searched;
 - meshes in STL or DAE (any case of extension) are converted once to OBJ (:mod:`mnp_drake.meshes`), other mesh
   references made absolute;
 - a ``<material name>`` used but never defined gets a grey colour; a material defined twice keeps its first
   definition;
 - ``<gazebo>`` and ``<ros2_control>`` elements, transmissions other than simple ones and ``<mimic>`` on fixed
   joints are dropped (Drake has no use for them and refuses some);
-- links without collision geometry get their visual geometry as collision, only with ``collision_from_visual``.
+- links without collision geometry get their visual geometry as collision, only with
+  ``collision_from_visual``.
 """
 
 from __future__ import annotations
@@ -55,7 +56,8 @@ class DescriptionOptions:
 
 
 def package_map(model_path: Path, package_paths: Mapping[str, str]):
-    """The Drake ``PackageMap`` a model file's URIs resolve in, and the folders it was built from (for errors)."""
+    """The Drake ``PackageMap`` a model file's URIs resolve in, and the folders it was built from (for
+    errors)."""
     from pydrake.multibody.parsing import PackageMap
 
     packages = PackageMap.MakeEmpty()
@@ -124,7 +126,8 @@ def _expand_xacro(model_path: Path, options: DescriptionOptions) -> ET.ElementTr
 
 
 def _mesh_elements(root: ET.Element) -> list[tuple[ET.Element, str]]:
-    """(element, attribute or "" for text) of every mesh reference: URDF ``<mesh filename>``, SDF ``<mesh><uri>``."""
+    """(element, attribute or "" for text) of every mesh reference: URDF ``<mesh filename>``, SDF
+    ``<mesh><uri>``."""
     out = []
     for mesh in root.iter("mesh"):
         if mesh.get("filename") is not None:
@@ -245,7 +248,8 @@ def drake_readable_description(
     model_path: str | os.PathLike, options: DescriptionOptions = DescriptionOptions()
 ) -> Path:
     """``model_path`` itself when Drake reads it as it is; else its repaired copy in the cache (see the module
-    docstring). Raises ValueError naming the file and what is wrong (invalid XML, a missing package or mesh)."""
+    docstring). Raises ValueError naming the file and what is wrong (invalid XML, a missing package or
+    mesh)."""
     model_path = Path(model_path)
     is_xacro = model_path.suffix.lower() == ".xacro"
     if is_xacro:

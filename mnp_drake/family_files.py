@@ -4,8 +4,8 @@ A family file (every length in metres, every angle in radians)::
 
     name: workcell            # the family's name; environment seeds derive from it and the index
     workspace_dim: 3          # 2 for planar robots (their obstacles are read in the z = 0 plane)
-    robots: []                # shipped robots it is meant for (names); empty: any. Your own robot may plan in any
-                              # family of its workspace dimension
+    robots: []                # shipped robots it is meant for (names); empty: any. Your own robot may plan in
+                              any # family of its workspace dimension
     seen: 200                 # environments [0, seen) are the seen split (training) ...
     unseen: 50                # ... the next `unseen` the unseen split (evaluation)
     objects:

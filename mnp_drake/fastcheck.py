@@ -1,10 +1,10 @@
 """Collision checks at compiled speed: the robot's sphere model (:mod:`mnp_drake.spheres`) against the scene's
 exact shapes, in numba kernels, with Drake's checker deciding whatever the spheres cannot.
 
-A :class:`SphereChecker` is built from a ``SceneGraphCollisionChecker``: the robot's kinematic tree and collision
-geometry come from its MultibodyPlant, the obstacles (every proximity geometry of a body that is not the
-robot's, at its fixed pose) from its SceneGraph, and the collision filters and paddings from the checker. Each
-configuration gets one of three answers:
+A :class:`SphereChecker` is built from a ``SceneGraphCollisionChecker``: the robot's kinematic tree and
+collision geometry come from its MultibodyPlant, the obstacles (every proximity geometry of a body that is not
+the robot's, at its fixed pose) from its SceneGraph, and the collision filters and paddings from the checker.
+Each configuration gets one of three answers:
 
 - :data:`FREE`: every outer sphere of every body is farther than the padding from every obstacle it is checked
   against and from every sphere of every body pair the checker does not filter: a proof that Drake would call
@@ -15,8 +15,8 @@ configuration gets one of three answers:
 
 Obstacle distances are exact for spheres, boxes, cylinders, capsules and half-spaces; for convex meshes (and
 non-convex meshes, through the convex hull Drake uses for them) a lower bound from the hull's face planes; for
-ellipsoids lower and upper bounds from the ellipsoid scaled about its centre. A uniform grid over the obstacles
-(built once per scene) gives each body the obstacles near it, so clutter costs little.
+ellipsoids lower and upper bounds from the ellipsoid scaled about its centre. A uniform grid over the
+obstacles (built once per scene) gives each body the obstacles near it, so clutter costs little.
 """
 
 from __future__ import annotations
@@ -60,8 +60,9 @@ class UnsupportedModel(ValueError):
 
 @dataclass(frozen=True)
 class SphereModelTable:
-    """The robot's spheres per body, for the results page: rows (body name, root spheres, leaf spheres, the leaf
-    balls' volume (m³, summed, overlaps counted twice), the geometry's volume (m³, of the shapes' convex hulls))."""
+    """The robot's spheres per body, for the results page: rows (body name, root spheres, leaf spheres, the
+    leaf balls' volume (m³, summed, overlaps counted twice), the geometry's volume (m³, of the shapes' convex
+    hulls))."""
 
     rows: tuple[tuple[str, int, int, float, float], ...]
 
@@ -137,7 +138,8 @@ class SphereChecker:
             ]
         )
 
-        # obstacles: every proximity geometry of a body not part of the robot, at its pose in the model's context
+        # obstacles: every proximity geometry of a body not part of the robot, at its pose in the model's
+        # context
         obstacles, owner = [], []
         for gid in inspector.GetAllGeometryIds(Role.kProximity):
             body = plant.GetBodyFromFrameId(inspector.GetFrameId(gid))
@@ -304,8 +306,8 @@ class SphereChecker:
         return False
 
     def body_poses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """World poses of the robot's bodies with spheres at ``q`` (d,): rotations (B, 3, 3), translations (B, 3)
-        in :attr:`body_names` order (what the tests compare with Drake's)."""
+        """World poses of the robot's bodies with spheres at ``q`` (d,): rotations (B, 3, 3), translations (B,
+        3) in :attr:`body_names` order (what the tests compare with Drake's)."""
         n = len(self._parent)
         R, p = np.empty((n, 3, 3)), np.empty((n, 3))
         _forward_kinematics(
@@ -324,8 +326,8 @@ class SphereChecker:
         return R[self._body_slot], p[self._body_slot]
 
     def world_spheres(self, q: np.ndarray, leaves: bool = True) -> tuple[np.ndarray, np.ndarray]:
-        """The outer spheres at ``q`` (d,) (the leaves, or the roots), rows (x, y, z, radius) in the world frame,
-        and the row of :attr:`body_names` each belongs to."""
+        """The outer spheres at ``q`` (d,) (the leaves, or the roots), rows (x, y, z, radius) in the world
+        frame, and the row of :attr:`body_names` each belongs to."""
         R, p = self.body_poses(q)
         body_of = np.repeat(np.arange(len(self.body_names)), np.diff(self._root_start))
         owner = np.full(len(self._nodes), -1)
@@ -338,7 +340,8 @@ class SphereChecker:
         return np.c_[np.einsum("nij,nj->ni", R[body], s[:, :3]) + p[body], s[:, 3]], body
 
     def classify(self, qs: np.ndarray) -> np.ndarray:
-        """:data:`FREE`, :data:`COLLIDING` or :data:`UNKNOWN` (int8, shape (n,)) for configurations ``qs`` (n, d)."""
+        """:data:`FREE`, :data:`COLLIDING` or :data:`UNKNOWN` (int8, shape (n,)) for configurations ``qs`` (n,
+        d)."""
         qs = np.ascontiguousarray(qs, dtype=float).reshape(-1, self.dim)
         return _classify_edges(qs, qs, 1.0, True, *self._arrays())[0]
 
@@ -362,10 +365,10 @@ class SphereChecker:
     def certify_edges(
         self, starts: np.ndarray, ends: np.ndarray, min_gap: float, max_steps: int = 200
     ) -> np.ndarray:
-        """Codes (m,) for edges starts[i]→ends[i] (each (m, d)): :data:`FREE` where conservative advancement on
-        the root spheres (and the pair tables) proves every body and pair clearer than its padding by more than
-        ``min_gap`` (m) all along the edge, :data:`UNKNOWN` where it cannot (a clearance within ``min_gap``, or
-        more than ``max_steps`` steps): Drake's certified walk decides those."""
+        """Codes (m,) for edges starts[i]→ends[i] (each (m, d)): :data:`FREE` where conservative advancement
+        on the root spheres (and the pair tables) proves every body and pair clearer than its padding by more
+        than ``min_gap`` (m) all along the edge, :data:`UNKNOWN` where it cannot (a clearance within
+        ``min_gap``, or more than ``max_steps`` steps): Drake's certified walk decides those."""
         if self._rates is None:
             raise ValueError("certify_edges: this model has no motion bounds (see can_certify)")
         starts = np.ascontiguousarray(starts, dtype=float).reshape(-1, self.dim)
@@ -424,7 +427,8 @@ def _pair_table(
     checker, context, a, b, joints: np.ndarray, lower: np.ndarray, upper: np.ndarray
 ) -> np.ndarray:
     """Drake's signed distance (m) between bodies a and b on the grid over ``joints``, the other joints at the
-    middle of their limits: shape (_TABLE_NODES,) * len(joints), from the disk cache where it was made before."""
+    middle of their limits: shape (_TABLE_NODES,) * len(joints), from the disk cache where it was made
+    before."""
     plant = checker.plant()
     inspector = checker.model().scene_graph().model_inspector()
     ga, gb = plant.GetCollisionGeometriesForBody(a), plant.GetCollisionGeometriesForBody(b)
@@ -594,12 +598,14 @@ def _build_grid(kinds, Rs, ps, params, pad: float, body_radius: float):
     return lo, size, counts, start, items, unbounded
 
 
-# ----------------------------------------------------------------------------------------------------- kernels
+# -----------------------------------------------------------------------------------------------------
+# kernels
 
 
 @numba.njit(cache=True, inline="always")
 def _forward_kinematics(q, parent, jtype, qindex, axis, R_PF, p_PF, R_MC, p_MC, R, p):
-    """World poses (R (n, 3, 3), p (n, 3), filled in) of the tree's bodies at ``q``: X_WC = X_WP X_PF X_FM(q) X_MC."""
+    """World poses (R (n, 3, 3), p (n, 3), filled in) of the tree's bodies at ``q``: X_WC = X_WP X_PF X_FM(q)
+    X_MC."""
     n = parent.shape[0]
     for i in range(3):
         for j in range(3):
@@ -725,8 +731,8 @@ def _to_world(R, p, k, x, y, z):
 def _body_obstacle(
     b, o, k, R, p, nodes, kids, roots, root_start, kinds, oR, op, oparam, planes, plane_start, pad, stack
 ):
-    """Body b (its bodies' pose slot k) against obstacle o, down its sphere trees: 0 clear, 1 proven colliding,
-    2 unknown."""
+    """Body b (its bodies' pose slot k) against obstacle o, down its sphere trees: 0 clear, 1 proven
+    colliding, 2 unknown."""
     p0, p1 = plane_start[o], plane_start[o + 1]
     top = 0
     for r in range(root_start[b], root_start[b + 1]):

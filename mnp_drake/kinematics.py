@@ -1,6 +1,6 @@
-"""Kinematic motion bounds of a robot, from its MultibodyPlant: how far any point of a body's collision geometry
-can move per unit of each joint. Certified edge checks (:mod:`mnp_drake.certified`) walk segments by them, and a
-user's robot (:func:`mnp_drake.robot.robot_from_model`) gets its edge step from them."""
+"""Kinematic motion bounds of a robot, from its MultibodyPlant: how far any point of a body's collision
+geometry can move per unit of each joint. Certified edge checks (:mod:`mnp_drake.certified`) walk segments by
+them, and a user's robot (:func:`mnp_drake.robot.robot_from_model`) gets its edge step from them."""
 
 from __future__ import annotations
 
@@ -38,8 +38,8 @@ class MotionBounds:
 
     Attributes:
         bodies: the robot bodies with collision geometry, as BodyIndex values, shape (B,).
-        rates: L, shape (B, d): an upper bound on the speed (m per unit of q_i, i.e. m/rad or m/m) of any point
-            of body b's collision geometry when joint i moves, whatever the configuration.
+        rates: L, shape (B, d): an upper bound on the speed (m per unit of q_i, i.e. m/rad or m/m) of any
+            point of body b's collision geometry when joint i moves, whatever the configuration.
         ancestors: (B, d) bool: whether joint i lies between the world and body b (only those move it).
     """
 
@@ -48,8 +48,8 @@ class MotionBounds:
     ancestors: np.ndarray
 
     def pair_rates(self, a: int, b: int) -> np.ndarray:
-        """(d,) speed bound of the distance between bodies ``a`` and ``b`` (rows of ``bodies``): joints that move
-        both move them rigidly together and cannot change their distance."""
+        """(d,) speed bound of the distance between bodies ``a`` and ``b`` (rows of ``bodies``): joints that
+        move both move them rigidly together and cannot change their distance."""
         only_one = self.ancestors[a] ^ self.ancestors[b]
         return np.where(only_one, self.rates[a] + self.rates[b], 0.0)
 
@@ -62,10 +62,10 @@ def motion_bounds(
     upper: np.ndarray,
 ) -> MotionBounds:
     """The speed bounds of every body of ``instance`` that has collision geometry, from the plant's kinematic
-    tree: for a revolute joint i and a body b below it, L_bi = the longest chain of fixed offsets from the joint's
-    axis to b's frame (plus the travel of any prismatic joint in between, from its limits) plus the radius of b's
-    geometry; for a prismatic joint, L_bi = 1. The plant must be finalized and its positions must be exactly the
-    robot's joints, in configuration order."""
+    tree: for a revolute joint i and a body b below it, L_bi = the longest chain of fixed offsets from the
+    joint's axis to b's frame (plus the travel of any prismatic joint in between, from its limits) plus the
+    radius of b's geometry; for a prismatic joint, L_bi = 1. The plant must be finalized and its positions
+    must be exactly the robot's joints, in configuration order."""
     joints = []
     for idx in plant.GetJointIndices(instance):
         joint = plant.get_joint(idx)
@@ -96,7 +96,8 @@ def motion_bounds(
                 float(np.linalg.norm(X_BG.translation())) + shape_radius(scene_graph_inspector.GetShape(gid)),
             )
         L, anc = np.zeros(d), np.zeros(d, dtype=bool)
-        # walk up from the body: reach = the longest distance from the current joint's axis point to b's points
+        # walk up from the body: reach = the longest distance from the current joint's axis point to b's
+        # points
         reach = radius
         current = body
         while True:

@@ -1,4 +1,5 @@
-"""The learned planners: MNP (the paper's Algorithms 1 to 3), the MPNet baseline and MNP's network-free ablation.
+"""The learned planners: MNP (the paper's Algorithms 1 to 3), the MPNet baseline and MNP's network-free
+ablation.
 
 Each is the online planner (:class:`mnp_drake.online.OnlinePlanner`) over one sampler
 (:mod:`mnp_drake.samplers`), built from a checkpoint or a shipped model with the options of its profile.
@@ -78,8 +79,8 @@ class _CheckpointPlanner(OnlinePlanner):
     ) -> _CheckpointPlanner:
         """A shipped model (a robot name such as ``panda``, or a model name such as ``panda_mbm``; see
         ``robots/models.yaml``) or a checkpoint path, planning on ``checker``: a
-        :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant holds
-        our robot model. Without ``options``, the model's profile."""
+        :class:`~mnp_drake.collision.CollisionWorld` or a Drake ``SceneGraphCollisionChecker`` whose plant
+        holds our robot model. Without ``options``, the model's profile."""
         return cls(
             load_pretrained(name, cls.kind), options or pretrained_options(name, cls.kind), world=checker
         )

@@ -1,9 +1,10 @@
-"""Meshes in the formats robot descriptions ship, for Drake: Drake reads OBJ, glTF and VTK; STL and DAE (Collada)
-meshes are converted once to OBJ with trimesh (:mod:`mnp_drake.descriptions` rewrites the model to use them).
+"""Meshes in the formats robot descriptions ship, for Drake: Drake reads OBJ, glTF and VTK; STL and DAE
+(Collada) meshes are converted once to OBJ with trimesh (:mod:`mnp_drake.descriptions` rewrites the model to
+use them).
 
 Converted models, sphere models and distance tables go to one cache folder (``$MNP_DRAKE_CACHE``, else
-``$XDG_CACHE_HOME/mnp_drake``, else ``~/.cache/mnp_drake``), so each is made once, the original files are never
-written, and nothing is fetched from a network.
+``$XDG_CACHE_HOME/mnp_drake``, else ``~/.cache/mnp_drake``), so each is made once, the original files are
+never written, and nothing is fetched from a network.
 """
 
 from __future__ import annotations

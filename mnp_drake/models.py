@@ -1,6 +1,7 @@
-"""The shipped models and their profiles: ``robots/models.yaml`` names each trained model (robot, scene family,
-network files) with its :class:`ModelProfile` (the sampling and planner fields it plans with, the network-free
-ablation's fitted Gaussian); this module reads it, and the profile a published checkpoint records."""
+"""The shipped models and their profiles: ``robots/models.yaml`` names each trained model (robot, scene
+family, network files) with its :class:`ModelProfile` (the sampling and planner fields it plans with, the
+network-free ablation's fitted Gaussian); this module reads it, and the profile a published checkpoint
+records."""
 
 from __future__ import annotations
 
@@ -76,8 +77,8 @@ class UninformedSampler:
 
     @classmethod
     def fit(cls, current: np.ndarray, goal: np.ndarray, target: np.ndarray) -> UninformedSampler:
-        """Maximum-likelihood spread for training tuples (T, d) each, normalized: c_t, c_goal, c_{t+1}. The step
-        is the median expert step length."""
+        """Maximum-likelihood spread for training tuples (T, d) each, normalized: c_t, c_goal, c_{t+1}. The
+        step is the median expert step length."""
         current, goal, target = (np.asarray(a, dtype=float) for a in (current, goal, target))
         if (
             current.ndim != 2
@@ -153,8 +154,8 @@ class ModelProfile:
 
     @classmethod
     def from_entry(cls, entry: dict, where: str) -> ModelProfile:
-        """The profile a ``models.yaml`` entry or a checkpoint's ``profile`` records; ValueError naming the field
-        and ``where`` for a value of the wrong type."""
+        """The profile a ``models.yaml`` entry or a checkpoint's ``profile`` records; ValueError naming the
+        field and ``where`` for a value of the wrong type."""
         sampling = _sampling(entry, SAMPLING_KEYS, where)
         planner = {k: entry[k] for k in PLANNER_KEYS if k in entry}
         for key, value in planner.items():
@@ -201,9 +202,9 @@ def _legacy_profile(data: dict) -> dict:
 
 
 def model_profile(name: str | Path) -> ModelProfile:
-    """The profile of a shipped model (as :func:`shipped_model_name` reads ``name``) or of a checkpoint path (what
-    ``publish`` recorded in it, else the ablation fit training recorded and the defaults). A name that is neither
-    gives the defaults."""
+    """The profile of a shipped model (as :func:`shipped_model_name` reads ``name``) or of a checkpoint path
+    (what ``publish`` recorded in it, else the ablation fit training recorded and the defaults). A name that
+    is neither gives the defaults."""
     if isinstance(name, Path) or str(name).endswith(".pt"):
         data = load_checkpoint(name).data
         entry = dict(data.get("profile") or _legacy_profile(data))
@@ -230,13 +231,14 @@ def uninformed_fit(name: str | Path) -> tuple[RobotSpec, UninformedSampler]:
 
 
 def installed_robots_dir() -> Path:
-    """The installed package's ``robots/`` folder on disk, whose ``models.yaml`` the shipped models are loaded from
-    by name (where ``publish`` writes a shipped robot's model)."""
+    """The installed package's ``robots/`` folder on disk, whose ``models.yaml`` the shipped models are loaded
+    from by name (where ``publish`` writes a shipped robot's model)."""
     return Path(str(robots_root()))
 
 
 def pretrained_models() -> dict[str, dict]:
-    """The shipped models, from ``robots/models.yaml``: name → {robot, family, mnp, mpnet} (files in robots/)."""
+    """The shipped models, from ``robots/models.yaml``: name → {robot, family, mnp, mpnet} (files in
+    robots/)."""
     text = (robots_root() / "models.yaml").read_text()
     return yaml.safe_load(text)["models"]
 
@@ -261,8 +263,8 @@ def load_pretrained(name: str | Path, kind: str) -> Checkpoint:
 
 
 def check_model_robot(model: str | Path, robot: RobotSpec, field: str = "model") -> None:
-    """ValueError naming ``field`` unless ``model`` (a shipped model name or a checkpoint path) was trained for
-    ``robot``: its name, joints and joint limits."""
+    """ValueError naming ``field`` unless ``model`` (a shipped model name or a checkpoint path) was trained
+    for ``robot``: its name, joints and joint limits."""
     if isinstance(model, Path) or str(model).endswith(".pt"):
         try:
             load_checkpoint(model, robot=robot)

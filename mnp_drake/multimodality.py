@@ -1,6 +1,6 @@
 """The paper's multimodality study on the 2-D point: next-configuration collision rates of MNP and MPNet, how
-many of MNP's mixture components go round a block on either side, and the figure of their samples in front of a
-block."""
+many of MNP's mixture components go round a block on either side, and the figure of their samples in front of
+a block."""
 
 from __future__ import annotations
 
@@ -26,15 +26,16 @@ class CollisionRates:
     """Next-configuration collisions of MNP and MPNet on the same states, counted per environment.
 
     Attributes:
-        mnp_hits: colliding next configurations of MNP in each environment (E,): one sample of its mixture, the
-            paper's measure.
+        mnp_hits: colliding next configurations of MNP in each environment (E,): one sample of its mixture,
+            the paper's measure.
         mpnet_hits: the same for MPNet (E,).
         states: states sampled in each environment (E,).
         colliding_mode_weight: MNP's mixture weight on components whose mean's edge from c_t collides, summed
             over each environment's states (E,): where the collisions come from, the modes or their spread.
         screened_hits: where MNP has a configuration-space screen, the colliding first tries of its planner in
-            each environment (E,): of N_col samples, the first in the screen's order (what the planner edge-checks
-            first; MPNet's planner tries its samples as drawn, so its first try is one sample). None without one.
+            each environment (E,): of N_col samples, the first in the screen's order (what the planner
+            edge-checks first; MPNet's planner tries its samples as drawn, so its first try is one sample).
+            None without one.
         configuration_hits: the same samples as ``mnp_hits`` and ``mpnet_hits`` counted where the next
             configuration itself collides, not its edge from c_t (E, 2): MNP's, MPNet's. The paper's words
             ("next-configuration collision") fit either; the edge is the stricter and the headline.
@@ -49,7 +50,8 @@ class CollisionRates:
 
     @property
     def configuration_ratio(self) -> float | None:
-        """MNP's rate of colliding next configurations (the configuration alone) over MPNet's (None if not counted)."""
+        """MNP's rate of colliding next configurations (the configuration alone) over MPNet's (None if not
+        counted)."""
         if self.configuration_hits is None:
             return None
         mnp, mpnet = self.configuration_hits.sum(axis=0)
@@ -93,8 +95,8 @@ class CollisionRates:
 
 
 def study_worlds(robot: str, envs: list[int], seed: int = 0) -> tuple[list[CollisionWorld], list[np.ndarray]]:
-    """The worlds of environments ``envs`` of the robot's scene family, and a cloud of each (seeded by ``seed``):
-    what the collision rates and the blocked-state modes are measured in."""
+    """The worlds of environments ``envs`` of the robot's scene family, and a cloud of each (seeded by
+    ``seed``): what the collision rates and the blocked-state modes are measured in."""
     from mnp_drake.collision import make_world
     from mnp_drake.pointcloud import sample_surface_points
     from mnp_drake.robot import get_robot
@@ -116,11 +118,12 @@ def next_configuration_collision_rates(
     seed: int = 0,
 ) -> CollisionRates:
     """The paper's next-configuration collision rate: from free states c_t toward goals of non-trivial queries
-    in environments ``envs`` (their ``worlds`` and ``clouds``: :func:`study_worlds`), one sample of c_{t+1} from
-    each planner's network; the share whose edge c_t → c_{t+1} collides.
+    in environments ``envs`` (their ``worlds`` and ``clouds``: :func:`study_worlds`), one sample of c_{t+1}
+    from each planner's network; the share whose edge c_t → c_{t+1} collides.
 
     ``mnp`` and ``mpnet`` are an MnpPlanner and an MPNetPlanner (their sampling options as configured). Where
-    MNP screens its candidates, its planner's first tries are counted too (:attr:`CollisionRates.screened_hits`)."""
+    MNP screens its candidates, its planner's first tries are counted too
+    (:attr:`CollisionRates.screened_hits`)."""
     from mnp_drake.queries import sample_queries
 
     screening = (
@@ -160,8 +163,8 @@ def study_blocked_states(
     worlds: list[CollisionWorld], n_states: int, seed: int = 0
 ) -> Iterator[tuple[int, np.ndarray, np.ndarray]]:
     """The study's ``n_states`` blocked states of the 2-D point (c_t in front of a block, the goal behind it:
-    :func:`~mnp_drake.queries.blocked_state`) in ``worlds``, each as (world index, c_t, goal), the same ones for
-    the same ``seed``."""
+    :func:`~mnp_drake.queries.blocked_state`) in ``worlds``, each as (world index, c_t, goal), the same ones
+    for the same ``seed``."""
     rng = np.random.default_rng(seed)
     candidates = list(range(len(worlds)))
     drawn = 0
@@ -178,7 +181,8 @@ def study_blocked_states(
 
 
 def _offsets(start: np.ndarray, goal: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """The signed distance (m; positive on the left) of each of ``points`` (N, 2) from the line start → goal."""
+    """The signed distance (m; positive on the left) of each of ``points`` (N, 2) from the line start →
+    goal."""
     d = (goal - start) / np.linalg.norm(goal - start)
     return d[0] * (points[:, 1] - start[1]) - d[1] * (points[:, 0] - start[0])
 
@@ -186,9 +190,9 @@ def _offsets(start: np.ndarray, goal: np.ndarray, points: np.ndarray) -> np.ndar
 def blocked_state_modes(
     mnp: MnpPlanner, worlds: list[CollisionWorld], clouds: list[np.ndarray], n_states: int, seed: int = 0
 ) -> tuple[float, float]:
-    """For the study's blocked states (:func:`study_blocked_states`) in ``worlds`` with their ``clouds``: the mean
-    number of mixture components with weight > 0.1, and the share of states with two components of weight >= 0.1
-    whose means lie on different sides of the line c_t → goal."""
+    """For the study's blocked states (:func:`study_blocked_states`) in ``worlds`` with their ``clouds``: the
+    mean number of mixture components with weight > 0.1, and the share of states with two components of weight
+    >= 0.1 whose means lie on different sides of the line c_t → goal."""
     heavy, two_sided = [], []
     for k, start, goal in study_blocked_states(worlds, n_states, seed):
         w, mu, _ = mnp.mixture(clouds[k], start, goal)
@@ -203,10 +207,10 @@ def expert_sides(
     planner: Planner, worlds: list[CollisionWorld], n_states: int, runs: int, seed: int = 0
 ) -> np.ndarray:
     """How the expert goes round the study's blocked states (:func:`study_blocked_states`): ``planner`` (an
-    expert of the data, seeded by the caller) plans each state ``runs`` times; per state, the share of its solved
-    runs that go round the side fewer of them took (n_states,), 0 where every run took one side (NaN where none
-    solved). A run's side is that of its waypoint furthest from the line c_t → goal. The share of states where it is
-    at least 1 / ``runs`` is how often the expert itself is two-sided there."""
+    expert of the data, seeded by the caller) plans each state ``runs`` times; per state, the share of its
+    solved runs that go round the side fewer of them took (n_states,), 0 where every run took one side (NaN
+    where none solved). A run's side is that of its waypoint furthest from the line c_t → goal. The share of
+    states where it is at least 1 / ``runs`` is how often the expert itself is two-sided there."""
     shares = []
     for k, start, goal in study_blocked_states(worlds, n_states, seed):
         sides = []
@@ -249,9 +253,9 @@ def multimodality_figure(
     samples: int = 300,
     seed: int = 0,
 ) -> StudyFigure:
-    """Scatter of next-configuration samples of MNP and MPNet (dropout on) for the 2-D point just in front of a
-    block of an unseen simple2d environment (``env``, default: the first unseen one), with its goal behind the
-    block, so that the two ways around it are about equally short, and the networks' means: MNP's mixture
+    """Scatter of next-configuration samples of MNP and MPNet (dropout on) for the 2-D point just in front of
+    a block of an unseen simple2d environment (``env``, default: the first unseen one), with its goal behind
+    the block, so that the two ways around it are about equally short, and the networks' means: MNP's mixture
     components (sized by weight) and MPNet's dropout-free prediction."""
     import matplotlib
 
@@ -341,9 +345,9 @@ def obstacles_between(path_a: np.ndarray, path_b: np.ndarray, obstacles: Sequenc
         obstacles: the scene's obstacles; their centres' x, y are tested.
 
     Returns:
-        The names of the obstacles whose centre the closed loop ``path_a`` + reversed ``path_b`` winds round. For
-        collision-free paths every obstacle lies wholly inside or outside that loop, so for a convex obstacle the
-        centre decides it.
+        The names of the obstacles whose centre the closed loop ``path_a`` + reversed ``path_b`` winds round.
+        For collision-free paths every obstacle lies wholly inside or outside that loop, so for a convex
+        obstacle the centre decides it.
     """
     a, b = np.asarray(path_a, dtype=float), np.asarray(path_b, dtype=float)
     if a.ndim != 2 or b.ndim != 2 or a.shape[1] < 2 or b.shape[1] < 2 or len(a) < 2 or len(b) < 2:
@@ -369,7 +373,8 @@ class PathSides:
         env: the unseen environment's index.
         query: the query's index in it.
         length_ratio: MNP's path length over the ablation's.
-        obstacles_between: the obstacles the two paths go round on different sides (:func:`obstacles_between`).
+        obstacles_between: the obstacles the two paths go round on different sides
+        (:func:`obstacles_between`).
     """
 
     env: int
@@ -381,11 +386,11 @@ class PathSides:
 def path_sides(
     model: str, envs: list[int], queries_per_env: int, *, seed: int = 0, time_limit: float = 1.0
 ) -> list[PathSides]:
-    """Plan the benchmark's queries of ``envs`` (its seeds and clouds, ``seed`` as the benchmark's) with MNP(RRT) of
-    ``model`` (a shipped name or a checkpoint path) and with Uninformed(RRT), at their tuned sampling and a
-    ``time_limit`` (s) each, and say where the two go round a block on different sides: does MNP's path take
-    another way round than the network-free sampler's, and what does that cost in length? Queries either planner
-    fails are left out."""
+    """Plan the benchmark's queries of ``envs`` (its seeds and clouds, ``seed`` as the benchmark's) with
+    MNP(RRT) of ``model`` (a shipped name or a checkpoint path) and with Uninformed(RRT), at their tuned
+    sampling and a ``time_limit`` (s) each, and say where the two go round a block on different sides: does
+    MNP's path take another way round than the network-free sampler's, and what does that cost in length?
+    Queries either planner fails are left out."""
     from mnp_drake.benchmark import family_environment
     from mnp_drake.planners import make_planner
     from mnp_drake.planning import PlanningProblem

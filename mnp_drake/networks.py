@@ -1,5 +1,5 @@
-"""The networks (inference side): MNP's PointNet encoder (Enet) and mixture-density planning network (Pnet), and
-the MPNet baseline (a fully connected encoder of the flattened cloud and a dropout MLP trained by MSE).
+"""The networks (inference side): MNP's PointNet encoder (Enet) and mixture-density planning network (Pnet),
+and the MPNet baseline (a fully connected encoder of the flattened cloud and a dropout MLP trained by MSE).
 
 Shapes: B tuples, E environments, N cloud points, wd = 2 or 3 (workspace dimension), d = configuration
 dimension, K = mixture components, Z = latent size. Configurations enter and leave the networks normalized to
@@ -32,24 +32,26 @@ class MNPConfig:
         cloud_scale: clouds are divided by this (m) before the encoder.
         point_frequencies: F, Fourier features of each point coordinate fed to the point MLP beside the
             coordinates (sin and cos at 2^0 … 2^(F-1) times π·x, x scaled by ``cloud_scale``); 0 feeds the
-            coordinates only. Without them the point MLP starts as a near-monotone function of the coordinates,
-            whose max over a cloud sits at the cloud's extreme points, which most environments share, so the
-            pooled feature (and Z) barely changes between scenes and the NLL's gradient cannot change that.
-        latent_norm: layer-normalize Z (zero mean, unit variance over its entries, no affine part), so that the
-            planning MLP sees the scene on the same scale as the configurations whatever the encoder's gain.
-        occupancy_hidden: widths of the encoder's auxiliary occupancy head (an MLP from [Z, workspace point] to
-            the logit that the point lies inside an obstacle); empty for none. Training only: planning never
-            calls it. It makes Z carry the obstacles, which the NLL alone does not (see training.train).
+            coordinates only. Without them the point MLP starts as a near-monotone function of the
+            coordinates, whose max over a cloud sits at the cloud's extreme points, which most environments
+            share, so the pooled feature (and Z) barely changes between scenes and the NLL's gradient cannot
+            change that.
+        latent_norm: layer-normalize Z (zero mean, unit variance over its entries, no affine part), so that
+            the planning MLP sees the scene on the same scale as the configurations whatever the encoder's
+            gain.
+        occupancy_hidden: widths of the encoder's auxiliary occupancy head (an MLP from [Z, workspace point]
+            to the logit that the point lies inside an obstacle); empty for none. Training only: planning
+            never calls it. It makes Z carry the obstacles, which the NLL alone does not (see training.train).
         probe_hidden: widths of the planning net's auxiliary collision-probe head (an MLP from [the planning
-            MLP's last hidden layer for (Z, c_t, c_goal), an offset δ (d, normalized)] to the logit that c_t + δ
-            is in collision); empty for none. Training only, like the occupancy head. It asks the planning net's
-            own features to say where the configuration-space obstacles around c_t are; on link3 it did not
-            make the mixture follow the scene (docs/learning.md).
+            MLP's last hidden layer for (Z, c_t, c_goal), an offset δ (d, normalized)] to the logit that c_t +
+            δ is in collision); empty for none. Training only, like the occupancy head. It asks the planning
+            net's own features to say where the configuration-space obstacles around c_t are; on link3 it did
+            not make the mixture follow the scene (docs/learning.md).
         cspace_hidden: widths of the configuration-space occupancy head (an MLP from [Z, a configuration (d,
-            normalized)] to the logit that the robot collides there); empty for none. Trained beside the NLL, it
-            makes Z describe the configuration-space obstacles (the workspace occupancy head makes it describe
-            the workspace ones); unlike the other auxiliary heads the planner uses it, to check first the
-            candidates it predicts free (``NeuralPlannerOptions.screen_candidates``).
+            normalized)] to the logit that the robot collides there); empty for none. Trained beside the NLL,
+            it makes Z describe the configuration-space obstacles (the workspace occupancy head makes it
+            describe the workspace ones); unlike the other auxiliary heads the planner uses it, to check first
+            the candidates it predicts free (``NeuralPlannerOptions.screen_candidates``).
     """
 
     dim: int
@@ -72,7 +74,8 @@ class MNPConfig:
 
 
 MNP_PRESETS: dict[str, dict] = {
-    # The authors' code: Conv1d d->64->128->1024, max-pool, 1024->128->28; Pnet PReLU 1024-1024-1024-512-256-32, K = 20.
+    # The authors' code: Conv1d d->64->128->1024, max-pool, 1024->128->28; Pnet PReLU
+    # 1024-1024-1024-512-256-32, K = 20.
     "paper": dict(
         enet_channels=(64, 128, 1024),
         enet_hidden=(128,),
@@ -181,7 +184,8 @@ class Pnet(nn.Module):
         return self.mixture(self.features(z, current, goal))
 
     def mixture(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """The mixture (log_weights, means, sigmas) from the planning MLP's features h (B, pnet_hidden[-1])."""
+        """The mixture (log_weights, means, sigmas) from the planning MLP's features h (B,
+        pnet_hidden[-1])."""
         log_w = torch.log_softmax(self.logits(h), dim=1)
         means = self.means(h).view(-1, self.k, self.dim)
         sigmas = nn.functional.elu(self.sigmas(h)) + 1.0 + self.eps
@@ -229,11 +233,11 @@ def sample_mixture(
 def relaxed_winner_takes_all(
     means: torch.Tensor, target: torch.Tensor, epsilon: float = 0.05
 ) -> torch.Tensor:
-    """The relaxed winner-takes-all loss of multiple-hypothesis prediction (Rupprecht et al., ICCV 2017): the mean
-    over B tuples of (1 - ε) ||μ_k* - y||² for the mean nearest the target plus ε/(K - 1) Σ ||μ_k - y||² for the
-    others, means (B, K, d) and target (B, d) normalized. It moves each mode toward the targets it is nearest to,
-    so that modes spread over the targets' modes rather than nest around their average, as NLL-trained mixtures
-    can (Makansi et al., CVPR 2019)."""
+    """The relaxed winner-takes-all loss of multiple-hypothesis prediction (Rupprecht et al., ICCV 2017): the
+    mean over B tuples of (1 - ε) ||μ_k* - y||² for the mean nearest the target plus ε/(K - 1) Σ ||μ_k - y||²
+    for the others, means (B, K, d) and target (B, d) normalized. It moves each mode toward the targets it is
+    nearest to, so that modes spread over the targets' modes rather than nest around their average, as
+    NLL-trained mixtures can (Makansi et al., CVPR 2019)."""
     k = means.shape[1]
     sq = ((means - target[:, None, :]) ** 2).sum(dim=-1)  # (B, K)
     if k == 1:
@@ -288,8 +292,8 @@ class ConfigurationOccupancyHead(nn.Module):
 
 
 class MNPLosses(NamedTuple):
-    """The training objectives of one batch: the mean NLL, and the auxiliary heads' mean binary cross-entropies
-    (None where the head or its labels are absent)."""
+    """The training objectives of one batch: the mean NLL, and the auxiliary heads' mean binary
+    cross-entropies (None where the head or its labels are absent)."""
 
     nll: torch.Tensor
     occupancy: torch.Tensor | None = None
@@ -300,10 +304,10 @@ class MNPLosses(NamedTuple):
 
 
 class MNPModel(nn.Module):
-    """Enet + Pnet (+ the optional training-only occupancy and collision-probe heads, and the configuration-space
-    head that the planner may use to screen candidates). ``forward(clouds, env_index, current, goal)``
-    encodes each of E clouds once and returns the mixture for each of B tuples (``env_index`` (B,) picks its
-    cloud)."""
+    """Enet + Pnet (+ the optional training-only occupancy and collision-probe heads, and the
+    configuration-space head that the planner may use to screen candidates). ``forward(clouds, env_index,
+    current, goal)`` encodes each of E clouds once and returns the mixture for each of B tuples (``env_index``
+    (B,) picks its cloud)."""
 
     def __init__(self, config: MNPConfig) -> None:
         super().__init__()
@@ -336,14 +340,14 @@ class MNPModel(nn.Module):
         wta: bool = False,
     ) -> MNPLosses:
         """The NLL of ``target`` (B, d) and the auxiliary BCEs, encoding each cloud once. occupancy_points
-        (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d) normalized
-        and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d) normalized
-        and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud. ``mode_edge_points`` > 0
-        (with the configuration-space head) adds :meth:`colliding_mode_weight` at that many points an edge, over
-        ``mode_batch`` of the B tuples spread evenly through the batch (the head runs at K x points of each),
-        ``mode_cross_entropy`` and ``mode_means_only`` as its ``cross_entropy`` and ``means_only``, and
-        ``mode_keep_sides`` passes it each tuple's goal (each side's weight held) and ``mode_sigma_points`` each
-        mode's sigma (its samples' spread scored too). ``wta`` adds
+        (E, M, wd) in metres and occupancy_labels (E, M) in {0, 1} per cloud; probe_offsets (B, P, d)
+        normalized and probe_labels (B, P) in {0, 1} (1: c_t + δ collides) per tuple; cspace_configs (E, C, d)
+        normalized and cspace_labels (E, C) in {0, 1} (1: the robot collides there) per cloud.
+        ``mode_edge_points`` > 0 (with the configuration-space head) adds :meth:`colliding_mode_weight` at
+        that many points an edge, over ``mode_batch`` of the B tuples spread evenly through the batch (the
+        head runs at K x points of each), ``mode_cross_entropy`` and ``mode_means_only`` as its
+        ``cross_entropy`` and ``means_only``, and ``mode_keep_sides`` passes it each tuple's goal (each side's weight held) and ``mode_sigma_points``
+        each mode's sigma (its samples' spread scored too). ``wta`` adds
         :func:`relaxed_winner_takes_all` of the means."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
@@ -396,22 +400,22 @@ class MNPModel(nn.Module):
         goal: torch.Tensor | None = None,
         sigmas: torch.Tensor | None = None,
     ) -> torch.Tensor:
-        """Σ_k α_k P(edge c_t → μ_k collides) (B,), an edge's probability the head's largest at ``edge_points``
-        evenly spaced configurations of it (μ_k among them), with the head's weights and z (B, Z) held fixed:
-        its gradient moves the mixture's weight and modes off what the head predicts colliding and leaves the
-        head and the encoder to their own objectives. current (B, d) and means (B, K, d) normalized, log_w (B, K).
-        ``cross_entropy``: Σ_k α_k (-log P(edge free)) instead, whose gradient does not vanish deep inside an
-        obstacle, so that it moves such modes out rather than only their weight off them. ``means_only``: the
-        weights α_k held fixed too, so that the gradient moves each colliding mode out of the obstacle (toward the
-        side the head's gradient points to) and leaves the weights to the NLL, which would otherwise gather them on
-        the one mode that is free. ``goal`` (B, 2), for a planar configuration space: each side's total weight
-        (the modes left and right of the line c_t → goal) enters detached, so the objective may move weight
-        between the modes of one side but gives no gradient that moves it from one side to the other; a mode
-        clipping a block is then pushed out of it (or its weight handed to its side's other modes) rather than its
-        side emptied. ``sigmas`` (B, K): each mode is scored by the mean of its edges' scores to μ_k and to the 2d
-        points μ_k ± σ_k e_i (the unscented transform's points at one sigma), so that the objective follows the
-        collisions of the mixture's samples rather than of its means alone, and its gradient also narrows a spread
-        that reaches into an obstacle."""
+        """Σ_k α_k P(edge c_t → μ_k collides) (B,), an edge's probability the head's largest at
+        ``edge_points`` evenly spaced configurations of it (μ_k among them), with the head's weights and z (B,
+        Z) held fixed: its gradient moves the mixture's weight and modes off what the head predicts colliding
+        and leaves the head and the encoder to their own objectives. current (B, d) and means (B, K, d)
+        normalized, log_w (B, K). ``cross_entropy``: Σ_k α_k (-log P(edge free)) instead, whose gradient does
+        not vanish deep inside an obstacle, so that it moves such modes out rather than only their weight off
+        them. ``means_only``: the weights α_k held fixed too, so that the gradient moves each colliding mode out of the obstacle
+        (toward the side the head's gradient points to) and leaves the weights to the NLL, which would
+        otherwise gather them on the one mode that is free. ``goal`` (B, 2), for a planar configuration space:
+        each side's total weight (the modes left and right of the line c_t → goal) enters detached, so the
+        objective may move weight between the modes of one side but gives no gradient that moves it from one
+        side to the other; a mode clipping a block is then pushed out of it (or its weight handed to its
+        side's other modes) rather than its side emptied. ``sigmas`` (B, K): each mode is scored by the mean of its edges'
+        scores to μ_k and to the 2d points μ_k ± σ_k e_i (the unscented transform's points at one sigma), so that the objective
+        follows the collisions of the mixture's samples rather than of its means alone, and its gradient also
+        narrows a spread that reaches into an obstacle."""
         dim = means.shape[-1]
         ends = means[:, :, None, :]  # (B, K, S, d): S = 1, or 2d + 1 with the sigma points
         if sigmas is not None:

@@ -1,8 +1,8 @@
 """OMPL's planners behind the shared ``plan(problem, time_limit=...) -> PlanResult`` call, on Drake's checker.
 
 Each edge goes to ``SceneGraphCollisionChecker.CheckEdgeCollisionFree`` in one call through a Python
-``ompl.base.MotionValidator``; states go to ``CheckConfigCollisionFree``. OMPL holds the GIL while it solves, so
-parallel planning must use processes, not threads.
+``ompl.base.MotionValidator``; states go to ``CheckConfigCollisionFree``. OMPL holds the GIL while it solves,
+so parallel planning must use processes, not threads.
 
 Seeding: OMPL seeds every random generator it creates from one process-wide seed, which can be set only before
 the first generator exists (``ompl.util.RNG.setSeed``). :func:`seed_ompl` sets it once per process; a
@@ -55,8 +55,8 @@ class ConvergenceStop:
     """Stop an optimizing planner once its path has stopped improving.
 
     At a time t (s) after the first ``min_time`` seconds, the run has converged when its cost now is less than
-    ``rel_improvement`` better than its cost at t·(1 − ``window``): e.g. less than 0.5 % better over the last half
-    of its elapsed time. A run whose first solution came later than t·(1 − window) has not converged.
+    ``rel_improvement`` better than its cost at t·(1 − ``window``): e.g. less than 0.5 % better over the last
+    half of its elapsed time. A run whose first solution came later than t·(1 − window) has not converged.
 
     Attributes:
         rel_improvement: relative cost decrease (a fraction) below which the run counts as converged.
@@ -96,15 +96,17 @@ class OmplOptions:
         time_limit: default planning time in seconds (``plan(time_limit=...)`` overrides it).
         seed: OMPL's process-wide seed, used if no planner has seeded OMPL yet in this process.
         range: maximum extension of the tree in one step (configuration units); 0: the robot's
-            ``planner_range`` (see :class:`~mnp_drake.robot.RobotSpec`), or OMPL's default where that is 0 too.
+            ``planner_range`` (see :class:`~mnp_drake.robot.RobotSpec`), or OMPL's default where that is 0
+            too.
         cost_threshold: stop an optimizing planner once its path is at most this long (configuration units);
             None runs to the time limit.
-        simplify_time: seconds given to OMPL's PathSimplifier after solving (0 disables it); the result keeps the
-            raw path in ``raw_path``. OMPL makes at least one whole simplification pass (``atLeastOnce``), which
-            can take far longer: for a raw RRT-Connect path of the Panda among shelves, several seconds, most of
-            the planner's ``planning_time`` (``stats.time_to_first_solution`` is the search alone).
+        simplify_time: seconds given to OMPL's PathSimplifier after solving (0 disables it); the result keeps
+            the raw path in ``raw_path``. OMPL makes at least one whole simplification pass (``atLeastOnce``),
+            which can take far longer: for a raw RRT-Connect path of the Panda among shelves, several seconds,
+            most of the planner's ``planning_time`` (``stats.time_to_first_solution`` is the search alone).
         convergence: stop an optimizing planner when its cost has stopped improving (see
-            :class:`ConvergenceStop`); the time limit stays the maximum. None runs to the time limit (or threshold).
+            :class:`ConvergenceStop`); the time limit stays the maximum. None runs to the time limit (or
+            threshold).
         contract_first: before OMPL's PathSimplifier, contract the raw path with the paper's PathSimplify
             (:func:`mnp_drake.paths.simplify`), so that OMPL's whole pass works on fewer, farther-apart
             vertices. For RRT-Connect's paths among panda_mbm's shelves this halved the simplification's time
@@ -157,8 +159,9 @@ def _path_geometric(si: ob.SpaceInformation, path: np.ndarray) -> og.PathGeometr
 def _space_information(
     world: CollisionWorld, stats: PlanStats
 ) -> tuple[ob.SpaceInformation, _DrakeMotionValidator]:
-    """OMPL's view of ``world``: the joint-limit box, states and motions checked by Drake and counted in ``stats``.
-    The motion validator is returned so that the caller keeps it alive while it uses the space information."""
+    """OMPL's view of ``world``: the joint-limit box, states and motions checked by Drake and counted in
+    ``stats``. The motion validator is returned so that the caller keeps it alive while it uses the space
+    information."""
     spec = world.robot
     d = spec.dim
     space = ob.RealVectorStateSpace(d)
@@ -184,10 +187,11 @@ def _space_information(
 
 
 def shortcut(world: CollisionWorld, path: np.ndarray, steps: int, stats: PlanStats) -> np.ndarray:
-    """``path`` (K, d) shortened by OMPL's ``PathSimplifier.partialShortcutPath``: up to ``steps`` attempts (each
-    one Drake edge check, counted in ``stats``) to join two points on the path, vertices or not, by a free
-    straight segment, stopping after ``steps`` failures in a row. The ends stay. OMPL takes the pieces it keeps of
-    the old segments as free; the caller re-checks the result (see :meth:`mnp_drake.online.OnlinePlanner.shortcut`)."""
+    """``path`` (K, d) shortened by OMPL's ``PathSimplifier.partialShortcutPath``: up to ``steps`` attempts
+    (each one Drake edge check, counted in ``stats``) to join two points on the path, vertices or not, by a
+    free straight segment, stopping after ``steps`` failures in a row. The ends stay. OMPL takes the pieces it
+    keeps of the old segments as free; the caller re-checks the result (see
+    :meth:`mnp_drake.online.OnlinePlanner.shortcut`)."""
     if steps < 1 or len(path) < 3:
         return path
     d = world.robot.dim
@@ -201,8 +205,9 @@ def shortcut(world: CollisionWorld, path: np.ndarray, steps: int, stats: PlanSta
 class OmplPlanner(Planner):
     """An OMPL geometric planner on a :class:`~mnp_drake.collision.CollisionWorld`.
 
-    ``world`` may also be a caller's own Drake ``SceneGraphCollisionChecker``: the robot (joints and limits) is
-    then read from its plant. Subclasses name the OMPL class (``ompl_class``) and whether it optimizes path length.
+    ``world`` may also be a caller's own Drake ``SceneGraphCollisionChecker``: the robot (joints and limits)
+    is then read from its plant. Subclasses name the OMPL class (``ompl_class``) and whether it optimizes path
+    length.
     """
 
     name: ClassVar[str]
@@ -220,8 +225,9 @@ class OmplPlanner(Planner):
         return type(self)(replace(self.options, **changes), world=self.world)
 
     def extension_range(self, robot: RobotSpec) -> float:
-        """The longest step its tree planners extend by for ``robot`` (configuration units): ``options.range``,
-        else the robot's ``planner_range``; 0 where both are 0 (OMPL then takes its own default)."""
+        """The longest step its tree planners extend by for ``robot`` (configuration units):
+        ``options.range``, else the robot's ``planner_range``; 0 where both are 0 (OMPL then takes its own
+        default)."""
         return self.options.range or robot.planner_range
 
     def plan(
@@ -232,13 +238,14 @@ class OmplPlanner(Planner):
         time_limit: float | None = None,
         point_cloud: np.ndarray | None = None,
     ) -> PlanResult:
-        """Plan ``problem`` (or ``start``, ``goal`` on the planner's world) for at most ``time_limit`` seconds.
+        """Plan ``problem`` (or ``start``, ``goal`` on the planner's world) for at most ``time_limit``
+        seconds.
 
-        OMPL's planners check collisions through the world (its sphere model, Drake where that cannot decide) and
-        read no ``point_cloud``. ``options.cost_threshold``
+        OMPL's planners check collisions through the world (its sphere model, Drake where that cannot decide)
+        and read no ``point_cloud``. ``options.cost_threshold``
         (configuration units) stops an optimizing planner once its path is at most that long (set it per query
-        with ``with_options(cost_threshold=...)``). The result's ``stats`` holds the time to the first solution
-        and to the threshold, and the edge and configuration checks.
+        with ``with_options(cost_threshold=...)``). The result's ``stats`` holds the time to the first
+        solution and to the threshold, and the edge and configuration checks.
         """
         t0 = time.perf_counter()
         problem = as_problem(self.world, problem, goal, point_cloud)
@@ -255,10 +262,10 @@ class OmplPlanner(Planner):
     def connect(
         self, world: CollisionWorld, starts: np.ndarray, goals: np.ndarray, *, time_limit: float | None = None
     ) -> PlanResult:
-        """Plan from any of ``starts`` (S, d) to any of ``goals`` (G, d), all collision-free configurations: the
-        tree planners grow from every start (one tree with S roots) and toward every goal. The path begins at one
-        of ``starts`` and ends at one of ``goals``, exactly. A learned planner's repair uses it to grow RRT from
-        the whole free part of its path rather than from the two ends of a colliding segment."""
+        """Plan from any of ``starts`` (S, d) to any of ``goals`` (G, d), all collision-free configurations:
+        the tree planners grow from every start (one tree with S roots) and toward every goal. The path begins
+        at one of ``starts`` and ends at one of ``goals``, exactly. A learned planner's repair uses it to grow
+        RRT from the whole free part of its path rather than from the two ends of a colliding segment."""
         t0 = time.perf_counter()
         d = world.robot.dim
         starts, goals = (np.asarray(a, dtype=float) for a in (starts, goals))
@@ -315,9 +322,9 @@ class OmplPlanner(Planner):
         planner.setup()
 
         # Solve in growing slices: OMPL keeps its tree between calls, and the solution's cost after each slice
-        # gives the time to the first solution and to the threshold (to within the slice: a quarter of the elapsed time, 2 ms to 100 ms), and
-        # the cost history [(seconds, raw path length)] in stats.cost_history.
-        # (The intermediate-solution callback is not usable from these bindings.)
+        # gives the time to the first solution and to the threshold (to within the slice: a quarter of the
+        # elapsed time, 2 ms to 100 ms), and the cost history [(seconds, raw path length)] in
+        # stats.cost_history. (The intermediate-solution callback is not usable from these bindings.)
         history: list[tuple[float, float]] = []
         stats.cost_history = history
         while True:
@@ -410,19 +417,19 @@ class RRT(OmplPlanner):
 
 
 class BKPIECE(OmplPlanner):
-    """Bidirectional KPIECE (Sucan and Kavraki), OMPL's ``BKPIECE1``: two trees grown from the least explored cells
-    of a grid on a projection of the configuration space (OMPL's default projection of the joint space), which
-    leaves the crowded regions a tree has already covered. Among MotionBenchMaker's shelves it finds the paths
-    RRT-Connect misses within 5 s (README, the real Panda)."""
+    """Bidirectional KPIECE (Sucan and Kavraki), OMPL's ``BKPIECE1``: two trees grown from the least explored
+    cells of a grid on a projection of the configuration space (OMPL's default projection of the joint space),
+    which leaves the crowded regions a tree has already covered. Among MotionBenchMaker's shelves it finds the
+    paths RRT-Connect misses within 5 s (docs/design.md)."""
 
     name = "BKPIECE"
     ompl_class = og.BKPIECE1
 
 
 class LBKPIECE(OmplPlanner):
-    """Lazy bidirectional KPIECE, OMPL's ``LBKPIECE1``: BKPIECE that checks a motion only once it lies on a path
-    joining the trees (a colliding one is removed and the search goes on), so it spends Drake's edge checks on
-    the candidate paths alone."""
+    """Lazy bidirectional KPIECE, OMPL's ``LBKPIECE1``: BKPIECE that checks a motion only once it lies on a
+    path joining the trees (a colliding one is removed and the search goes on), so it spends Drake's edge
+    checks on the candidate paths alone."""
 
     name = "LBKPIECE"
     ompl_class = og.LBKPIECE1

@@ -36,8 +36,8 @@ from mnp_drake.robot import RobotSpec
 
 
 class CandidateScreen(Protocol):
-    """A step's verdict on its candidates, asked a slice at a time: ``tiers(lo, hi)`` (hi - lo,) is 0 where the
-    edge and the connection onward are predicted free, 1 where only the edge is, 2 for the rest."""
+    """A step's verdict on its candidates, asked a slice at a time: ``tiers(lo, hi)`` (hi - lo,) is 0 where
+    the edge and the connection onward are predicted free, 1 where only the edge is, 2 for the rest."""
 
     def tiers(self, lo: int, hi: int) -> np.ndarray: ...
 
@@ -66,12 +66,13 @@ class Sampler(Protocol):
         """The latent of an obstacle cloud (N, wd), cached while the same cloud comes again."""
 
     def propose(self, latent: Any, current: np.ndarray, target: np.ndarray, n: int, ranked: bool) -> Proposal:
-        """``n`` candidates from ``current`` toward ``target`` (d,), joint units; ``ranked``: most likely first."""
+        """``n`` candidates from ``current`` toward ``target`` (d,), joint units; ``ranked``: most likely
+        first."""
 
 
 SCREEN_CHUNK = 4
-"""Candidates a step's screen judges in one call: a step whose first predicted-free candidates are free asks the
-screen only about the chunks up to them. The order of the candidates does not depend on it."""
+"""Candidates a step's screen judges in one call: a step whose first predicted-free candidates are free asks
+the screen only about the chunks up to them. The order of the candidates does not depend on it."""
 
 
 class Budget:
@@ -90,8 +91,8 @@ class Budget:
 class OnlinePlanner(Planner):
     """The online planner over a :class:`Sampler`.
 
-    ``world`` is a :class:`~mnp_drake.collision.CollisionWorld` or a caller's Drake ``SceneGraphCollisionChecker``
-    whose plant holds this robot and the obstacles.
+    ``world`` is a :class:`~mnp_drake.collision.CollisionWorld` or a caller's Drake
+    ``SceneGraphCollisionChecker`` whose plant holds this robot and the obstacles.
     """
 
     def __init__(
@@ -122,14 +123,15 @@ class OnlinePlanner(Planner):
         return self.sampler.encode(cloud)
 
     def sample_next(self, cloud: np.ndarray, current: np.ndarray, goal: np.ndarray, n: int) -> np.ndarray:
-        """``n`` next configurations (n, d) from ``current`` toward ``goal`` (d,) as a step samples them, for the
-        cloud (N, wd), in the order the screen puts them; joint units, within the joint limits."""
+        """``n`` next configurations (n, d) from ``current`` toward ``goal`` (d,) as a step samples them, for
+        the cloud (N, wd), in the order the screen puts them; joint units, within the joint limits."""
         current, goal = np.asarray(current, dtype=float), np.asarray(goal, dtype=float)
         x, screen = self.sampler.propose(self.encode(cloud), current, goal, n, False)
         return x if screen is None else x[np.argsort(screen.tiers(0, n), kind="stable")]
 
     def obstacle_cloud(self, world: CollisionWorld) -> np.ndarray:
-        """A cloud sampled from the world's obstacle geometry (kept while the planner plans in the same world)."""
+        """A cloud sampled from the world's obstacle geometry (kept while the planner plans in the same
+        world)."""
         if self._cloud_cache is None or self._cloud_cache[0] is not world:
             cloud = sample_surface_points(world, self.options.num_points, seed=self.options.seed)
             self._cloud_cache = (world, cloud)
@@ -195,8 +197,8 @@ class OnlinePlanner(Planner):
             stats.encoder_time = stats.network_time
         ranked = self.sampler.can_rank and self.options.sampling.rank_candidates
         ranked = ranked and self.options.sampling.sigma_scale != 1.0
-        # where the likeliest steps led nowhere, explore as sampled; fresh trees for each further sampled pass,
-        # until a pass's simplified path is free
+        # where the likeliest steps led nowhere, explore as sampled; fresh trees for each further sampled
+        # pass, until a pass's simplified path is free
         while stats.passes < self.options.steps.sampled_passes + int(ranked) and (
             stats.passes == 0 or budget.left() > 0
         ):
@@ -218,7 +220,8 @@ class OnlinePlanner(Planner):
             return result(PlanStatus.SOLVED, self.shortcut(world, path, stats, budget), raw)
         return result(PlanStatus.TIMEOUT if budget.left() <= 0 else PlanStatus.FAILED, path, raw)
 
-    # --- the checks, counted ------------------------------------------------------------------------------------
+    # --- the checks, counted
+    # ------------------------------------------------------------------------------------
     def edges_free(
         self, world: CollisionWorld, starts: np.ndarray, ends: np.ndarray, stats: PlanStats
     ) -> np.ndarray:
@@ -240,7 +243,8 @@ class OnlinePlanner(Planner):
     def simplify(
         self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: Budget
     ) -> np.ndarray:
-        """PathSimplify within the query's budget (the waypoints it has not reached when the budget runs out stay)."""
+        """PathSimplify within the query's budget (the waypoints it has not reached when the budget runs out
+        stay)."""
         t = time.perf_counter()
         out = simplify(
             world,
@@ -262,7 +266,8 @@ class OnlinePlanner(Planner):
         stats.shortcut_edge_checks += stats.edge_checks - before
         return shorter
 
-    # --- Algorithms 1 and 2 -----------------------------------------------------------------------------------
+    # --- Algorithms 1 and 2
+    # -----------------------------------------------------------------------------------
     def bidirectional(
         self,
         world: CollisionWorld,
@@ -299,9 +304,10 @@ class OnlinePlanner(Planner):
         stats: PlanStats,
         ranked: bool = False,
     ) -> np.ndarray:
-        """One step of Algorithm 2: the first of up to N_col candidates whose edge from ``current`` is free; if all
-        collide, the first candidate (Replan repairs that edge later). With a screen, the candidates predicted to
-        connect are checked first, ``shortest_of`` per call; the rest ``check_batch`` per call, tier by tier."""
+        """One step of Algorithm 2: the first of up to N_col candidates whose edge from ``current`` is free;
+        if all collide, the first candidate (Replan repairs that edge later). With a screen, the candidates
+        predicted to connect are checked first, ``shortest_of`` per call; the rest ``check_batch`` per call,
+        tier by tier."""
         steps = self.options.steps
         stats.steps += 1
         t = time.perf_counter()
@@ -342,7 +348,8 @@ class OnlinePlanner(Planner):
         stats: PlanStats,
     ) -> np.ndarray | None:
         """Edge-check ``chunk`` (S, d) from ``current`` in one call: of the free candidates the first, or with
-        ``shortest_of`` > 1 the one with the shortest current -> candidate -> ``target``; None if all collide."""
+        ``shortest_of`` > 1 the one with the shortest current -> candidate -> ``target``; None if all
+        collide."""
         hits = np.flatnonzero(
             self.edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats)
         )

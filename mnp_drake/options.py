@@ -1,9 +1,10 @@
 """The options of the learned planners, nested by the part of the online planner each one sets.
 
-``NeuralPlannerOptions.from_fields(steps=StepOptions(max_samples=20), repair=RepairOptions(replanner="none"))`` builds them
-part by part; :meth:`NeuralPlannerOptions.from_fields` and :meth:`NeuralPlannerOptions.updated` take the fields
-by their own names (``sigma_scale=2.0, replanner="none"``), each routed to its part, as a model profile, the
-command line and ``with_options`` give them.
+``NeuralPlannerOptions.from_fields(steps=StepOptions(max_samples=20),
+repair=RepairOptions(replanner="none"))`` builds them part by part; :meth:`NeuralPlannerOptions.from_fields`
+and :meth:`NeuralPlannerOptions.updated` take the fields by their own names (``sigma_scale=2.0,
+replanner="none"``), each routed to its part, as a model profile, the command line and ``with_options`` give
+them.
 """
 
 from __future__ import annotations
@@ -16,7 +17,8 @@ class Replanner(str, enum.Enum):
     """How the colliding segments of a path are repaired after PathSimplify."""
 
     NONE = "none"
-    """No repair: an infeasible path is reported as ``INFEASIBLE_PATH`` (MNP(Origin), MPNet without replanning)."""
+    """No repair: an infeasible path is reported as ``INFEASIBLE_PATH`` (MNP(Origin), MPNet without
+    replanning)."""
     RRT = "rrt"
     """OMPL's RRT for each colliding segment (MNP(RRT); complete)."""
     RRT_CONNECT = "rrtconnect"
@@ -32,7 +34,8 @@ class Replanner(str, enum.Enum):
 
     @property
     def label(self) -> str:
-        """The repair's name in a planner's label, as in MNP(RRT): Origin for none, NR and HR for the neural ones."""
+        """The repair's name in a planner's label, as in MNP(RRT): Origin for none, NR and HR for the neural
+        ones."""
         return {"none": "Origin", "rrtconnect": "RRTConnect", "neural": "NR", "hybrid": "HR"}.get(
             self.value, self.value.upper()
         )
@@ -169,7 +172,8 @@ class NeuralPlannerOptions:
 
     @classmethod
     def from_fields(cls, **values: object) -> NeuralPlannerOptions:
-        """Options from fields named as in their parts (``sigma_scale=2.0, replanner="none", time_limit=5``)."""
+        """Options from fields named as in their parts (``sigma_scale=2.0, replanner="none",
+        time_limit=5``)."""
         return cls().updated(**values)
 
     def updated(self, **changes: object) -> NeuralPlannerOptions:

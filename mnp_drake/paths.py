@@ -57,7 +57,8 @@ def segment_feasibility(world: CollisionWorld, path: np.ndarray) -> np.ndarray:
 
 
 def is_feasible(world: CollisionWorld, path: np.ndarray) -> bool:
-    """The paper's IsFeasible: every waypoint and every segment collision-free (a single waypoint: it is free)."""
+    """The paper's IsFeasible: every waypoint and every segment collision-free (a single waypoint: it is
+    free)."""
     path = np.asarray(path, dtype=float)
     if len(path) == 1:
         return world.is_free(path[0])

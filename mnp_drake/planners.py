@@ -25,10 +25,11 @@ class PlannerRecord:
         description: one line for ``--help`` and the README.
         optimizes: whether it keeps shortening its path until a time limit or cost threshold.
         class_name: the planner class, in :mod:`mnp_drake.ompl_planners` for OMPL's planners and
-            :mod:`mnp_drake.learned_planners` for the learned ones (imported when the planner is made, so that the
-            registry loads without Drake, OMPL or torch).
-        replanner: the learned planners' repair (a :class:`~mnp_drake.options.Replanner` value); None for OMPL's.
-        threshold_factor: the benchmark stops an optimizing planner once its path is within this factor of
+            :mod:`mnp_drake.learned_planners` for the learned ones (imported when the planner is made, so that
+            the registry loads without Drake, OMPL or torch).
+        replanner: the learned planners' repair (a :class:`~mnp_drake.options.Replanner` value); None for
+        OMPL's. threshold_factor: the benchmark stops an optimizing planner once its path is within this
+        factor of
             MNP(RRT)'s on the same query (None: the benchmark's ``threshold_factor``).
     """
 
@@ -211,6 +212,6 @@ def make_planner(
     time_limit: float = 1.0,
 ) -> Planner:
     """The planner ``name`` on ``world`` (a CollisionWorld, a caller's ``SceneGraphCollisionChecker``, or None
-    to plan PlanningProblems); the learned ones load ``model`` (a shipped model name or a .pt path; default: the
-    world's robot's shipped model). ``time_limit`` (s) is its default budget per query."""
+    to plan PlanningProblems); the learned ones load ``model`` (a shipped model name or a .pt path; default:
+    the world's robot's shipped model). ``time_limit`` (s) is its default budget per query."""
     return planner_record(name).build(world, seed=seed, time_limit=time_limit, model=model)

@@ -1,4 +1,5 @@
-"""Planning types shared by every planner: the problem, the result and its status, and the planner contract."""
+"""Planning types shared by every planner: the problem, the result and its status, and the planner
+contract."""
 
 from __future__ import annotations
 
@@ -21,7 +22,8 @@ class PlanStatus(enum.Enum):
     TIMEOUT = "timeout"
     """No feasible path within the time limit."""
     INFEASIBLE_PATH = "infeasible_path"
-    """The planner returned a path with a colliding edge and was not allowed to repair it (MNP(Origin), MPNet(NR))."""
+    """The planner returned a path with a colliding edge and was not allowed to repair it (MNP(Origin),
+    MPNet(NR))."""
     FAILED = "failed"
     """The planner gave up before the time limit (for example all its iterations were spent)."""
 
@@ -33,8 +35,8 @@ class PlanningProblem:
     Attributes:
         world: the robot, obstacles and collision checker.
         start, goal: configurations, shape (d,); validated against the robot's dimension and joint limits.
-        point_cloud: optional obstacle cloud (N, 2|3) in metres, for learned planners; when None they sample one
-            from the obstacle geometry.
+        point_cloud: optional obstacle cloud (N, 2|3) in metres, for learned planners; when None they sample
+            one from the obstacle geometry.
     """
 
     world: CollisionWorld
@@ -65,7 +67,8 @@ class PlanningProblem:
         return None
 
     def endpoint_failure(self, planner: str, stats: PlanStats, elapsed: float) -> PlanResult | None:
-        """The result of a query whose start or goal collides, naming what collides; None when both are free."""
+        """The result of a query whose start or goal collides, naming what collides; None when both are
+        free."""
         stats.config_checks += 2
         status = self.endpoint_status()
         if status is None:
@@ -90,11 +93,12 @@ class PlanStats:
     """Counters a planner fills in; times in seconds.
 
     Collision checks are counted the same way by every planner: ``config_checks`` single configurations (the
-    query's ends, OMPL's state checks), ``edge_checks`` segments (each one call of the world's edge check, however
-    many configurations or distance queries it makes inside). ``configurations`` counts what those checks cost
-    Drake: every configuration they asked about, those interpolated along fixed-step edges included
-    (:attr:`CollisionWorld.configurations_checked <mnp_drake.collision.CollisionWorld>`), and
-    ``drake_configurations`` those of them Drake's checker answered (the rest the compiled sphere check decided).
+    query's ends, OMPL's state checks), ``edge_checks`` segments (each one call of the world's edge check,
+    however many configurations or distance queries it makes inside). ``configurations`` counts what those
+    checks cost Drake: every configuration they asked about, those interpolated along fixed-step edges
+    included (:attr:`CollisionWorld.configurations_checked <mnp_drake.collision.CollisionWorld>`), and
+    ``drake_configurations`` those of them Drake's checker answered (the rest the compiled sphere check
+    decided).
     """
 
     network_calls: int = 0
@@ -142,8 +146,8 @@ class PlanResult:
 
     Attributes:
         status: how planning ended; the result is truthy only when ``status is PlanStatus.SOLVED``.
-        path: waypoints (K, d) from start to goal; None when no path was found. For ``INFEASIBLE_PATH`` it holds
-            the (colliding) path the planner produced.
+        path: waypoints (K, d) from start to goal; None when no path was found. For ``INFEASIBLE_PATH`` it
+            holds the (colliding) path the planner produced.
         planning_time: wall-clock seconds of the call.
         planner: the planner's name, for tables.
         raw_path: the path before simplification, when the planner simplifies.
@@ -165,16 +169,16 @@ class PlanResult:
 
     @property
     def trajectory(self):
-        """The path as a ``pydrake.trajectories.PiecewisePolynomial`` over arc length (untimed), or None without
-        a path; see :meth:`timed_trajectory` for one timed under the robot's limits."""
+        """The path as a ``pydrake.trajectories.PiecewisePolynomial`` over arc length (untimed), or None
+        without a path; see :meth:`timed_trajectory` for one timed under the robot's limits."""
         from mnp_drake.trajectory import path_trajectory
 
         return None if self.path is None else path_trajectory(self.path)
 
     def smooth_trajectory(self, robot, world=None, options=None):
-        """The path's corners blended (collision-checked against ``world`` where given) and timed by Toppra under
-        the robot's limits, at rest at both ends (see :func:`mnp_drake.trajectory.smooth_trajectory`); None
-        without a path."""
+        """The path's corners blended (collision-checked against ``world`` where given) and timed by Toppra
+        under the robot's limits, at rest at both ends (see :func:`mnp_drake.trajectory.smooth_trajectory`);
+        None without a path."""
         from mnp_drake.trajectory import SmoothOptions, smooth_trajectory
 
         return (
@@ -201,10 +205,10 @@ class PlanResult:
 class Planner(abc.ABC):
     """The contract every planner keeps (OMPL's, the learned ones, the network-free ablation).
 
-    A planner is made with its options and, optionally, ``world=``: a :class:`~mnp_drake.collision.CollisionWorld`
-    or a caller's own Drake ``SceneGraphCollisionChecker``; then ``plan(q_start, q_goal)`` plans there.
-    Without a world, ``plan`` takes a :class:`PlanningProblem`. :func:`mnp_drake.planners.make_planner` makes any
-    of them by its registry name.
+    A planner is made with its options and, optionally, ``world=``: a
+    :class:`~mnp_drake.collision.CollisionWorld` or a caller's own Drake ``SceneGraphCollisionChecker``; then
+    ``plan(q_start, q_goal)`` plans there. Without a world, ``plan`` takes a :class:`PlanningProblem`.
+    :func:`mnp_drake.planners.make_planner` makes any of them by its registry name.
     """
 
     name: str
@@ -222,9 +226,9 @@ class Planner(abc.ABC):
         time_limit: float | None = None,
         point_cloud: np.ndarray | None = None,
     ) -> PlanResult:
-        """Plan ``problem`` (or ``start, goal`` on the planner's world) within ``time_limit`` seconds (default:
-        the options'). ``point_cloud`` (N, 2|3), in metres, replaces the problem's cloud for planners that read
-        one; the others plan on the collision checker alone."""
+        """Plan ``problem`` (or ``start, goal`` on the planner's world) within ``time_limit`` seconds
+        (default: the options'). ``point_cloud`` (N, 2|3), in metres, replaces the problem's cloud for
+        planners that read one; the others plan on the collision checker alone."""
 
     @abc.abstractmethod
     def with_options(self, **changes: object) -> Planner:
@@ -237,7 +241,8 @@ def as_problem(
     goal: np.ndarray | None = None,
     point_cloud: np.ndarray | None = None,
 ) -> PlanningProblem:
-    """The PlanningProblem of a ``plan`` call: given as is, or built from a start and goal on the planner's world."""
+    """The PlanningProblem of a ``plan`` call: given as is, or built from a start and goal on the planner's
+    world."""
     if isinstance(problem_or_start, PlanningProblem):
         if goal is not None:
             raise ValueError("goal: give a PlanningProblem or a start and a goal, not both")

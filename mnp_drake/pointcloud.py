@@ -1,5 +1,5 @@
-"""Obstacle point clouds: area-weighted samples on obstacle surfaces read from SceneGraph, or a simulated depth
-camera (``RgbdSensor`` with a headless VTK renderer) with the robot's own points removed.
+"""Obstacle point clouds: area-weighted samples on obstacle surfaces read from SceneGraph, or a simulated
+depth camera (``RgbdSensor`` with a headless VTK renderer) with the robot's own points removed.
 
 A cloud is an array of shape (N, 2) for planar robots (the boundary of the obstacles' cross-section with the
 z = 0 plane the robot moves in) or (N, 3), in metres, world frame.

@@ -16,7 +16,8 @@ Format (``"format": "mnp_drake.problems"``, ``"version": 1``)::
           "obstacles": [
             {"name": "base", "type": "box", "size": [0.7, 0.7, 0.04],
              "position": [0.57, 0.16, -0.49], "quaternion_wxyz": [1, 0, 0, 0]},
-            {"name": "can", "type": "cylinder", "size": [0.03, 0.14], ...}   # cylinder/capsule: [radius, length]
+            {"name": "can", "type": "cylinder", "size": [0.03, 0.14], ...}   # cylinder/capsule: [radius,
+            length]
           ],                                                                  # sphere: [radius]
           "point_cloud": [[x, y, z], ...],    # optional, (N, 2) or (N, 3), metres
           "queries": [{"start": [...], "goal": [...]}]   # configurations, the robot's joint order
@@ -56,9 +57,9 @@ class Query:
 @dataclass(frozen=True)
 class SceneProblem:
     """One scene with its queries and, optionally, a given point cloud (N, 2|3): what a problem file holds per
-    problem. (The problem types: a :class:`Query` is a start and a goal; a SceneProblem a scene and its queries; a
-    :class:`ProblemSet` a file's scene problems for one robot; a :class:`~mnp_drake.planning.PlanningProblem` one
-    query in a built world, what a planner plans.)"""
+    problem. (The problem types: a :class:`Query` is a start and a goal; a SceneProblem a scene and its
+    queries; a :class:`ProblemSet` a file's scene problems for one robot; a
+    :class:`~mnp_drake.planning.PlanningProblem` one query in a built world, what a planner plans.)"""
 
     name: str
     scene: Scene
@@ -247,7 +248,8 @@ def save_problems(problem_set: ProblemSet, path: str | os.PathLike) -> None:
     atomic_write_text(path, json.dumps(problems_to_dict(problem_set), indent=1))
 
 
-# --- MotionBenchMaker -------------------------------------------------------------------------------------------
+# --- MotionBenchMaker
+# -------------------------------------------------------------------------------------------
 
 _MBM_SHAPES = {"box": ShapeKind.BOX, "cylinder": ShapeKind.CYLINDER, "sphere": ShapeKind.SPHERE}
 
@@ -300,9 +302,10 @@ def _mbm_query(path: Path, spec: RobotSpec) -> Query:
 
 
 def load_motionbenchmaker(set_dir: str | os.PathLike, *, limit: int | None = None) -> ProblemSet:
-    """Import a MotionBenchMaker Panda set: ``sceneNNNN.yaml`` (MoveIt planning scene) and ``requestNNNN.yaml``
-    (start state and joint goal) pairs, one problem each, named ``<set>/<NNNN>``. The fingers' opening is read
-    from the start states (MotionBenchMaker's robot: 0.065 m) and must be the same in every request."""
+    """Import a MotionBenchMaker Panda set: ``sceneNNNN.yaml`` (MoveIt planning scene) and
+    ``requestNNNN.yaml`` (start state and joint goal) pairs, one problem each, named ``<set>/<NNNN>``. The
+    fingers' opening is read from the start states (MotionBenchMaker's robot: 0.065 m) and must be the same in
+    every request."""
     set_dir = Path(set_dir)
     spec = get_robot("panda")
     scenes = sorted(set_dir.glob("scene*.yaml"))

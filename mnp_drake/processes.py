@@ -1,5 +1,5 @@
-"""Running independent jobs in worker processes: OMPL holds the GIL while it plans and Drake's checkers are not
-shared across threads, so the benchmark, data generation and scripts parallelise over processes."""
+"""Running independent jobs in worker processes: OMPL holds the GIL while it plans and Drake's checkers are
+not shared across threads, so the benchmark, data generation and scripts parallelise over processes."""
 
 from __future__ import annotations
 
@@ -19,10 +19,11 @@ def _ignore_interrupts() -> None:
 def run_in_processes(
     fn: Callable[..., T], tasks: Iterable[tuple[Any, ...]], workers: int
 ) -> Iterator[tuple[tuple[Any, ...], T]]:
-    """Yield (task, fn(*task)) as each finishes, ``workers`` processes at a time, each process running one task
-    (a fresh process per task: no state leaks between them). On Ctrl-C the workers are stopped at once; on an
-    error (a task's exception, or ``BrokenProcessPool`` when a worker died, as when Drake aborts) the tasks not
-    started are cancelled. The exception goes on to the caller; results already yielded are the caller's to keep."""
+    """Yield (task, fn(*task)) as each finishes, ``workers`` processes at a time, each process running one
+    task (a fresh process per task: no state leaks between them). On Ctrl-C the workers are stopped at once;
+    on an error (a task's exception, or ``BrokenProcessPool`` when a worker died, as when Drake aborts) the
+    tasks not started are cancelled. The exception goes on to the caller; results already yielded are the
+    caller's to keep."""
     pool = ProcessPoolExecutor(workers, max_tasks_per_child=1, initializer=_ignore_interrupts)
     try:
         pending = {pool.submit(fn, *task): task for task in tasks}

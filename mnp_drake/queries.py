@@ -1,5 +1,5 @@
-"""Seeded sampling of valid, non-trivial (start, goal) queries, as the paper does: both ends collision-free and
-the straight segment between them not."""
+"""Seeded sampling of valid, non-trivial (start, goal) queries, as the paper does: both ends collision-free
+and the straight segment between them not."""
 
 from __future__ import annotations
 
@@ -85,30 +85,31 @@ TCP_OFFSET = 0.1034
 
 
 GRASP_APPROACHES = ("side", "above", "diagonal")
-"""How a hand may approach a vertical object: horizontally along the line from the robot's base (``side``), from
-above (``above``), or halfway between (``diagonal``)."""
+"""How a hand may approach a vertical object: horizontally along the line from the robot's base (``side``),
+from above (``above``), or halfway between (``diagonal``)."""
 
 SIDE_GRASP_BELOW_TOP = 0.02
-"""A side grasp holds the object this far (m) below its top (no lower than its centre), as MotionBenchMaker's shelf
-goals hold their 0.14 m cans: the point between the fingertips 0.045-0.056 m above the can's centre."""
+"""A side grasp holds the object this far (m) below its top (no lower than its centre), as MotionBenchMaker's
+shelf goals hold their 0.14 m cans: the point between the fingertips 0.045-0.056 m above the can's centre."""
 
 SIDE_GRASP_STANDOFF = 0.016
-"""A side grasp's point between the fingertips stops this far (m) short of the object's axis (MotionBenchMaker's
-shelf and table goals: a median 0.016-0.017 m)."""
+"""A side grasp's point between the fingertips stops this far (m) short of the object's axis
+(MotionBenchMaker's shelf and table goals: a median 0.016-0.017 m)."""
 
 APPROACH_TOLERANCE = {"side": 0.35, "above": 0.15, "diagonal": 0.15}
-"""How far (rad) the hand's approach may turn from each approach's direction. MotionBenchMaker's side grasps are
-horizontal (see :data:`SIDE_GRASP_TILT`) and turn about the vertical from the radial line by a median 7-18 and at
-most about 26 degrees; its box goals point straight down."""
+"""How far (rad) the hand's approach may turn from each approach's direction. MotionBenchMaker's side grasps
+are horizontal (see :data:`SIDE_GRASP_TILT`) and turn about the vertical from the radial line by a median 7-18
+and at most about 26 degrees; its box goals point straight down."""
 
 SIDE_GRASP_TILT = 0.03
-"""How far (rad) a side grasp's approach may tilt from the horizontal (MotionBenchMaker's shelf goals: 0.013)."""
+"""How far (rad) a side grasp's approach may tilt from the horizontal (MotionBenchMaker's shelf goals:
+0.013)."""
 
 
 def grasp_approach(name: str) -> tuple[str, ...]:
-    """The approaches :func:`grasp_queries` uses for the obstacle ``name``: from above for ``can_top*`` (a can in
-    an open box), else from the side, as MotionBenchMaker's Panda sets grasp (every box goal's hand points down,
-    every shelf and table goal's is horizontal)."""
+    """The approaches :func:`grasp_queries` uses for the obstacle ``name``: from above for ``can_top*`` (a can
+    in an open box), else from the side, as MotionBenchMaker's Panda sets grasp (every box goal's hand points
+    down, every shelf and table goal's is horizontal)."""
     return ("above",) if name.startswith("can_top") else ("side",)
 
 
@@ -123,13 +124,14 @@ def grasp_configuration(
     approaches: tuple[str, ...] = GRASP_APPROACHES,
     height: float = 0.0,
 ) -> np.ndarray | None:
-    """A collision-free Panda configuration with the hand around a vertical object of ``height`` (m) centred at
-    ``target`` (3,) (m): the fingers closing horizontally (within ``angle_tolerance`` rad), the hand approaching
-    as each of ``approaches`` (see :data:`GRASP_APPROACHES`) in turn, within :data:`APPROACH_TOLERANCE` of its
-    direction. The point between the fingertips is near the object's top from the side (see
-    :data:`SIDE_GRASP_BELOW_TOP`, :data:`SIDE_GRASP_STANDOFF`), at its top from above (where the palm clears it,
-    as MotionBenchMaker's box goals hold their cans) and halfway up on the diagonal. By inverse kinematics (Drake,
-    from random initial guesses); None where no attempt gives a free configuration."""
+    """A collision-free Panda configuration with the hand around a vertical object of ``height`` (m) centred
+    at ``target`` (3,) (m): the fingers closing horizontally (within ``angle_tolerance`` rad), the hand
+    approaching as each of ``approaches`` (see :data:`GRASP_APPROACHES`) in turn, within
+    :data:`APPROACH_TOLERANCE` of its direction. The point between the fingertips is near the object's top
+    from the side (see :data:`SIDE_GRASP_BELOW_TOP`, :data:`SIDE_GRASP_STANDOFF`), at its top from above
+    (where the palm clears it, as MotionBenchMaker's box goals hold their cans) and halfway up on the
+    diagonal. By inverse kinematics (Drake, from random initial guesses); None where no attempt gives a free
+    configuration."""
     from pydrake.multibody.inverse_kinematics import InverseKinematics
     from pydrake.solvers import Solve
 
@@ -189,11 +191,12 @@ def grasp_configuration(
 def grasp_queries(
     world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 50
 ) -> list[Query]:
-    """Seeded MotionBenchMaker-like queries for the Panda among scenes with cans (obstacles named ``can*``): the
-    start is the ready configuration (a random free one where it collides), the goal a grasp of one of the cans
-    (:func:`grasp_configuration`, approaching as :func:`grasp_approach` says); trivial pairs (straight segment
-    free) are dropped. Raises ValueError when the
-    scene has no can or ``max_attempts`` grasps fail (:func:`family_queries` then falls back to uniform goals)."""
+    """Seeded MotionBenchMaker-like queries for the Panda among scenes with cans (obstacles named ``can*``):
+    the start is the ready configuration (a random free one where it collides), the goal a grasp of one of the
+    cans (:func:`grasp_configuration`, approaching as :func:`grasp_approach` says); trivial pairs (straight
+    segment free) are dropped. Raises ValueError when the
+    scene has no can or ``max_attempts`` grasps fail (:func:`family_queries` then falls back to uniform
+    goals)."""
     if world.robot.name != "panda":
         raise ValueError(f"world: grasp queries need the Panda, got {world.robot.name}")
     cans = [o for o in (world.scene.obstacles if world.scene is not None else ()) if o.name.startswith("can")]
@@ -233,10 +236,10 @@ def blocked_state(
     behind: float = 5.0,
     margin: float = 0.5,
 ) -> tuple[np.ndarray, np.ndarray] | None:
-    """For the 2-D point robot (configuration (x, y), metres) among box obstacles: a free c_t ``gap`` in front of one
-    face of a block and a free goal ``behind`` past the opposite face, both at least ``margin`` inside the joint
-    limits, the straight line between them through the block (two routes around it), or None. Blocks, axes and
-    faces are tried in ``rng``'s order."""
+    """For the 2-D point robot (configuration (x, y), metres) among box obstacles: a free c_t ``gap`` in front
+    of one face of a block and a free goal ``behind`` past the opposite face, both at least ``margin`` inside
+    the joint limits, the straight line between them through the block (two routes around it), or None.
+    Blocks, axes and faces are tried in ``rng``'s order."""
     _check_point_robot(world)
     lower, upper = world.robot.lower_array + margin, world.robot.upper_array - margin
     for obstacle in rng.permutation(list(world.scene.obstacles)):
@@ -270,11 +273,12 @@ BLOCKED_BEHIND = (2.0, 8.0)
 def blocked_queries(
     world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0, *, max_attempts: int = 1000
 ) -> list[Query]:
-    """Queries of the 2-D point robot straight through a block: the start in front of one face of a random block, the
-    goal behind the opposite face (:func:`blocked_state`, its gap and distance behind drawn from
-    :data:`BLOCKED_GAP` and :data:`BLOCKED_BEHIND`), so that two routes around the block are about as short. An
-    expert that does not converge goes round either side, so these paths show a network both ways round a block
-    from the same kind of state. ValueError where ``max_attempts`` draws find fewer than ``num_queries``."""
+    """Queries of the 2-D point robot straight through a block: the start in front of one face of a random
+    block, the goal behind the opposite face (:func:`blocked_state`, its gap and distance behind drawn from
+    :data:`BLOCKED_GAP` and :data:`BLOCKED_BEHIND`), so that two routes around the block are about as short.
+    An expert that does not converge goes round either side, so these paths show a network both ways round a
+    block from the same kind of state. ValueError where ``max_attempts`` draws find fewer than
+    ``num_queries``."""
     rng = np.random.default_rng(seed)
     queries: list[Query] = []
     for _ in range(max_attempts):
@@ -314,5 +318,5 @@ def family_queries(
 
 
 QUERY_SAMPLERS = {"family": family_queries, "blocked": blocked_queries}
-"""The query samplers an expert-data job may draw from, by the name its config gives (``GenerateConfig.queries``):
-each takes (world, num_queries, seed) and returns that many queries."""
+"""The query samplers an expert-data job may draw from, by the name its config gives
+(``GenerateConfig.queries``): each takes (world, num_queries, seed) and returns that many queries."""

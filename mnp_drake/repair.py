@@ -2,7 +2,8 @@
 PathSimplify.
 
 Each colliding segment is reconnected, by an OMPL planner (MNP(RRT) and its relatives; complete), by the
-sampler's own bidirectional planning (MPNet(NR)) or by both in turn (MPNet(HR)), and the path simplified again.
+sampler's own bidirectional planning (MPNet(NR)) or by both in turn (MPNet(HR)), and the path simplified
+again.
 """
 
 from __future__ import annotations
@@ -43,7 +44,8 @@ class Repair:
     def shortcut(
         self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: Budget
     ) -> np.ndarray:
-        """``path`` after ``shortcut_steps`` attempts of OMPL's shortcutting (unchecked: the caller re-checks)."""
+        """``path`` after ``shortcut_steps`` attempts of OMPL's shortcutting (unchecked: the caller
+        re-checks)."""
         if self.options.shortcut_steps < 1 or budget.left() <= 0:
             return path
         return shortcut(world, path, self.options.shortcut_steps, stats)
@@ -57,8 +59,8 @@ class Repair:
         stats: PlanStats,
         budget: Budget,
     ) -> np.ndarray | None:
-        """Algorithm 3: drop colliding waypoints, reconnect every colliding segment, simplify again; None where a
-        segment could not be reconnected within the budget."""
+        """Algorithm 3: drop colliding waypoints, reconnect every colliding segment, simplify again; None
+        where a segment could not be reconnected within the budget."""
         free = world.are_free(path)
         stats.config_checks += len(path)
         free[0] = free[-1] = True
@@ -127,8 +129,8 @@ class Repair:
         stats: PlanStats,
         budget: Budget,
     ) -> np.ndarray | None:
-        """Repair the one colliding segment ``i`` of ``path`` (waypoints free) by the repair planner grown from the
-        free path on both sides of it (``repair_roots``)."""
+        """Repair the one colliding segment ``i`` of ``path`` (waypoints free) by the repair planner grown
+        from the free path on both sides of it (``repair_roots``)."""
         if budget.left() <= 0:
             return None
         stats.replanned_segments += 1

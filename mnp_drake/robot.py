@@ -3,8 +3,8 @@ optional YAML of the facts a model file does not hold.
 
 Every planner, trajectory and training job reads the robot from a :class:`RobotSpec`. A robot is named by a
 *reference* string that :func:`get_robot` resolves: a shipped robot's name (``panda``, a folder of ``robots/``
-with a ``spec.yaml``), the path of a model file (``arm.urdf``, ``arm.sdf``), the path of a robot YAML (the keys
-of ``spec.yaml``, only ``model`` required), or an inline YAML mapping of those keys
+with a ``spec.yaml``), the path of a model file (``arm.urdf``, ``arm.sdf``), the path of a robot YAML (the
+keys of ``spec.yaml``, only ``model`` required), or an inline YAML mapping of those keys
 (``{model: /abs/arm.urdf, srdf: /abs/arm.srdf, base_frame: base_link}``, what :func:`robot_reference` writes).
 """
 
@@ -54,7 +54,8 @@ _SPEC_KEYS = {
     "collision_from_visual",
 }
 DEFAULT_CLOUD_POINTS = {2: 1400, 3: 1000}
-"""The paper's obstacle-cloud sizes by workspace dimension (a robot YAML's ``cloud_points`` overrides them)."""
+"""The paper's obstacle-cloud sizes by workspace dimension (a robot YAML's ``cloud_points`` overrides
+them)."""
 
 DEFAULT_ACCELERATION_LIMIT = 10.0
 """Acceleration limit (m/s² or rad/s²) of every joint of a model file whose robot YAML gives none."""
@@ -73,8 +74,8 @@ class RobotSpec:
 
     Attributes:
         name: registry name (``panda``, ``point2d``, ...).
-        model_path: the URDF or SDF file Drake parses (for a model with STL or DAE meshes, its converted copy);
-            None for a robot read from a caller's plant.
+        model_path: the URDF or SDF file Drake parses (for a model with STL or DAE meshes, its converted
+            copy); None for a robot read from a caller's plant.
         joint_names: the planned joints, in configuration order.
         lower, upper: position limits (m or rad), shape (d,).
         velocity_limits: (m/s or rad/s), shape (d,).
@@ -85,9 +86,9 @@ class RobotSpec:
         workspace_dim: 2 for planar robots (obstacle clouds are 2-D), 3 otherwise.
         default_family: the scene family this robot is meant for ("" for a user's robot without one).
         collision_filters: body-name pairs never checked against each other.
-        welded_joints: (joint name, position) pairs: joints of the model that are not planned but welded at that
-            position (m or rad) when the robot is added to a plant, such as the Panda's fingers at their opening.
-            :meth:`with_welded_joints` gives the same robot welded elsewhere.
+        welded_joints: (joint name, position) pairs: joints of the model that are not planned but welded at
+            that position (m or rad) when the robot is added to a plant, such as the Panda's fingers at their
+            opening. :meth:`with_welded_joints` gives the same robot welded elsewhere.
         base_frame: a frame of the model welded to the world when the robot is added to a plant (for a model
             whose base is not welded in the file); None: the file welds it.
         reference: the string :func:`get_robot` resolves to this robot (its name for a shipped robot), what
@@ -443,8 +444,8 @@ def _step_and_reach(
     motion: float,
 ) -> tuple[float, float]:
     """From the plant's motion bounds: the edge step (configuration units) at which no point of the robot's
-    collision geometry moves farther than ``motion`` (m) between two checked configurations, and the reach (m):
-    the largest distance of a robot point from a joint axis."""
+    collision geometry moves farther than ``motion`` (m) between two checked configurations, and the reach
+    (m): the largest distance of a robot point from a joint axis."""
     from mnp_drake.kinematics import motion_bounds
 
     bounds = motion_bounds(plant, inspector, instance, lower, upper)
@@ -459,8 +460,8 @@ def _planned_joints(
     model_path: Path,
     continuous_range: float = DEFAULT_CONTINUOUS_RANGE,
 ) -> tuple[list[str], list[float], list[float], list[float], list[float]]:
-    """Names, position limits, velocity and effort limits of the robot's one-dof joints, in configuration order;
-    ValueError naming the joint or body for a model that cannot be planned."""
+    """Names, position limits, velocity and effort limits of the robot's one-dof joints, in configuration
+    order; ValueError naming the joint or body for a model that cannot be planned."""
     floating = [
         plant.get_body(b).name()
         for b in plant.GetFloatingBaseBodies()
@@ -513,22 +514,22 @@ def _planned_joints(
 def robot_from_model(
     model: str | Path, facts: Mapping[str, object] | None = None, *, reference: str | None = None
 ) -> RobotSpec:
-    """A robot from its model file (URDF or SDF; meshes in OBJ, glTF or VTK, or STL and DAE, which are converted
-    once to OBJ: :mod:`mnp_drake.meshes`) and ``facts``: the keys
+    """A robot from its model file (URDF or SDF; meshes in OBJ, glTF or VTK, or STL and DAE, which are
+    converted once to OBJ: :mod:`mnp_drake.meshes`) and ``facts``: the keys
     of a ``spec.yaml``, each optional (``srdf``: a file whose ``disable_collisions`` pairs are filtered;
     ``base_frame``: a frame welded to the world; ``acceleration_limits``: one per joint, default
-    :data:`DEFAULT_ACCELERATION_LIMIT`; ``velocity_limits``: where the file has none; ``edge_step_size`` and the
-    paddings: default :data:`DEFAULT_PADDING` and an edge step from the plant's motion bounds).
+    :data:`DEFAULT_ACCELERATION_LIMIT`; ``velocity_limits``: where the file has none; ``edge_step_size`` and
+    the paddings: default :data:`DEFAULT_PADDING` and an edge step from the plant's motion bounds).
 
     A description as ROS users have it is repaired in a cached copy (:mod:`mnp_drake.descriptions`: xacro with
     ``xacro_args``, ``package://`` URIs with ``package_paths``, undefined materials, STL/DAE meshes;
     ``collision_from_visual``). The planning group is ``joints`` (names), or the SRDF's ``group``, else every
-    movable joint; the others are welded at their ``welded_joints`` value or at zero clipped into their limits,
-    a mimic joint at its leader's position times its multiplier plus its offset. A continuous joint is planned
-    over [-continuous_range, continuous_range] (default pi).
+    movable joint; the others are welded at their ``welded_joints`` value or at zero clipped into their
+    limits, a mimic joint at its leader's position times its multiplier plus its offset. A continuous joint is
+    planned over [-continuous_range, continuous_range] (default pi).
 
-    Joint names, position, velocity and effort limits come from the model. Raises ValueError naming the joint or
-    body for what cannot be planned: a floating base, a mimic joint in the group, no collision geometry.
+    Joint names, position, velocity and effort limits come from the model. Raises ValueError naming the joint
+    or body for what cannot be planned: a floating base, a mimic joint in the group, no collision geometry.
     """
     facts = dict(facts or {})
     unknown = set(facts) - _SPEC_KEYS
@@ -594,8 +595,8 @@ def robot_from_plant(
     name: str | None = None,
 ) -> RobotSpec:
     """A robot from a caller's finalized plant (for example a ``SceneGraphCollisionChecker`` 's), whose
-    positions are exactly the robot's one-dof joints; ``facts`` as in :func:`robot_from_model`. The spec has no
-    model file: it plans on that plant, but cannot be added to another (:meth:`RobotSpec.add_to_plant`)."""
+    positions are exactly the robot's one-dof joints; ``facts`` as in :func:`robot_from_model`. The spec has
+    no model file: it plans on that plant, but cannot be added to another (:meth:`RobotSpec.add_to_plant`)."""
     facts = dict(facts or {})
     label = name or plant.GetModelInstanceName(instance)
     return _spec_from_plant(
@@ -708,10 +709,10 @@ def load_spec_file(path: Path, *, reference: str | None = None) -> RobotSpec:
 def robot_reference(
     model: str | Path, *, srdf: str | Path | None = None, base_frame: str | None = None, **facts: object
 ) -> str:
-    """The reference string of a user's robot (see the module docstring): the model file's absolute path, or an
-    inline mapping when an SRDF, a base frame or other ``facts`` (keys of a robot YAML: ``package_paths``,
-    ``xacro_args``, ``welded_joints``, ``joints``, ``group``, ...) go with it; empty facts are left out. A robot
-    YAML's path is a reference as it is."""
+    """The reference string of a user's robot (see the module docstring): the model file's absolute path, or
+    an inline mapping when an SRDF, a base frame or other ``facts`` (keys of a robot YAML: ``package_paths``,
+    ``xacro_args``, ``welded_joints``, ``joints``, ``group``, ...) go with it; empty facts are left out. A
+    robot YAML's path is a reference as it is."""
     model = Path(model).resolve()
     extra = {k: v for k, v in facts.items() if v not in (None, {}, [], (), False)}
     unknown = set(extra) - _SPEC_KEYS

@@ -1,5 +1,5 @@
-"""Try a robot as a new user would: load it, build its sphere model, plan among a few boxes with RRT-Connect and
-with the network-free planner, time the path, simulate it headless and (optionally) replay it to HTML.
+"""Try a robot as a new user would: load it, build its sphere model, plan among a few boxes with RRT-Connect
+and with the network-free planner, time the path, simulate it headless and (optionally) replay it to HTML.
 
     from mnp_drake.robot_check import check_robot
     report = check_robot(get_robot(robot_reference("arm.urdf", base_frame="base_link")), seed=0)
@@ -58,7 +58,8 @@ class RobotCheck:
         return self.rrtconnect_time is not None and self.uninformed_time is not None
 
     def row(self) -> str:
-        """One markdown table row: robot, joints, meshes, spheres, the two plan times, duration, tracking error."""
+        """One markdown table row: robot, joints, meshes, spheres, the two plan times, duration, tracking
+        error."""
         ms = lambda t: "failed" if t is None else f"{1e3 * t:,.0f} ms"
         err = "-" if self.tracking_error is None else f"{self.tracking_error:.2g}"
         dur = "-" if self.duration is None else f"{self.duration:.2f} s"
@@ -70,9 +71,10 @@ class RobotCheck:
 
 
 def boxes_around(world: CollisionWorld, rng: np.random.Generator, count: int = 4) -> Scene:
-    """``count`` boxes in the robot's reach, each clear of the robot at a free home configuration (zero clipped
-    into the limits, else the middle of the limits, else a random free one): clear of every leaf sphere of its
-    sphere model by 1 cm, or, for a robot without one, by Drake's check of a world with the box."""
+    """``count`` boxes in the robot's reach, each clear of the robot at a free home configuration (zero
+    clipped into the limits, else the middle of the limits, else a random free one): clear of every leaf
+    sphere of its sphere model by 1 cm, or, for a robot without one, by Drake's check of a world with the
+    box."""
     spec = world.robot
     candidates = [
         np.clip(np.zeros(spec.dim), spec.lower_array, spec.upper_array),
@@ -114,8 +116,9 @@ def _box_clear_of(box, spheres: np.ndarray, margin: float) -> bool:
 
 
 def _query(world: CollisionWorld, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-    """A free start and goal at most a fifth of the joint-limit box's diagonal apart (a typical arm motion, not a
-    tour of every joint's range), the longest such pair whose straight line collides, else the longest."""
+    """A free start and goal at most a fifth of the joint-limit box's diagonal apart (a typical arm motion,
+    not a tour of every joint's range), the longest such pair whose straight line collides, else the
+    longest."""
     spec = world.robot
     qs = spec.sample_uniform(rng, 600)
     free = qs[world.are_free(qs)]
@@ -169,8 +172,9 @@ def check_robot(
     free_time = time.perf_counter() - t if free_planner else None
     duration = error = ratio = free_sim = None
     if rrt:
-        # a description's acceleration limits are often missing (the default is 10 rad/s²): slow the timing down
-        # until the simulated torques stay within the effort limits, as a user tuning the robot's YAML would
+        # a description's acceleration limits are often missing (the default is 10 rad/s²): slow the timing
+        # down until the simulated torques stay within the effort limits, as a user tuning the robot's YAML
+        # would
         for scale in (1.0, 0.5, 0.25, 0.125, 0.0625):
             trajectory = timed_trajectory(
                 rrt.path,

@@ -1,4 +1,5 @@
-"""The samplers of the online planner (:class:`mnp_drake.online.Sampler`): where a step's candidates come from.
+"""The samplers of the online planner (:class:`mnp_drake.online.Sampler`): where a step's candidates come
+from.
 
 - :class:`MixtureSampler`: MNP's Enet and Pnet; one network call gives all N_col candidates from the Gaussian
   mixture, and a model with a configuration-space head screens them (:class:`HeadScreen`).
@@ -36,8 +37,8 @@ def in_joints(robot: RobotSpec, x: np.ndarray) -> np.ndarray:
 
 
 def inside_first(x: np.ndarray) -> np.ndarray:
-    """The order (S,) that puts normalized candidates (S, d) inside the joint limits before those outside, each
-    group in its given order."""
+    """The order (S,) that puts normalized candidates (S, d) inside the joint limits before those outside,
+    each group in its given order."""
     return np.argsort((np.abs(x) > 1.0).any(axis=1), kind="stable")
 
 
@@ -49,12 +50,12 @@ def screen_tiers(
     target: torch.Tensor,
     edge_points: int,
 ) -> np.ndarray:
-    """The screen's verdict (S,) on a step's candidates (S, d) going from ``current`` toward ``target`` (d,) (all
-    normalized), by the model's configuration-space head for the latent z (1, Z): 0 where it predicts free the
-    edge from ``current`` and the straight connection to ``target`` (logit <= 0 at ``edge_points`` evenly spaced
-    configurations of the edge, the candidate among them, and at the ``edge_points - 1`` between the candidate
-    and ``target``), 1 where it predicts only the edge free, 2 for the rest. ``edge_points`` 0: 0 for the
-    candidates predicted free, 2 for the rest."""
+    """The screen's verdict (S,) on a step's candidates (S, d) going from ``current`` toward ``target`` (d,)
+    (all normalized), by the model's configuration-space head for the latent z (1, Z): 0 where it predicts
+    free the edge from ``current`` and the straight connection to ``target`` (logit <= 0 at ``edge_points``
+    evenly spaced configurations of the edge, the candidate among them, and at the ``edge_points - 1`` between
+    the candidate and ``target``), 1 where it predicts only the edge free, 2 for the rest. ``edge_points`` 0:
+    0 for the candidates predicted free, 2 for the rest."""
     if edge_points == 0:
         blocked = model.cspace(z, candidates[None])[0] > 0
         return blocked.numpy().astype(np.uint8) * 2
@@ -149,7 +150,8 @@ class MixtureSampler(_TorchSampler):
         return self.model.enet(cloud)
 
     def mixture(self, z: torch.Tensor, current: np.ndarray, target: np.ndarray):
-        """Log weights (1, K), means (1, K, d) and sigmas (1, K) of the next configuration (normalized units)."""
+        """Log weights (1, K), means (1, K, d) and sigmas (1, K) of the next configuration (normalized
+        units)."""
         return self.model.pnet(z, normalized(self.robot, current)[None], normalized(self.robot, target)[None])
 
     def propose(self, latent: Any, current: np.ndarray, target: np.ndarray, n: int, ranked: bool) -> Proposal:
@@ -206,8 +208,9 @@ class DropoutSampler(_TorchSampler):
 
 
 class GaussianSampler(_TorchSampler):
-    """The ablation's sampler: :class:`UninformedSampler`'s Gaussian, scene-blind; with ``screen`` (an MNP model
-    with a configuration-space head) its candidates are screened by that head, and it reads the cloud."""
+    """The ablation's sampler: :class:`UninformedSampler`'s Gaussian, scene-blind; with ``screen`` (an MNP
+    model with a configuration-space head) its candidates are screened by that head, and it reads the
+    cloud."""
 
     can_rank = True
 

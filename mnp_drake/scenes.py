@@ -126,8 +126,8 @@ class SceneFamily(ABC):
     num_unseen: int = 100
 
     def check_robot(self, robot: RobotSpec) -> None:
-        """ValueError unless ``robot`` may plan in this family: a shipped robot must be one the family names (a
-        family of any robot takes every one), a user's robot must share its workspace dimension."""
+        """ValueError unless ``robot`` may plan in this family: a shipped robot must be one the family names
+        (a family of any robot takes every one), a user's robot must share its workspace dimension."""
         if robot.is_shipped and self.robots and robot.name not in self.robots:
             raise ValueError(
                 f"robot: family {self.name} is meant for {', '.join(self.robots)}, not {robot.name}"
@@ -138,7 +138,8 @@ class SceneFamily(ABC):
             )
 
     def default_robot(self) -> str:
-        """The robot a command uses when none is named: the family's first; ValueError for a family of any robot."""
+        """The robot a command uses when none is named: the family's first; ValueError for a family of any
+        robot."""
         if not self.robots:
             raise ValueError(f"robot: family {self.name} names no robot; give --robot or --robot-model")
         return self.robots[0]
@@ -196,8 +197,8 @@ class Simple2D(SceneFamily):
 
 
 class Complex3D(SceneFamily):
-    """The paper's Complex 3D: 10 boxes of varied sizes (2 to 8 per side) with centres in [-15, 15]³ (the robot
-    lives in [-20, 20]³)."""
+    """The paper's Complex 3D: 10 boxes of varied sizes (2 to 8 per side) with centres in [-15, 15]³ (the
+    robot lives in [-20, 20]³)."""
 
     name = "complex3d"
     robots = ("point3d",)
@@ -219,7 +220,8 @@ def _table(top_z: float = 0.0) -> Obstacle:
 class PandaCubes(SceneFamily):
     """The paper's Panda scenes: a table plane under the robot and 8 cubes of about 7.5 cm, one in each octant
     of the reachable region (x, y in [-0.7, 0.7] m, z in [0.05, 0.85] m), kept 0.25 m from the robot's column.
-    The paper's 10 environments are the seen split; 30 unseen ones (indices 10-39) for a benchmark of 30 x 10."""
+    The paper's 10 environments are the seen split; 30 unseen ones (indices 10-39) for a benchmark of 30 x
+    10."""
 
     name = "panda_cubes"
     robots = ("panda",)
@@ -351,15 +353,15 @@ class PandaShelves(SceneFamily):
 
 class PandaMBM(SceneFamily):
     """MotionBenchMaker-class scenes, so that a model trained here meets MotionBenchMaker's five Panda sets as
-    unseen examples of known kinds (its ranges read off those sets; never their problems). Each environment is one
-    of: a small bookshelf (two boards), a tall one (four or five boards 0.3 m apart), a thin one on legs (five
-    boards 0.25 m apart), an open box with a tilted lid, or a table with objects; cans of 3 cm radius stand on the
-    boards, in the box or on the table, and their names start with ``can`` (the grasp targets of
+    unseen examples of known kinds (its ranges read off those sets; never their problems). Each environment is
+    one of: a small bookshelf (two boards), a tall one (four or five boards 0.3 m apart), a thin one on legs
+    (five boards 0.25 m apart), an open box with a tilted lid, or a table with objects; cans of 3 cm radius
+    stand on the boards, in the box or on the table, and their names start with ``can`` (the grasp targets of
     :func:`mnp_drake.queries.grasp_queries`; a box's are ``can_top*``, grasped from above, the others from the
     side, as MotionBenchMaker's goals are). The furniture faces the robot from 0.45 to 0.7 m in front of it
-    (the box: 0.2 to 0.35 m, below the robot's base), at any heading up to 1.6 rad to either side. The cans stand
-    as deep as the sets' grasped cans: 0.07-0.32 m behind a bookshelf's front edge (a thin one's: 0.07-0.16 m),
-    and near a box's centre."""
+    (the box: 0.2 to 0.35 m, below the robot's base), at any heading up to 1.6 rad to either side. The cans
+    stand as deep as the sets' grasped cans: 0.07-0.32 m behind a bookshelf's front edge (a thin one's:
+    0.07-0.16 m), and near a box's centre."""
 
     name = "panda_mbm"
     robots = ("panda",)
@@ -482,8 +484,9 @@ class PandaMBM(SceneFamily):
         )
         for i in range(cans):
             z = surfaces[int(rng.integers(len(surfaces)))]
-            # a hand's width (0.21 m) from the sides, so that it fits around the can; as deep as the sets' grasped
-            # cans stand: 0.07-0.32 m behind a shelf's front edge (a thin shelf's: 0.07-0.16 m), a box's at its centre
+            # a hand's width (0.21 m) from the sides, so that it fits around the can; as deep as the sets'
+            # grasped cans stand: 0.07-0.32 m behind a shelf's front edge (a thin shelf's: 0.07-0.16 m), a
+            # box's at its centre
             if kind == "box":
                 dx = float(rng.uniform(-0.05, 0.05))
             else:
@@ -501,8 +504,8 @@ FAMILIES: dict[str, SceneFamily] = {
 
 
 def get_family(name: str) -> SceneFamily:
-    """The scene family ``name``, or the family file (YAML, :mod:`mnp_drake.family_files`) at that path; raises
-    ValueError listing the built-in families otherwise."""
+    """The scene family ``name``, or the family file (YAML, :mod:`mnp_drake.family_files`) at that path;
+    raises ValueError listing the built-in families otherwise."""
     if name in FAMILIES:
         return FAMILIES[name]
     if str(name).endswith((".yaml", ".yml")):

@@ -1,4 +1,5 @@
-"""Frozen option dataclasses and their serialised form (YAML/JSON): unknown keys and wrong types are errors."""
+"""Frozen option dataclasses and their serialised form (YAML/JSON): unknown keys and wrong types are
+errors."""
 
 from __future__ import annotations
 
@@ -86,8 +87,8 @@ def to_dict(obj: object) -> dict:
 def same_config(stored: object, config: object, ignore: tuple[str, ...] = ()) -> bool:
     """Whether ``stored`` (the serialised form of a job's config, as a job folder's header holds it, possibly
     written before fields were added) describes the same job as the dataclass ``config``: it is read through
-    ``config``'s class, so fields it lacks take their defaults, and the fields in ``ignore`` (those that change how
-    a job runs, not what it makes) are left out."""
+    ``config``'s class, so fields it lacks take their defaults, and the fields in ``ignore`` (those that
+    change how a job runs, not what it makes) are left out."""
     made = to_dict(from_dict(type(config), stored))
     wanted = to_dict(config)
     return {k: v for k, v in made.items() if k not in ignore} == {

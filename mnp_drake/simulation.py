@@ -60,8 +60,8 @@ class SimulationReport:
         max_tracking_error: largest |q(t) - q_des(t)| over joints and time (m or rad).
         max_torque_ratio: largest |τ_j| / effort limit_j over the run (1 means at the limit).
         max_torques: largest |τ_j| per joint (N·m or N), shape (d,).
-        collision_free: whether every logged state was collision-free: by the unpadded geometry where the world was
-            built from a scene, else by the planning checker.
+        collision_free: whether every logged state was collision-free: by the unpadded geometry where the
+            world was built from a scene, else by the planning checker.
         colliding_times: times (s) of the logged states in collision.
         final_error: |q(T) - q_goal| at the end (max over joints).
         sim_time: simulated seconds; wall_time: seconds it took.
@@ -151,7 +151,8 @@ def simulate(
     desired = desired_log.FindLog(context).data()[:d].T
     torques = np.abs(torque_log.FindLog(context).data().T)
     n = min(len(q), len(desired))
-    # contact of the real geometry: the unpadded world where the scene is known (the padding is a planning margin)
+    # contact of the real geometry: the unpadded world where the scene is known (the padding is a planning
+    # margin)
     contact_world = recheck_world(world, refine=1) if world.scene is not None else world
     free = contact_world.are_free(q)
     goal = trajectory.value(trajectory.end_time()).ravel()

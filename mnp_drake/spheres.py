@@ -6,15 +6,15 @@ the shape). Each shape also gets *inner* spheres, which lie wholly inside the sh
 (:mod:`mnp_drake.fastcheck`) calls a configuration free when every outer sphere is clear of everything by the
 padding, in collision when an inner sphere is not, and asks Drake about everything in between.
 
-How a convex shape is covered: its outer polytope (the shape itself for a box or a convex mesh; a circumscribed
-prism or polytope for a cylinder or an ellipsoid) is cut by a grid of cells along its principal axes, each cell
-clipped exactly (a half-space intersection) and enclosed by one ball around the clipped vertices. The cell size
-is the largest that keeps the number of cells within :attr:`SphereFit.max_spheres_per_shape`. Spheres and
-capsules are covered exactly. A non-convex mesh is covered through its convex hull, the geometry Drake's
-distance and collision queries use for it.
+How a convex shape is covered: its outer polytope (the shape itself for a box or a convex mesh; a
+circumscribed prism or polytope for a cylinder or an ellipsoid) is cut by a grid of cells along its principal
+axes, each cell clipped exactly (a half-space intersection) and enclosed by one ball around the clipped
+vertices. The cell size is the largest that keeps the number of cells within
+:attr:`SphereFit.max_spheres_per_shape`. Spheres and capsules are covered exactly. A non-convex mesh is
+covered through its convex hull, the geometry Drake's distance and collision queries use for it.
 
-The cover of each shape is cached on disk (``$MNP_DRAKE_CACHE/spheres``, see :func:`mnp_drake.meshes.cache_dir`)
-under the hash of the shape and of the fit's parameters.
+The cover of each shape is cached on disk (``$MNP_DRAKE_CACHE/spheres``, see
+:func:`mnp_drake.meshes.cache_dir`) under the hash of the shape and of the fit's parameters.
 """
 
 from __future__ import annotations
@@ -45,9 +45,9 @@ class SphereFit:
 
     Attributes:
         max_spheres_per_shape: the most root spheres one shape gets.
-        levels: depth of each shape's sphere tree: every sphere below the roots covers one part of its parent's
-            cell (the cell halved along its long sides); the leaves fit tightest, and only where a parent is not
-            clear are its children checked.
+        levels: depth of each shape's sphere tree: every sphere below the roots covers one part of its
+            parent's cell (the cell halved along its long sides); the leaves fit tightest, and only where a
+            parent is not clear are its children checked.
         prism_sides: sides of the polygon a cylinder's cross-section (and the polytope of an ellipsoid's) is
             bounded by; the outer one circumscribes it, the inner one is inscribed.
     """
@@ -173,9 +173,10 @@ def _shape_polytopes(shape, fit: SphereFit) -> tuple[np.ndarray, np.ndarray, np.
 def _clip(vertices: np.ndarray, planes: np.ndarray) -> np.ndarray | None:
     """Vertices of conv(``vertices``) ∩ {x : n·x <= d for every plane row (n, d)}; None where it is empty.
 
-    Each plane keeps the points inside it and adds the crossing of every segment from a point inside to a point
-    outside: the vertices of the clipped polytope are among those (a vertex inside, or an edge's crossing), and
-    every added point lies in it, so the hull is exact. Points not on the hull are dropped as it goes."""
+    Each plane keeps the points inside it and adds the crossing of every segment from a point inside to a
+    point outside: the vertices of the clipped polytope are among those (a vertex inside, or an edge's
+    crossing), and every added point lies in it, so the hull is exact. Points not on the hull are dropped as
+    it goes."""
     points = vertices
     for n, d in zip(planes[:, :3], planes[:, 3]):
         side = points @ n - d
@@ -248,8 +249,8 @@ def _cover_polytope(
     edges = [np.linspace(lo[k], hi[k], counts[k] + 1) for k in range(3)]
 
     def node(cell_lo: np.ndarray, cell_hi: np.ndarray, within: np.ndarray):
-        """(outer sphere, inner sphere, clipped vertices) of the shape's part in a cell of the principal frame,
-        ``within`` the vertices of a polytope that holds that part; None where it is empty."""
+        """(outer sphere, inner sphere, clipped vertices) of the shape's part in a cell of the principal
+        frame, ``within`` the vertices of a polytope that holds that part; None where it is empty."""
         cell = np.concatenate([np.c_[axes, cell_hi + axes @ mean], np.c_[-axes, -(cell_lo + axes @ mean)]])
         clipped = _clip(within, cell)
         if clipped is None:
@@ -364,9 +365,9 @@ def _fit_shape(shape, fit: SphereFit) -> ShapeCover:
 
 
 def cover_shape(shape, fit: SphereFit = SphereFit()) -> ShapeCover:
-    """The spheres of one Drake shape (Box, Sphere, Cylinder, Capsule, Ellipsoid, Convex, Mesh) in its own frame,
-    from the disk cache when this shape was covered before; ValueError for a shape that cannot be covered (a
-    HalfSpace, or a mesh Drake cannot hull)."""
+    """The spheres of one Drake shape (Box, Sphere, Cylinder, Capsule, Ellipsoid, Convex, Mesh) in its own
+    frame, from the disk cache when this shape was covered before; ValueError for a shape that cannot be
+    covered (a HalfSpace, or a mesh Drake cannot hull)."""
     key = _shape_key(shape, fit)
     path = cache_dir() / "spheres" / f"{key}.npz"
     if path.is_file():

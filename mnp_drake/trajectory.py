@@ -1,9 +1,10 @@
 """Trajectories through a planned path, as Drake trajectories.
 
 - :func:`path_trajectory`: untimed, parameterized by arc length (a first-order hold through the waypoints).
-- :func:`smooth_trajectory`: the corners blended within a deviation bound (each blend collision-checked, shrunk
-  or dropped where it collides), timed by Drake's ``Toppra`` under the velocity and acceleration limits, and
-  verified at 1 kHz (the time stretched uniformly where Toppra's grid lets a limit slip between its points).
+- :func:`smooth_trajectory`: the corners blended within a deviation bound (each blend collision-checked,
+  shrunk or dropped where it collides), timed by Drake's ``Toppra`` under the velocity and acceleration
+  limits, and verified at 1 kHz (the time stretched uniformly where Toppra's grid lets a limit slip between
+  its points).
 - :func:`timed_trajectory`: timed under the limits, stopping at every waypoint (the time-optimal rest-to-rest
   profile of each straight segment, in closed form). It stays exactly on the collision-checked polyline.
 """
@@ -144,10 +145,11 @@ class SmoothReport:
     """What :func:`smooth_trajectory` did and verified.
 
     Attributes:
-        duration: seconds; velocity_ratio, acceleration_ratio: the largest |q̇_j| / v_j and |q̈_j| / a_j over the
-            samples at ``check_rate`` (at most 1 + 1e-6); stretch: the factor the time was stretched by where
-            Toppra's grid let a limit slip between its points (1: none); corners: interior waypoints;
-            shrunk: blends that collided and were made smaller; stopped: corners the trajectory stops at; compute_time: s.
+        duration: seconds; velocity_ratio, acceleration_ratio: the largest |q̇_j| / v_j and |q̈_j| / a_j over
+            the samples at ``check_rate`` (at most 1 + 1e-6); stretch: the factor the time was stretched by
+            where Toppra's grid let a limit slip between its points (1: none); corners: interior waypoints;
+            shrunk: blends that collided and were made smaller; stopped: corners the trajectory stops at;
+            compute_time: s.
     """
 
     duration: float
@@ -164,9 +166,9 @@ def _blended_path(
     path: np.ndarray, lengths: np.ndarray
 ) -> tuple[PiecewisePolynomial, list[tuple[float, float]]]:
     """The polyline with each interior corner i replaced by a quadratic blend from p_a = q_i - ℓ_i u_in to
-    p_b = q_i + ℓ_i u_out (control point q_i; its farthest point from q_i is ℓ_i |u_out - u_in| / 4 away), as a
-    cubic Hermite in a path parameter of unit speed on the straight parts; ℓ_i = 0 makes the path stop at q_i.
-    Returns the path and each blend's parameter interval."""
+    p_b = q_i + ℓ_i u_out (control point q_i; its farthest point from q_i is ℓ_i |u_out - u_in| / 4 away), as
+    a cubic Hermite in a path parameter of unit speed on the straight parts; ℓ_i = 0 makes the path stop at
+    q_i. Returns the path and each blend's parameter interval."""
     d = path.shape[1]
     directions = np.diff(path, axis=0)
     directions /= np.linalg.norm(directions, axis=1, keepdims=True)
@@ -202,12 +204,13 @@ def smooth_trajectory(
     """A trajectory q(t) that blends the path's corners within ``options.deviation`` and is timed by Drake's
     ``Toppra`` under the robot's (scaled) velocity and acceleration limits, starting and ending at rest.
 
-    With ``world`` (a :class:`~mnp_drake.collision.CollisionWorld`), every blend is collision-checked densely (its
-    configurations at half the edge step, each gap an edge of the world's check); a blend that collides is
-    halved up to ``blend_attempts`` times, then the trajectory stops at that corner (the straight parts are
+    With ``world`` (a :class:`~mnp_drake.collision.CollisionWorld`), every blend is collision-checked densely
+    (its configurations at half the edge step, each gap an edge of the world's check); a blend that collides
+    is halved up to ``blend_attempts`` times, then the trajectory stops at that corner (the straight parts are
     the planned, checked segments). The result is sampled at ``check_rate``: where a limit is exceeded between
     Toppra's grid points, the time is stretched uniformly by the smallest factor that brings every sample
-    within the limits (velocity scales by 1/k, acceleration by 1/k²). Returns (trajectory, :class:`SmoothReport`).
+    within the limits (velocity scales by 1/k, acceleration by 1/k²). Returns (trajectory,
+    :class:`SmoothReport`).
     """
     import time
 

@@ -170,8 +170,8 @@ def body_positions(plant: MultibodyPlant, instance: ModelInstanceIndex, qs: np.n
 
 def camera_view(world: CollisionWorld, robot_points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(camera position, target), world frame (m): the target is the middle of the world's obstacles and the
-    robot's positions (N, 3); the camera looks at it from the front right and above, from a distance that shows
-    them all."""
+    robot's positions (N, 3); the camera looks at it from the front right and above, from a distance that
+    shows them all."""
     from mnp_drake.pointcloud import sample_surface_points
 
     obstacles = (
@@ -190,8 +190,8 @@ def camera_view(world: CollisionWorld, robot_points: np.ndarray) -> tuple[np.nda
 
 
 def static_html(meshcat: Meshcat, camera: tuple[np.ndarray, np.ndarray] | None = None) -> str:
-    """``meshcat.StaticHtml()`` with the camera placed at ``camera`` = (position, target) (world frame, m) once
-    the page has loaded (the static page does not keep a camera set through Meshcat's API)."""
+    """``meshcat.StaticHtml()`` with the camera placed at ``camera`` = (position, target) (world frame, m)
+    once the page has loaded (the static page does not keep a camera set through Meshcat's API)."""
     html = meshcat.StaticHtml()
     if camera is None:
         return html
@@ -206,8 +206,8 @@ def static_html(meshcat: Meshcat, camera: tuple[np.ndarray, np.ndarray] | None =
 
 
 def densify(path: np.ndarray, per_segment: int = 20) -> np.ndarray:
-    """The path's configurations at ``per_segment`` points along each straight joint-space segment: drawn through
-    forward kinematics, they give the tool's real path rather than chords between its waypoints."""
+    """The path's configurations at ``per_segment`` points along each straight joint-space segment: drawn
+    through forward kinematics, they give the tool's real path rather than chords between its waypoints."""
     path = np.asarray(path, dtype=float)
     if len(path) < 2:
         return path

@@ -1,11 +1,12 @@
 """Does an MNP model use the scene? Latent spread, cloud swap and the network-free ablation on unseen
 environments, in one run (not a test):
 
-    python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10 [--sigma-scale 1] [--weight-temperature inf]
+    python scripts/ablation.py runs/point2d_mnp/best.pt --envs 20 --queries 10 [--sigma-scale 1]
+    [--weight-temperature inf]
         [--data data/point2d]
 
-With ``--data`` (the dataset the model was trained on) it also measures the held-out NLL with each environment's
-own cloud and with another's.
+With ``--data`` (the dataset the model was trained on) it also measures the held-out NLL with each
+environment's own cloud and with another's.
 """
 
 from __future__ import annotations

@@ -1,6 +1,7 @@
 """How near-optimal a data job's expert paths are, against long BIT* runs on the same queries (not a test).
 
-    python scripts/expert_quality.py --config training/configs/point2d_data.yaml --queries 30 --reference-time 5
+    python scripts/expert_quality.py --config training/configs/point2d_data.yaml --queries 30 --reference-time
+    5
 
 Prints the length ratio (expert / best of both) and the expert's time per query.
 """

@@ -1,13 +1,15 @@
-"""The compiled sphere check beside Drake's checker, in one run on one thread (not a test); then certified edges
-on the spheres beside Drake's certified walk and both fixed-step checks.
+"""The compiled sphere check beside Drake's checker, in one run on one thread (not a test); then certified
+edges on the spheres beside Drake's certified walk and both fixed-step checks.
 
-    python scripts/fast_collision_speed.py [--configs 20000] [--edges 300] [--out docs/results/fast_collision.md]
+    python scripts/fast_collision_speed.py [--configs 20000] [--edges 300] [--out
+    docs/results/fast_collision.md]
 
 For each shipped robot in environment 0 of its family (and the Panda in ``panda_mbm`` and among 10, 100 and
 1000 small random boxes): microseconds per configuration in one batch call of random configurations, and per
 planner-like edge (free start, 2-15 % of the joint-limit diagonal long) at the robot's edge step, for
-``collision="drake"`` and ``collision="spheres"`` (the sphere model, plus Drake on what it cannot decide), their
-ratio, the share of configurations Drake was asked about, and how many answers differ (there must be none).
+``collision="drake"`` and ``collision="spheres"`` (the sphere model, plus Drake on what it cannot decide),
+their ratio, the share of configurations Drake was asked about, and how many answers differ (there must be
+none).
 """
 
 from __future__ import annotations
@@ -70,8 +72,9 @@ def row(label: str, spec, scene, n_configs: int, n_edges: int) -> str:
 
 
 def certified_row(label: str, spec, scene, n_edges: int) -> str:
-    """Certified edges (spheres, Drake behind them) against Drake's certified walk and both fixed-step checks, on
-    the same planner-like edges; and the edges called free that collide at a tenth of the step, unpadded."""
+    """Certified edges (spheres, Drake behind them) against Drake's certified walk and both fixed-step checks,
+    on the same planner-like edges; and the edges called free that collide at a tenth of the step,
+    unpadded."""
     worlds = {
         (edge, collision): make_world(spec, scene, parallelism=1, edge_check=edge, collision=collision)
         for edge in ("certified", "fixed_step")

@@ -1,6 +1,6 @@
 """Fuzz the certified edge check: random planner-like edges per robot in several environments of its family;
-every edge it calls free is re-checked at a tenth of the robot's edge step with no padding (not a test; the tests
-run a small seeded version).
+every edge it calls free is re-checked at a tenth of the robot's edge step with no padding (not a test; the
+tests run a small seeded version).
 
     python scripts/fuzz_certified.py --edges 10000 --envs 5 [--robots point2d link2 ...]
 """

@@ -4,9 +4,9 @@
 
 For each robot, in ``--envs`` environments of its family: random configurations and planner-like edges (free
 start, 2-15 % of the joint-limit box's diagonal long), checked by ``collision="spheres"`` and by
-``collision="drake"`` (the same padding and edge step). Counts the answers that differ (there must be none), and,
-as a reference for what a fixed-step edge means, the edges both call free that collide when re-checked by Drake
-at a tenth of the edge step with no padding.
+``collision="drake"`` (the same padding and edge step). Counts the answers that differ (there must be none),
+and, as a reference for what a fixed-step edge means, the edges both call free that collide when re-checked by
+Drake at a tenth of the edge step with no padding.
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
-"""Fuzz planning with certified edge checks: seeded queries on every robot with every planner, each solved path
-re-checked at a tenth of the robot's edge step with no padding (not a test; the tests run a small seeded version).
-Prints a Markdown table; a non-zero "solved but colliding" is a bug.
+"""Fuzz planning with certified edge checks: seeded queries on every robot with every planner, each solved
+path re-checked at a tenth of the robot's edge step with no padding (not a test; the tests run a small seeded
+version). Prints a Markdown table; a non-zero "solved but colliding" is a bug.
 
-    python scripts/fuzz_planning.py --envs 10 --queries 14 [--robots point2d ...] [--planners rrtconnect mnp ...]
+    python scripts/fuzz_planning.py --envs 10 --queries 14 [--robots point2d ...] [--planners rrtconnect mnp
+    ...]
 """
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
-"""Every robot of ``robots/corpus.yaml`` tried as a new user would (`mnp-drake check-robot`), one table row each
-(not a test).
+"""Every robot of ``robots/corpus.yaml`` tried as a new user would (`mnp-drake check-robot`), one table row
+each (not a test).
 
     python scripts/robot_corpus.py [--names ur5 panda] [--html-dir DIR] [--out docs/results/robot_corpus.md]
 """

@@ -1,5 +1,5 @@
-"""Score every kept epoch of a 2-D point run by the multimodality study on its held-out environments and name the
-one to ship (see mnp_drake.training.select).
+"""Score every kept epoch of a 2-D point run by the multimodality study on its held-out environments and name
+the one to ship (see mnp_drake.training.select).
 
     python scripts/select_epoch.py runs/point2d_finetune_keep --data data/point2d
 """

@@ -19,7 +19,8 @@ import numpy as np
 
 
 def read_obj(path: Path) -> tuple[str | None, np.ndarray, list[tuple[str | None, np.ndarray]]]:
-    """(mtllib, vertices (V, 3), [(material, triangles (F, 3) zero-based)]) of an OBJ file; polygons are fanned."""
+    """(mtllib, vertices (V, 3), [(material, triangles (F, 3) zero-based)]) of an OBJ file; polygons are
+    fanned."""
     mtllib, verts, groups = None, [], [(None, [])]
     for line in path.read_text().splitlines():
         parts = line.split()

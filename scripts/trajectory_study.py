@@ -1,10 +1,11 @@
 """Smooth trajectories against stopping at every waypoint, on planned queries (not a test).
 
-    python scripts/trajectory_study.py [--robot panda --family panda_cubes] [--envs 10 --queries 3] [--planner mnp]
+    python scripts/trajectory_study.py [--robot panda --family panda_cubes] [--envs 10 --queries 3] [--planner
+    mnp]
 
 For each query of the family's unseen split: the planner's path, timed both ways; the smooth one's duration
-ratio, its largest limit ratio at 1 kHz, the blends it shrank or dropped, the time it took against the planning
-time, and its configurations at 1 kHz re-checked unpadded at a tenth of the edge step (Drake).
+ratio, its largest limit ratio at 1 kHz, the blends it shrank or dropped, the time it took against the
+planning time, and its configurations at 1 kHz re-checked unpadded at a tenth of the edge step (Drake).
 """
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
-"""The learning's checks: the network-free ablation, the converged-expert stop, the encoder's occupancy objective
-and a model whose prediction depends on the scene."""
+"""The learning's checks: the network-free ablation, the converged-expert stop, the encoder's occupancy
+objective and a model whose prediction depends on the scene."""
 
 import numpy as np
 import pytest
@@ -165,7 +165,8 @@ def test_publish_tuning_takes_the_fewest_edge_checks_near_the_best_success_and_t
     assert choice.scores[
         (choice.sigma_scale, choice.weight_temperature, choice.rank_candidates)
     ].success == max(v.success for v in choice.scores.values())
-    # scored with the repair the model plans with, the same seeded queries: the repair only adds solved queries
+    # scored with the repair the model plans with, the same seeded queries: the repair only adds solved
+    # queries
     repaired = tune_sampling(
         tiny_checkpoint("point2d"),
         "point2d",
@@ -292,7 +293,8 @@ def _wall_cloud(gap_x: float, rng: np.random.Generator, n: int = 300) -> np.ndar
 
 def test_a_model_trained_on_two_scene_types_follows_the_cloud(tmp_path):
     # two kinds of scene: the wall's gap on the left (x = -8) or on the right (x = +8); every expert path from
-    # below the wall to above it passes through the gap, so the first step's direction depends on the scene only
+    # below the wall to above it passes through the gap, so the first step's direction depends on the scene
+    # only
     rng = np.random.default_rng(0)
     envs = []
     for e in range(16):
@@ -301,8 +303,9 @@ def test_a_model_trained_on_two_scene_types_follows_the_cloud(tmp_path):
         for _ in range(75):
             start = np.array([rng.uniform(-4, 4), rng.uniform(-12, -6)])
             goal = np.array([rng.uniform(-4, 4), rng.uniform(6, 12)])
-            # waypoints spread over the gap as an expert's are: with every path through the same two points the
-            # sigmas collapse towards sigma_eps, the NLL has no floor, and its noisy gradients drown the scene
+            # waypoints spread over the gap as an expert's are: with every path through the same two points
+            # the sigmas collapse towards sigma_eps, the NLL has no floor, and its noisy gradients drown the
+            # scene
             x = gap + rng.uniform(-1.5, 1.5)
             paths.append(
                 np.stack(
@@ -318,9 +321,9 @@ def test_a_model_trained_on_two_scene_types_follows_the_cloud(tmp_path):
     dataset = ExpertDataset("point2d", "simple2d", envs, "synthetic")
     # the encoder needs Fourier features of the points: without them its pooled features are those of the
     # cloud's extreme points, the same in both kinds of scene, and the mixture learns both gaps everywhere.
-    # Two components, one per gap: with the tiny preset's four, three of six seeds ended in the NLL's scene-blind
-    # optimum, the same weight on each gap in every scene, and a fourth missed the margin (docs/learning.md, "Why
-    # the encoder collapses")
+    # Two components, one per gap: with the tiny preset's four, three of six seeds ended in the NLL's
+    # scene-blind optimum, the same weight on each gap in every scene, and a fourth missed the margin
+    # (docs/learning.md, "Why the encoder collapses")
     config = TrainConfig(
         kind="mnp",
         preset="tiny",
@@ -462,7 +465,8 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
         screened.encode(cloud), torch.from_numpy(spec.normalize(q).astype(np.float32))[None]
     )[0].numpy()
     y = plain.sample_next(cloud, current, goal, 40)
-    with torch.inference_mode():  # three epochs on two scenes leave the head near its base rate: put its threshold among these candidates
+    # three epochs on two scenes leave the head near its base rate: put its threshold among these candidates
+    with torch.inference_mode():
         ckpt.model.cspace.mlp[-1].bias -= float(np.median(head_logits(y)))
         predicted_free = head_logits(y) <= 0
     assert 0 < predicted_free.sum() < 40
@@ -657,7 +661,8 @@ def test_the_mode_objective_trains_and_is_recorded(tiny_data, tmp_path):
     history = load_checkpoint(tmp_path / "last.pt").data["history"]
     assert len(history) == 3 and all(0.0 <= h["colliding_mode_weight"] <= 1.0 for h in history)
     assert best.data["train_config"]["mode_weight"] == 1.0
-    # best.pt is the epoch of the lowest held-out objective the planning net trains on: NLL + mode_weight x modes
+    # best.pt is the epoch of the lowest held-out objective the planning net trains on: NLL + mode_weight x
+    # modes
     scores = [h["validation"] + config.mode_weight * h["validation_colliding_mode_weight"] for h in history]
     assert best.data["epoch"] == int(np.argmin(scores))
     spec = get_robot("point2d")

@@ -35,9 +35,10 @@ def test_inference_code_never_imports_training():
             assert not any(n.startswith("mnp_drake.training") for n in names), f"{path.name} imports {names}"
 
 
-# The data flows one way: robots/scenes -> collision checker -> point cloud -> expert paths -> dataset -> model ->
-# planner -> trajectory -> simulation/benchmark. A module may import only modules of its own stage or before.
-# (Trajectories share the planning types' stage: a PlanResult hands its path out as a PiecewisePolynomial.)
+# The data flows one way: robots/scenes -> collision checker -> point cloud -> expert paths -> dataset ->
+# model -> planner -> trajectory -> simulation/benchmark. A module may import only modules of its own stage or
+# before. (Trajectories share the planning types' stage: a PlanResult hands its path out as a
+# PiecewisePolynomial.)
 STAGES = {
     "__init__": 0,
     "files": 0,

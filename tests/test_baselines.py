@@ -232,7 +232,8 @@ def test_untimed_trajectory_is_arc_length_polyline():
 
 def _panda_plan():
     world, q = world_for("panda", 3), query_for("panda", 3)
-    # RRT-Connect returns at its first solution (BIT* runs to its limit, which a loaded machine may not solve in)
+    # RRT-Connect returns at its first solution (BIT* runs to its limit, which a loaded machine may not solve
+    # in)
     result = RRTConnect(OmplOptions(time_limit=60.0)).plan(PlanningProblem(world, q.start, q.goal))
     assert result
     return world, result

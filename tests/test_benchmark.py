@@ -281,7 +281,8 @@ def test_multimodality_command_notes_an_mpnet_trained_on_other_paths(tiny_checkp
     ]
     assert main(argv) == 0
     assert "trained on different datasets" in capsys.readouterr().out
-    # a checkpoint has no MPNet beside it: the command asks for one instead of loading the MNP file as an MPNet
+    # a checkpoint has no MPNet beside it: the command asks for one instead of loading the MNP file as an
+    # MPNet
     assert main(argv[:3] + argv[5:]) == 2
     err = capsys.readouterr().err
     assert "--mpnet-model:" in err and "Traceback" not in err
@@ -332,7 +333,8 @@ def test_the_study_figure_draws_the_mixture_means_and_mpnets_dropout_free_mean(t
     assert figure.mnp_means.shape == (len(figure.mnp_weights), 2) and len(figure.mnp_weights) >= 1
     assert np.all(figure.mnp_weights >= 0.01) and figure.mnp_weights.sum() <= 1.0 + 1e-6
     assert np.all(np.abs(figure.mnp_means) <= 20.0) and np.all(np.abs(figure.mpnet_mean) <= 20.0)
-    # what was drawn is the networks' own: the mixture's components and MPNet's prediction for the figure's cloud
+    # what was drawn is the networks' own: the mixture's components and MPNet's prediction for the figure's
+    # cloud
     world = make_world("point2d", get_family("simple2d").make(get_family("simple2d").indices("unseen")[0]))
     cloud = sample_surface_points(world, 1400, seed=0)
     w, mu, _ = mnp.mixture(cloud, figure.start, figure.goal)

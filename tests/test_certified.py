@@ -1,5 +1,6 @@
 """Certified edge checks: the bounds from the plant hold, a graze between fixed steps is caught, nothing
-called free collides when re-checked finely, and planners on a certified world give paths that re-check free."""
+called free collides when re-checked finely, and planners on a certified world give paths that re-check
+free."""
 
 import numpy as np
 import pytest
@@ -121,7 +122,8 @@ def test_planners_on_certified_edges_report_no_path_solved_that_collides_when_re
     from mnp_drake.audit import certified_planning_fuzz
 
     planners = ["rrtconnect", "mnp", "uninformed_origin"]
-    # each planner returns at its first solution; the long limit only keeps a loaded machine from timing one out
+    # each planner returns at its first solution; the long limit only keeps a loaded machine from timing one
+    # out
     result = certified_planning_fuzz(
         "link2", planners, envs=1, queries_per_env=3, time_limit=20.0, seed=1, progress=False
     )
@@ -157,9 +159,10 @@ def test_where_drake_cannot_measure_a_distance_the_walk_measures_beside_it_or_ca
     assert not any(world.edge_is_free(q.start, q.goal) for q in queries)
 
 
-# A link2 edge in simple2d environment 907 (found by scripts/fuzz_planning.py, Informed-RRT*): the arm's last link
-# slides along a block and grazes it from t = 0.56 to 0.71, while at the end Drake's box-box distance reports
-# 1.19 m where the gap is about 0.56 m, so a walk that trusted Drake jumped from the end over the collision.
+# A link2 edge in simple2d environment 907 (found by scripts/fuzz_planning.py, Informed-RRT*): the arm's last
+# link slides along a block and grazes it from t = 0.56 to 0.71, while at the end Drake's box-box distance
+# reports 1.19 m where the gap is about 0.56 m, so a walk that trusted Drake jumped from the end over the
+# collision.
 _LINK2_GRAZE = (
     np.array([-8.576756736274568, 3.367948239892324, 1.8886861007220188, 0.39436624934587716]),
     np.array([-6.566643488722252, 3.2566672402966828, 1.8849293531591083, 0.30390461843868505]),
@@ -175,6 +178,7 @@ def test_an_edge_where_drakes_box_distance_is_too_large_is_not_called_free():
     end = np.concatenate(checker.clearances(b, 3.0))
     drake = world.checker.CalcRobotClearance(b, 3.0).distances()
     assert drake.min() > 1.1  # what Drake says at the end
-    # the link touches the block by t = 0.72, so its clearance at the end is at most the motion bound of that stretch
+    # the link touches the block by t = 0.72, so its clearance at the end is at most the motion bound of that
+    # stretch
     reach = float(checker.bounds.rates[-1] @ np.abs(b - a)) * (1.0 - 0.72)
     assert drake.min() > reach > end.min()

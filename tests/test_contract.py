@@ -1,4 +1,5 @@
-"""One planner contract: every registry planner made and called the same way, on a world or a user's checker."""
+"""One planner contract: every registry planner made and called the same way, on a world or a user's
+checker."""
 
 import numpy as np
 import pytest

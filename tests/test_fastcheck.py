@@ -1,4 +1,5 @@
-"""The compiled sphere check: its sphere model covers the robot's collision geometry, and its answers are Drake's."""
+"""The compiled sphere check: its sphere model covers the robot's collision geometry, and its answers are
+Drake's."""
 
 import importlib.resources
 
@@ -25,7 +26,8 @@ SMALL_ROBOTS = [
 
 
 def _surface(shape, rng: np.random.Generator, n: int = 4000) -> np.ndarray:
-    """Points on the surface of a Drake shape (and, for meshes, of the convex hull Drake collides), shape (n', 3)."""
+    """Points on the surface of a Drake shape (and, for meshes, of the convex hull Drake collides), shape (n',
+    3)."""
     u = rng.normal(size=(n, 3))
     u /= np.linalg.norm(u, axis=1, keepdims=True)
     if isinstance(shape, Sphere):
@@ -132,8 +134,8 @@ def test_fast_answers_equal_drakes_on_random_configurations_and_edges(robot, fam
 
 
 def test_configurations_in_contact_are_left_to_drake_and_answered_as_drake_does():
-    """A point robot moved across a box's face in 0.1 mm steps: the spheres leave the contact band to Drake, and
-    every answer there is Drake's."""
+    """A point robot moved across a box's face in 0.1 mm steps: the spheres leave the contact band to Drake,
+    and every answer there is Drake's."""
     scene = Scene((box_obstacle("block", (0.0, 0.0, 0.0), (5.0, 5.0, 1.0)),))
     fast = make_world("point2d", scene, parallelism=1)
     drake = make_world("point2d", scene, parallelism=1, collision="drake")
@@ -218,8 +220,8 @@ def test_a_checker_with_its_own_metric_is_checked_by_drake_alone():
 
 
 def test_a_certified_edge_that_crosses_a_thin_wall_between_two_fixed_steps_is_not_free():
-    """point2d's edge step is 0.3 m: an edge of one step over a 5 cm wall has both checked ends clear, so the fixed
-    step calls it free; the certified walk on the spheres (and Drake behind it) must not."""
+    """point2d's edge step is 0.3 m: an edge of one step over a 5 cm wall has both checked ends clear, so the
+    fixed step calls it free; the certified walk on the spheres (and Drake behind it) must not."""
     scene = Scene((box_obstacle("wall", (0.0, 0.0, 0.0), (0.05, 4.0, 1.0)),))
     a, b = np.array([-0.149, 0.0]), np.array([0.149, 0.0])
     fixed = make_world("point2d", scene, env_collision_padding=0.0)

@@ -156,7 +156,8 @@ def test_a_second_sampled_pass_only_adds_solutions():
 
 
 def test_trees_that_connect_through_a_colliding_step_get_another_pass():
-    # one candidate a step: a step whose candidate collides keeps it, and the trees may still connect through it
+    # one candidate a step: a step whose candidate collides keeps it, and the trees may still connect through
+    # it
     world = unseen_world("point2d")
     base = MnpPlanner(
         _untrained("point2d"),
@@ -345,7 +346,8 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
     world = unseen_world("point2d")
     robot = get_robot("point2d")
     no_cloud = np.zeros((0, 2))
-    # a spread of half the normalized box: many candidates fall beyond the joint limits and are clipped onto them
+    # a spread of half the normalized box: many candidates fall beyond the joint limits and are clipped onto
+    # them
     first = UninformedPlanner(
         robot,
         UninformedSampler(step=0.3, sigma=0.5),

@@ -676,7 +676,8 @@ def test_the_mode_objective_that_keeps_sides_gives_no_gradient_across_the_line()
         grads[keep] = (float(value.detach()), log_w.grad[0])
     assert grads[True][0] == pytest.approx(grads[False][0])  # the same objective
     # raising every log weight on one side (each side's own split unchanged) moves weight across the line:
-    # the plain objective is pushed by it, the kept one not at all, and still moves weight within the left side
+    # the plain objective is pushed by it, the kept one not at all, and still moves weight within the left
+    # side
     assert abs(float(grads[False][1][left].sum())) > 1e-2
     assert abs(float(grads[True][1][left].sum())) < 1e-12 and float(grads[True][1][1]) > 1e-2
     with pytest.raises(ValueError, match="planar"):
@@ -995,9 +996,9 @@ def test_refresh_republishes_a_shipped_model_from_the_files_it_ships(tmp_path, m
     from mnp_drake.training.publish import SIGMA_SCALES, PublishOptions, refresh
 
     shipped = installed_robots_dir()
-    # a copy of the shipped robots/, so that the test leaves the installed one alone; the card's benchmark workers
-    # are fresh processes that load point2d from the installed one, so this test asserts what refresh writes, not
-    # the card's figures
+    # a copy of the shipped robots/, so that the test leaves the installed one alone; the card's benchmark
+    # workers are fresh processes that load point2d from the installed one, so this test asserts what refresh
+    # writes, not the card's figures
     robots = tmp_path / "robots"
     shutil.copytree(shipped / "point2d", robots / "point2d")
     shutil.copyfile(shipped / "models.yaml", robots / "models.yaml")

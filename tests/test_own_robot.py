@@ -177,7 +177,8 @@ def test_a_data_defined_family_is_seeded_split_and_checked(tmp_path):
 
 
 def test_a_built_in_family_can_be_written_as_a_family_file():
-    """simple2d as data: seven 5 m blocks with centres uniform in [-15, 15]² (its own seeds differ by name)."""
+    """simple2d as data: seven 5 m blocks with centres uniform in [-15, 15]² (its own seeds differ by
+    name)."""
     from mnp_drake.family_files import DataFamily
 
     family = DataFamily(
@@ -355,7 +356,8 @@ def test_the_readme_worked_example_runs_end_to_end(tmp_path, capsys):
         == 0
     )
     assert "| arm4 |" in (bench / "tables.md").read_text() and (bench / "time_arm4.png").is_file()
-    # publish on a user's robot: tunes both spreads, records them in the checkpoint, writes the card in the run
+    # publish on a user's robot: tunes both spreads, records them in the checkpoint, writes the card in the
+    # run
     assert (
         main(
             [

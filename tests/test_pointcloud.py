@@ -68,7 +68,8 @@ def test_family_clouds_default_size_reproducible_on_surfaces(robot, family, n):
 def test_planar_cloud_is_the_section_boundary():
     world = make_world("point2d", make_scene("simple2d", 1))
     pts = sample_surface_points(world, 300, seed=0)
-    # every point is on a block's edge: distance 2.5 from its centre along one axis, at most 2.5 along the other
+    # every point is on a block's edge: distance 2.5 from its centre along one axis, at most 2.5 along the
+    # other
     centres = np.array([o.position[:2] for o in world.scene.obstacles])
     d = np.abs(pts[:, None, :] - centres[None])
     on_edge = (np.isclose(d.max(axis=2), 2.5, atol=1e-9)).any(axis=1)

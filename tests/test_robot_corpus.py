@@ -1,5 +1,6 @@
-"""Real robot descriptions (robots/corpus.yaml, from the example-robot-data package) tried as a new user would:
-load, sphere model, plan among boxes with RRT-Connect and the network-free planner, time, simulate, replay."""
+"""Real robot descriptions (robots/corpus.yaml, from the example-robot-data package) tried as a new user
+would: load, sphere model, plan among boxes with RRT-Connect and the network-free planner, time, simulate,
+replay."""
 
 import importlib.metadata
 import importlib.resources

@@ -1,5 +1,5 @@
-"""Smooth trajectories: corners blended within the deviation bound, every limit kept at 1 kHz, blends that would
-collide shrunk or dropped, and a planned Panda query simulated collision-free."""
+"""Smooth trajectories: corners blended within the deviation bound, every limit kept at 1 kHz, blends that
+would collide shrunk or dropped, and a planned Panda query simulated collision-free."""
 
 import numpy as np
 import pytest

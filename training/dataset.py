@@ -95,9 +95,9 @@ def load_dataset(folder: str | Path) -> ExpertDataset:
 
 
 def merge_datasets(datasets: list[ExpertDataset]) -> ExpertDataset:
-    """One dataset of several jobs' paths in the same family (for example a second ``generate`` job with another
-    seed, which adds paths to the same environments): each environment's paths in the given order, and its cloud
-    from the first dataset that has it. The digest is that of the parts' digests, in order."""
+    """One dataset of several jobs' paths in the same family (for example a second ``generate`` job with
+    another seed, which adds paths to the same environments): each environment's paths in the given order, and
+    its cloud from the first dataset that has it. The digest is that of the parts' digests, in order."""
     if not datasets:
         raise ValueError("datasets: expected at least one dataset")
     first = datasets[0]
@@ -248,10 +248,10 @@ def label_environments(
     probes_per_tuple: int = 0,
     cspace_points: int = 0,
 ) -> None:
-    """Add the auxiliary objectives' labels to each environment's tuples, in place, building each environment's
-    world once for all of them: ``occupancy_points`` workspace points (see ``_label_occupancy``),
-    ``probes_per_tuple`` configurations around each c_t (``_label_probes``) and ``cspace_points`` configurations
-    uniform in the joint limits (``_label_cspace``); 0 skips a kind."""
+    """Add the auxiliary objectives' labels to each environment's tuples, in place, building each
+    environment's world once for all of them: ``occupancy_points`` workspace points (see
+    ``_label_occupancy``), ``probes_per_tuple`` configurations around each c_t (``_label_probes``) and
+    ``cspace_points`` configurations uniform in the joint limits (``_label_cspace``); 0 skips a kind."""
     from mnp_drake.collision import make_world
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
@@ -271,8 +271,8 @@ def label_environments(
 
 def _label_occupancy(t: EnvironmentTuples, world, points_per_env: int, rng: np.random.Generator) -> None:
     """Label ``points_per_env`` workspace points inside/outside the environment's obstacles (by SceneGraph's
-    signed distance): half uniform in the cloud's bounding box grown by 10 %, half near the cloud (each a cloud
-    point moved by 2 % of the box's size), where the boundary is."""
+    signed distance): half uniform in the cloud's bounding box grown by 10 %, half near the cloud (each a
+    cloud point moved by 2 % of the box's size), where the boundary is."""
     from mnp_drake.pointcloud import obstacle_occupancy
 
     lo, hi = t.cloud.min(axis=0), t.cloud.max(axis=0)
@@ -290,8 +290,8 @@ def _label_probes(t: EnvironmentTuples, world, spec, per_tuple: int, rng: np.ran
     """Label ``per_tuple`` configurations around each tuple's c_t free or colliding (by the robot's collision
     checker). Each probe is c_t + δ, δ a step as long as the tuple's own (|c_{t+1} − c_t|, times U(0.3, 1.2))
     toward c_{t+1}, toward c_goal or in a random direction (a third each), plus Gaussian noise of 15 % of the
-    step per coordinate, clipped to the joint limits: the places the planner's candidates fall, on both sides of
-    the obstacle the expert went round."""
+    step per coordinate, clipped to the joint limits: the places the planner's candidates fall, on both sides
+    of the obstacle the expert went round."""
     n, d = t.current.shape
     step = t.target - t.current  # (T, d)
     length = np.linalg.norm(step, axis=1, keepdims=True)[:, None, :]  # (T, 1, 1)

@@ -1,4 +1,5 @@
-"""Expert data: non-trivial queries in a family's environments, solved by OMPL's BIT* or RRT* on Drake's checker.
+"""Expert data: non-trivial queries in a family's environments, solved by OMPL's BIT* or RRT* on Drake's
+checker.
 
 A dataset is a folder::
 
@@ -7,10 +8,10 @@ A dataset is a folder::
     ...
 
 Each shard is written atomically (a temporary file, then a rename) by the driver process, so a job killed at
-any point leaves only whole shards; running the same command again skips them and makes the rest. Each shard is
-planned in a fresh process seeded from (config seed, shard number), so OMPL's process-wide seed applies to it.
-OMPL's planners are anytime: the same seed gives the same queries, but a path found within a time limit depends
-on the machine's speed.
+any point leaves only whole shards; running the same command again skips them and makes the rest. Each shard
+is planned in a fresh process seeded from (config seed, shard number), so OMPL's process-wide seed applies to
+it. OMPL's planners are anytime: the same seed gives the same queries, but a path found within a time limit
+depends on the machine's speed.
 """
 
 from __future__ import annotations
@@ -57,13 +58,13 @@ class GenerateConfig:
             ``rrtstar``, ...; a feasible planner such as ``rrtconnect`` gives near-optimal paths only with
             ``simplify_time`` and ``runs``).
         time_limit: seconds per planner run at most.
-        simplify_time: seconds of OMPL's PathSimplifier after each run (0: the planner's raw path); it makes at
-            least one whole pass (see :class:`~mnp_drake.ompl_planners.OmplOptions`).
+        simplify_time: seconds of OMPL's PathSimplifier after each run (0: the planner's raw path); it makes
+            at least one whole pass (see :class:`~mnp_drake.ompl_planners.OmplOptions`).
         contract_first: contract each raw path with the paper's PathSimplify before OMPL's simplifier (see
             :class:`~mnp_drake.ompl_planners.OmplOptions`); it makes the whole pass cheaper.
         convergence: each run stops as soon as its path cost has stopped improving (see
-            :class:`~mnp_drake.ompl_planners.ConvergenceStop`; its ``min_time`` is the least a run plans); None
-            runs every run for the whole ``time_limit``.
+            :class:`~mnp_drake.ompl_planners.ConvergenceStop`; its ``min_time`` is the least a run plans);
+            None runs every run for the whole ``time_limit``.
         runs: planner runs per query; the shortest path is kept ("best of runs").
         max_ratio: drop a query whose longest run is more than this times its shortest (the planner has not
             converged there); it is replaced by another query.
@@ -73,16 +74,17 @@ class GenerateConfig:
             paths, small enough to commit) and :func:`environment_cloud` remakes it from the seed when read.
         seed: seeds the queries, the clouds and OMPL.
         workers: parallel processes.
-        query_batch: queries drawn at a time from the family's sampler, used in turn (a dropped query is replaced
-            by the next one); one per draw (1) is how the first datasets were made, and a larger batch saves
-            most of the sampler's rejected work (uniform queries check their straight edges in a batch).
+        query_batch: queries drawn at a time from the family's sampler, used in turn (a dropped query is
+            replaced by the next one); one per draw (1) is how the first datasets were made, and a larger
+            batch saves most of the sampler's rejected work (uniform queries check their straight edges in a
+            batch).
         queries: the query sampler, a name in :data:`~mnp_drake.queries.QUERY_SAMPLERS`: ``family`` (the scene
-            family's queries: uniform, or grasp goals for ``panda_mbm``) or ``blocked`` (the 2-D point straight
-            through a block, :func:`~mnp_drake.queries.blocked_queries`).
+            family's queries: uniform, or grasp goals for ``panda_mbm``) or ``blocked`` (the 2-D point
+            straight through a block, :func:`~mnp_drake.queries.blocked_queries`).
         expert_padding: collision padding (m) the expert plans with, in place of the robot's
             ``env_collision_padding``: a larger one keeps its paths (and the queries' ends) that far from the
-            obstacles, so the next configurations a network learns do not graze them. None: the robot's. The clouds
-            are the same either way.
+            obstacles, so the next configurations a network learns do not graze them. None: the robot's. The
+            clouds are the same either way.
         collision: which check answers the expert's queries (``spheres``, the default, or ``drake``; see
             :class:`mnp_drake.collision.Collision`); the answers, and so the paths, are the same.
     """

@@ -1,5 +1,6 @@
-"""Shipping a trained model: tune its sampling (spread and weight temperature) on seen environments, copy it into
-``robots/``, register it in ``robots/models.yaml``, evaluate it on unseen environments, and write its model card.
+"""Shipping a trained model: tune its sampling (spread and weight temperature) on seen environments, copy it
+into ``robots/``, register it in ``robots/models.yaml``, evaluate it on unseen environments, and write its
+model card.
 
     mnp-drake publish --run runs/point2d_mnp --name point2d [--mpnet-run runs/point2d_mpnet]
 """
@@ -29,14 +30,16 @@ logger = logging.getLogger(__name__)
 PAPER_DATA = "900 environments x 400 paths (Panda: 10 x 1000)"
 SIGMA_SCALES = (1.0, 1.5, 2.0)
 """The sampling spreads tried when a model is published. A mixture that needs its sigmas widened more than
-twice to plan has not learned where to go (the first shipped models needed up to 16, a near-uniform sampler)."""
+twice to plan has not learned where to go (the first shipped models needed up to 16, a near-uniform
+sampler)."""
 WEIGHT_TEMPERATURES = (1.0, math.inf)
-"""The temperatures on the mixture weights tried with each spread: the learned weights, and equal ones (a sharp
-mixture's minor modes are often the free way round an obstacle)."""
+"""The temperatures on the mixture weights tried with each spread: the learned weights, and equal ones (a
+sharp mixture's minor modes are often the free way round an obstacle)."""
 
 
 class SamplingCost(str, enum.Enum):
-    """What the tuner minimizes among the samplings that plan as well as the best (:func:`choose_sampling`)."""
+    """What the tuner minimizes among the samplings that plan as well as the best
+    (:func:`choose_sampling`)."""
 
     EDGE_CHECKS = "edge_checks"
     """Mean edge checks a query: each one Drake call, whatever its length."""
@@ -47,10 +50,11 @@ class SamplingCost(str, enum.Enum):
 
 @dataclass(frozen=True)
 class SamplingScore:
-    """One sampling on the tuning queries, planned without repair (MNP(Origin) or Uninformed(Origin)) or with the
-    repair the model plans with (:attr:`PublishOptions.tune_with_repair`): success rate, mean edge checks a query
-    (solved or not), mean path length over the straight-line distance from start to goal, over the solved queries
-    (NaN if none), and mean configurations Drake checked a query (solved or not; ``PlanStats.configurations``)."""
+    """One sampling on the tuning queries, planned without repair (MNP(Origin) or Uninformed(Origin)) or with
+    the repair the model plans with (:attr:`PublishOptions.tune_with_repair`): success rate, mean edge checks
+    a query (solved or not), mean path length over the straight-line distance from start to goal, over the
+    solved queries (NaN if none), and mean configurations Drake checked a query (solved or not;
+    ``PlanStats.configurations``)."""
 
     success: float
     edge_checks: float
@@ -63,9 +67,9 @@ class SamplingScore:
 
 @dataclass(frozen=True)
 class SamplingChoice:
-    """What tuning chose: ``sigma_scale``, ``weight_temperature`` (1 for the network-free sampler, which has no
-    mixture weights: ``uninformed``), ``rank_candidates``, and the score of every sampling tried, keyed by (scale,
-    temperature, ranked)."""
+    """What tuning chose: ``sigma_scale``, ``weight_temperature`` (1 for the network-free sampler, which has
+    no mixture weights: ``uninformed``), ``rank_candidates``, and the score of every sampling tried, keyed by
+    (scale, temperature, ranked)."""
 
     sigma_scale: float
     weight_temperature: float
@@ -74,16 +78,16 @@ class SamplingChoice:
     uninformed: bool = False
 
     def recommended(self, prefix: str = "") -> dict:
-        """The choice as models.yaml and a checkpoint's ``recommended`` record it (``prefix`` names the planner
-        kind: "" for MNP, ``uninformed_`` for its ablation)."""
+        """The choice as models.yaml and a checkpoint's ``recommended`` record it (``prefix`` names the
+        planner kind: "" for MNP, ``uninformed_`` for its ablation)."""
         fields = {"sigma_scale": self.sigma_scale, "rank_candidates": self.rank_candidates}
         if not self.uninformed:
             fields["weight_temperature"] = self.weight_temperature
         return {prefix + k: v for k, v in fields.items()}
 
     def describe(self) -> str:
-        """The scores for a model card: ``scale/temperature/order: success, edge checks, configurations, relative
-        length``."""
+        """The scores for a model card: ``scale/temperature/order: success, edge checks, configurations,
+        relative length``."""
         return ", ".join(
             f"{sampling_label(s, t, r)}: {v.success:.2f}, {v.edge_checks:.0f}, {v.configurations:.0f}, "
             f"{v.relative_length:.2f}"
@@ -115,12 +119,12 @@ def sampling_score(
     replanner: str = "none",
     planner_options: dict | None = None,
 ) -> SamplingScore:
-    """MNP with ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` over ``queries`` queries in each of
-    ``envs``, repaired by ``replanner`` (a :class:`~mnp_drake.learned_planners.Replanner` value; ``none``:
-    MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's instead.
-    ``planner_options``: further :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` the model plans with
-    (its ``sampled_passes``, ``shortcut_steps`` and ``check_batch`` in ``robots/models.yaml``), so that what is scored
-    is what ships."""
+    """MNP with ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` over ``queries`` queries in
+    each of ``envs``, repaired by ``replanner`` (a :class:`~mnp_drake.learned_planners.Replanner` value;
+    ``none``: MNP(Origin)); with ``uninformed`` (an UninformedSampler), the network-free ablation's instead.
+    ``planner_options``: further :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` the model plans
+    with (its ``sampled_passes``, ``shortcut_steps`` and ``check_batch`` in ``robots/models.yaml``), so that
+    what is scored is what ships."""
     from mnp_drake.collision import make_world
     from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
     from mnp_drake.ompl_planners import seed_ompl
@@ -173,9 +177,9 @@ def choose_sampling(
     uninformed: bool = False,
     cost: SamplingCost = SamplingCost.EDGE_CHECKS,
 ) -> SamplingChoice:
-    """The sampling of least ``cost`` among those whose success is within ``success_tolerance`` (a fraction) of
-    the best and whose relative path length is within ``length_tolerance`` (a fraction) of the shortest of those;
-    ties go to the smaller scale, then the smaller temperature, then ranked."""
+    """The sampling of least ``cost`` among those whose success is within ``success_tolerance`` (a fraction)
+    of the best and whose relative path length is within ``length_tolerance`` (a fraction) of the shortest of
+    those; ties go to the smaller scale, then the smaller temperature, then ranked."""
     cost = SamplingCost(cost)
     best = max(v.success for v in scores.values())
     eligible = [k for k, v in scores.items() if v.success >= best - success_tolerance - 1e-12]
@@ -214,8 +218,9 @@ def tune_sampling(
 ) -> SamplingChoice:
     """Tune MNP's ``sigma_scale``, ``weight_temperature`` and ``rank_candidates`` on ``envs`` (seen
     environments) by its success, its path length and its ``cost`` (:func:`choose_sampling`), planned with
-    ``replanner`` (``none``: MNP(Origin)) and ``planner_options`` (:func:`sampling_score`); with ``uninformed`` (an
-    UninformedSampler), the network-free ablation's scale and order by the same rule (its temperature is 1)."""
+    ``replanner`` (``none``: MNP(Origin)) and ``planner_options`` (:func:`sampling_score`); with
+    ``uninformed`` (an UninformedSampler), the network-free ablation's scale and order by the same rule (its
+    temperature is 1)."""
     temperatures = temperatures if uninformed is None else (1.0,)
     scores = {
         (s, t, r): sampling_score(
@@ -239,9 +244,10 @@ def tune_sampling(
 
 
 def _tuning_rule(options: PublishOptions, entry: dict) -> dict:
-    """The keyword arguments of :func:`tune_sampling` that ``options`` set, for a model whose ``models.yaml`` entry
-    is ``entry`` (empty for a user's robot): its repair is scored where ``tune_with_repair`` asks for it, and its
-    other planner fields (:data:`~mnp_drake.models.PLANNER_KEYS`) always, since they change what a sampling costs."""
+    """The keyword arguments of :func:`tune_sampling` that ``options`` set, for a model whose ``models.yaml``
+    entry is ``entry`` (empty for a user's robot): its repair is scored where ``tune_with_repair`` asks for
+    it, and its other planner fields (:data:`~mnp_drake.models.PLANNER_KEYS`) always, since they change what a
+    sampling costs."""
     fields = {
         k: v for k, v in ModelProfile.from_entry(entry, "the model's entry").planner if k != "replanner"
     }
@@ -269,8 +275,8 @@ class PublishOptions:
     eval_envs: unseen environments for the card's numbers.
     queries: queries per environment.
     time_limit: planning budget per query for the card (s).
-    success_tolerance: MNP(Origin) success (a fraction of the tuning queries) the tuner gives up for fewer edge
-        checks: it picks the sampling with the fewest among those within this of the best...
+    success_tolerance: MNP(Origin) success (a fraction of the tuning queries) the tuner gives up for fewer
+        edge checks: it picks the sampling with the fewest among those within this of the best...
     length_tolerance: ...and whose mean path length (over the straight-line distance) is within this fraction
         of the shortest of those (fewer edge checks bought with wandering paths are not a better planner).
     cost: what "fewest" counts (:class:`SamplingCost`): edge checks, or the configurations Drake checks along
@@ -315,12 +321,12 @@ def publish(
     uninformed: dict | None = None,
     keep_sampling: bool = False,
 ) -> Path:
-    """Ship ``checkpoint`` of ``run`` (a file in it: ``best.pt``, or an ``epoch_NNN.pt`` that ``training.select`` chose)
-    and the best checkpoint of ``mpnet_run`` as model ``name``; returns the card's path. ``uninformed``: the
-    network-free Gaussian's ``step`` and ``sigma`` where the checkpoint records none (a model given its ablation
-    after training, by :func:`calibrate_uninformed`). ``keep_sampling``: keep the sampling ``robots/models.yaml``
-    ships for the model and its ablation (a shipped model only); the samplings are still scored on the tuning
-    queries, and the card says what the rule would have chosen."""
+    """Ship ``checkpoint`` of ``run`` (a file in it: ``best.pt``, or an ``epoch_NNN.pt`` that
+    ``training.select`` chose) and the best checkpoint of ``mpnet_run`` as model ``name``; returns the card's
+    path. ``uninformed``: the network-free Gaussian's ``step`` and ``sigma`` where the checkpoint records none
+    (a model given its ablation after training, by :func:`calibrate_uninformed`). ``keep_sampling``: keep the
+    sampling ``robots/models.yaml`` ships for the model and its ablation (a shipped model only); the samplings
+    are still scored on the tuning queries, and the card says what the rule would have chosen."""
     from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
     from mnp_drake.reports import summarize
     from mnp_drake.scenes import get_family
@@ -519,9 +525,10 @@ def publish(
 
 def refresh(name: str, options: PublishOptions = PublishOptions(), *, keep_sampling: bool = False) -> Path:
     """Publish the shipped model ``name`` again from the checkpoints it ships, with no run folder: re-tune its
-    sampling and re-measure its card under the planner fields ``robots/models.yaml`` now gives it (after a change
-    of its ``sampled_passes``, say, or of the planner). Its weights, MPNet and NLL curve stay as they are; returns
-    the card's path. ``keep_sampling``: re-measure the card at the sampling it ships (:func:`publish`)."""
+    sampling and re-measure its card under the planner fields ``robots/models.yaml`` now gives it (after a
+    change of its ``sampled_passes``, say, or of the planner). Its weights, MPNet and NLL curve stay as they
+    are; returns the card's path. ``keep_sampling``: re-measure the card at the sampling it ships
+    (:func:`publish`)."""
     from mnp_drake.models import pretrained_models
 
     models = pretrained_models()

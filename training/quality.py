@@ -1,7 +1,8 @@
-"""How near-optimal the expert's paths are: a data job's planner (with its convergence stop) against long runs of
-BIT* on the same queries.
+"""How near-optimal the expert's paths are: a data job's planner (with its convergence stop) against long runs
+of BIT* on the same queries.
 
-    python scripts/expert_quality.py --config training/configs/point2d_data.yaml --queries 30 --reference-time 5
+    python scripts/expert_quality.py --config training/configs/point2d_data.yaml --queries 30 --reference-time
+    5
 """
 
 from __future__ import annotations
@@ -44,9 +45,9 @@ class ExpertQuality:
 def expert_quality(
     config: GenerateConfig, queries: int, reference_time: float, *, seed: int = 0, progress: bool = True
 ) -> ExpertQuality:
-    """Plan ``queries`` queries of ``config`` 's environments (one per environment, cycling) with its expert and
-    with BIT* for ``reference_time`` seconds (no convergence stop), and compare the lengths (the reference is
-    the shorter of the two, so a ratio is at least 1)."""
+    """Plan ``queries`` queries of ``config`` 's environments (one per environment, cycling) with its expert
+    and with BIT* for ``reference_time`` seconds (no convergence stop), and compare the lengths (the reference
+    is the shorter of the two, so a ratio is at least 1)."""
     from mnp_drake.collision import make_world
     from mnp_drake.ompl_planners import BITStar, OmplOptions, seed_ompl
     from mnp_drake.planning import PlanningProblem

@@ -1,10 +1,11 @@
 """Choosing a run's epoch by the paper's multimodality study on its held-out environments.
 
-A run trained with ``keep_epochs`` keeps every epoch's weights. The held-out NLL that picks ``best.pt`` does not see
-what the multimodality target asks (modes on both sides of a block, few colliding next configurations), and on the
-2-D point that share moves by 10-15 points from one epoch to the next. :func:`score_epochs` runs the study
-(:mod:`mnp_drake.multimodality`) on the run's validation environments, which are of the seen split and never
-trained on, so that choosing an epoch by it leaves the unseen environments for the report.
+A run trained with ``keep_epochs`` keeps every epoch's weights. The held-out NLL that picks ``best.pt`` does
+not see what the multimodality target asks (modes on both sides of a block, few colliding next
+configurations), and on the 2-D point that share moves by 10-15 points from one epoch to the next.
+:func:`score_epochs` runs the study (:mod:`mnp_drake.multimodality`) on the run's validation environments,
+which are of the seen split and never trained on, so that choosing an epoch by it leaves the unseen
+environments for the report.
 
     python scripts/select_epoch.py runs/point2d_finetune_keep --data data/point2d
 """

@@ -5,7 +5,8 @@ tuples from each, so the encoder runs once per environment per step, not once pe
 over a 1400-point cloud for every tuple of a 512 batch would be hundreds of GFLOP a step).
 
 The output folder holds ``last.pt`` (with the optimizer state, to resume), ``best.pt`` (lowest validation
-score: see ``TrainConfig.patience``), ``train.yaml`` (the config), ``loss.png`` and, after export, ``model.pt2`` (a torch.export program).
+score: see ``TrainConfig.patience``), ``train.yaml`` (the config), ``loss.png`` and, after export,
+``model.pt2`` (a torch.export program).
 """
 
 from __future__ import annotations
@@ -53,24 +54,25 @@ class TrainConfig:
         weight_decay: Adam's L2 penalty.
         validation_fraction: share of environments held out for validation.
         patience: stop after this many epochs without a better validation score: the held-out NLL, plus
-            ``mode_weight`` times the held-out mode objective where that is trained (``best.pt`` is the epoch of the
-            best score).
+            ``mode_weight`` times the held-out mode objective where that is trained (``best.pt`` is the epoch
+            of the best score).
         max_step: resample expert paths so that no step is longer than this (configuration units); None keeps
             the planner's waypoints (the paper's tuples).
-        blocked_only: train only on tuples whose goal is not in straight sight along the expert path (drop each
-            path's last straight segment; see training.dataset.make_tuples): the states the planner asks about.
-        point_frequencies: MNP: Fourier features per point coordinate in the encoder (see MNPConfig); None: the
-            preset's.
+        blocked_only: train only on tuples whose goal is not in straight sight along the expert path (drop
+            each path's last straight segment; see training.dataset.make_tuples): the states the planner asks
+            about.
+        point_frequencies: MNP: Fourier features per point coordinate in the encoder (see MNPConfig); None:
+            the preset's.
         latent_norm: MNP: layer-normalize Z (see MNPConfig); None: the preset's.
         occupancy_weight: MNP: weight of the encoder's auxiliary objective (binary cross-entropy of whether a
-            workspace point lies inside an obstacle, predicted from [Z, point]); 0 trains by the NLL alone, which
-            leaves Z nearly the same in every environment (DESIGN.md, round 2).
+            workspace point lies inside an obstacle, predicted from [Z, point]); 0 trains by the NLL alone,
+            which leaves Z nearly the same in every environment (docs/design.md).
         occupancy_hidden: widths of the occupancy head's MLP.
         occupancy_points: labelled points per environment (half uniform, half near the obstacles' surfaces).
         occupancy_batch: of those, points per environment in a training step.
         probe_weight: MNP: weight of the planning net's auxiliary objective (binary cross-entropy of whether a
-            configuration c_t + δ near each tuple's c_t collides, predicted from the planning MLP's features and
-            δ; see training.dataset.label_environments); 0 for none.
+            configuration c_t + δ near each tuple's c_t collides, predicted from the planning MLP's features
+            and δ; see training.dataset.label_environments); 0 for none.
         probe_hidden: widths of the probe head's MLP.
         probe_per_tuple: labelled configurations per tuple.
         cspace_weight: MNP: weight of the encoder's configuration-space objective (binary cross-entropy of
@@ -80,38 +82,40 @@ class TrainConfig:
         cspace_hidden: widths of its head's MLP.
         cspace_points: labelled configurations per environment.
         cspace_batch: of those, configurations per environment in a training step.
-        mode_weight: MNP with ``cspace_weight``: weight of the planning net's mode objective, the mixture weight on
-            components whose edge from c_t the configuration-space head predicts colliding
-            (:meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`, the head held fixed in it); 0 for none.
-            The NLL alone leaves 58 % of the shipped point2d mixture's weight on such modes in unseen scenes
-            (``mnp-drake multimodality``).
+        mode_weight: MNP with ``cspace_weight``: weight of the planning net's mode objective, the mixture
+            weight on components whose edge from c_t the configuration-space head predicts colliding
+            (:meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`, the head held fixed in it); 0 for
+            none. The NLL alone leaves 58 % of the shipped point2d mixture's weight on such modes in unseen
+            scenes (``mnp-drake multimodality``).
         mode_edge_points: configurations of each edge c_t → μ_k at which the mode objective asks the head.
         mode_cross_entropy: score each mode by -log P(its edge is free) under the head rather than by P(it
             collides): the gradient then moves modes that lie deep inside an obstacle, not only their weight.
         mode_means_only: the mode objective moves the modes alone, not their weights (``means_only`` of
             :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`): a colliding mode is pushed off the
             obstacle rather than its weight handed to the free one, which empties one side of a block.
-        mode_keep_sides: for a planar configuration space, the mode objective may move weight between the modes on
-            one side of the line c_t → goal but gives no gradient across it (``goal`` of
+        mode_keep_sides: for a planar configuration space, the mode objective may move weight between the
+            modes on one side of the line c_t → goal but gives no gradient across it (``goal`` of
             :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`): a mode clipping a block is pushed out
             rather than its side emptied; the NLL still moves weight as it will.
         mode_sigma_points: the mode objective scores each mode by its edges to μ_k and to μ_k ± σ_k along each
             axis (``sigmas`` of :meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`), which follows the
-            collisions of the mixture's samples, not of its means alone, and narrows a spread that reaches into an
-            obstacle; the head runs at 2d + 1 times the points.
+            collisions of the mixture's samples, not of its means alone, and narrows a spread that reaches
+            into an obstacle; the head runs at 2d + 1 times the points.
         wta_weight: MNP: weight of the relaxed winner-takes-all loss of the mixture's means
-            (:func:`~mnp_drake.networks.relaxed_winner_takes_all`, squared normalized units), which pulls the mean
-            nearest each target toward it; 0 for none.
+            (:func:`~mnp_drake.networks.relaxed_winner_takes_all`, squared normalized units), which pulls the
+            mean nearest each target toward it; 0 for none.
         mode_batch: tuples of each training step the mode objective is taken over (the head runs at K x
-            ``mode_edge_points`` configurations of each: at every tuple it would cost several times the rest of
-            the step).
-        init_from: start from the weights of this model (a checkpoint path or a shipped model's name) instead of
-            random ones: a fine-tuning stage, such as the mode objective once the NLL has converged. It must be of
-            the same kind, robot and network sizes; trained on the same dataset, it must have had the same split
-            (``validation_fraction`` and split seed), so that no held-out environment is trained on. The learning rate
-            schedule and the optimizer start afresh. None: random initial weights.
-        keep_epochs: also keep each epoch's weights as ``epoch_NNN.pt``, for a choice of epoch by a measure the
-            loop does not take (``training.select``: the multimodality study on the held-out environments).
+            ``mode_edge_points`` configurations of each: at every tuple it would cost several times the rest
+            of the step).
+        init_from: start from the weights of this model (a checkpoint path or a shipped model's name) instead
+            of random ones: a fine-tuning stage, such as the mode objective once the NLL has converged. It
+            must be of the same kind, robot and network sizes; trained on the same dataset, it must have had
+            the same split (``validation_fraction`` and split seed), so that no held-out environment is
+            trained on. The learning rate schedule and the optimizer start afresh. None: random initial
+            weights.
+        keep_epochs: also keep each epoch's weights as ``epoch_NNN.pt``, for a choice of epoch by a measure
+            the loop does not take (``training.select``: the multimodality study on the held-out
+            environments).
         seed: seeds the batches and the initial weights, and the split unless ``split_seed`` is set.
         split_seed: seeds the split into training and held-out environments instead of ``seed``, so that a
             fine-tuning stage can be repeated with another ``seed`` on its base's split. None: ``seed``.
@@ -314,8 +318,8 @@ def _batch(
 
 
 _SCENE_LABEL_INPUTS = {"occupancy": "occupancy_points", "cspace": "cspace_configs"}
-"""Per-environment labels (``EnvironmentTuples.<kind>_labels``) by the name of the head (``MNPModel.<kind>``) that
-reads Z and their inputs (the attribute named here)."""
+"""Per-environment labels (``EnvironmentTuples.<kind>_labels``) by the name of the head (``MNPModel.<kind>``)
+that reads Z and their inputs (the attribute named here)."""
 
 
 def _scene_labels(t: EnvironmentTuples, kind: str) -> tuple[np.ndarray, np.ndarray]:
@@ -352,16 +356,17 @@ def evaluate(model: torch.nn.Module, envs: list[EnvironmentTuples], chunk: int =
 
 @dataclass(frozen=True)
 class CloudSwapNLL:
-    """Held-out NLL per tuple (nats; normalized configuration units) of an MNP model with each environment's own
-    cloud and with another environment's: the gap is how much the planning net uses the scene.
+    """Held-out NLL per tuple (nats; normalized configuration units) of an MNP model with each environment's
+    own cloud and with another environment's: the gap is how much the planning net uses the scene.
 
     Attributes:
         environments, tuples: held-out environments and tuples measured (blocked states only).
         own, swapped: mean NLL with the tuple's cloud and with the next environment's (of the whole dataset).
         cspace_own, cspace_swapped: for a model with a configuration-space head, its mean binary cross-entropy
-            (nats) on 4096 configurations per environment, uniform in the joint limits, labelled by the collision
-            checker, with the own and the swapped cloud; None without the head.
-        cspace_base_rate: the share of those configurations in collision (a constant guess scores its entropy).
+            (nats) on 4096 configurations per environment, uniform in the joint limits, labelled by the
+            collision checker, with the own and the swapped cloud; None without the head.
+        cspace_base_rate: the share of those configurations in collision (a constant guess scores its
+        entropy).
     """
 
     environments: int
@@ -379,9 +384,9 @@ class CloudSwapNLL:
 
 @torch.no_grad()
 def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: int = 80) -> CloudSwapNLL:
-    """The NLL with own and swapped clouds on the held-out environments of ``dataset`` (the split it was trained
-    with) of a checkpoint or a shipped model's name, over the tuples of blocked states (the states the planner
-    asks about, whatever tuples the model was trained on)."""
+    """The NLL with own and swapped clouds on the held-out environments of ``dataset`` (the split it was
+    trained with) of a checkpoint or a shipped model's name, over the tuples of blocked states (the states the
+    planner asks about, whatever tuples the model was trained on)."""
     ckpt = load_pretrained(checkpoint, "mnp")
     model, config = ckpt.model.eval(), ckpt.data["train_config"]
     if ckpt.dataset_digest != dataset.digest:
@@ -439,8 +444,8 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
 
 @torch.no_grad()
 def evaluate_scene_head(model: MNPModel, envs: list[EnvironmentTuples], kind: str) -> float:
-    """Mean BCE of the head on Z named ``kind`` (``occupancy``: workspace points; ``cspace``: configurations) over
-    every labelled input of ``envs`` (eval mode)."""
+    """Mean BCE of the head on Z named ``kind`` (``occupancy``: workspace points; ``cspace``: configurations)
+    over every labelled input of ``envs`` (eval mode)."""
     model.eval()
     head, total = getattr(model, kind), 0.0
     for t in envs:
@@ -461,9 +466,9 @@ def evaluate_modes(
     per_env: int = 32,
     sigma_points: bool = False,
 ) -> float:
-    """Mean mode objective (:meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`) over ``per_env`` tuples of
-    each of ``envs``, evenly spaced through its tuples (the same ones every call; eval mode); ``sigma_points``
-    scores each mode's sigma points too, as ``TrainConfig.mode_sigma_points``."""
+    """Mean mode objective (:meth:`~mnp_drake.networks.MNPModel.colliding_mode_weight`) over ``per_env``
+    tuples of each of ``envs``, evenly spaced through its tuples (the same ones every call; eval mode);
+    ``sigma_points`` scores each mode's sigma points too, as ``TrainConfig.mode_sigma_points``."""
     model.eval()
     total, count = 0.0, 0
     for t in envs:
@@ -502,7 +507,8 @@ def evaluate_probes(model: MNPModel, envs: list[EnvironmentTuples]) -> float:
 
 
 LOSS_PLOT_INTERVAL = 30.0
-"""Seconds between redraws of a run's loss.png while it trains (drawing it takes ~0.2 s); it is drawn again at the end."""
+"""Seconds between redraws of a run's loss.png while it trains (drawing it takes ~0.2 s); it is drawn again at
+the end."""
 
 
 def plot_losses(history: list[dict], path: Path, title: str) -> None:
