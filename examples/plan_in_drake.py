@@ -62,7 +62,8 @@ def main(replay: str = "plan_in_drake.html") -> None:
     smooth = result.smooth_trajectory(world.robot, world)
     stop = result.timed_trajectory(world.robot)
     print(
-        f"smooth trajectory: {smooth.end_time():.2f} s under the Panda's limits ({stop.end_time():.2f} s stopping at every waypoint)"
+        f"smooth trajectory: {smooth.end_time():.2f} s under the Panda's limits ({stop.end_time():.2f} s "
+        "stopping at every waypoint)"
     )
     report = simulate(world, smooth, html=replay, path=result.path)
     print(

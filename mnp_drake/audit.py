@@ -19,7 +19,7 @@ the planners' solved paths hold when re-checked finely?
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 import torch
@@ -76,19 +76,23 @@ class AuditReport:
         out = [f"latent Z: spread across environments {100 * self.latent_spread:.2f}% of its magnitude"]
         for name, rate in self.success.items():
             out.append(
-                f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks {self.edge_checks[name]:.1f}, "
+                f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks "
+                f"{self.edge_checks[name]:.1f}, "
                 f"steps whose candidates all collided {100 * self.blocked_steps[name]:.1f}%, path length "
-                f"{self.relative_length[name]:.3f}x Uninformed(Origin)'s (the {self.common_solved} queries all solved)"
+                f"{self.relative_length[name]:.3f}x Uninformed(Origin)'s (the {self.common_solved} queries "
+                "all solved)"
             )
         if self.query_heavy_components is not None:
             out.append(
-                f"query starts (blocked: the straight line to the goal collides): {self.query_heavy_components:.2f} mixture "
+                "query starts (blocked: the straight line to the goal collides): "
+                f"{self.query_heavy_components:.2f} mixture "
                 "components with weight > 0.1 on average"
             )
         if self.heavy_components is not None:
             out.append(
                 f"blocked states: {self.heavy_components:.2f} components with weight > 0.1 on average; "
-                f"{100 * self.two_sided_share:.0f}% have two with weight >= 0.1 on different sides of the block"
+                f"{100 * self.two_sided_share:.0f}% have two with weight >= 0.1 on different sides of the "
+                "block"
             )
         return out
 
@@ -220,7 +224,8 @@ class SamplingResult:
 
     def line(self) -> str:
         return (
-            f"| {self.label} | {self.success:.3f} | {self.edge_checks:.1f} | {1e3 * self.median_time:.1f} ms | "
+            f"| {self.label} | {self.success:.3f} | {self.edge_checks:.1f} | {1e3 * self.median_time:.1f} ms "
+            "| "
             f"{self.common_length:.3f} |"
         )
 

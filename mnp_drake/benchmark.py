@@ -54,8 +54,8 @@ class BenchmarkConfig:
             not the default, the model shipped for the robot in ``family`` where there is one, else the
             robot's (a user's robot has none: its learned planners need one).
         family: the scene family of every robot (a built-in name or a family file); None: each robot's
-        default. problems: a problem file (JSON, see mnp_drake.problems) to plan instead of the families: its
-        robot
+            default.
+        problems: a problem file (JSON, see mnp_drake.problems) to plan instead of the families: its robot
             replaces ``robots``, each of its problems is one "environment", reported under the split
             :func:`problem_group` gives its name.
         seed: seeds queries and planners.

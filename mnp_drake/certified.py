@@ -9,10 +9,10 @@ largest step that keeps every body's (and every self-collision pair's) motion be
 with "in collision" when a clearance falls to zero (the checker's padding, the safety margin, is taken off
 every distance). It walks from both ends in turn, so a collision near either end is found as early as by a
 fixed-step check. Each step stops :data:`MIN_GAP` (10 µm) short of touching, since Drake's box-box distance
-aborts on boxes that touch exactly, and an edge that comes within twice that of anything counts as colliding. Where Drake cannot measure a
-distance, the walk measures a hair along the segment and takes the motion in between off the clearances
-(:data:`NUDGE`); where it cannot there either, the edge is not certified and counts as colliding. (The first
-version checked the rest of such an edge at the fixed step, which is not a proof.)
+aborts on boxes that touch exactly, and an edge that comes within twice that of anything counts as colliding.
+Where Drake cannot measure a distance, the walk measures a hair along the segment and takes the motion in
+between off the clearances (:data:`NUDGE`); where it cannot there either, the edge is not certified and counts
+as colliding. (The first version checked the rest of such an edge at the fixed step, which is not a proof.)
 
 The clearances are proven lower bounds, not Drake's distances as they come: Drake's distance between two boxes
 (FCL's GJK) is sometimes too large, by up to a metre in the planning fuzz, and each distance is therefore

@@ -77,9 +77,8 @@ def save_checkpoint(
 def update_checkpoint(path: str | os.PathLike, **metadata: Any) -> None:
     """Add or replace metadata entries of a checkpoint file in place (atomically), such as the sampling
     spreads ``publish`` tunes (``recommended``); the model and the format keys are left as they are."""
-    data = load_checkpoint(
-        path
-    ).data  # the whole file as read (a readable checkpoint of this format, or ValueError)
+    # the whole file as read (a readable checkpoint of this format, or ValueError)
+    data = load_checkpoint(path).data
     reserved = {
         "format",
         "version",
@@ -124,7 +123,8 @@ def load_checkpoint(
         )
     if data.get("version") != CHECKPOINT_VERSION:
         raise ValueError(
-            f"checkpoint: {path} has version {data.get('version')!r}; this mnp_drake reads {CHECKPOINT_VERSION}"
+            f"checkpoint: {path} has version {data.get('version')!r}; this mnp_drake reads "
+            f"{CHECKPOINT_VERSION}"
         )
     if data.get("kind") not in _KINDS:
         raise ValueError(f"checkpoint: {path} kind {data.get('kind')!r}; expected one of {sorted(_KINDS)}")
@@ -137,7 +137,8 @@ def load_checkpoint(
             )
         if "joint_names" in data and tuple(data["joint_names"]) != robot.joint_names:
             raise ValueError(
-                f"checkpoint: {path} was trained for joints {data['joint_names']}, robot {robot.name!r} has {list(robot.joint_names)}"
+                f"checkpoint: {path} was trained for joints {data['joint_names']}, robot {robot.name!r} has "
+                f"{list(robot.joint_names)}"
             )
         if not (np.allclose(data["lower"], robot.lower) and np.allclose(data["upper"], robot.upper)):
             raise ValueError(

@@ -132,7 +132,8 @@ def robot_from_arguments(args: argparse.Namespace) -> str | None:
     if args.robot_model is None:
         if args.srdf or args.base_frame or facts:
             raise ValueError(
-                f"--srdf, --base-frame{''.join(', --' + k.replace('_', '-') for k in facts)}: they go with --robot-model"
+                f"--srdf, --base-frame{''.join(', --' + k.replace('_', '-') for k in facts)}: they go with "
+                "--robot-model"
             )
         if args.robot is not None:
             get_robot(args.robot)  # an unknown name fails here, naming the shipped robots
@@ -143,7 +144,8 @@ def robot_from_arguments(args: argparse.Namespace) -> str | None:
     if path.suffix.lower() in (".yaml", ".yml"):
         if args.srdf or args.base_frame or facts:
             raise ValueError(
-                "--srdf, --base-frame, the description flags: a robot YAML names its own (keys srdf, base_frame, ...)"
+                "--srdf, --base-frame, the description flags: a robot YAML names its own (keys srdf, "
+                "base_frame, ...)"
             )
         reference = str(path.resolve())
     else:
@@ -165,7 +167,8 @@ def add_collision_argument(p: argparse.ArgumentParser) -> None:
         "--collision",
         choices=["spheres", "drake"],
         default="spheres",
-        help="which check answers: the compiled sphere model with Drake where it cannot decide (default), or Drake alone",
+        help="which check answers: the compiled sphere model with Drake where it cannot decide (default), or "
+        "Drake alone",
     )
 
 
@@ -219,7 +222,8 @@ def _robots(args: argparse.Namespace) -> int:
     for name in available_robots():
         spec = get_robot(name)
         print(
-            f"{name}: d = {spec.dim}, workspace {spec.workspace_dim}-D, edge step {spec.edge_step_size}, family {spec.default_family}"
+            f"{name}: d = {spec.dim}, workspace {spec.workspace_dim}-D, edge step {spec.edge_step_size}, "
+            f"family {spec.default_family}"
         )
         for j, lo, hi, v in zip(spec.joint_names, spec.lower, spec.upper, spec.velocity_limits):
             print(f"  {j:<14} [{lo:+9.4f}, {hi:+9.4f}]  |v| <= {v:g}")
@@ -261,7 +265,8 @@ def _check_robot(args: argparse.Namespace) -> int:
     if report.duration is not None:
         print(
             f"  trajectory {report.duration:.2f} s; simulated: tracking error {report.tracking_error:.2g}, "
-            f"torque {report.torque_ratio:.2f} of the limit, {'collision-free' if report.collision_free else 'IN COLLISION'}"
+            f"torque {report.torque_ratio:.2f} of the limit, "
+            f"{'collision-free' if report.collision_free else 'IN COLLISION'}"
         )
     if args.html:
         print(f"  replay: {args.html}")
@@ -311,7 +316,8 @@ def _scene(args: argparse.Namespace) -> int:
     cloud = sample_surface_points(world, args.points, seed=rng)
     queries = family_queries(world, args.queries, rng)
     print(
-        f"{scene.name} ({family.split(args.index)}): {len(scene.obstacles)} obstacles, {len(cloud)} cloud points, robot {robot.name}"
+        f"{scene.name} ({family.split(args.index)}): {len(scene.obstacles)} obstacles, {len(cloud)} cloud "
+        f"points, robot {robot.name}"
     )
     for i, q in enumerate(queries):
         print(f"  query {i}: start {np.round(q.start, 3).tolist()} goal {np.round(q.goal, 3).tolist()}")
@@ -396,7 +402,8 @@ def load_query_problem(args: argparse.Namespace):
     if args.problems:
         if robot_ref is not None or args.family:
             raise ValueError(
-                "--robot, --robot-model, --family: a problem file names its own robot and scenes; leave them out with --problems"
+                "--robot, --robot-model, --family: a problem file names its own robot and scenes; leave them "
+                "out with --problems"
             )
         ps = load_problems(args.problems)
         if not 0 <= args.problem < len(ps.problems):
@@ -458,11 +465,15 @@ def _plan(args: argparse.Namespace) -> int:
     )
     if result:
         print(
-            f"  length {result.length:.3f}, {len(result.path)} waypoints, {stats.edge_checks} edge and {stats.config_checks} configuration checks"
+            f"  length {result.length:.3f}, {len(result.path)} waypoints, {stats.edge_checks} edge and "
+            f"{stats.config_checks} configuration checks"
         )
         if stats.network_calls:
             print(
-                f"  {stats.network_calls} network calls ({1e3 * stats.network_time:.1f} ms), collision checking {1e3 * stats.collision_time:.1f} ms, {stats.replanned_segments} replanned segments ({1e3 * stats.replan_time:.1f} ms)"
+                f"  {stats.network_calls} network calls ({1e3 * stats.network_time:.1f} ms), collision "
+                f"checking {1e3 * stats.collision_time:.1f} ms, {stats.replanned_segments} replanned "
+                "segments "
+                f"({1e3 * stats.replan_time:.1f} ms)"
             )
     if args.json:
         save_plan(PlanRecord.from_result(world.robot, problem, result), args.json)
@@ -501,7 +512,8 @@ def _simulate_args(p: argparse.ArgumentParser) -> None:
         "--timing",
         choices=["smooth", "stop"],
         default="smooth",
-        help="smooth: corners blended (collision-checked) and timed by Toppra (default); stop: at rest at every waypoint",
+        help="smooth: corners blended (collision-checked) and timed by Toppra (default); stop: at rest at "
+        "every waypoint",
     )
     p.add_argument(
         "--deviation",
@@ -538,7 +550,8 @@ def _simulate(args: argparse.Namespace) -> int:
             ),
         )
         timing_text = (
-            f"smooth, {timing.corners} corners ({timing.shrunk} blends shrunk, {timing.stopped} stops), largest "
+            f"smooth, {timing.corners} corners ({timing.shrunk} blends shrunk, {timing.stopped} stops), "
+            "largest "
             f"limit ratio {max(timing.velocity_ratio, timing.acceleration_ratio):.3f} at 1 kHz, "
             f"computed in {1e3 * timing.compute_time:.0f} ms"
         )
@@ -551,12 +564,15 @@ def _simulate(args: argparse.Namespace) -> int:
         world, trajectory, html=args.html, path=record.path, point_cloud=record.problem.point_cloud
     )
     print(
-        f"{record.problem.name} {world.robot.name} ({record.planner}): trajectory {trajectory.end_time():.2f} s "
+        f"{record.problem.name} {world.robot.name} ({record.planner}): trajectory "
+        f"{trajectory.end_time():.2f} "
+        "s "
         f"({timing_text}), simulated in {report.wall_time:.2f} s"
     )
     print(f"  max tracking error {report.max_tracking_error:.2e}, final error {report.final_error:.2e}")
     print(
-        f"  max torque {100 * report.max_torque_ratio:.1f}% of the limit ({np.round(report.max_torques, 2).tolist()})"
+        f"  max torque {100 * report.max_torque_ratio:.1f}% of the limit "
+        f"({np.round(report.max_torques, 2).tolist()})"
     )
     print(
         f"  collision-free: {report.collision_free}"
@@ -599,7 +615,8 @@ def _demo(args: argparse.Namespace) -> int:
     models = pretrained_models()
     if args.model not in models or models[args.model]["robot"] != "panda":
         raise ValueError(
-            f"--model: expected a shipped Panda model, one of {[m for m, e in models.items() if e['robot'] == 'panda']}"
+            "--model: expected a shipped Panda model, one of "
+            f"{[m for m, e in models.items() if e['robot'] == 'panda']}"
         )
     from tqdm import tqdm
 
@@ -632,7 +649,8 @@ def _demo(args: argparse.Namespace) -> int:
     say(f"start {np.round(query.start, 3).tolist()}")
     say(f"goal  {np.round(query.goal, 3).tolist()}")
     say(
-        f"{result.planner}: {result.status.value}, {1e3 * result.planning_time:.1f} ms, length {result.length:.3f} rad, "
+        f"{result.planner}: {result.status.value}, {1e3 * result.planning_time:.1f} ms, length "
+        f"{result.length:.3f} rad, "
         f"{result.stats.network_calls} network calls, {result.stats.replanned_segments} replanned segments"
     )
     bit = BITStar(
@@ -643,7 +661,8 @@ def _demo(args: argparse.Namespace) -> int:
     steps.update()
     steps.set_description_str("simulating")
     say(
-        f"BIT* (stops within 110% of MNP's length): {bit.status.value}, {1e3 * bit.planning_time:.1f} ms, length {bit.length:.3f} rad, "
+        f"BIT* (stops within 110% of MNP's length): {bit.status.value}, {1e3 * bit.planning_time:.1f} ms, "
+        f"length {bit.length:.3f} rad, "
         f"first solution after {1e3 * (bit.stats.time_to_first_solution or float('nan')):.1f} ms"
     )
     if not result:
@@ -655,8 +674,10 @@ def _demo(args: argparse.Namespace) -> int:
     steps.update()
     steps.close()
     say(
-        f"trajectory {trajectory.end_time():.2f} s; simulated: max tracking error {report.max_tracking_error:.1e} rad, "
-        f"max torque {100 * report.max_torque_ratio:.0f}% of the limit, collision-free {report.collision_free}"
+        f"trajectory {trajectory.end_time():.2f} s; simulated: max tracking error "
+        f"{report.max_tracking_error:.1e} rad, "
+        f"max torque {100 * report.max_torque_ratio:.0f}% of the limit, collision-free "
+        f"{report.collision_free}"
     )
     say(f"wrote {args.html}")
     print("\n".join(lines))
@@ -728,7 +749,8 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
         action="append",
         default=[],
         metavar="ROBOT=MODEL",
-        help="use MODEL (shipped name or .pt) for ROBOT; a robot not named plans with the model shipped for its --family, else its own",
+        help="use MODEL (shipped name or .pt) for ROBOT; a robot not named plans with the model shipped for "
+        "its --family, else its own",
     )
     p.add_argument("--problems", help="a problem file (JSON) to plan instead of the families")
     p.add_argument("--seed", type=int, default=0, help="seeds the queries, clouds and planners")
@@ -754,7 +776,9 @@ def _benchmark(args: argparse.Namespace) -> int:
         raise ValueError("--srdf, --base-frame: they go with --robot-model")
     if args.problems and (args.robots or args.robot_model or args.family):
         raise ValueError(
-            "--robots, --robot-model, --family: a problem file names its own robot and scenes; leave them out with --problems"
+            "--robots, --robot-model, --family: a problem file names its own robot and scenes; leave them "
+            "out "
+            "with --problems"
         )
     models = []
     for item in args.model:
@@ -804,7 +828,8 @@ def _import_mbm(args: argparse.Namespace) -> int:
     openings = {s.welded_joints for s in sets}
     if len(openings) > 1:
         raise ValueError(
-            f"sets: their finger openings differ ({[dict(o) for o in openings]}); import them into separate files"
+            f"sets: their finger openings differ ({[dict(o) for o in openings]}); import them into separate "
+            "files"
         )
     save_problems(
         ProblemSet("panda", tuple(p for s in sets for p in s.problems), sets[0].welded_joints), args.out
@@ -826,7 +851,8 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
         "--envs",
         type=int,
         default=100,
-        help="unseen simple2d environments for the collision rates and the blocked states (default 100: on 10, "
+        help="unseen simple2d environments for the collision rates and the blocked states (default 100: on "
+        "10, "
         "the ratio of two rates near 10 %% moves by about 0.1 from one set of states to another)",
     )
     p.add_argument("--states", type=int, default=50, help="states per environment")
@@ -882,7 +908,8 @@ def _multimodality(args: argparse.Namespace) -> int:
     digests = [mnp.checkpoint.dataset_digest, mpnet.checkpoint.dataset_digest]
     if digests[0] != digests[1]:
         print(
-            f"note: MNP and MPNet were trained on different datasets (digests {str(digests[0])[:12]} and {str(digests[1])[:12]}); "
+            f"note: MNP and MPNet were trained on different datasets (digests {str(digests[0])[:12]} and "
+            f"{str(digests[1])[:12]}); "
             "the paper compares the two trained on the same expert paths"
         )
     figure = multimodality_figure(mnp, mpnet, args.png)
@@ -894,36 +921,46 @@ def _multimodality(args: argparse.Namespace) -> int:
         print(f"{label}: {100 * share:.1f}% of next configurations collide in front of the block")
     heavy_there = figure.mnp_weights > 0.1
     print(
-        f"there, c_t at ({figure.start[0]:.1f}, {figure.start[1]:.1f}) m, the goal at ({figure.goal[0]:.1f}, {figure.goal[1]:.1f}) m: MNP's mixture "
+        f"there, c_t at ({figure.start[0]:.1f}, {figure.start[1]:.1f}) m, the goal at ({figure.goal[0]:.1f}, "
+        f"{figure.goal[1]:.1f}) m: MNP's mixture "
         + ", ".join(
             f"weight {w:.2f} at ({m[0]:.1f}, {m[1]:.1f})"
             for w, m in zip(figure.mnp_weights[heavy_there], figure.mnp_means[heavy_there])
         )
-        + f" and {int((~heavy_there).sum())} lighter; MPNet's mean (dropout off) at ({figure.mpnet_mean[0]:.1f}, {figure.mpnet_mean[1]:.1f})"
+        + f" and {int((~heavy_there).sum())} lighter; MPNet's mean (dropout off) at "
+        f"({figure.mpnet_mean[0]:.1f}, {figure.mpnet_mean[1]:.1f})"
     )
     n = int(rates.states.sum())
     print(
-        f"MNP: next-configuration collision rate {100 * rates.mnp:.1f}% over {len(envs)} unseen environments x {args.states} states"
+        f"MNP: next-configuration collision rate {100 * rates.mnp:.1f}% over {len(envs)} unseen environments "
+        f"x {args.states} states"
     )
     print(f"MPNet: next-configuration collision rate {100 * rates.mpnet:.1f}% over the same {n} states")
     mnp_in, mpnet_in = 100 * rates.configuration_hits.sum(axis=0) / n
     print(
-        f"counting the next configuration itself, not its edge: MNP {mnp_in:.1f}%, MPNet {mpnet_in:.1f}% ({rates.configuration_ratio:.2f})"
+        f"counting the next configuration itself, not its edge: MNP {mnp_in:.1f}%, MPNet {mpnet_in:.1f}% "
+        f"({rates.configuration_ratio:.2f})"
     )
     print(
-        f"MNP: {100 * rates.colliding_modes:.1f}% of its mixture's weight on modes whose edge from c_t collides"
+        f"MNP: {100 * rates.colliding_modes:.1f}% of its mixture's weight on modes whose edge from c_t "
+        "collides"
     )
     if rates.screened is not None:
         print(
-            f"MNP's planner, its first try (the first of {mnp.options.steps.max_samples} samples in the order of its configuration-space "
-            f"screen): collision rate {100 * rates.screened:.1f}%, {rates.screened / (rates.mpnet or np.nan):.2f} of MPNet's"
+            f"MNP's planner, its first try (the first of {mnp.options.steps.max_samples} samples in the "
+            "order "
+            "of its configuration-space "
+            f"screen): collision rate {100 * rates.screened:.1f}%, "
+            f"{rates.screened / (rates.mpnet or np.nan):.2f} of MPNet's"
         )
     lo, hi = rates.ratio_interval()
     print(
-        f"MNP / MPNet: {rates.ratio:.3f} (95% interval over environments {lo:.3f}-{hi:.3f}; the paper: 0.48, the target: at most 0.6)"
+        f"MNP / MPNet: {rates.ratio:.3f} (95% interval over environments {lo:.3f}-{hi:.3f}; the paper: 0.48, "
+        "the target: at most 0.6)"
     )
     print(
-        f"MNP in {args.blocked_states} blocked states: {heavy:.2f} components with weight > 0.1; in {100 * two_sided:.1f}% of them "
+        f"MNP in {args.blocked_states} blocked states: {heavy:.2f} components with weight > 0.1; in "
+        f"{100 * two_sided:.1f}% of them "
         f"two of weight >= 0.1 on different sides of the block (the target: at least half)"
     )
     print(f"wrote {args.png}")
@@ -1015,7 +1052,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except BrokenProcessPool:
         print(
-            f"mnp-drake {args.command}: error: a worker process died (its message is above); what was finished is kept, "
+            f"mnp-drake {args.command}: error: a worker process died (its message is above); what was "
+            "finished is kept, "
             "and the same command resumes",
             file=sys.stderr,
         )

@@ -293,9 +293,10 @@ class CollisionWorld:
             pad = limit if padding is not None else checker.GetPaddingBetween(a, b)
             if pair.distance >= pad:
                 continue
-            name = lambda body, g: (
-                body.name() if checker.IsPartOfRobot(body) else inspector.GetName(g).split("::")[-1]
-            )
+
+            def name(body, g):
+                return body.name() if checker.IsPartOfRobot(body) else inspector.GetName(g).split("::")[-1]
+
             first, second = (a, pair.id_A), (b, pair.id_B)
             if not checker.IsPartOfRobot(a):
                 first, second = second, first
@@ -492,12 +493,14 @@ def world_from_checker(
         )
     if plant.num_positions() != spec.dim:
         welded = (
-            f"; add the robot with RobotSpec.add_to_plant, which welds {', '.join(n for n, _ in spec.welded_joints)}"
+            "; add the robot with RobotSpec.add_to_plant, which welds "
+            f"{', '.join(n for n, _ in spec.welded_joints)}"
             if spec.welded_joints
             else ""
         )
         raise ValueError(
-            f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects {spec.dim}{welded}"
+            f"checker: plant has {plant.num_positions()} positions, but robot {spec.name} expects "
+            f"{spec.dim}{welded}"
         )
     apply_collision_filters(checker, spec, instance)
     return CollisionWorld(spec, None, checker.model(), checker, instance, collision=Collision(collision))

@@ -55,6 +55,9 @@ class DescriptionOptions:
     collision_from_visual: bool = False
 
 
+NOTHING_SEARCHED = "nothing (no package.xml above the file, no ROS_PACKAGE_PATH)"
+
+
 def package_map(model_path: Path, package_paths: Mapping[str, str]):
     """The Drake ``PackageMap`` a model file's URIs resolve in, and the folders it was built from (for
     errors)."""
@@ -97,7 +100,7 @@ def resolve_uri(uri: str, model_path: Path, packages, searched: list[str]) -> Pa
             if not packages.Contains(package):
                 raise ValueError(
                     f"model: {model_path.name}: {uri!r}: no package {package!r}; searched "
-                    f"{', '.join(searched) or 'nothing (no package.xml above the file, no ROS_PACKAGE_PATH)'}; "
+                    f"{', '.join(searched) or NOTHING_SEARCHED}; "
                     f"give --package-path {package}=FOLDER"
                 )
             return Path(packages.GetPath(package)) / rest

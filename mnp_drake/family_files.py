@@ -4,8 +4,8 @@ A family file (every length in metres, every angle in radians)::
 
     name: workcell            # the family's name; environment seeds derive from it and the index
     workspace_dim: 3          # 2 for planar robots (their obstacles are read in the z = 0 plane)
-    robots: []                # shipped robots it is meant for (names); empty: any. Your own robot may plan in
-                              any # family of its workspace dimension
+    robots: []                # shipped robots it is meant for (names); empty: any. Your own robot may
+                              # plan in any family of its workspace dimension
     seen: 200                 # environments [0, seen) are the seen split (training) ...
     unseen: 50                # ... the next `unseen` the unseen split (evaluation)
     objects:
@@ -184,7 +184,8 @@ class DataFamily(SceneFamily):
         self.num_seen, self.num_unseen = int(raw.get("seen", 900)), int(raw.get("unseen", 100))
         if self.num_seen < 1 or self.num_unseen < 0:
             raise ValueError(
-                f"{source}: seen >= 1 and unseen >= 0 environments expected, got {self.num_seen}, {self.num_unseen}"
+                f"{source}: seen >= 1 and unseen >= 0 environments expected, got {self.num_seen}, "
+                f"{self.num_unseen}"
             )
         if not isinstance(raw["objects"], list) or not raw["objects"]:
             raise ValueError(f"{source}: objects: expected a non-empty list")

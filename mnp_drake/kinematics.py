@@ -73,7 +73,8 @@ def motion_bounds(
             joints.append(joint)
     if len(joints) != plant.num_positions():
         raise ValueError(
-            f"plant: certified checks need one-dof joints for every position; got {len(joints)} joints for {plant.num_positions()} positions"
+            f"plant: certified checks need one-dof joints for every position; got {len(joints)} joints for "
+            f"{plant.num_positions()} positions"
         )
     by_child = {int(j.child_body().index()): j for j in joints}
     welded_parent = {}
@@ -120,7 +121,8 @@ def motion_bounds(
                     L[i] = reach
                 else:
                     raise ValueError(
-                        f"plant: joint {joint.name()} is a {type(joint).__name__}; certified checks support revolute and prismatic joints"
+                        f"plant: joint {joint.name()} is a {type(joint).__name__}; certified checks support "
+                        "revolute and prismatic joints"
                     )
             X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
             reach += float(np.linalg.norm(X_PF.translation()))

@@ -252,7 +252,9 @@ def load_pretrained(name: str | Path, kind: str) -> Checkpoint:
     key = shipped_model_name(name)
     if key is None:
         raise ValueError(
-            f"name: no shipped model {str(name)!r}; expected one of {', '.join(models)}, a robot with one, or a .pt path"
+            f"name: no shipped model {str(name)!r}; expected one of {', '.join(models)}, a robot with one, "
+            "or "
+            "a .pt path"
         )
     entry = models[key]
     if kind not in entry:
@@ -274,7 +276,8 @@ def check_model_robot(model: str | Path, robot: RobotSpec, field: str = "model")
     key = shipped_model_name(model)
     if key is None:
         raise ValueError(
-            f"{field}: no shipped model {str(model)!r}; expected one of {', '.join(pretrained_models())}, a robot with one, or a .pt path"
+            f"{field}: no shipped model {str(model)!r}; expected one of {', '.join(pretrained_models())}, a "
+            "robot with one, or a .pt path"
         )
     trained = pretrained_models()[key]["robot"]
     if trained != robot.name:

@@ -352,7 +352,8 @@ def obstacles_between(path_a: np.ndarray, path_b: np.ndarray, obstacles: Sequenc
     a, b = np.asarray(path_a, dtype=float), np.asarray(path_b, dtype=float)
     if a.ndim != 2 or b.ndim != 2 or a.shape[1] < 2 or b.shape[1] < 2 or len(a) < 2 or len(b) < 2:
         raise ValueError(
-            f"path_a, path_b: expected (N, >= 2) arrays of at least two configurations, got {a.shape} and {b.shape}"
+            f"path_a, path_b: expected (N, >= 2) arrays of at least two configurations, got {a.shape} and "
+            f"{b.shape}"
         )
     loop = np.concatenate([a[:, :2], b[::-1, :2]])
     between = []

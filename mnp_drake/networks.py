@@ -346,9 +346,9 @@ class MNPModel(nn.Module):
         ``mode_edge_points`` > 0 (with the configuration-space head) adds :meth:`colliding_mode_weight` at
         that many points an edge, over ``mode_batch`` of the B tuples spread evenly through the batch (the
         head runs at K x points of each), ``mode_cross_entropy`` and ``mode_means_only`` as its
-        ``cross_entropy`` and ``means_only``, and ``mode_keep_sides`` passes it each tuple's goal (each side's weight held) and ``mode_sigma_points``
-        each mode's sigma (its samples' spread scored too). ``wta`` adds
-        :func:`relaxed_winner_takes_all` of the means."""
+        ``cross_entropy`` and ``means_only``, and ``mode_keep_sides`` passes it each tuple's goal (each side's
+        weight held) and ``mode_sigma_points`` each mode's sigma (its samples' spread scored too). ``wta``
+        adds :func:`relaxed_winner_takes_all` of the means."""
         z_env = self.enet(clouds)
         h = self.pnet.features(z_env[env_index], current, goal)
         log_w, means, sigmas = self.pnet.mixture(h)
@@ -406,16 +406,16 @@ class MNPModel(nn.Module):
         and leaves the head and the encoder to their own objectives. current (B, d) and means (B, K, d)
         normalized, log_w (B, K). ``cross_entropy``: Σ_k α_k (-log P(edge free)) instead, whose gradient does
         not vanish deep inside an obstacle, so that it moves such modes out rather than only their weight off
-        them. ``means_only``: the weights α_k held fixed too, so that the gradient moves each colliding mode out of the obstacle
-        (toward the side the head's gradient points to) and leaves the weights to the NLL, which would
-        otherwise gather them on the one mode that is free. ``goal`` (B, 2), for a planar configuration space:
-        each side's total weight (the modes left and right of the line c_t → goal) enters detached, so the
-        objective may move weight between the modes of one side but gives no gradient that moves it from one
-        side to the other; a mode clipping a block is then pushed out of it (or its weight handed to its
-        side's other modes) rather than its side emptied. ``sigmas`` (B, K): each mode is scored by the mean of its edges'
-        scores to μ_k and to the 2d points μ_k ± σ_k e_i (the unscented transform's points at one sigma), so that the objective
-        follows the collisions of the mixture's samples rather than of its means alone, and its gradient also
-        narrows a spread that reaches into an obstacle."""
+        them. ``means_only``: the weights α_k held fixed too, so that the gradient moves each colliding mode
+        out of the obstacle (toward the side the head's gradient points to) and leaves the weights to the NLL,
+        which would otherwise gather them on the one mode that is free. ``goal`` (B, 2), for a planar
+        configuration space: each side's total weight (the modes left and right of the line c_t → goal) enters
+        detached, so the objective may move weight between the modes of one side but gives no gradient that
+        moves it from one side to the other; a mode clipping a block is then pushed out of it (or its weight
+        handed to its side's other modes) rather than its side emptied. ``sigmas`` (B, K): each mode is scored
+        by the mean of its edges' scores to μ_k and to the 2d points μ_k ± σ_k e_i (the unscented transform's
+        points at one sigma), so that the objective follows the collisions of the mixture's samples rather
+        than of its means alone, and its gradient also narrows a spread that reaches into an obstacle."""
         dim = means.shape[-1]
         ends = means[:, :, None, :]  # (B, K, S, d): S = 1, or 2d + 1 with the sigma points
         if sigmas is not None:
@@ -442,7 +442,8 @@ class MNPModel(nn.Module):
         if goal is not None:
             if means.shape[-1] != 2:
                 raise ValueError(
-                    f"goal: the sides of the line c_t -> goal need a planar configuration space, got dimension {means.shape[-1]}"
+                    "goal: the sides of the line c_t -> goal need a planar configuration space, got "
+                    f"dimension {means.shape[-1]}"
                 )
             d, offset = goal - current, means - current[:, None, :]
             left = (d[:, None, 0] * offset[..., 1] - d[:, None, 1] * offset[..., 0]) >= 0  # (B, K)

@@ -52,7 +52,8 @@ class PlanningProblem:
             cloud = np.asarray(self.point_cloud, dtype=float)
             if cloud.ndim != 2 or cloud.shape[1] != spec.workspace_dim:
                 raise ValueError(
-                    f"point_cloud: expected shape (N, {spec.workspace_dim}) for {spec.name}, got {cloud.shape}"
+                    f"point_cloud: expected shape (N, {spec.workspace_dim}) for {spec.name}, got "
+                    f"{cloud.shape}"
                 )
             if not np.all(np.isfinite(cloud)):
                 raise ValueError("point_cloud: contains NaN or inf")

@@ -155,7 +155,8 @@ def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> SceneProble
             or not np.all(np.isfinite(cloud))
         ):
             raise ValueError(
-                f"{field_name}.point_cloud: expected a list of finite [x, y{', z' if spec.workspace_dim == 3 else ''}] "
+                f"{field_name}.point_cloud: expected a list of finite [x, "
+                f"y{', z' if spec.workspace_dim == 3 else ''}] "
                 f"points ({spec.workspace_dim}-D for {spec.name})"
             )
     if not isinstance(pr["queries"], list):
@@ -262,7 +263,8 @@ def _mbm_scene(path: Path) -> Scene:
             kind = _MBM_SHAPES.get(prim["type"])
             if kind is None:
                 raise ValueError(
-                    f"{path}: primitive type {prim['type']!r} of {obj['id']}; expected box, cylinder or sphere"
+                    f"{path}: primitive type {prim['type']!r} of {obj['id']}; expected box, cylinder or "
+                    "sphere"
                 )
             dims = [float(v) for v in prim["dimensions"]]
             size = (
@@ -322,7 +324,8 @@ def load_motionbenchmaker(set_dir: str | os.PathLike, *, limit: int | None = Non
         opening = _mbm_welded(request_path, spec)
         if welded is not None and opening != welded:
             raise ValueError(
-                f"{request_path}: start_state: finger positions {dict(opening)} differ from the set's {dict(welded)}"
+                f"{request_path}: start_state: finger positions {dict(opening)} differ from the set's "
+                f"{dict(welded)}"
             )
         welded = opening
         problems.append(

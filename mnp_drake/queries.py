@@ -257,7 +257,8 @@ def blocked_state(
 def _check_point_robot(world: CollisionWorld) -> None:
     if world.robot.joint_names != ("x", "y") or world.robot.workspace_dim != 2:
         raise ValueError(
-            f"world: blocked states need the 2-D point robot (joints x, y), got {world.robot.name} with joints {world.robot.joint_names}"
+            f"world: blocked states need the 2-D point robot (joints x, y), got {world.robot.name} with "
+            f"joints {world.robot.joint_names}"
         )
     if world.scene is None or not all(o.kind is ShapeKind.BOX for o in world.scene.obstacles):
         raise ValueError("world: blocked states need a scene of box obstacles")

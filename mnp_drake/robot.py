@@ -134,7 +134,8 @@ class RobotSpec:
             )
         if not (np.isfinite(self.planner_range) and self.planner_range >= 0):
             raise ValueError(
-                f"planner_range: expected a step >= 0 in configuration units (0: OMPL's default), got {self.planner_range!r}"
+                "planner_range: expected a step >= 0 in configuration units (0: OMPL's default), got "
+                f"{self.planner_range!r}"
             )
 
     @property
@@ -188,7 +189,8 @@ class RobotSpec:
         for name, value in positions.items():
             if name not in current:
                 raise ValueError(
-                    f"welded_joints: {self.name} has no welded joint {name!r}; expected one of {sorted(current) or 'none'}"
+                    f"welded_joints: {self.name} has no welded joint {name!r}; expected one of "
+                    f"{sorted(current) or 'none'}"
                 )
             if not np.isfinite(value):
                 raise ValueError(f"welded_joints.{name}: expected a finite position, got {value!r}")
@@ -257,7 +259,8 @@ def _weld_joint(plant: MultibodyPlant, joint: Joint, position: float) -> None:
         X_FM = RigidTransform(AngleAxis(position, np.asarray(joint.revolute_axis())), np.zeros(3))
     else:
         raise ValueError(
-            f"welded_joints: joint {joint.name()} is a {type(joint).__name__}; expected a prismatic or revolute joint"
+            f"welded_joints: joint {joint.name()} is a {type(joint).__name__}; expected a prismatic or "
+            "revolute joint"
         )
     lo, hi = float(joint.position_lower_limits()[0]), float(joint.position_upper_limits()[0])
     if not lo - 1e-9 <= position <= hi + 1e-9:
@@ -332,7 +335,10 @@ def _urdf_joints(model_path: Path) -> dict[str, _UrdfJoint]:
         if j.find("parent") is None or j.find("child") is None:
             continue  # a transmission's <joint>
         limit, mimic = j.find("limit"), j.find("mimic")
-        number = lambda el, key, default: float(el.get(key, default)) if el is not None else float(default)
+
+        def number(el, key, default):
+            return float(el.get(key, default)) if el is not None else float(default)
+
         out[j.get("name", "?")] = _UrdfJoint(
             j.get("name", "?"),
             j.get("type", "fixed"),
@@ -367,7 +373,8 @@ def _srdf_group(path: Path, group: str, joints: Mapping[str, _UrdfJoint]) -> lis
             while link != element.get("base_link"):
                 if link not in parent_joint:
                     raise ValueError(
-                        f"group: {path.name}: chain {element.get('base_link')} -> {element.get('tip_link')} is not a chain of the model"
+                        f"group: {path.name}: chain {element.get('base_link')} -> {element.get('tip_link')} "
+                        "is not a chain of the model"
                     )
                 chain.append(parent_joint[link].name)
                 link = parent_joint[link].parent
@@ -412,7 +419,8 @@ def _joint_plan(
         if j.mimic is not None:
             if group is not None and j.name in group:
                 raise ValueError(
-                    f"joints: {j.name!r} mimics {j.mimic[0]!r}; it cannot be planned on its own (leave it out)"
+                    f"joints: {j.name!r} mimics {j.mimic[0]!r}; it cannot be planned on its own (leave it "
+                    "out)"
                 )
             leader, multiplier, offset = j.mimic
             if j.name in welded:
@@ -479,7 +487,8 @@ def _planned_joints(
             continue
         if joint.num_positions() != 1:
             raise ValueError(
-                f"model: {model_path.name}: joint {joint.name()!r} is a {type(joint).__name__} with {joint.num_positions()} positions; expected one-dof joints"
+                f"model: {model_path.name}: joint {joint.name()!r} is a {type(joint).__name__} with "
+                f"{joint.num_positions()} positions; expected one-dof joints"
             )
         lo, hi = float(joint.position_lower_limits()[0]), float(joint.position_upper_limits()[0])
         if not (np.isfinite(lo) and np.isfinite(hi)):
@@ -495,7 +504,9 @@ def _planned_joints(
         vel.append(float(joint.velocity_upper_limits()[0]))
     if plant.num_positions() != len(names):
         raise ValueError(
-            f"model: {model_path.name}: the plant has {plant.num_positions()} positions, {len(names)} of them the robot's"
+            f"model: {model_path.name}: the plant has {plant.num_positions()} positions, {len(names)} of "
+            "them "
+            "the robot's"
         )
     if not names:
         raise ValueError(f"model: {model_path.name} has no joint to plan")

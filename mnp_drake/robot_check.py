@@ -60,7 +60,10 @@ class RobotCheck:
     def row(self) -> str:
         """One markdown table row: robot, joints, meshes, spheres, the two plan times, duration, tracking
         error."""
-        ms = lambda t: "failed" if t is None else f"{1e3 * t:,.0f} ms"
+
+        def ms(t):
+            return "failed" if t is None else f"{1e3 * t:,.0f} ms"
+
         err = "-" if self.tracking_error is None else f"{self.tracking_error:.2g}"
         dur = "-" if self.duration is None else f"{self.duration:.2f} s"
         torque = "-" if self.torque_ratio is None else f"{self.torque_ratio:.2f}"

@@ -57,7 +57,8 @@ class Obstacle:
         size = tuple(float(s) for s in self.size)
         if len(size) != _SIZE_LEN[kind] or not all(math.isfinite(s) and s > 0 for s in size):
             raise ValueError(
-                f"obstacle {self.name!r}: size of a {kind.value} must be {_SIZE_LEN[kind]} positive numbers, got {self.size}"
+                f"obstacle {self.name!r}: size of a {kind.value} must be {_SIZE_LEN[kind]} positive numbers, "
+                f"got {self.size}"
             )
         pos = tuple(float(p) for p in self.position)
         if len(pos) != 3 or not all(math.isfinite(p) for p in pos):
@@ -134,7 +135,8 @@ class SceneFamily(ABC):
             )
         if robot.workspace_dim != self.workspace_dim:
             raise ValueError(
-                f"robot: family {self.name} is {self.workspace_dim}-D, robot {robot.name} plans in {robot.workspace_dim}-D"
+                f"robot: family {self.name} is {self.workspace_dim}-D, robot {robot.name} plans in "
+                f"{robot.workspace_dim}-D"
             )
 
     def default_robot(self) -> str:
@@ -513,7 +515,8 @@ def get_family(name: str) -> SceneFamily:
 
         return load_family(name)
     raise ValueError(
-        f"family: unknown scene family {name!r}; expected one of {', '.join(FAMILIES)} or a family file (.yaml)"
+        f"family: unknown scene family {name!r}; expected one of {', '.join(FAMILIES)} or a family file "
+        "(.yaml)"
     )
 
 

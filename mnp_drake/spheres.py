@@ -148,7 +148,10 @@ def _shape_polytopes(shape, fit: SphereFit) -> tuple[np.ndarray, np.ndarray, np.
         return vertices, planes, planes
     if isinstance(shape, Cylinder):
         h = 0.5 * shape.length()
-        prism = lambda ring: np.concatenate([np.c_[ring, np.full(len(ring), z)] for z in (-h, h)])
+
+        def prism(ring):
+            return np.concatenate([np.c_[ring, np.full(len(ring), z)] for z in (-h, h)])
+
         outer_v, outer_p = _hull_of(prism(_polygon(shape.radius(), fit.prism_sides, True)))
         _, inner_p = _hull_of(prism(_polygon(shape.radius(), fit.prism_sides, False)))
         return outer_v, outer_p, inner_p

@@ -69,15 +69,18 @@ def main() -> None:
 
         swap = cloud_swap_nll(args.checkpoint, load_datasets(args.data))
         print(
-            f"held-out NLL over {swap.tuples} blocked-state tuples of {swap.environments} environments: {swap.own:.3f} with their own "
+            f"held-out NLL over {swap.tuples} blocked-state tuples of {swap.environments} environments: "
+            f"{swap.own:.3f} with their own "
             f"clouds, {swap.swapped:.3f} with another environment's (gap {swap.gap:.3f} nats)"
         )
         if swap.cspace_own is not None:
             p = swap.cspace_base_rate
             entropy = -(p * math.log(p) + (1 - p) * math.log(1 - p)) if 0 < p < 1 else 0.0
             print(
-                f"configuration-space head, 4096 uniform configurations per held-out environment ({100 * p:.1f}% in collision; a constant "
-                f"guess scores {entropy:.3f}): cross-entropy {swap.cspace_own:.3f} with their own clouds, {swap.cspace_swapped:.3f} with another's"
+                "configuration-space head, 4096 uniform configurations per held-out environment "
+                f"({100 * p:.1f}% in collision; a constant "
+                f"guess scores {entropy:.3f}): cross-entropy {swap.cspace_own:.3f} with their own clouds, "
+                f"{swap.cspace_swapped:.3f} with another's"
             )
 
 

@@ -85,7 +85,8 @@ def main() -> None:
         with open(args.out, "w") as f:
             json.dump(records, f)
     print(
-        f"| robot | planner | solved | first solution (s, median) | length @1 s / best | length @{args.time_limit:g} s / best | time to 1.1x best (s, median) |"
+        "| robot | planner | solved | first solution (s, median) | length @1 s / best | length "
+        f"@{args.time_limit:g} s / best | time to 1.1x best (s, median) |"
     )
     print("|---|---|---|---|---|---|---|")
     for robot in args.robots:
@@ -115,7 +116,8 @@ def main() -> None:
                 else f"- (0/{len(rs)})"
             )
             print(
-                f"| {robot} | {planner} | {len(solved)}/{len(rs)} | {first:.3f} | {l1:.3f} | {l10:.3f} | {t11s} |"
+                f"| {robot} | {planner} | {len(solved)}/{len(rs)} | {first:.3f} | {l1:.3f} | {l10:.3f} | "
+                f"{t11s} |"
             )
 
 

@@ -28,7 +28,8 @@ def main() -> None:
     args = parser.parse_args()
     config = load_yaml(GenerateConfig, args.config)
     print(
-        f"{config.robot} / {config.family}: {config.planner}, at most {config.time_limit:g} s, stop {config.convergence}"
+        f"{config.robot} / {config.family}: {config.planner}, at most {config.time_limit:g} s, stop "
+        f"{config.convergence}"
     )
     print(expert_quality(config, args.queries, args.reference_time, seed=args.seed).summary())
 

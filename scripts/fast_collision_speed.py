@@ -65,8 +65,10 @@ def row(label: str, spec, scene, n_configs: int, n_edges: int) -> str:
     n = len(qs)
     m = len(starts)
     return (
-        f"| {label} | {spheres} | {1e6 * t_drake / n:.1f} | {1e6 * t_fast / n:.2f} | {t_drake / t_fast:.1f}x | "
-        f"{config_share:.3f} | {1e6 * te_drake / m:,.0f} | {1e6 * te_fast / m:,.0f} | {te_drake / te_fast:.1f}x | "
+        f"| {label} | {spheres} | {1e6 * t_drake / n:.1f} | {1e6 * t_fast / n:.2f} | {t_drake / t_fast:.1f}x "
+        "| "
+        f"{config_share:.3f} | {1e6 * te_drake / m:,.0f} | {1e6 * te_fast / m:,.0f} | "
+        f"{te_drake / te_fast:.1f}x | "
         f"{edge_share:.3f} | {int(np.sum(got != expected)) + int(np.sum(edges_got != edges_expected))} |"
     )
 
@@ -100,7 +102,9 @@ def certified_row(label: str, spec, scene, n_edges: int) -> str:
     return (
         f"| {label} | {len(starts)} | {us['certified', 'spheres']:,.0f} | {us['certified', 'drake']:,.0f} | "
         f"{us['fixed_step', 'spheres']:,.0f} | {us['fixed_step', 'drake']:,.0f} | {proven:.2f} | "
-        f"{answers['certified', 'spheres'].mean():.2f} / {answers['certified', 'drake'].mean():.2f} | {wrong} |"
+        f"{answers['certified', 'spheres'].mean():.2f} / {answers['certified', 'drake'].mean():.2f} | "
+        f"{wrong} "
+        "|"
     )
 
 
@@ -136,8 +140,10 @@ def main() -> None:
         lines.append(line)
     certified = [
         "",
-        "| robot / scene | edges | certified, spheres us/edge | certified, Drake us/edge | fixed step, spheres | "
-        "fixed step, Drake | proven by the spheres alone | free (spheres / Drake certified) | free but colliding finely |",
+        "| robot / scene | edges | certified, spheres us/edge | certified, Drake us/edge | fixed step, "
+        "spheres | "
+        "fixed step, Drake | proven by the spheres alone | free (spheres / Drake certified) | free but "
+        "colliding finely |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     print("\n".join(certified), flush=True)

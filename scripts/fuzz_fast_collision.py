@@ -37,7 +37,8 @@ def main() -> None:
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
     print(
-        "| robot | environments | configurations | differ | edges | free | differ | free at the step, colliding at a tenth unpadded |"
+        "| robot | environments | configurations | differ | edges | free | differ | free at the step, "
+        "colliding at a tenth unpadded |"
     )
     print("|---|---|---|---|---|---|---|---|")
     for name in args.robots:
@@ -74,7 +75,8 @@ def main() -> None:
             both = np.flatnonzero(got & expected)
             totals[5] += int(np.sum(~fine.edges_are_free(starts[both], ends[both])))
         print(
-            f"| {name} | {args.envs} | {totals[0]:,} | {totals[1]} | {totals[2]:,} | {totals[3]:,} | {totals[4]} | {totals[5]} |",
+            f"| {name} | {args.envs} | {totals[0]:,} | {totals[1]} | {totals[2]:,} | {totals[3]:,} | "
+            f"{totals[4]} | {totals[5]} |",
             flush=True,
         )
 

@@ -32,7 +32,8 @@ def main() -> None:
     corpus = yaml.safe_load((importlib.resources.files("mnp_drake.robots") / "corpus.yaml").read_text())
     root = Path(importlib.metadata.distribution(corpus["package"]).locate_file(corpus["folder"]))
     lines = [
-        "| robot (vendor) | joints | collision meshes | leaf spheres | RRT-Connect | network-free | trajectory | "
+        "| robot (vendor) | joints | collision meshes | leaf spheres | RRT-Connect | network-free | "
+        "trajectory | "
         "tracking error | torque / limit | collision-free | load and check |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
@@ -50,7 +51,8 @@ def main() -> None:
             row = check_robot(spec, seed=0, html=html).row()
             row = row.replace(f"| {spec.name} |", f"| {entry['name']} ({entry['vendor']}) |", 1)
         except Exception as exc:  # the table records every failure, whatever raised it
-            row = f"| {entry['name']} ({entry['vendor']}) | {type(exc).__name__}: {str(exc).splitlines()[0][:120]} ||||||||||"
+            error = f"{type(exc).__name__}: {str(exc).splitlines()[0][:120]}"
+            row = f"| {entry['name']} ({entry['vendor']}) | {error} ||||||||||"
         line = f"{row} {time.perf_counter() - start:.1f} s |"
         print(line, flush=True)
         lines.append(line)

@@ -27,7 +27,8 @@ def main() -> int:
     parser.add_argument(
         "--mpnet-model",
         default="point2d",
-        help="the MPNet the collision ratio is taken against (default: the shipped one, trained on data/point2d_rrtconnect; "
+        help="the MPNet the collision ratio is taken against (default: the shipped one, trained on "
+        "data/point2d_rrtconnect; "
         "for a run on other data pass an MPNet trained on it, as the paper compares the two)",
     )
     parser.add_argument(

@@ -94,7 +94,8 @@ def main() -> None:
         if mtl.is_file() and mtl.resolve() != (args.target / mtl.name).resolve():
             shutil.copyfile(mtl, args.target / mtl.name)
         print(
-            f"{obj.name}: {before} -> {after} triangles, {obj.stat().st_size / 1e6:.2f} -> {(args.target / obj.name).stat().st_size / 1e6:.2f} MB"
+            f"{obj.name}: {before} -> {after} triangles, {obj.stat().st_size / 1e6:.2f} -> "
+            f"{(args.target / obj.name).stat().st_size / 1e6:.2f} MB"
         )
 
 

@@ -74,13 +74,16 @@ def main() -> None:
     a = np.array(rows, dtype=float)
     print(f"{spec.name} / {family}, {args.planner}: {len(a)} solved queries")
     print(
-        "| median duration smooth / stop | median duration (s), smooth / stop | largest limit ratio at 1 kHz | "
+        "| median duration smooth / stop | median duration (s), smooth / stop | largest limit ratio at 1 kHz "
+        "| "
         "blends shrunk / dropped / corners | median compute time / planning time | collisions re-checked |"
     )
     print("|---|---|---|---|---|---|")
     print(
-        f"| {np.median(a[:, 0]):.2f} | {np.median(a[:, 9]):.2f} / {np.median(a[:, 8]):.2f} | {a[:, 1].max():.6f} | "
-        f"{int(a[:, 2].sum())} / {int(a[:, 3].sum())} / {int(a[:, 4].sum())} | {np.median(a[:, 5] / a[:, 6]):.2f} "
+        f"| {np.median(a[:, 0]):.2f} | {np.median(a[:, 9]):.2f} / {np.median(a[:, 8]):.2f} | "
+        f"{a[:, 1].max():.6f} | "
+        f"{int(a[:, 2].sum())} / {int(a[:, 3].sum())} / {int(a[:, 4].sum())} | "
+        f"{np.median(a[:, 5] / a[:, 6]):.2f} "
         f"({1e3 * np.median(a[:, 5]):.0f} ms / {1e3 * np.median(a[:, 6]):.0f} ms) | {int(a[:, 7].sum())} |"
     )
 

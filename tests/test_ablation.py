@@ -81,7 +81,8 @@ def test_a_tuning_score_with_shortcutting_repeats_in_a_fresh_process(tiny_checkp
     # OMPL's shortcut draws on its process-wide generator, which the tuner seeds: two processes score alike
     script = (
         "import sys; from pathlib import Path; from mnp_drake.training.publish import sampling_score; "
-        "print(sampling_score(Path(sys.argv[1]), 'point2d', 'simple2d', [0, 1], 3, 2.0, rank_candidates=False, "
+        "print(sampling_score(Path(sys.argv[1]), 'point2d', 'simple2d', [0, 1], 3, 2.0, "
+        "rank_candidates=False, "
         "planner_options={'shortcut_steps': 50}))"
     )
     runs = [
@@ -461,9 +462,12 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     screened = MnpPlanner(ckpt, NeuralPlannerOptions.from_fields(sigma_scale=4, seed=3))
     plain = screened.with_options(screen_candidates=False)
     assert screened.screens_candidates and not plain.screens_candidates
-    head_logits = lambda q: ckpt.model.cspace(
-        screened.encode(cloud), torch.from_numpy(spec.normalize(q).astype(np.float32))[None]
-    )[0].numpy()
+
+    def head_logits(q):
+        return ckpt.model.cspace(
+            screened.encode(cloud), torch.from_numpy(spec.normalize(q).astype(np.float32))[None]
+        )[0].numpy()
+
     y = plain.sample_next(cloud, current, goal, 40)
     # three epochs on two scenes leave the head near its base rate: put its threshold among these candidates
     with torch.inference_mode():
@@ -484,7 +488,9 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
         with torch.inference_mode():
             return head_logits(pts.reshape(-1, 2)).reshape(len(a), n).max(axis=1)
 
-    segment_free = lambda a, b, n: segment_logit(a, b, n) <= 0
+    def segment_free(a, b, n):
+        return segment_logit(a, b, n) <= 0
+
     edge_free = segment_free(np.repeat(current[None], 40, axis=0), y, 8)
     link_free = segment_free(y, np.repeat(goal[None], 40, axis=0), 7)  # toward the target, its end left out
     tier = np.where(edge_free & link_free, 0, np.where(edge_free, 1, 2))

@@ -98,7 +98,8 @@ def test_no_module_imports_a_later_stage():
                 other = name.split(".")[1] if name.startswith("mnp_drake.") else None
                 if other in STAGES:
                     assert STAGES[other] <= STAGES[path.stem], (
-                        f"{path.stem} (stage {STAGES[path.stem]}) imports {other} (stage {STAGES[other]}), line {node.lineno}"
+                        f"{path.stem} (stage {STAGES[path.stem]}) imports {other} (stage {STAGES[other]}), "
+                        f"line {node.lineno}"
                     )
 
 

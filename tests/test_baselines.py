@@ -4,9 +4,9 @@ import pytest
 from mnp_drake.cli import main
 from mnp_drake.collision import make_world, recheck_world
 from mnp_drake.ompl_planners import RRT, BITStar, InformedRRTStar, OmplOptions, RRTConnect
-from mnp_drake.planners import PLANNERS, ompl_planner_names
 from mnp_drake.paths import interpolate, is_feasible, path_length, segment_feasibility, simplify
 from mnp_drake.planfile import PlanRecord, load_plan, save_plan
+from mnp_drake.planners import PLANNERS, ompl_planner_names
 from mnp_drake.planning import PlanningProblem, PlanStatus
 from mnp_drake.problems import SceneProblem
 from mnp_drake.queries import sample_queries

@@ -82,7 +82,8 @@ def _check_ompl_logs(folder, records):
     readBenchmarkLog(str(db), [str(p) for p in logs], moveitformat=False)
     with sqlite3.connect(db) as conn:
         rows = conn.execute(
-            "SELECT plannerConfigs.name, runs.solved, runs.solution_length FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id"
+            "SELECT plannerConfigs.name, runs.solved, runs.solution_length FROM runs JOIN plannerConfigs ON "
+            "runs.plannerid = plannerConfigs.id"
         ).fetchall()
     assert len(rows) == len(records)
     assert {name for name, _, _ in rows} == {"MNP(RRT)", "BIT*"}
@@ -151,9 +152,9 @@ def test_markdown_tables_shape():
             "planner": p,
             "solved": s,
             "time": t,
-            "length": l,
+            "length": length,
         }
-        for q, (p, s, t, l) in enumerate([("mnp", True, 0.01, 11.0), ("bitstar", True, 0.5, 10.0)])
+        for q, (p, s, t, length) in enumerate([("mnp", True, 0.01, 11.0), ("bitstar", True, 0.5, 10.0)])
     ] + [
         {
             "robot": "point2d",
@@ -178,7 +179,7 @@ def test_markdown_tables_shape():
     ]
     text = markdown_tables(recs)
     assert "### Success rate: unseen environments" in text
-    row = [l for l in text.splitlines() if l.startswith("| point2d")][0]
+    row = [line for line in text.splitlines() if line.startswith("| point2d")][0]
     assert row == "| point2d | 0.500 | 1.000 |"
     # the first solution is a table of its own; a planner that does not record it shows "-"
     recs[1]["time_to_first_solution"], recs[2]["time_to_first_solution"] = 0.1, 0.3  # the two BIT* runs

@@ -9,12 +9,16 @@ import pytest
 from mnp_drake.collision import make_world
 from mnp_drake.robot import get_robot, robot_from_model, robot_reference
 
-INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>'
+INERTIAL = (
+    '<inertial><mass value="1"/>'
+    '<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>'
+)
 
 
 def _link(name: str, geometry: str = '<box size="0.1 0.1 0.3"/>', visual: str = "") -> str:
     return (
-        f'<link name="{name}">{INERTIAL}{visual}<collision><origin xyz="0 0 0.15"/><geometry>{geometry}</geometry>'
+        f'<link name="{name}">{INERTIAL}{visual}<collision><origin xyz="0 0 '
+        f'0.15"/><geometry>{geometry}</geometry>'
         f"</collision></link>"
     )
 
@@ -28,7 +32,9 @@ def _joint(
     limit: str = 'lower="-1.5" upper="1.5"',
 ) -> str:
     return (
-        f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 0 0.3"/>'
+        f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 '
+        "0 "
+        '0.3"/>'
         f'<axis xyz="0 1 0"/><limit {limit} velocity="1" effort="5"/>{extra}</joint>'
     )
 
@@ -158,7 +164,8 @@ def test_a_xacro_file_is_expanded_with_its_arguments(tmp_path):
 <robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:arg name="length" default="0.3"/>
   <link name="world"/>
-  <link name="a">{INERTIAL}<collision><geometry><box size="0.1 0.1 $(arg length)"/></geometry></collision></link>
+  <link name="a">{INERTIAL}<collision><geometry><box size="0.1 0.1 $(arg length)"/></geometry>
+    </collision></link>
   <joint name="j" type="revolute"><parent link="world"/><child link="a"/><axis xyz="0 1 0"/>
     <limit lower="-1" upper="1" velocity="1" effort="5"/></joint>
 </robot>""")

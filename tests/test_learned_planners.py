@@ -368,7 +368,7 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
             a, drawn[np.flatnonzero(free)[0]]
         )  # the paper's rule: the first free one
 
-        def via(x):
+        def via(x, q=q):
             return np.linalg.norm(x - q.start, axis=1) + np.linalg.norm(q.goal - x, axis=1)
 
         assert via(b[None])[0] == pytest.approx(via(drawn[free]).min())

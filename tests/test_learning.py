@@ -296,7 +296,7 @@ def test_a_stage_repeated_with_another_seed_keeps_its_bases_split_by_split_seed(
     )  # its own batches
 
 
-def test_kept_epochs_are_scored_on_the_held_out_environments_and_the_best_two_sided_within_the_ratio_is_chosen(
+def test_kept_epochs_are_scored_held_out_and_the_best_two_sided_within_the_ratio_is_chosen(
     tiny_data, tiny_checkpoint, tmp_path, caplog
 ):
     import logging
@@ -505,8 +505,13 @@ def test_a_dataset_made_before_a_config_field_existed_resumes(tmp_path):
 
 def test_two_jobs_in_one_family_merge_by_environment():
     rng = np.random.default_rng(0)
-    cloud = lambda: rng.normal(size=(5, 2)).astype(np.float32)
-    path = lambda: rng.normal(size=(3, 2))
+
+    def cloud():
+        return rng.normal(size=(5, 2)).astype(np.float32)
+
+    def path():
+        return rng.normal(size=(3, 2))
+
     a = ExpertDataset(
         "point2d",
         "simple2d",
@@ -549,11 +554,16 @@ def test_blocked_only_drops_each_paths_last_straight_segment(max_step):
     spec = get_robot("point2d")
     every = make_tuples(ds, spec.lower_array, spec.upper_array, max_step=max_step)[0]
     blocked = make_tuples(ds, spec.lower_array, spec.upper_array, max_step=max_step, blocked_only=True)[0]
-    metres = lambda q: spec.lower_array + (q + 1) / 2 * (spec.upper_array - spec.lower_array)
+
+    def metres(q):
+        return spec.lower_array + (q + 1) / 2 * (spec.upper_array - spec.lower_array)
+
     # forward, the last segment starts at (0, 0); backward (goal (-10, -10)) it starts at (0, -10)
-    on_last = lambda c, g: np.where(
-        g[:, 0] > 0, (c[:, 1] > -1e-4) & (c[:, 0] > -1e-4), (c[:, 1] < -10 + 1e-4) & (c[:, 0] < 1e-4)
-    )
+    def on_last(c, g):
+        return np.where(
+            g[:, 0] > 0, (c[:, 1] > -1e-4) & (c[:, 0] > -1e-4), (c[:, 1] < -10 + 1e-4) & (c[:, 0] < 1e-4)
+        )
+
     cur, goal = metres(every.current), metres(every.goal)
     keep = ~on_last(cur, goal)
     assert 0 < keep.sum() < len(cur)

@@ -13,7 +13,10 @@ from mnp_drake.collision import make_world
 from mnp_drake.robot import get_robot, robot_from_model, robot_reference
 
 ARM4 = Path(__file__).resolve().parents[1] / "examples" / "arm4"
-INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>'
+INERTIAL = (
+    '<inertial><mass value="1"/>'
+    '<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>'
+)
 
 
 def _urdf(tmp_path: Path, body: str, name: str = "robot.urdf") -> Path:
@@ -23,7 +26,8 @@ def _urdf(tmp_path: Path, body: str, name: str = "robot.urdf") -> Path:
 
 
 def _link(name: str, geometry: str = '<box size="0.1 0.1 0.3"/>') -> str:
-    return f'<link name="{name}">{INERTIAL}<collision><origin xyz="0 0 0.15"/><geometry>{geometry}</geometry></collision></link>'
+    collision = f'<collision><origin xyz="0 0 0.15"/><geometry>{geometry}</geometry></collision>'
+    return f'<link name="{name}">{INERTIAL}{collision}</link>'
 
 
 def _revolute(
@@ -35,7 +39,9 @@ def _revolute(
     limit: str = 'lower="-1.5" upper="1.5"',
 ) -> str:
     return (
-        f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 0 0.3"/>'
+        f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 '
+        "0 "
+        '0.3"/>'
         f'<axis xyz="0 1 0"/><limit {limit} velocity="1" effort="5"/>{extra}</joint>'
     )
 
@@ -78,7 +84,10 @@ def test_an_srdfs_disabled_pairs_are_filtered():
     with_srdf = make_world(get_robot(robot_reference(ARM4 / "arm4.urdf", srdf=ARM4 / "arm4.srdf")))
     without = make_world(get_robot(str(ARM4 / "arm4.urdf")))
     for a, b in pairs:
-        body = lambda w, n: w.plant.GetBodyByName(n, w.model_instance)
+
+        def body(w, n):
+            return w.plant.GetBodyByName(n, w.model_instance)
+
         assert with_srdf.checker.IsCollisionFilteredBetween(body(with_srdf, a), body(with_srdf, b))
         assert not without.checker.IsCollisionFilteredBetween(body(without, a), body(without, b))
 

@@ -150,7 +150,8 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
         "--refresh",
         action="store_true",
         help="publish the shipped model --name again from the checkpoints it ships "
-        "(no run folder): re-tune its sampling and re-measure its card under its planner fields in robots/models.yaml",
+        "(no run folder): re-tune its sampling and re-measure its card under its planner fields in "
+        "robots/models.yaml",
     )
     p.add_argument(
         "--checkpoint",
@@ -167,7 +168,8 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--robots-dir",
-        help="shipped robots: the robots/ folder to write into (default and only choice for a shipped robot: the installed package's, whose models the card measures)",
+        help="shipped robots: the robots/ folder to write into (default and only choice for a shipped robot: "
+        "the installed package's, whose models the card measures)",
     )
     p.add_argument("--eval-envs", type=int, default=10, help="unseen environments for the model card")
     p.add_argument(
@@ -182,17 +184,21 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--success-tolerance",
         type=float,
-        help="MNP(Origin) success (a fraction) the tuner may give up for fewer edge checks (default: 0.01, a point)",
+        help="MNP(Origin) success (a fraction) the tuner may give up for fewer edge checks (default: 0.01, a "
+        "point)",
     )
     p.add_argument(
         "--length-tolerance",
         type=float,
-        help="path length (a fraction of the shortest) the tuner may give up for fewer edge checks (default: 0.10)",
+        help="path length (a fraction of the shortest) the tuner may give up for fewer edge checks (default: "
+        "0.10)",
     )
     p.add_argument(
         "--tune-with-repair",
         action="store_true",
-        help="score the samplings with the model's repair (MNP(RRT), or its models.yaml replanner) instead of MNP(Origin)",
+        help="score the samplings with the model's repair (MNP(RRT), or its models.yaml replanner) instead "
+        "of "
+        "MNP(Origin)",
     )
     p.add_argument(
         "--keep-sampling",
@@ -203,13 +209,15 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--cost",
         choices=["edge_checks", "configurations"],
-        help="what the tuner minimizes: edge checks, or the configurations Drake checks along them (default: edge_checks)",
+        help="what the tuner minimizes: edge checks, or the configurations Drake checks along them (default: "
+        "edge_checks)",
     )
 
 
 @command(
     "publish",
-    "tune a trained model's sampling (spread, weights, candidate order), evaluate it against its ablation, write its card (and ship it into robots/ for a shipped robot)",
+    "tune a trained model's sampling (spread, weights, candidate order), evaluate it against its ablation, "
+    "write its card (and ship it into robots/ for a shipped robot)",
     _publish_args,
 )
 def _publish(args: argparse.Namespace) -> int:
@@ -232,7 +240,8 @@ def _publish(args: argparse.Namespace) -> int:
     if args.refresh:
         if args.mpnet_run or args.robots_dir or args.checkpoint != "best.pt":
             raise ValueError(
-                "--mpnet-run, --robots-dir, --checkpoint: --refresh republishes what robots/ ships; leave them out"
+                "--mpnet-run, --robots-dir, --checkpoint: --refresh republishes what robots/ ships; leave "
+                "them out"
             )
         card = refresh(args.name, options, keep_sampling=args.keep_sampling)
     else:

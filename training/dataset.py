@@ -54,9 +54,10 @@ class ExpertDataset:
         n_val = max(1, int(round(validation_fraction * len(order)))) if len(order) > 1 else 0
         val = sorted(order[:n_val].tolist())
         train = sorted(order[n_val:].tolist())
-        pick = lambda idx: ExpertDataset(
-            self.robot, self.family, [self.environments[i] for i in idx], self.digest
-        )
+
+        def pick(idx):
+            return ExpertDataset(self.robot, self.family, [self.environments[i] for i in idx], self.digest)
+
         return pick(train), pick(val)
 
 
@@ -104,7 +105,8 @@ def merge_datasets(datasets: list[ExpertDataset]) -> ExpertDataset:
     for d in datasets[1:]:
         if (d.robot, d.family) != (first.robot, first.family):
             raise ValueError(
-                f"datasets: expected one robot and family, got {first.robot}/{first.family} and {d.robot}/{d.family}"
+                f"datasets: expected one robot and family, got {first.robot}/{first.family} and "
+                f"{d.robot}/{d.family}"
             )
     if len(datasets) == 1:
         return first
@@ -199,7 +201,10 @@ def make_tuples(
             is in straight sight of c_t. The online planner never asks the network there (it tries the direct
             connection first), and those tuples, whose target is the goal itself, dominate the NLL.
     """
-    scale = lambda q: normalize_configurations(q, lower, upper).astype(np.float32)
+
+    def scale(q):
+        return normalize_configurations(q, lower, upper).astype(np.float32)
+
     out = []
     for env in dataset.environments:
         cur, goal, nxt = [], [], []
@@ -295,7 +300,10 @@ def _label_probes(t: EnvironmentTuples, world, spec, per_tuple: int, rng: np.ran
     n, d = t.current.shape
     step = t.target - t.current  # (T, d)
     length = np.linalg.norm(step, axis=1, keepdims=True)[:, None, :]  # (T, 1, 1)
-    unit = lambda v: v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-9)
+
+    def unit(v):
+        return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-9)
+
     directions = np.stack([unit(step), unit(t.goal - t.current)], axis=1)  # (T, 2, d)
     kind = rng.integers(0, 3, size=(n, per_tuple))
     random_dirs = unit(rng.normal(size=(n, per_tuple, d)))

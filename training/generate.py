@@ -120,7 +120,8 @@ class GenerateConfig:
         total = family.num_seen + family.num_unseen
         if not (0 <= self.env_start < self.env_stop <= total):
             raise ValueError(
-                f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, {self.env_stop}"
+                f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, "
+                f"{self.env_stop}"
             )
         from mnp_drake.planners import ompl_planner_names
 
@@ -298,7 +299,9 @@ def _check_or_write_header(config: GenerateConfig, out_dir: Path) -> None:
         existing = yaml.safe_load(header.read_text())
         if not same_config(existing.get("config") or {}, config, RUN_ONLY_FIELDS):
             raise ValueError(
-                f"{header}: the folder holds a dataset made with another config; use a new folder or the same config"
+                f"{header}: the folder holds a dataset made with another config; use a new folder or the "
+                "same "
+                "config"
             )
         return
     atomic_write_text(

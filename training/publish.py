@@ -351,8 +351,9 @@ def publish(
             Path(robots_dir).resolve() != installed
         ):  # the card's benchmark loads the model by name, from there
             raise ValueError(
-                f"robots_dir: a shipped robot's card is measured on the model loaded by name, which reads the "
-                f"installed package's robots folder ({installed}); publish {name!r} there, not into {robots_dir}"
+                "robots_dir: a shipped robot's card is measured on the model loaded by name, which reads the "
+                f"installed package's robots folder ({installed}); publish {name!r} there, not into "
+                f"{robots_dir}"
             )
     registry_path = Path(robots_dir) / "models.yaml"
     entry = (
@@ -466,22 +467,33 @@ def publish(
     lines = [
         f"# Model card: {name}",
         "",
-        f"- Robot `{robot}`, scene family `{family}`; MNP network preset `{ckpt.data['train_config']['preset']}` "
-        f"({sum(p.numel() for p in ckpt.model.parameters()):,} parameters, {ckpt.model.config.num_components} mixture components).",
-        f"- Data: {digest_summary['environments']} environments x about {digest_summary['paths'] // max(digest_summary['environments'], 1)} "
-        f"expert paths ({digest_summary['paths']} paths; the paper used {PAPER_DATA}); dataset digest `{ckpt.data['dataset']['digest'][:12]}`.",
-        f"- Training: {len(history)} epochs{stage}, {train_seconds / 60:.1f} min on this machine's CPU; `{checkpoint}` is epoch {ckpt.data['epoch']}, "
+        f"- Robot `{robot}`, scene family `{family}`; MNP network preset "
+        f"`{ckpt.data['train_config']['preset']}` "
+        f"({sum(p.numel() for p in ckpt.model.parameters()):,} parameters, "
+        f"{ckpt.model.config.num_components} "
+        "mixture components).",
+        f"- Data: {digest_summary['environments']} environments x about "
+        f"{digest_summary['paths'] // max(digest_summary['environments'], 1)} "
+        f"expert paths ({digest_summary['paths']} paths; the paper used {PAPER_DATA}); dataset digest "
+        f"`{ckpt.data['dataset']['digest'][:12]}`.",
+        f"- Training: {len(history)} epochs{stage}, {train_seconds / 60:.1f} min on this machine's CPU; "
+        f"`{checkpoint}` is epoch {ckpt.data['epoch']}, "
         f"held-out NLL {best_nll} per tuple (normalized configuration units).",
-        f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = {choice.weight_temperature:g}`, "
-        f"`rank_candidates = {choice.rank_candidates}`{kept_note}, tuned on {options.tune_envs} seen environments x {options.queries} queries: the "
-        f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of the best success "
+        f"- Sampling `sigma_scale = {choice.sigma_scale:g}`, `weight_temperature = "
+        f"{choice.weight_temperature:g}`, "
+        f"`rank_candidates = {choice.rank_candidates}`{kept_note}, tuned on {options.tune_envs} seen "
+        f"environments x {options.queries} queries: the "
+        f"fewest {options.cost.value.replace('_', ' ')} within {100 * options.success_tolerance:g} points of "
+        "the best success "
         f"({'with its ' + rule['replanner'] + ' repair' if rule['replanner'] != 'none' else 'MNP(Origin)'}"
         f"{''.join(f', {k} {v}' for k, v in rule['planner_options'].items())}) and "
-        f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: success, mean edge "
+        f"{100 * options.length_tolerance:g} % of the shortest paths (by scale/temperature/candidate order: "
+        "success, mean edge "
         "checks, mean configurations checked, mean path length over the straight-line distance: "
         + choice.describe()
         + ").",
-        f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s budget:",
+        f"- On {options.eval_envs} unseen environments x {options.queries} queries, {options.time_limit:g} s "
+        "budget:",
         "",
         "| planner | success | median time (s) | mean time (s) |",
         "|---|---|---|---|",
@@ -491,7 +503,8 @@ def publish(
     for p in planners:
         entry = summary[(spec.name, "unseen", p)]
         lines.append(
-            f"| {PLANNERS[p].label} | {entry['success']:.3f} | {entry['median_time']:.4f} | {entry['mean_time']:.4f} |"
+            f"| {PLANNERS[p].label} | {entry['success']:.3f} | {entry['median_time']:.4f} | "
+            f"{entry['mean_time']:.4f} |"
         )
     from mnp_drake.audit import AuditConfig, audit
 
@@ -500,9 +513,11 @@ def publish(
         shutil.copyfile(run / "loss.png", target_dir / f"{name}_loss.png")
     lines += [
         "",
-        f"Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the target, "
+        "Network-free ablation (Uninformed: the same online planner, a Gaussian one fitted step toward the "
+        "target, "
         f"step {fit['step']:.4f} and sigma {fit['sigma']:.4f} in normalized units, fitted to the "
-        f"training tuples; its spread and order tuned by the same rule: `sigma_scale = {u_choice.sigma_scale:g}`, "
+        "training tuples; its spread and order tuned by the same rule: `sigma_scale = "
+        f"{u_choice.sigma_scale:g}`, "
         f"`rank_candidates = {u_choice.rank_candidates}`{u_kept_note}: "
         + u_choice.describe()
         + f"). The rows above use each at its {'shipped' if keep_sampling else 'tuned'} sampling.",
@@ -516,7 +531,8 @@ def publish(
     ]
     lines += [
         "",
-        f"Made by `mnp-drake publish` in {time.perf_counter() - t0:.0f} s; see training/configs for the data and training configs.",
+        f"Made by `mnp-drake publish` in {time.perf_counter() - t0:.0f} s; see training/configs for the data "
+        "and training configs.",
     ]
     card = target_dir / f"{name}.md"
     atomic_write_text(card, "\n".join(lines) + "\n")
@@ -565,8 +581,7 @@ def calibrate_uninformed(
     existed: make a small expert dataset of its family's seen environments (the converged expert), fit the
     sampler to its tuples, tune its spread by the rule ``sigma_scale`` is tuned by, and record it in
     ``models.yaml``. Returns the entry."""
-    from mnp_drake.models import UninformedSampler
-    from mnp_drake.models import pretrained_models
+    from mnp_drake.models import UninformedSampler, pretrained_models
     from mnp_drake.robot import get_robot
     from mnp_drake.scenes import get_family
     from mnp_drake.training.dataset import load_dataset, make_tuples

@@ -61,7 +61,8 @@ def validation_envs(run_dir: str | Path, dataset: ExpertDataset) -> list[int]:
     first = load_checkpoint(kept_epochs(run_dir)[0])
     if first.dataset_digest != dataset.digest:
         raise ValueError(
-            f"dataset: {run_dir} was trained on another dataset (digest {first.data.get('dataset', {}).get('digest')}, "
+            f"dataset: {run_dir} was trained on another dataset (digest "
+            f"{first.data.get('dataset', {}).get('digest')}, "
             f"this one {dataset.digest})"
         )
     config = first.data["train_config"]

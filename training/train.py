@@ -23,8 +23,7 @@ from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
 from mnp_drake.files import atomic_write, atomic_write_text
-from mnp_drake.models import UninformedSampler
-from mnp_drake.models import check_model_robot, load_pretrained
+from mnp_drake.models import UninformedSampler, check_model_robot, load_pretrained
 from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, mnp_config, mpnet_config
 from mnp_drake.robot import RobotSpec, get_robot
 from mnp_drake.serialization import dump_yaml, to_dict
@@ -180,7 +179,8 @@ class TrainConfig:
                 )
         if self.mode_weight < 0 or (self.mode_weight > 0 and self.cspace_weight == 0):
             raise ValueError(
-                f"mode_weight: expected a weight >= 0, and 0 without cspace_weight (the objective asks its head); got {self.mode_weight}"
+                "mode_weight: expected a weight >= 0, and 0 without cspace_weight (the objective asks its "
+                f"head); got {self.mode_weight}"
             )
         for name in (
             "probe_per_tuple",
@@ -256,7 +256,8 @@ def _initial_weights(
     differ = sorted(k for k in expected.keys() | found.keys() if expected.get(k) != found.get(k))
     if differ:
         raise ValueError(
-            f"init_from: {config.init_from} has other network sizes than this config builds ({', '.join(differ)})"
+            f"init_from: {config.init_from} has other network sizes than this config builds "
+            f"({', '.join(differ)})"
         )
     trained = start.data.get("train_config", {})
     same_data = start.dataset_digest == dataset.digest
@@ -265,8 +266,10 @@ def _initial_weights(
         config.held_out_seed,
     ):
         raise ValueError(
-            f"init_from: {config.init_from} was trained on this dataset with another split (validation_fraction "
-            f"{trained.get('validation_fraction')}, split seed {split_seed(trained)}); its training environments "
+            f"init_from: {config.init_from} was trained on this dataset with another split "
+            "(validation_fraction "
+            f"{trained.get('validation_fraction')}, split seed {split_seed(trained)}); its training "
+            "environments "
             f"would be held out here (set split_seed: {split_seed(trained)} to repeat it with another seed)"
         )
     model.load_state_dict(start.model.state_dict())
@@ -391,7 +394,8 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
     model, config = ckpt.model.eval(), ckpt.data["train_config"]
     if ckpt.dataset_digest != dataset.digest:
         raise ValueError(
-            f"dataset: {checkpoint} was trained on another dataset (digest {ckpt.data['dataset']['digest'][:12]})"
+            f"dataset: {checkpoint} was trained on another dataset (digest "
+            f"{ckpt.data['dataset']['digest'][:12]})"
         )
     robot = get_robot(dataset.robot)
     _, held_out = dataset.split(config["validation_fraction"], split_seed(config))
@@ -401,9 +405,13 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
     order = [e.env for e in dataset.environments]
     if not envs or len(order) < 2:
         raise ValueError(
-            f"dataset: needs a held-out environment with blocked states and another environment, has {len(envs)} of {len(order)}"
+            "dataset: needs a held-out environment with blocked states and another environment, has "
+            f"{len(envs)} of {len(order)}"
         )
-    encode = lambda cloud: model.enet(torch.from_numpy(np.asarray(cloud, dtype=np.float32)[None]))[0]
+
+    def encode(cloud):
+        return model.enet(torch.from_numpy(np.asarray(cloud, dtype=np.float32)[None]))[0]
+
     if model.cspace is not None:
         label_environments(envs, dataset.robot, dataset.family, seed=config["seed"] + 1, cspace_points=4096)
     own, swapped, count, cspace_own, cspace_swapped = 0.0, 0.0, 0, 0.0, 0.0
@@ -413,11 +421,14 @@ def cloud_swap_nll(checkpoint: str | Path, dataset: ExpertDataset, *, max_envs: 
             (order.index(t.env) + 1) % len(order)
         ]  # the next environment of the dataset
         cur, goal, tgt = (torch.from_numpy(a) for a in (t.current, t.goal, t.target))
-        nll = lambda latent: (
-            -mixture_log_likelihood(*model.pnet(latent[None].expand(len(cur), -1), cur, goal), tgt)
-            .sum()
-            .item()
-        )
+
+        def nll(latent, cur=cur, goal=goal, tgt=tgt):
+            return (
+                -mixture_log_likelihood(*model.pnet(latent[None].expand(len(cur), -1), cur, goal), tgt)
+                .sum()
+                .item()
+            )
+
         own += nll(encode(t.cloud))
         swapped += nll(encode(other.cloud))
         count += len(cur)
@@ -582,7 +593,10 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     batch = config.envs_per_batch * config.tuples_per_env
     steps_per_epoch = max(1, math.ceil(n_tuples / batch))
     total_steps = steps_per_epoch * config.epochs
-    schedule = lambda step: 0.05 + 0.95 * 0.5 * (1 + math.cos(math.pi * min(step, total_steps) / total_steps))
+
+    def schedule(step):
+        return 0.05 + 0.95 * 0.5 * (1 + math.cos(math.pi * min(step, total_steps) / total_steps))
+
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, schedule)
     history: list[dict] = []
     start_epoch, best, since_best = 0, math.inf, 0
