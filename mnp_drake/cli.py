@@ -30,6 +30,28 @@ def command(
     return register
 
 
+def positive_int(text: str) -> int:
+    """An argparse type: a positive integer (argparse names the option in its error)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
+def positive_float(text: str) -> float:
+    """An argparse type: a positive finite number (seconds, metres ...)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}") from None
+    if not (np.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
+    return value
+
+
 def add_robot_arguments(p: argparse.ArgumentParser, default: str = "the family's first robot") -> None:
     """``--robot`` (a shipped robot) or ``--robot-model`` (the user's own, with ``--srdf`` and
     ``--base-frame``)."""
@@ -233,7 +255,9 @@ def _robots(args: argparse.Namespace) -> int:
 def _check_robot_args(p: argparse.ArgumentParser) -> None:
     add_robot_arguments(p, default="none: give --robot or --robot-model")
     p.add_argument("--seed", type=int, default=0, help="seeds the boxes, the query and the planners")
-    p.add_argument("--time-limit", type=float, default=10.0, help="planning budget of each planner (s)")
+    p.add_argument(
+        "--time-limit", type=positive_float, default=10.0, help="planning budget of each planner (s)"
+    )
     p.add_argument("--html", help="write the simulated motion's Meshcat replay here")
 
 
@@ -365,7 +389,7 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
 
     p.add_argument(
         "--planner",
-        default="bitstar",
+        default="mnp",
         choices=list(PLANNERS),
         metavar="PLANNER",
         help="one of: "
@@ -376,7 +400,7 @@ def _plan_args(p: argparse.ArgumentParser) -> None:
         help="learned planners: a shipped model name (see robots/models.yaml) or a .pt checkpoint; "
         "default: the robot's shipped model",
     )
-    p.add_argument("--time-limit", type=float, default=2.0, help="planning time limit (s)")
+    p.add_argument("--time-limit", type=positive_float, default=2.0, help="planning time limit (s)")
     p.add_argument(
         "--edge-check",
         choices=["fixed_step", "certified"],
@@ -592,7 +616,9 @@ def _demo_args(p: argparse.ArgumentParser) -> None:
         "--index", type=int, default=15, help="environment of the model's family (default: an unseen one)"
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the sampled query and the planners")
-    p.add_argument("--time-limit", type=float, default=5.0, help="planning budget of each planner (s)")
+    p.add_argument(
+        "--time-limit", type=positive_float, default=5.0, help="planning budget of each planner (s)"
+    )
     p.add_argument("--html", default="mnp_demo.html", help="where to write the Meshcat replay")
 
 
@@ -736,13 +762,19 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
         choices=["seen", "unseen"],
         help="which environments of each family",
     )
-    p.add_argument("--envs", type=int, default=10, help="environments per split")
-    p.add_argument("--queries", type=int, default=10, help="queries per environment")
+    p.add_argument("--envs", type=positive_int, default=10, help="environments per split")
+    p.add_argument("--queries", type=positive_int, default=10, help="queries per environment")
     p.add_argument(
-        "--learned-time-limit", type=float, default=1.0, help="budget of a learned planner per query (s)"
+        "--learned-time-limit",
+        type=positive_float,
+        default=1.0,
+        help="budget of a learned planner per query (s)",
     )
     p.add_argument(
-        "--baseline-time-limit", type=float, default=10.0, help="budget of an OMPL planner per query (s)"
+        "--baseline-time-limit",
+        type=positive_float,
+        default=10.0,
+        help="budget of an OMPL planner per query (s)",
     )
     p.add_argument(
         "--model",
@@ -754,7 +786,7 @@ def _benchmark_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--problems", help="a problem file (JSON) to plan instead of the families")
     p.add_argument("--seed", type=int, default=0, help="seeds the queries, clouds and planners")
-    p.add_argument("--workers", type=int, default=2, help="parallel processes")
+    p.add_argument("--workers", type=positive_int, default=2, help="parallel processes")
     p.add_argument("--out", required=True, help="results folder (an existing one is resumed)")
 
 
@@ -852,8 +884,7 @@ def _multimodality_args(p: argparse.ArgumentParser) -> None:
         type=int,
         default=100,
         help="unseen simple2d environments for the collision rates and the blocked states (default 100: on "
-        "10, "
-        "the ratio of two rates near 10 %% moves by about 0.1 from one set of states to another)",
+        "10, the ratio of two rates near 10 %% moves by about 0.1 from one set of states to another)",
     )
     p.add_argument("--states", type=int, default=50, help="states per environment")
     p.add_argument(

@@ -183,7 +183,14 @@ def _resolve_robot(reference: object, base_dir: Path | None) -> str:
     if reference in available_robots() or reference.startswith("{") or base_dir is None:
         return reference
     path = Path(reference)
-    return str(path if path.is_absolute() else (base_dir / path).resolve())
+    resolved = path if path.is_absolute() else (base_dir / path).resolve()
+    if not path.suffix and not resolved.exists():
+        raise ValueError(
+            f"robot: unknown robot {reference!r}: neither a shipped robot ({', '.join(available_robots())}) "
+            "nor a model "
+            "file"
+        )
+    return str(resolved)
 
 
 def problems_from_dict(raw: object, base_dir: Path | None = None) -> ProblemSet:

@@ -8,6 +8,7 @@ reproducible and has a name, and it splits indices into *seen* (training) and *u
 from __future__ import annotations
 
 import enum
+import logging
 import math
 import zlib
 from abc import ABC, abstractmethod
@@ -18,6 +19,9 @@ import numpy as np
 
 if TYPE_CHECKING:
     from mnp_drake.robot import RobotSpec
+
+
+logger = logging.getLogger(__name__)
 
 
 class ShapeKind(str, enum.Enum):
@@ -132,6 +136,15 @@ class SceneFamily(ABC):
         if robot.is_shipped and self.robots and robot.name not in self.robots:
             raise ValueError(
                 f"robot: family {self.name} is meant for {', '.join(self.robots)}, not {robot.name}"
+            )
+        if not robot.is_shipped and self.robots:
+            logger.warning(
+                "family %s was made for %s; your robot %s plans among its obstacles as they are (a family "
+                "file "
+                "places obstacles for your own robot)",
+                self.name,
+                ", ".join(self.robots),
+                robot.name,
             )
         if robot.workspace_dim != self.workspace_dim:
             raise ValueError(

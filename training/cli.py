@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import argparse
 
-from mnp_drake.cli import add_robot_arguments, command, family_argument, robot_from_arguments
+from mnp_drake.cli import (
+    add_robot_arguments,
+    command,
+    family_argument,
+    positive_float,
+    positive_int,
+    robot_from_arguments,
+)
 
 
 def _generate_args(p: argparse.ArgumentParser) -> None:
@@ -15,12 +22,12 @@ def _generate_args(p: argparse.ArgumentParser) -> None:
     add_robot_arguments(p, default="the config's")
     p.add_argument("--family", help="scene family: a built-in name or a family file (.yaml)")
     p.add_argument("--env-start", type=int, help="first environment index")
-    p.add_argument("--env-stop", type=int, help="environment index to stop before")
-    p.add_argument("--paths-per-env", type=int, help="expert paths per environment")
+    p.add_argument("--env-stop", type=positive_int, help="environment index to stop before")
+    p.add_argument("--paths-per-env", type=positive_int, help="expert paths per environment")
     p.add_argument("--planner", choices=["bitstar", "rrtstar"], help="the expert (OMPL)")
-    p.add_argument("--time-limit", type=float, help="seconds per planner run at most")
+    p.add_argument("--time-limit", type=positive_float, help="seconds per planner run at most")
     p.add_argument("--seed", type=int, help="seeds queries, clouds and OMPL")
-    p.add_argument("--workers", type=int, help="parallel processes")
+    p.add_argument("--workers", type=positive_int, help="parallel processes")
     p.add_argument(
         "--collision",
         choices=["spheres", "drake"],
@@ -89,7 +96,7 @@ def _train_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", required=True, help="run folder (an existing one is resumed)")
     p.add_argument("--kind", choices=["mnp", "mpnet"], help="MNP (mixture density, NLL) or MPNet (MSE)")
     p.add_argument("--preset", choices=["paper", "small", "tiny"], help="network size")
-    p.add_argument("--epochs", type=int, help="training epochs")
+    p.add_argument("--epochs", type=positive_int, help="training epochs")
     p.add_argument(
         "--seed", type=int, help="seeds initialisation and batches (and the split, unless --split-seed)"
     )
@@ -179,7 +186,10 @@ def _publish_args(p: argparse.ArgumentParser) -> None:
         help="seen environments the sampling (spread, weights, order) is tuned on",
     )
     p.add_argument(
-        "--queries", type=int, default=10, help="queries per environment, for tuning and for the card"
+        "--queries",
+        type=positive_int,
+        default=10,
+        help="queries per environment, for tuning and for the card",
     )
     p.add_argument(
         "--success-tolerance",
