@@ -297,7 +297,37 @@ def blocked_queries(
     return queries
 
 
-FAMILY_QUERIES = {"panda_mbm": grasp_queries}
+def trap_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0) -> list[Query]:
+    """Queries of a ``traps2d`` environment: the start in the back third of one trap, the goal in the back
+    third of the other (both free, the straight line between them blocked), alternating which trap holds the
+    start.
+    ValueError where no such query is found in 1000 draws."""
+    _check_point_robot(world)
+    rng = np.random.default_rng(seed)
+    walls = {o.name: np.asarray(o.position[:2]) for o in world.scene.obstacles if o.name.startswith("trap")}
+
+    def back_third(trap: str) -> np.ndarray:
+        back, left, right = (walls[f"{trap}_{part}"] for part in ("back", "left", "right"))
+        centre = (left + right) / 2
+        into = (centre - back) / np.linalg.norm(centre - back)
+        across = (left - right) / np.linalg.norm(left - right)
+        half_width, depth = np.linalg.norm(left - right) / 2 - 1.0, 2 * np.linalg.norm(centre - back) - 1.0
+        return back + into * rng.uniform(1.0, 1.0 + depth / 3) + across * rng.uniform(-0.8, 0.8) * half_width
+
+    queries: list[Query] = []
+    for n in range(num_queries):
+        ends = ("trap0", "trap1") if n % 2 == 0 else ("trap1", "trap0")
+        for _ in range(1000):
+            start, goal = back_third(ends[0]), back_third(ends[1])
+            if world.are_free(np.stack([start, goal])).all() and not world.edge_is_free(start, goal):
+                queries.append(Query(start, goal))
+                break
+        else:
+            raise ValueError(f"{world.scene.name}: no query between the traps in 1000 draws")
+    return queries
+
+
+FAMILY_QUERIES = {"panda_mbm": grasp_queries, "traps2d": trap_queries}
 """Query samplers of the scene families whose queries are not uniform (family name -> sampler)."""
 
 

@@ -513,8 +513,59 @@ class PandaMBM(SceneFamily):
         return obstacles
 
 
+class Traps2D(SceneFamily):
+    """Two traps back to back, their mouths facing away from each other and narrowed to a slot 2-3 m wide: a
+    query starts at the back of one trap and ends at the back of the other, so both ends of the way lead away
+    from the straight line (out through one slot, round the outside, in through the other). The traps' depth,
+    width, gap, slot and axis are random (walls 1 m thick, axis-aligned), with three 3 x 3 blocks of clutter,
+    in [-20, 20]².
+    Queries come from :func:`mnp_drake.queries.trap_queries`."""
+
+    name = "traps2d"
+    robots = ("point2d",)
+    workspace_dim = 2
+    num_blocks = 3
+    width = (5.0, 8.0)
+    depth = (10.0, 15.0)
+    gap = (2.0, 5.0)
+    slot = (2.0, 3.0)
+    wall = 1.0
+    height = 2.0
+
+    def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
+        obstacles: list[Obstacle] = []
+        axis = np.array([(1.0, 0.0), (0.0, 1.0)][int(rng.integers(2))])
+        side = np.array([-axis[1], axis[0]])
+        centre = rng.uniform(-1.0, 1.0, size=2) + side * rng.uniform(-6.0, 6.0)
+        gap = float(rng.uniform(*self.gap))
+        for k, sign in enumerate((-1.0, 1.0)):  # trap0 opens toward -axis, trap1 toward +axis
+            width, depth = float(rng.uniform(*self.width)), float(rng.uniform(*self.depth))
+            opening = sign * axis
+            back = centre + opening * (gap / 2 + self.wall / 2)
+            c = back + opening * (self.wall / 2 + depth / 2)
+            slot = float(rng.uniform(*self.slot))
+            lip = (width - slot) / 2
+            mouth = c + opening * (depth / 2 - self.wall / 2)
+            walls = {
+                "back": (back, width + 2 * self.wall, self.wall),
+                "left": (c + side * (width / 2 + self.wall / 2), self.wall, depth),
+                "right": (c - side * (width / 2 + self.wall / 2), self.wall, depth),
+                "lipleft": (mouth + side * (slot / 2 + lip / 2), lip, self.wall),
+                "lipright": (mouth - side * (slot / 2 + lip / 2), lip, self.wall),
+            }
+            for part, (position, across, along) in walls.items():
+                size = np.abs(side * across + axis * along)
+                xyz = (float(position[0]), float(position[1]), 0.0)
+                obstacles.append(box_obstacle(f"trap{k}_{part}", xyz, (*size, self.height)))
+        for i, c in enumerate(rng.uniform(-18.0, 18.0, size=(self.num_blocks, 2))):
+            obstacles.append(
+                box_obstacle(f"block{i}", (float(c[0]), float(c[1]), 0.0), (3.0, 3.0, self.height))
+            )
+        return obstacles
+
+
 FAMILIES: dict[str, SceneFamily] = {
-    f.name: f for f in (Simple2D(), Complex3D(), PandaCubes(), PandaShelves(), PandaMBM())
+    f.name: f for f in (Simple2D(), Complex3D(), Traps2D(), PandaCubes(), PandaShelves(), PandaMBM())
 }
 
 
