@@ -819,6 +819,39 @@ def test_yaml_configs_reject_unknown_keys(tmp_path):
         GenerateConfig(robot="panda", family="simple2d")
 
 
+def test_two_processes_train_data_parallel_along_the_one_process_loss_curve(tiny_data, tmp_path):
+    import yaml
+
+    data = tiny_data("point2d")
+    config = dict(
+        kind="mnp",
+        preset="tiny",
+        epochs=3,
+        envs_per_batch=2,
+        tuples_per_env=32,
+        learning_rate=3e-3,
+        validation_fraction=0.34,
+        seed=4,
+    )
+    (tmp_path / "train.yaml").write_text(yaml.safe_dump(config))
+    train(TrainConfig(**config), load_dataset(data), tmp_path / "one", progress=False)
+    command = [sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc-per-node", "2"]
+    command += ["-m", "mnp_drake.cli", "train", "--data", str(data), "--config", str(tmp_path / "train.yaml")]
+    done = subprocess.run(
+        [*command, "--out", str(tmp_path / "two")],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env={**os.environ, "OMP_NUM_THREADS": "1"},
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.count("best checkpoint") == 1  # rank 0 alone writes and reports
+    one, two = (load_checkpoint(tmp_path / run / "last.pt").data["history"] for run in ("one", "two"))
+    assert len(one) == len(two) == 3 and one[0]["processes"] == 1 and two[0]["processes"] == 2
+    for key in ("train", "validation"):
+        np.testing.assert_allclose([h[key] for h in two], [h[key] for h in one], rtol=1e-4, atol=1e-5)
+
+
 def test_shipped_configs_parse():
     from importlib.resources import files
 

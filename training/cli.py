@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 
 from mnp_drake.cli import (
     add_robot_arguments,
@@ -91,7 +92,8 @@ def _train_args(p: argparse.ArgumentParser) -> None:
         help="dataset folder made by `mnp-drake generate` (several: their paths merged)",
     )
     p.add_argument(
-        "--config", help="a TrainConfig YAML (training/configs/*_train.yaml); flags below override it"
+        "--config",
+        help="a TrainConfig YAML (training/configs/*_mnp.yaml, *_mpnet.yaml); flags below override it",
     )
     p.add_argument("--out", required=True, help="run folder (an existing one is resumed)")
     p.add_argument("--kind", choices=["mnp", "mpnet"], help="MNP (mixture density, NLL) or MPNet (MSE)")
@@ -127,7 +129,8 @@ def _train(args: argparse.Namespace) -> int:
     )
     config = from_dict(TrainConfig, base, "train config")
     best = train(config, load_datasets(args.data), args.out)
-    print(f"best checkpoint: {best}")
+    if int(os.environ.get("RANK", "0")) == 0:  # under torchrun, the process that wrote the run folder
+        print(f"best checkpoint: {best}")
     return 0
 
 

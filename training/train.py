@@ -13,12 +13,15 @@ from __future__ import annotations
 
 import logging
 import math
+import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import torch
+import torch.distributed as dist
+from torch.nn.parallel import DistributedDataParallel
 from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint, save_checkpoint
@@ -551,10 +554,93 @@ def kept_epoch_paths(out_dir: str | Path) -> list[Path]:
     return sorted(Path(out_dir).glob("epoch_[0-9][0-9][0-9].pt"))
 
 
+class _Losses(torch.nn.Module):
+    """The model's training losses as its forward, so that DistributedDataParallel synchronises their
+    gradients."""
+
+    def __init__(self, model: torch.nn.Module) -> None:
+        super().__init__()
+        self.model = model
+
+    def forward(self, *args: torch.Tensor, **kwargs: object):
+        return self.model.losses(*args, **kwargs) if kwargs else self.model.loss(*args)
+
+
+@dataclass(frozen=True)
+class _Processes:
+    """This process's place among the training processes (one process: rank 0 of 1)."""
+
+    rank: int = 0
+    world: int = 1
+    started: bool = False
+
+    @classmethod
+    def join(cls) -> _Processes:
+        """Join the process group ``torchrun`` describes (``WORLD_SIZE`` > 1: gloo on CPU, NCCL with a GPU);
+        one process otherwise."""
+        world = int(os.environ.get("WORLD_SIZE", "1"))
+        if world == 1:
+            return cls()
+        if not dist.is_initialized():
+            dist.init_process_group("nccl" if torch.cuda.is_available() else "gloo")
+            return cls(dist.get_rank(), dist.get_world_size(), True)
+        return cls(dist.get_rank(), dist.get_world_size())
+
+    def mean(self, value: float) -> float:
+        """``value`` averaged over the processes."""
+        if self.world == 1:
+            return value
+        t = torch.tensor([value], dtype=torch.float64)
+        dist.all_reduce(t)
+        return float(t.item()) / self.world
+
+    def leave(self) -> None:
+        if self.started:
+            dist.destroy_process_group()
+
+
+def _shard(
+    batch: tuple[torch.Tensor, ...],
+    probes: dict[str, torch.Tensor],
+    labelled: list[tuple[torch.Tensor | None, torch.Tensor | None]],
+    processes: _Processes,
+):
+    """This process's share of a global batch: its environments (every ``world``-th, from its rank) with their
+    tuples, probes and labels."""
+    if processes.world == 1:
+        return batch, probes, labelled
+    clouds, env_index, *rest = batch
+    slots = torch.arange(processes.rank, clouds.shape[0], processes.world)
+    keep = torch.isin(env_index, slots)
+    remap = torch.full((clouds.shape[0],), -1, dtype=env_index.dtype)
+    remap[slots] = torch.arange(len(slots), dtype=env_index.dtype)
+    batch = (clouds[slots], remap[env_index[keep]], *(x[keep] for x in rest))
+    probes = {k: v[keep] for k, v in probes.items()}
+    labelled = [(x if x is None else x[slots], y if y is None else y[slots]) for x, y in labelled]
+    return batch, probes, labelled
+
+
 def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, progress: bool = True) -> Path:
-    """Train (or resume) into ``out_dir``; returns the path of ``best.pt``."""
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    """Train (or resume) into ``out_dir``; returns the path of ``best.pt``.
+
+    Under ``torchrun --nproc-per-node N`` the processes train data-parallel (DistributedDataParallel): each
+    draws the same global batch of ``envs_per_batch`` environments and trains on every N-th of them, so the
+    loss curve is the one process's for the same seed (``envs_per_batch`` should be a multiple of N); rank 0
+    alone writes the run folder.
+    """
+    processes = _Processes.join()
+    try:
+        return _train(config, dataset, Path(out_dir), progress and processes.rank == 0, processes)
+    finally:
+        processes.leave()
+
+
+def _train(
+    config: TrainConfig, dataset: ExpertDataset, out_dir: Path, progress: bool, processes: _Processes
+) -> Path:
+    writer = processes.rank == 0
+    if writer:
+        out_dir.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(config.threads)
     robot = get_robot(dataset.robot)
     train_set, val_set = dataset.split(config.validation_fraction, config.held_out_seed)
@@ -589,6 +675,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     optimizer = torch.optim.Adam(
         model.parameters(), lr=config.learning_rate, weight_decay=config.weight_decay
     )
+    losses = _Losses(model)
+    if processes.world > 1:
+        losses = DistributedDataParallel(losses, find_unused_parameters=True)
     n_tuples = sum(len(t.current) for t in train_envs)
     batch = config.envs_per_batch * config.tuples_per_env
     steps_per_epoch = max(1, math.ceil(n_tuples / batch))
@@ -624,7 +713,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
         start_epoch = previous.data["epoch"] + 1
         best, since_best = previous.data["best"], previous.data["since_best"]
         logger.info("resuming %s at epoch %d", out_dir, start_epoch)
-    atomic_write_text(out_dir / "train.yaml", dump_yaml(config))
+    if writer:
+        atomic_write_text(out_dir / "train.yaml", dump_yaml(config))
     rng = np.random.default_rng([config.seed, start_epoch])
     bar = tqdm(
         range(start_epoch, config.epochs), desc=f"train {config.kind} {robot.name}", disable=not progress
@@ -652,18 +742,21 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 len(train_envs), size=min(config.envs_per_batch, len(train_envs)), replace=False
             )
             batch_tensors, probe_tensors = _batch(train_envs, chosen, config.tuples_per_env, rng, probes)
+            occ_tensors = (
+                _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy")
+                if occupancy
+                else (None, None)
+            )
+            cspace_tensors = (
+                _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace")
+                if cspace
+                else (None, None)
+            )
+            batch_tensors, probe_tensors, (occ_tensors, cspace_tensors) = _shard(
+                batch_tensors, probe_tensors, [occ_tensors, cspace_tensors], processes
+            )
             if occupancy or probes or cspace or wta:
-                occ_tensors = (
-                    _labelled_batch(train_envs, chosen, config.occupancy_batch, rng, "occupancy")
-                    if occupancy
-                    else (None, None)
-                )
-                cspace_tensors = (
-                    _labelled_batch(train_envs, chosen, config.cspace_batch, rng, "cspace")
-                    if cspace
-                    else (None, None)
-                )
-                parts = model.losses(
+                parts = losses(
                     *batch_tensors,
                     *occ_tensors,
                     **probe_tensors,
@@ -694,13 +787,13 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                     total = total + config.wta_weight * parts.wta
                     running_wta += parts.wta.item()
             else:
-                loss = total = model.loss(*batch_tensors)
+                loss = total = losses(*batch_tensors)
             optimizer.zero_grad()
             total.backward()
             optimizer.step()
             scheduler.step()
             running += loss.item()
-        train_loss = running / steps_per_epoch
+        train_loss = processes.mean(running / steps_per_epoch)
         val_loss = evaluate(model, val_envs) if val_envs else None
         val_modes = (
             evaluate_modes(
@@ -721,6 +814,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
                 "validation": val_loss,
                 "seconds": seconds,
                 "samples_per_second": steps_per_epoch * batch / seconds,
+                "processes": processes.world,
                 "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
                 "validation_occupancy_bce": evaluate_scene_head(model, val_envs, "occupancy")
                 if occupancy and val_envs
@@ -752,6 +846,8 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
             "scheduler": scheduler.state_dict(),
         }
         snapshot = {**meta, "history": history, "epoch": epoch, "validation_loss": val_loss}
+        if not writer:
+            continue
         if improved:
             save_checkpoint(best_path, model, robot, **snapshot)
         if config.keep_epochs:
@@ -762,7 +858,7 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
             last_plot = time.perf_counter()
         bar.set_postfix(train=f"{train_loss:.3f}", val="-" if val_loss is None else f"{val_loss:.3f}")
     bar.close()
-    if history:
+    if history and writer:
         plot_losses(history, loss_plot, plot_title)
     return best_path
 
