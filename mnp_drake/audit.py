@@ -25,6 +25,19 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from mnp_drake.collision import make_world
+from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
+from mnp_drake.models import load_pretrained
+from mnp_drake.multimodality import blocked_state_modes
+from mnp_drake.ompl_planners import seed_ompl
+from mnp_drake.paths import is_feasible, segment_feasibility
+from mnp_drake.planners import make_planner
+from mnp_drake.planning import PlanningProblem
+from mnp_drake.pointcloud import sample_surface_points
+from mnp_drake.queries import family_queries
+from mnp_drake.robot import get_robot
+from mnp_drake.scenes import get_family
+
 logger = logging.getLogger(__name__)
 
 
@@ -111,15 +124,6 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
     checkpoint's, or ``robots/models.yaml``'s for a shipped model)."""
     import json
 
-    from mnp_drake.collision import make_world
-    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
-    from mnp_drake.models import load_pretrained
-    from mnp_drake.planning import PlanningProblem
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import family_queries
-    from mnp_drake.robot import get_robot
-    from mnp_drake.scenes import get_family
-
     ckpt = load_pretrained(checkpoint_path, "mnp")
     robot = get_robot(ckpt.robot)
     family = get_family(json.loads(ckpt.data["dataset"]["summary"])["family"])
@@ -188,8 +192,6 @@ def audit(checkpoint_path: str, config: AuditConfig = AuditConfig(), *, progress
         float(np.mean(heavy)),
     )
     if robot.name == "point2d":
-        from mnp_drake.multimodality import blocked_state_modes
-
         report.heavy_components, report.two_sided_share = blocked_state_modes(
             mnp, worlds, clouds, config.blocked_states, config.seed
         )
@@ -244,13 +246,6 @@ def compare_sampling(
     ``queries`` each) with every sampling variant of one MNP model (a shipped name or a checkpoint path) and
     of its network-free ablation."""
     import json
-
-    from mnp_drake.collision import make_world
-    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, UninformedPlanner
-    from mnp_drake.planning import PlanningProblem
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import family_queries
-    from mnp_drake.scenes import get_family
 
     planners = [
         (UninformedPlanner if v.uninformed else MnpPlanner).from_pretrained(
@@ -313,13 +308,6 @@ def certified_planning_fuzz(
     robot's family with every planner (registry names; the learned ones use the robot's shipped model) on a
     world whose edges are certified, and re-check each solved path against the reference: the same scene, no
     padding, a tenth of the robot's edge step."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.ompl_planners import seed_ompl
-    from mnp_drake.paths import is_feasible, segment_feasibility
-    from mnp_drake.planners import make_planner
-    from mnp_drake.queries import family_queries
-    from mnp_drake.robot import get_robot
-    from mnp_drake.scenes import get_family
 
     spec = get_robot(robot)
     family = get_family(spec.default_family)

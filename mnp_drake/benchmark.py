@@ -18,9 +18,19 @@ from typing import TYPE_CHECKING
 import numpy as np
 from tqdm import tqdm
 
+from mnp_drake.collision import make_world
 from mnp_drake.files import atomic_write_text
-from mnp_drake.planners import PLANNERS, planner_record
+from mnp_drake.models import check_model_robot, family_model
+from mnp_drake.ompl_planners import seed_ompl
+from mnp_drake.planners import PLANNERS, make_planner, planner_record
+from mnp_drake.planning import PlanningProblem
+from mnp_drake.pointcloud import sample_surface_points
+from mnp_drake.problems import load_problems
 from mnp_drake.processes import run_in_processes
+from mnp_drake.queries import family_queries
+from mnp_drake.robot import get_robot
+from mnp_drake.scenes import get_family
+from mnp_drake.serialization import from_dict, same_config, to_dict
 
 if TYPE_CHECKING:
     from mnp_drake.collision import CollisionWorld
@@ -97,8 +107,6 @@ class BenchmarkConfig:
         if self.problems is not None and self.family is not None:
             raise ValueError("family: a problem file names its own scenes; give problems or family, not both")
         if self.problems is None:
-            from mnp_drake.robot import get_robot
-
             names = {get_robot(r).name for r in self.robots}
             for robot, _ in self.models:
                 if robot not in names:
@@ -145,7 +153,6 @@ def _record(robot: str, split: str, env: int, query: int, planner: str, result) 
 def seed_environment(seed: int, env: int) -> None:
     """Seed OMPL's process-wide generator for environment ``env`` of a run seeded ``seed``, as the benchmark
     does (:func:`~mnp_drake.ompl_planners.seed_ompl`: only a process's first seed takes)."""
-    from mnp_drake.ompl_planners import seed_ompl
 
     seed_ompl(int(np.random.SeedSequence([seed, env]).generate_state(1)[0]))
 
@@ -162,10 +169,6 @@ def family_environment(
 ) -> tuple[CollisionWorld, np.ndarray, list[Query]]:
     """The world, point cloud and queries the benchmark plans in for environment ``env`` of scene ``family``,
     with OMPL seeded for it (:func:`seed_environment`)."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import family_queries
-    from mnp_drake.scenes import get_family
 
     seed_environment(seed, env)
     world = make_world(robot, get_family(family).make(env), edge_check=edge_check, collision=collision)
@@ -178,19 +181,10 @@ def run_environment(config_dict: dict, robot: str, split: str, env: int) -> list
     import pydrake  # noqa: F401
 
     logging.getLogger("drake").setLevel(logging.WARNING)
-    from mnp_drake.collision import make_world
-    from mnp_drake.models import family_model
-    from mnp_drake.planners import make_planner
-    from mnp_drake.planning import PlanningProblem
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.robot import get_robot
-    from mnp_drake.serialization import from_dict
 
     config = from_dict(BenchmarkConfig, config_dict)
     spec = get_robot(robot)
     if config.problems is not None:
-        from mnp_drake.problems import load_problems
-
         seed_environment(config.seed, env)
         problem_set = load_problems(config.problems)
         problem_entry = problem_set.problems[env]
@@ -252,12 +246,8 @@ def problem_group(name: str) -> str:
 
 
 def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
-    from mnp_drake.robot import get_robot
-    from mnp_drake.scenes import get_family
 
     if config.problems is not None:
-        from mnp_drake.problems import load_problems
-
         problem_set = load_problems(config.problems)
         return [(problem_set.robot, problem_group(p.name), i) for i, p in enumerate(problem_set.problems)]
     tasks = []
@@ -273,9 +263,6 @@ def _tasks(config: BenchmarkConfig) -> list[tuple[str, str, int]]:
 
 def run_benchmark(config: BenchmarkConfig, out_dir: str | Path, *, progress: bool = True) -> Path:
     """Run (or resume) a benchmark into ``out_dir``; returns the records file."""
-    from mnp_drake.models import check_model_robot
-    from mnp_drake.robot import get_robot
-    from mnp_drake.serialization import same_config, to_dict
 
     if config.problems is None and any(PLANNERS[p].learned for p in config.planners):
         models = dict(config.models)

@@ -1,4 +1,8 @@
-"""The ``mnp-drake`` command: thin wrappers that parse arguments and call the library."""
+"""The ``mnp-drake`` command: thin wrappers that parse arguments and call the library.
+
+Each command imports what it uses inside its function, so that ``mnp-drake --help`` and a command line's
+errors come back at once, without loading Drake, OMPL or torch.
+"""
 
 from __future__ import annotations
 

@@ -26,8 +26,9 @@ from pydrake.planning import (
     SceneGraphCollisionChecker,
 )
 
+from mnp_drake.certified import MIN_GAP, CertifiedEdgeChecker
 from mnp_drake.fastcheck import COLLIDING, FREE, UNKNOWN, SphereChecker, UnsupportedModel
-from mnp_drake.robot import RobotSpec, get_robot
+from mnp_drake.robot import RobotSpec, get_robot, robot_from_plant
 from mnp_drake.scenes import Obstacle, Scene, ShapeKind
 
 logger = logging.getLogger(__name__)
@@ -171,8 +172,6 @@ class CollisionWorld:
     def certified_checker(self):
         """The world's :class:`~mnp_drake.certified.CertifiedEdgeChecker` (made on first use)."""
         if self._certified is None:
-            from mnp_drake.certified import CertifiedEdgeChecker
-
             self._certified = CertifiedEdgeChecker(
                 self.checker, self.model_instance, self.robot.lower_array, self.robot.upper_array
             )
@@ -247,7 +246,6 @@ class CollisionWorld:
     def _certified_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
         """Certified edges: proven free by the sphere model's conservative advancement where it can, by
         Drake's certified walk (:mod:`mnp_drake.certified`) for the rest."""
-        from mnp_drake.certified import MIN_GAP
 
         fast = self.sphere_checker()
         free = np.zeros(len(starts), dtype=bool)
@@ -483,8 +481,6 @@ def world_from_checker(
     plant = checker.plant()
     instance = checker.robot_model_instances()[0]
     if spec is None:
-        from mnp_drake.robot import robot_from_plant
-
         spec = robot_from_plant(
             plant,
             checker.model().scene_graph().model_inspector(),

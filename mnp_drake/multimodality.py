@@ -11,8 +11,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from mnp_drake.benchmark import family_environment
+from mnp_drake.collision import make_world
+from mnp_drake.planners import make_planner
 from mnp_drake.planning import PlanningProblem
-from mnp_drake.queries import blocked_state
+from mnp_drake.pointcloud import sample_surface_points
+from mnp_drake.queries import blocked_state, sample_queries
+from mnp_drake.robot import get_robot
+from mnp_drake.scenes import get_family
 
 if TYPE_CHECKING:
     from mnp_drake.collision import CollisionWorld
@@ -97,10 +103,6 @@ class CollisionRates:
 def study_worlds(robot: str, envs: list[int], seed: int = 0) -> tuple[list[CollisionWorld], list[np.ndarray]]:
     """The worlds of environments ``envs`` of the robot's scene family, and a cloud of each (seeded by
     ``seed``): what the collision rates and the blocked-state modes are measured in."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.robot import get_robot
-    from mnp_drake.scenes import get_family
 
     spec = get_robot(robot)
     family = get_family(spec.default_family)
@@ -124,7 +126,6 @@ def next_configuration_collision_rates(
     ``mnp`` and ``mpnet`` are an MnpPlanner and an MPNetPlanner (their sampling options as configured). Where
     MNP screens its candidates, its planner's first tries are counted too
     (:attr:`CollisionRates.screened_hits`)."""
-    from mnp_drake.queries import sample_queries
 
     screening = (
         mnp.with_options() if mnp.screens_candidates else None
@@ -263,10 +264,6 @@ def multimodality_figure(
     import matplotlib.patches as mpatches
     import matplotlib.pyplot as plt
 
-    from mnp_drake.collision import make_world
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.scenes import get_family
-
     family = get_family("simple2d")
     env = family.indices("unseen")[0] if env is None else env
     world = make_world("point2d", family.make(env))
@@ -392,9 +389,6 @@ def path_sides(
     sampling and a ``time_limit`` (s) each, and say where the two go round a block on different sides: does
     MNP's path take another way round than the network-free sampler's, and what does that cost in length?
     Queries either planner fails are left out."""
-    from mnp_drake.benchmark import family_environment
-    from mnp_drake.planners import make_planner
-    from mnp_drake.planning import PlanningProblem
 
     rows = []
     for env in envs:

@@ -11,6 +11,13 @@ import numpy as np
 
 from mnp_drake.collision import CollisionWorld, describe_pairs
 from mnp_drake.paths import path_length
+from mnp_drake.trajectory import (
+    SmoothOptions,
+    TrajectoryOptions,
+    path_trajectory,
+    smooth_trajectory,
+    timed_trajectory,
+)
 
 
 class PlanStatus(enum.Enum):
@@ -172,7 +179,6 @@ class PlanResult:
     def trajectory(self):
         """The path as a ``pydrake.trajectories.PiecewisePolynomial`` over arc length (untimed), or None
         without a path; see :meth:`timed_trajectory` for one timed under the robot's limits."""
-        from mnp_drake.trajectory import path_trajectory
 
         return None if self.path is None else path_trajectory(self.path)
 
@@ -180,7 +186,6 @@ class PlanResult:
         """The path's corners blended (collision-checked against ``world`` where given) and timed by Toppra
         under the robot's limits, at rest at both ends (see :func:`mnp_drake.trajectory.smooth_trajectory`);
         None without a path."""
-        from mnp_drake.trajectory import SmoothOptions, smooth_trajectory
 
         return (
             None
@@ -191,7 +196,6 @@ class PlanResult:
     def timed_trajectory(self, robot, options=None):
         """The path timed under ``robot`` 's (a RobotSpec) velocity and acceleration limits, stopping at each
         waypoint (see :func:`mnp_drake.trajectory.timed_trajectory`); None without a path."""
-        from mnp_drake.trajectory import TrajectoryOptions, timed_trajectory
 
         return (
             None if self.path is None else timed_trajectory(self.path, robot, options or TrajectoryOptions())

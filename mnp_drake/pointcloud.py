@@ -24,7 +24,7 @@ from pydrake.geometry import (
 )
 from pydrake.math import RigidTransform
 
-from mnp_drake.collision import CollisionWorld
+from mnp_drake.collision import CollisionWorld, add_robot_and_scene
 
 
 def default_num_points(world: CollisionWorld) -> int:
@@ -251,8 +251,6 @@ def depth_camera_points(
     from pydrake.perception import BaseField, DepthImageToPointCloud
     from pydrake.systems.framework import DiagramBuilder
     from pydrake.systems.sensors import CameraInfo, RgbdSensor
-
-    from mnp_drake.collision import add_robot_and_scene
 
     if world.robot.workspace_dim != 3:
         raise ValueError(f"robot: a depth camera needs a 3-D scene; {world.robot.name} is planar")

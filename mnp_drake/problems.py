@@ -39,7 +39,7 @@ import numpy as np
 import yaml
 
 from mnp_drake.files import atomic_write_text
-from mnp_drake.robot import RobotSpec, get_robot
+from mnp_drake.robot import RobotSpec, available_robots, get_robot
 from mnp_drake.scenes import Obstacle, Scene, ShapeKind
 
 FORMAT_NAME = "mnp_drake.problems"
@@ -176,7 +176,6 @@ def _parse_problem(raw: object, field_name: str, spec: RobotSpec) -> SceneProble
 
 def _resolve_robot(reference: object, base_dir: Path | None) -> str:
     """A problem file's robot as a reference that does not depend on the working directory."""
-    from mnp_drake.robot import available_robots
 
     if not isinstance(reference, str) or not reference:
         raise ValueError(f"robot: expected a shipped robot name or a model file, got {reference!r}")

@@ -27,6 +27,9 @@ from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import Joint, ModelInstanceIndex, PrismaticJoint, RevoluteJoint
 
+from mnp_drake.descriptions import DescriptionOptions, drake_readable_description
+from mnp_drake.kinematics import motion_bounds
+
 logger = logging.getLogger(__name__)
 
 _SPEC_KEYS = {
@@ -454,7 +457,6 @@ def _step_and_reach(
     """From the plant's motion bounds: the edge step (configuration units) at which no point of the robot's
     collision geometry moves farther than ``motion`` (m) between two checked configurations, and the reach
     (m): the largest distance of a robot point from a joint axis."""
-    from mnp_drake.kinematics import motion_bounds
 
     bounds = motion_bounds(plant, inspector, instance, lower, upper)
     worst = float(np.max(np.linalg.norm(bounds.rates, axis=1)))
@@ -555,8 +557,6 @@ def robot_from_model(
         )
     from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
     from pydrake.systems.framework import DiagramBuilder
-
-    from mnp_drake.descriptions import DescriptionOptions, drake_readable_description
 
     options = DescriptionOptions(
         package_paths={str(k): str(v) for k, v in dict(facts.get("package_paths") or {}).items()},

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mnp_drake.collision import CollisionWorld, make_world
+from mnp_drake.collision import CollisionWorld, make_world, obstacle_pose
 from mnp_drake.learned_planners import NeuralPlannerOptions, UninformedPlanner, UninformedSampler
 from mnp_drake.ompl_planners import OmplOptions, RRTConnect
 from mnp_drake.robot import RobotSpec
@@ -110,7 +110,6 @@ def boxes_around(world: CollisionWorld, rng: np.random.Generator, count: int = 4
 
 def _box_clear_of(box, spheres: np.ndarray, margin: float) -> bool:
     """Whether every sphere (rows x, y, z, r) is farther than ``margin`` (m) from the box obstacle."""
-    from mnp_drake.collision import obstacle_pose
 
     X = obstacle_pose(box)
     local = (spheres[:, :3] - X.translation()) @ X.rotation().matrix()

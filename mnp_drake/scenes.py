@@ -557,10 +557,20 @@ class Traps2D(SceneFamily):
                 size = np.abs(side * across + axis * along)
                 xyz = (float(position[0]), float(position[1]), 0.0)
                 obstacles.append(box_obstacle(f"trap{k}_{part}", xyz, (*size, self.height)))
-        for i, c in enumerate(rng.uniform(-18.0, 18.0, size=(self.num_blocks, 2))):
-            obstacles.append(
-                box_obstacle(f"block{i}", (float(c[0]), float(c[1]), 0.0), (3.0, 3.0, self.height))
-            )
+        corners = np.array(
+            [
+                np.asarray(o.position[:2]) + sign * np.asarray(o.size[:2]) / 2
+                for o in obstacles
+                for sign in (-1, 1)
+            ]
+        )
+        lo, hi = corners.min(axis=0) - 4.0, corners.max(axis=0) + 4.0  # clutter stays clear of the traps
+        walls = len(obstacles)
+        while len(obstacles) < walls + self.num_blocks:
+            c = rng.uniform(-18.0, 18.0, size=2)
+            if np.any(c + 1.5 < lo) or np.any(c - 1.5 > hi):
+                name = f"block{len(obstacles) - walls}"
+                obstacles.append(box_obstacle(name, (float(c[0]), float(c[1]), 0.0), (3.0, 3.0, self.height)))
         return obstacles
 
 
@@ -575,7 +585,7 @@ def get_family(name: str) -> SceneFamily:
     if name in FAMILIES:
         return FAMILIES[name]
     if str(name).endswith((".yaml", ".yml")):
-        from mnp_drake.family_files import load_family
+        from mnp_drake.family_files import load_family  # family_files builds on this module
 
         return load_family(name)
     raise ValueError(

@@ -25,6 +25,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 
 from mnp_drake.collision import CollisionWorld, add_robot_and_scene
 from mnp_drake.files import atomic_write_text
+from mnp_drake.pointcloud import sample_surface_points
 from mnp_drake.robot import RobotSpec
 from mnp_drake.scenes import Scene, ShapeKind
 
@@ -172,7 +173,6 @@ def camera_view(world: CollisionWorld, robot_points: np.ndarray) -> tuple[np.nda
     """(camera position, target), world frame (m): the target is the middle of the world's obstacles and the
     robot's positions (N, 3); the camera looks at it from the front right and above, from a distance that
     shows them all."""
-    from mnp_drake.pointcloud import sample_surface_points
 
     obstacles = (
         sample_surface_points(world, 2000, seed=0)

@@ -432,13 +432,13 @@ def test_collision_rates_count_the_shipped_models_screened_first_tries():
 
 
 def test_a_family_benchmark_plans_with_the_model_shipped_for_that_family(monkeypatch):
-    import mnp_drake.planners as planners
+    import mnp_drake.benchmark as benchmark
     from mnp_drake.benchmark import run_environment
     from mnp_drake.models import family_model
     from mnp_drake.scenes import get_family
     from mnp_drake.serialization import to_dict
 
-    real, asked = planners.make_planner, []
+    real, asked = benchmark.make_planner, []
 
     def make_planner(
         name, *args, model=None, **kwargs
@@ -446,7 +446,7 @@ def test_a_family_benchmark_plans_with_the_model_shipped_for_that_family(monkeyp
         asked.append((name, model))
         return real(name, *args, model=model, **kwargs)
 
-    monkeypatch.setattr(planners, "make_planner", make_planner)
+    monkeypatch.setattr(benchmark, "make_planner", make_planner)
     config = BenchmarkConfig(
         robots=("panda",),
         family="panda_mbm",

@@ -1,4 +1,7 @@
-"""Training subcommands of ``mnp-drake``: generate, validate, train, export (registered as a plugin)."""
+"""Training subcommands of ``mnp-drake``: generate, validate, train, export (registered as a plugin).
+
+As in :mod:`mnp_drake.cli`, each command imports what it uses inside its function, for start-up time.
+"""
 
 from __future__ import annotations
 

@@ -13,8 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from mnp_drake.paths import interpolate
-from mnp_drake.robot import normalize_configurations
+from mnp_drake.collision import make_world
+from mnp_drake.paths import interpolate, is_feasible
+from mnp_drake.pointcloud import obstacle_occupancy
+from mnp_drake.robot import get_robot, normalize_configurations
+from mnp_drake.scenes import get_family
 from mnp_drake.training.generate import environment_cloud, load_config, shard_path
 
 
@@ -137,9 +140,6 @@ class ValidationReport:
 
 def validate_dataset(folder: str | Path) -> ValidationReport:
     """Re-check every stored path with the robot's planning checker (every edge at its edge step)."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.paths import is_feasible
-    from mnp_drake.scenes import get_family
 
     dataset = load_dataset(folder)
     family = get_family(dataset.family)
@@ -257,9 +257,6 @@ def label_environments(
     environment's world once for all of them: ``occupancy_points`` workspace points (see
     ``_label_occupancy``), ``probes_per_tuple`` configurations around each c_t (``_label_probes``) and
     ``cspace_points`` configurations uniform in the joint limits (``_label_cspace``); 0 skips a kind."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.robot import get_robot
-    from mnp_drake.scenes import get_family
 
     if not (occupancy_points or probes_per_tuple or cspace_points):
         return
@@ -278,7 +275,6 @@ def _label_occupancy(t: EnvironmentTuples, world, points_per_env: int, rng: np.r
     """Label ``points_per_env`` workspace points inside/outside the environment's obstacles (by SceneGraph's
     signed distance): half uniform in the cloud's bounding box grown by 10 %, half near the cloud (each a
     cloud point moved by 2 % of the box's size), where the boundary is."""
-    from mnp_drake.pointcloud import obstacle_occupancy
 
     lo, hi = t.cloud.min(axis=0), t.cloud.max(axis=0)
     pad = 0.1 * (hi - lo) + 1e-3

@@ -28,9 +28,16 @@ import numpy as np
 import yaml
 from tqdm import tqdm
 
+from mnp_drake.collision import make_world
 from mnp_drake.files import atomic_write, atomic_write_text
-from mnp_drake.ompl_planners import ConvergenceStop
+from mnp_drake.ompl_planners import ConvergenceStop, OmplOptions, seed_ompl
+from mnp_drake.planners import PLANNERS, ompl_planner_names
+from mnp_drake.planning import PlanningProblem
+from mnp_drake.pointcloud import sample_surface_points
 from mnp_drake.processes import run_in_processes
+from mnp_drake.queries import QUERY_SAMPLERS
+from mnp_drake.robot import get_robot
+from mnp_drake.scenes import get_family
 from mnp_drake.serialization import dump_yaml, from_dict, same_config, to_dict
 
 if TYPE_CHECKING:
@@ -112,8 +119,6 @@ class GenerateConfig:
     collision: str = "spheres"
 
     def __post_init__(self) -> None:
-        from mnp_drake.robot import get_robot
-        from mnp_drake.scenes import get_family
 
         family = get_family(self.family)
         family.check_robot(get_robot(self.robot))
@@ -123,7 +128,6 @@ class GenerateConfig:
                 f"env_start, env_stop: expected 0 <= start < stop <= {total}, got {self.env_start}, "
                 f"{self.env_stop}"
             )
-        from mnp_drake.planners import ompl_planner_names
 
         if self.planner not in ompl_planner_names():
             raise ValueError(
@@ -138,7 +142,6 @@ class GenerateConfig:
             raise ValueError(f"simplify_time: expected seconds >= 0, got {self.simplify_time!r}")
         if self.collision not in ("spheres", "drake"):
             raise ValueError(f"collision: expected 'spheres' or 'drake', got {self.collision!r}")
-        from mnp_drake.queries import QUERY_SAMPLERS
 
         if self.queries not in QUERY_SAMPLERS:
             raise ValueError(f"queries: expected one of {sorted(QUERY_SAMPLERS)}, got {self.queries!r}")
@@ -151,7 +154,6 @@ class GenerateConfig:
 
     def expert_robot(self) -> RobotSpec:
         """The robot the expert plans with: the job's robot, at ``expert_padding`` if one is given."""
-        from mnp_drake.robot import get_robot
 
         spec = get_robot(self.robot)
         return (
@@ -162,8 +164,6 @@ class GenerateConfig:
 
     def expert(self) -> OmplPlanner:
         """The job's expert planner."""
-        from mnp_drake.ompl_planners import OmplOptions
-        from mnp_drake.planners import PLANNERS
 
         options = OmplOptions(
             time_limit=self.time_limit,
@@ -206,9 +206,6 @@ def environment_cloud(config: GenerateConfig, env: int, world=None) -> tuple[np.
     """Environment ``env`` 's point cloud (N, wd) float32, as the data job samples it, and the job's random
     generator for that environment after the cloud (it then draws the queries). ``world``: the environment's
     CollisionWorld, if already built."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.scenes import get_family
 
     if world is None:
         world = make_world(config.robot, get_family(config.family).make(env))
@@ -216,16 +213,15 @@ def environment_cloud(config: GenerateConfig, env: int, world=None) -> tuple[np.
     return sample_surface_points(world, config.num_points, seed=rng).astype(np.float32), rng
 
 
+MAX_TRIES_PER_PATH = 10
+"""An environment whose expert fails this many queries per path it needs stops the job (ValueError)."""
+
+
 def generate_shard(config_dict: dict, shard: int) -> dict:
     """Plan every query of one shard (runs in a worker process) and return the shard's arrays."""
     import pydrake  # noqa: F401
 
     logging.getLogger("drake").setLevel(logging.WARNING)
-    from mnp_drake.collision import make_world
-    from mnp_drake.ompl_planners import seed_ompl
-    from mnp_drake.planning import PlanningProblem
-    from mnp_drake.queries import QUERY_SAMPLERS
-    from mnp_drake.scenes import get_family
 
     config = from_dict(GenerateConfig, config_dict)
     seed_ompl(_seed(config.seed, shard, 1))
@@ -241,7 +237,7 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
         cloud, rng = environment_cloud(config, env, world)
         clouds.append(cloud)
         envs.append(env)
-        kept, pending = 0, []
+        kept, tried, pending = 0, 0, []
         while kept < config.paths_per_env:
             if not pending:
                 pending = QUERY_SAMPLERS[config.queries](world, config.query_batch, rng)[::-1]
@@ -252,6 +248,13 @@ def generate_shard(config_dict: dict, shard: int) -> dict:
             solved = [r for r in results if r]
             if len(solved) < config.runs:
                 dropped += 1
+                tried += 1
+                if tried >= MAX_TRIES_PER_PATH * config.paths_per_env:
+                    raise ValueError(
+                        f"environment {env}: the expert failed {tried} queries and solved {kept}; is the "
+                        "scene "
+                        f"solvable within time_limit ({config.time_limit} s)?"
+                    )
                 continue
             run_lengths = [r.length for r in solved]
             if max(run_lengths) > config.max_ratio * min(run_lengths):
@@ -340,7 +343,6 @@ def generate(
     config: GenerateConfig, out_dir: str | Path, *, ray_address: str | None = None, progress: bool = True
 ) -> Path:
     """Run (or resume) an expert-data job into ``out_dir``; returns the folder."""
-    from mnp_drake.robot import get_robot
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)

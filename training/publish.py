@@ -20,10 +20,30 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from mnp_drake.audit import AuditConfig, audit
+from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
 from mnp_drake.checkpoint import load_checkpoint, update_checkpoint
+from mnp_drake.collision import make_world
 from mnp_drake.files import atomic_write_text
-from mnp_drake.models import PLANNER_KEYS, ModelProfile, installed_robots_dir, model_profile
+from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
+from mnp_drake.models import (
+    PLANNER_KEYS,
+    ModelProfile,
+    UninformedSampler,
+    installed_robots_dir,
+    model_profile,
+    pretrained_models,
+)
+from mnp_drake.ompl_planners import seed_ompl
+from mnp_drake.planners import PLANNERS
+from mnp_drake.planning import PlanningProblem
+from mnp_drake.pointcloud import sample_surface_points
+from mnp_drake.queries import family_queries
+from mnp_drake.reports import summarize
 from mnp_drake.robot import get_robot
+from mnp_drake.scenes import get_family
+from mnp_drake.training.dataset import load_dataset, make_tuples
+from mnp_drake.training.generate import GenerateConfig, generate
 
 logger = logging.getLogger(__name__)
 
@@ -125,13 +145,6 @@ def sampling_score(
     ``planner_options``: further :class:`~mnp_drake.learned_planners.NeuralPlannerOptions` the model plans
     with (its ``sampled_passes``, ``shortcut_steps`` and ``check_batch`` in ``robots/models.yaml``), so that
     what is scored is what ships."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.learned_planners import MnpPlanner, NeuralPlannerOptions, Replanner, UninformedPlanner
-    from mnp_drake.ompl_planners import seed_ompl
-    from mnp_drake.planning import PlanningProblem
-    from mnp_drake.pointcloud import sample_surface_points
-    from mnp_drake.queries import family_queries
-    from mnp_drake.scenes import get_family
 
     seed_ompl(
         seed
@@ -327,9 +340,6 @@ def publish(
     (a model given its ablation after training, by :func:`calibrate_uninformed`). ``keep_sampling``: keep the
     sampling ``robots/models.yaml`` ships for the model and its ablation (a shipped model only); the samplings
     are still scored on the tuning queries, and the card says what the rule would have chosen."""
-    from mnp_drake.benchmark import BenchmarkConfig, load_records, run_benchmark
-    from mnp_drake.reports import summarize
-    from mnp_drake.scenes import get_family
 
     run = Path(run)
     chosen = run / checkpoint
@@ -371,7 +381,6 @@ def publish(
     if fit is None:
         raise ValueError(f"run: {chosen} records no uninformed calibration; retrain it with this version")
     fit = {"step": float(fit["step"]), "sigma": float(fit["sigma"])}
-    from mnp_drake.models import UninformedSampler
 
     u_choice = tune_sampling(
         None, robot, family, tune_envs, options.queries, uninformed=UninformedSampler(**fit), **rule
@@ -498,7 +507,6 @@ def publish(
         "| planner | success | median time (s) | mean time (s) |",
         "|---|---|---|---|",
     ]
-    from mnp_drake.planners import PLANNERS
 
     for p in planners:
         entry = summary[(spec.name, "unseen", p)]
@@ -506,7 +514,6 @@ def publish(
             f"| {PLANNERS[p].label} | {entry['success']:.3f} | {entry['median_time']:.4f} | "
             f"{entry['mean_time']:.4f} |"
         )
-    from mnp_drake.audit import AuditConfig, audit
 
     report = audit(str(chosen), AuditConfig(envs=options.eval_envs, queries=options.queries), progress=False)
     if target_dir != run:
@@ -545,7 +552,6 @@ def refresh(name: str, options: PublishOptions = PublishOptions(), *, keep_sampl
     change of its ``sampled_passes``, say, or of the planner). Its weights, MPNet and NLL curve stay as they
     are; returns the card's path. ``keep_sampling``: re-measure the card at the sampling it ships
     (:func:`publish`)."""
-    from mnp_drake.models import pretrained_models
 
     models = pretrained_models()
     if name not in models:
@@ -581,11 +587,6 @@ def calibrate_uninformed(
     existed: make a small expert dataset of its family's seen environments (the converged expert), fit the
     sampler to its tuples, tune its spread by the rule ``sigma_scale`` is tuned by, and record it in
     ``models.yaml``. Returns the entry."""
-    from mnp_drake.models import UninformedSampler, pretrained_models
-    from mnp_drake.robot import get_robot
-    from mnp_drake.scenes import get_family
-    from mnp_drake.training.dataset import load_dataset, make_tuples
-    from mnp_drake.training.generate import GenerateConfig, generate
 
     entry = pretrained_models()[name]
     robot, family = entry["robot"], entry["family"]

@@ -13,6 +13,12 @@ from dataclasses import dataclass
 import numpy as np
 from tqdm import tqdm
 
+from mnp_drake.collision import make_world
+from mnp_drake.ompl_planners import BITStar, OmplOptions, seed_ompl
+from mnp_drake.planning import PlanningProblem
+from mnp_drake.queries import family_queries
+from mnp_drake.robot import get_robot
+from mnp_drake.scenes import get_family
 from mnp_drake.training.generate import GenerateConfig
 
 logger = logging.getLogger(__name__)
@@ -48,12 +54,6 @@ def expert_quality(
     """Plan ``queries`` queries of ``config`` 's environments (one per environment, cycling) with its expert
     and with BIT* for ``reference_time`` seconds (no convergence stop), and compare the lengths (the reference
     is the shorter of the two, so a ratio is at least 1)."""
-    from mnp_drake.collision import make_world
-    from mnp_drake.ompl_planners import BITStar, OmplOptions, seed_ompl
-    from mnp_drake.planning import PlanningProblem
-    from mnp_drake.queries import family_queries
-    from mnp_drake.robot import get_robot
-    from mnp_drake.scenes import get_family
 
     seed_ompl(seed)
     family = get_family(config.family)

@@ -19,6 +19,8 @@ from pathlib import Path
 from tqdm import tqdm
 
 from mnp_drake.checkpoint import load_checkpoint
+from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
+from mnp_drake.multimodality import blocked_state_modes, next_configuration_collision_rates, study_worlds
 from mnp_drake.training.dataset import ExpertDataset
 from mnp_drake.training.train import kept_epoch_paths, split_seed
 
@@ -81,8 +83,6 @@ def score_epochs(
 ) -> list[EpochScore]:
     """The multimodality study (MNP at ``sigma_scale`` 1 against ``mpnet_model``) of every kept epoch of a 2-D
     point run, on its held-out environments, with the same states for every epoch."""
-    from mnp_drake.learned_planners import MnpPlanner, MPNetPlanner, NeuralPlannerOptions, Replanner
-    from mnp_drake.multimodality import blocked_state_modes, next_configuration_collision_rates, study_worlds
 
     if dataset.robot != "point2d":
         raise ValueError(

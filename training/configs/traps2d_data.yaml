@@ -5,7 +5,7 @@ robot: point2d
 family: traps2d
 env_start: 0
 env_stop: 900
-paths_per_env: 40
+paths_per_env: 10
 planner: rrtconnect
 time_limit: 2.0
 convergence: null
