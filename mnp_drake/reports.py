@@ -315,5 +315,6 @@ def _first_table(text: str) -> list[str]:
     if start is None:
         return []
     end = next((i for i in range(start, len(lines)) if not lines[i].startswith("|")), len(lines))
-    caption = [lines[start - 1]] if start and lines[start - 1].strip() else []
-    return caption + lines[start:end]
+    above = [line for line in lines[:start] if line.strip()]
+    caption = above[-1:] if above and not above[-1].startswith("#") else []
+    return [*caption, "", *lines[start:end]] if caption else lines[start:end]

@@ -102,12 +102,6 @@ def timed_trajectory(
     )
 
 
-def sample_trajectory(traj: PiecewisePolynomial, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """Times (M,) every ``dt`` seconds (end included) and q(t) (M, d)."""
-    ts = np.append(np.arange(traj.start_time(), traj.end_time(), dt), traj.end_time())
-    return ts, np.asarray([traj.value(t).ravel() for t in ts])
-
-
 @dataclass(frozen=True)
 class SmoothOptions:
     """Options of :func:`smooth_trajectory`.

@@ -466,3 +466,29 @@ def test_a_family_benchmark_plans_with_the_model_shipped_for_that_family(monkeyp
     ]  # not the Panda's default, panda_cubes
     assert [r["planner"] for r in records] == ["uninformed_origin", "rrtconnect"]
     assert family_model("panda", "panda_cubes") == "panda_cubes" and family_model("panda", "simple2d") is None
+
+
+def test_the_results_page_gathers_the_current_runs_and_the_model_cards(tmp_path, capsys):
+    from mnp_drake.cli import main
+    from mnp_drake.reports import results_page
+
+    runs = tmp_path / "results"
+    (runs / "small").mkdir(parents=True)
+    (runs / "small" / "summary.md").write_text("# A run\n\n| a | b |\n|---|---|\n| 1 | 2 |\n")
+    (runs / "speed.md").write_text("# Speed\n\ntext\n")
+    card = tmp_path / "point2d.md"
+    card.write_text(
+        "# Model card: point2d\n\n- Data: ...\n- On 20 unseen:\n\n"
+        "| planner | success |\n|---|---|\n| MNP | 1.0 |\n"
+    )
+    page = results_page(runs, [card])
+    assert page.index("## Speed") < page.index("## A run") < page.index("### `point2d`")
+    assert (
+        "(`docs/results/small/summary.md`)" in page and "| MNP | 1.0 |" in page and "- On 20 unseen:" in page
+    )
+    with pytest.raises(ValueError, match="results_dir"):
+        results_page(tmp_path / "empty", [])
+    assert main(["report", "--results", str(runs), "--out", str(tmp_path / "results.md")]) == 0
+    assert "## A run" in (tmp_path / "results.md").read_text()
+    assert main(["planners"]) == 0
+    assert "| `mnp` | MNP(RRT) | False | True |" in capsys.readouterr().out

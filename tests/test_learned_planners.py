@@ -410,3 +410,52 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
 
     with pytest.raises(ValueError, match="clipped_last"):
         ModelProfile.from_entry({"clipped_last": 1}, "point2d")
+
+
+def test_options_nest_by_part_and_take_fields_by_their_own_names():
+    from mnp_drake.options import RepairOptions, SamplingOptions, StepOptions
+
+    options = NeuralPlannerOptions.from_fields(
+        sigma_scale=2.0, replanner="none", max_samples=12, time_limit=3.0
+    )
+    assert options.sampling == SamplingOptions(sigma_scale=2.0)
+    assert options.repair == RepairOptions(replanner=Replanner.NONE) and options.steps == StepOptions(
+        max_samples=12
+    )
+    assert NeuralPlannerOptions.from_fields(**options.flat()) == options
+    assert options.updated(steps=StepOptions(check_batch=2)).steps == StepOptions(check_batch=2)
+    with pytest.raises(ValueError, match="sigma_scal"):
+        options.updated(sigma_scal=2.0)
+    with pytest.raises(ValueError, match="steps"):
+        NeuralPlannerOptions(steps=SamplingOptions())
+
+
+def test_a_model_profile_reads_back_as_written_for_shipped_models_and_checkpoints(tiny_checkpoint, tmp_path):
+    import shutil
+
+    from mnp_drake.checkpoint import update_checkpoint
+    from mnp_drake.models import ModelProfile, UninformedSampler, model_profile, pretrained_models
+
+    for name, entry in pretrained_models().items():
+        profile = model_profile(name)
+        assert ModelProfile.from_entry(profile.to_entry(), name) == profile
+        assert profile.options("mnp").sampling.sigma_scale == entry["sigma_scale"]
+        assert profile.uninformed == UninformedSampler(
+            entry["uninformed"]["step"], entry["uninformed"]["sigma"]
+        )
+        assert profile.options("mpnet").repair.replanner is Replanner.HYBRID
+    ckpt = tmp_path / "published.pt"
+    shutil.copyfile(tiny_checkpoint("point2d"), ckpt)
+    written = ModelProfile.from_entry(
+        {
+            "sigma_scale": 3.0,
+            "shortcut_steps": 20,
+            "uninformed": {"step": 0.2, "sigma": 0.1, "sigma_scale": 2.0},
+        },
+        "a test",
+    )
+    update_checkpoint(ckpt, profile=written.to_entry())
+    assert model_profile(ckpt) == written
+    assert model_profile(ckpt).options("uninformed").flat()["shortcut_steps"] == 20
+    with pytest.raises(ValueError, match="kind"):
+        written.options("bitstar")

@@ -38,7 +38,7 @@ from mnp_drake.processes import run_in_processes
 from mnp_drake.queries import QUERY_SAMPLERS
 from mnp_drake.robot import get_robot
 from mnp_drake.scenes import get_family
-from mnp_drake.serialization import dump_yaml, from_dict, same_config, to_dict
+from mnp_drake.serialization import from_dict, same_config, to_dict
 
 if TYPE_CHECKING:
     from mnp_drake.ompl_planners import OmplPlanner
@@ -393,7 +393,3 @@ def load_config(out_dir: str | Path) -> GenerateConfig:
             f"{out_dir}: no {DATASET_FILE}; expected a dataset folder made by mnp-drake generate"
         )
     return from_dict(GenerateConfig, yaml.safe_load(header.read_text())["config"], str(header))
-
-
-def config_yaml(config: GenerateConfig) -> str:
-    return dump_yaml(config)
