@@ -25,6 +25,7 @@ import hashlib
 import logging
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -67,6 +68,33 @@ class SphereModelTable:
     rows: tuple[tuple[str, int, int, float, float], ...]
 
 
+class KinematicTree(NamedTuple):
+    """The plant's bodies in parent-before-child order, as the kernels read them: each one's parent slot (-1
+    for the world), joint type and position index, axis, and the joint's fixed frames (parent to F, M to
+    child)."""
+
+    parent: np.ndarray
+    jtype: np.ndarray
+    qindex: np.ndarray
+    axis: np.ndarray
+    R_PF: np.ndarray
+    p_PF: np.ndarray
+    R_MC: np.ndarray
+    p_MC: np.ndarray
+
+
+class PairTables(NamedTuple):
+    """Per self-collision pair: the joints of its distance table (-1: none), their motion bounds, the grid's
+    lower corner and step, and the table's slice of ``values`` (``start``, one more than the pairs)."""
+
+    joints: np.ndarray
+    rates: np.ndarray
+    lo: np.ndarray
+    step: np.ndarray
+    start: np.ndarray
+    values: np.ndarray
+
+
 class SphereChecker:
     """The compiled collision check of one checker's robot and scene (see the module docstring).
 
@@ -85,42 +113,11 @@ class SphereChecker:
         context = checker.MakeStandaloneModelContext()
         plant_context = context.plant_context()
         inspector = checker.model().scene_graph().model_inspector()
-        self._tree(plant)
+        self.order, self.slot, self._kin = _kinematic_tree(plant)
         robot_bodies = [
             BodyIndex(b) for b in self.order if checker.IsPartOfRobot(plant.get_body(BodyIndex(b)))
         ]
-        nodes, kids, roots, root_start, body_rows, table = [], [], [], [0], [], []
-        for bidx in robot_bodies:
-            body = plant.get_body(bidx)
-            covers, hull_volume = [], 0.0
-            for gid in plant.GetCollisionGeometriesForBody(body):
-                shape = inspector.GetShape(gid)
-                if isinstance(shape, HalfSpace):
-                    raise UnsupportedModel(
-                        f"robot body {body.name()}: a HalfSpace cannot be covered by spheres"
-                    )
-                try:
-                    cover = cover_shape(shape, fit)
-                except ValueError as exc:
-                    raise UnsupportedModel(f"robot body {body.name()}: {exc}") from exc
-                X_BG = inspector.GetPoseInFrame(gid)
-                covers.append(cover.transformed(X_BG.rotation().matrix(), X_BG.translation()))
-                hull_volume += _shape_volume(shape)
-            if not covers:
-                continue
-            body_rows.append(int(bidx))
-            leaves = 0
-            for cover in covers:
-                offset = sum(len(n) for n in nodes)
-                nodes.append(cover.spheres)
-                k = cover.children.copy()
-                k[k[:, 1] > 0, 0] += offset
-                kids.append(k)
-                roots.extend(range(offset, offset + cover.roots))
-                leaves += len(cover.leaves)
-            root_start.append(len(roots))
-            leaf_volume = sum(float(np.sum(4 / 3 * np.pi * c.leaves[:, 3] ** 3)) for c in covers)
-            table.append((body.name(), root_start[-1] - root_start[-2], leaves, leaf_volume, hull_volume))
+        nodes, kids, roots, root_start, body_rows, table = _robot_covers(plant, inspector, robot_bodies, fit)
         if not body_rows:
             raise UnsupportedModel("robot: no collision geometry")
         self.table = SphereModelTable(tuple(table))
@@ -176,7 +173,8 @@ class SphereChecker:
                     pairs.append((i, j, checker.GetPaddingBetween(robot_body[i], robot_body[j])))
         self._pairs = np.array([(i, j) for i, j, _ in pairs], dtype=np.int64).reshape(-1, 2)
         self._pair_pad = np.array([p for _, _, p in pairs], dtype=float)
-        self._pair_tables(checker, robot_body, inspector)
+        tables = _pair_tables(checker, robot_body, inspector, self._pairs)
+        self._tables, self._rates, self._pair_rates = tables
         self._grid = _build_grid(
             self._obs_type,
             self._obs_R,
@@ -187,142 +185,21 @@ class SphereChecker:
         )
         self.dim = plant.num_positions()
 
-    def _tree(self, plant) -> None:
-        """The plant's bodies parent before child, with the joint that moves each."""
-        inboard = {}
-        for m in range(plant.num_model_instances()):
-            for j in plant.GetJointIndices(ModelInstanceIndex(m)):
-                joint = plant.get_joint(j)
-                inboard[int(joint.child_body().index())] = joint
-        depth = {0: 0}
-
-        def depth_of(b: int) -> int:
-            if b not in depth:
-                if b not in inboard:
-                    raise UnsupportedModel(f"body {plant.get_body(BodyIndex(b)).name()}: no inboard joint")
-                depth[b] = depth_of(int(inboard[b].parent_body().index())) + 1
-            return depth[b]
-
-        bodies = list(range(plant.num_bodies()))
-        order = sorted(bodies, key=depth_of)
-        self.order = order
-        self.slot = {b: k for k, b in enumerate(order)}
-        n = len(order)
-        self._parent = np.full(n, -1, dtype=np.int64)
-        self._jtype = np.zeros(n, dtype=np.int64)
-        self._qindex = np.zeros(n, dtype=np.int64)
-        self._axis = np.zeros((n, 3))
-        self._R_PF = np.tile(np.eye(3), (n, 1, 1))
-        self._p_PF = np.zeros((n, 3))
-        self._R_MC = np.tile(np.eye(3), (n, 1, 1))
-        self._p_MC = np.zeros((n, 3))
-        for k, b in enumerate(order):
-            if b == 0:
-                continue
-            joint = inboard[b]
-            self._parent[k] = self.slot[int(joint.parent_body().index())]
-            X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
-            X_MC = joint.frame_on_child().GetFixedPoseInBodyFrame().inverse()
-            if isinstance(joint, WeldJoint):
-                X_PF = X_PF @ joint.X_FM()
-                self._jtype[k] = _WELD
-            elif isinstance(joint, RevoluteJoint):
-                self._jtype[k], self._axis[k] = _REVOLUTE, joint.revolute_axis()
-                self._qindex[k] = joint.position_start()
-            elif isinstance(joint, PrismaticJoint):
-                self._jtype[k], self._axis[k] = _PRISMATIC, joint.translation_axis()
-                self._qindex[k] = joint.position_start()
-            else:
-                raise UnsupportedModel(
-                    f"joint {joint.name()}: a {type(joint).__name__}; the compiled check supports "
-                    "revolute, prismatic and welded joints"
-                )
-            self._R_PF[k], self._p_PF[k] = X_PF.rotation().matrix(), X_PF.translation()
-            self._R_MC[k], self._p_MC[k] = X_MC.rotation().matrix(), X_MC.translation()
-
-    def _pair_tables(self, checker: SceneGraphCollisionChecker, bodies: list, inspector) -> None:
-        """Distance tables for the body pairs that only one or two joints move apart (the Panda's wrist: link5
-        against link7 and the hand, which come within centimetres of each other everywhere, where spheres
-        cannot tell). Each table holds Drake's distance between the pair on a grid over those joints; the
-        distance anywhere else is bounded through the pair's motion bounds (m per unit of each joint):
-        |d(q) − d(g)| <= Σ_i L_i |q_i − g_i| at the nearest grid node g."""
-        plant = checker.plant()
-        n_pairs = len(self._pairs)
-        self._table_joints = np.full((n_pairs, 2), -1, dtype=np.int64)
-        self._table_rates = np.zeros((n_pairs, 2))
-        self._table_lo = np.zeros((n_pairs, 2))
-        self._table_step = np.ones((n_pairs, 2))
-        self._table_start = np.zeros(n_pairs + 1, dtype=np.int64)
-        self._rates = self._pair_rates = (
-            None  # motion bounds (m per unit of each joint) of the bodies and pairs
-        )
-        values = []
-        try:
-            instance = checker.robot_model_instances()[0]
-            lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
-            bounds = motion_bounds(plant, inspector, instance, lower, upper)
-        except (ValueError, RuntimeError) as exc:
-            logger.debug("no pair distance tables: %s", exc)
-            self._table_values = np.zeros(0)
-            return
-        row_of = {int(b): r for r, b in enumerate(bounds.bodies)}
-        rows = [row_of.get(int(b.index())) for b in bodies]
-        if all(r is not None for r in rows):
-            self._rates = np.ascontiguousarray(bounds.rates[rows])
-            self._pair_rates = np.array(
-                [bounds.pair_rates(rows[i], rows[j]) for i, j in self._pairs]
-            ).reshape(-1, plant.num_positions())
-        context = checker.MakeStandaloneModelContext()
-        for e, (i, j) in enumerate(self._pairs):
-            a, b = bodies[i], bodies[j]
-            ra, rb = row_of.get(int(a.index())), row_of.get(int(b.index()))
-            if ra is None or rb is None:
-                self._table_start[e + 1] = self._table_start[e]
-                continue
-            rates = bounds.pair_rates(ra, rb)
-            joints = np.flatnonzero(bounds.ancestors[ra] ^ bounds.ancestors[rb])
-            if not 1 <= len(joints) <= 2 or not np.all(
-                np.isfinite(lower[joints]) & np.isfinite(upper[joints])
-            ):
-                self._table_start[e + 1] = self._table_start[e]
-                continue
-            table = _pair_table(checker, context, a, b, joints, lower, upper)
-            k = len(joints)
-            self._table_joints[e, :k] = joints
-            self._table_rates[e, :k] = rates[joints]
-            self._table_lo[e, :k] = lower[joints]
-            self._table_step[e, :k] = (upper[joints] - lower[joints]) / (_TABLE_NODES - 1)
-            values.append(table.ravel())
-            self._table_start[e + 1] = self._table_start[e] + table.size
-        self._table_values = np.concatenate(values) if values else np.zeros(0)
-
     def _moved_by_robot(self, body) -> bool:
         """Whether a joint that is not a weld lies between the world and ``body``."""
         k = self.slot[int(body.index())]
         while k > 0:
-            if self._jtype[k] != _WELD:
+            if self._kin.jtype[k] != _WELD:
                 return True
-            k = self._parent[k]
+            k = self._kin.parent[k]
         return False
 
     def body_poses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World poses of the robot's bodies with spheres at ``q`` (d,): rotations (B, 3, 3), translations (B,
         3) in :attr:`body_names` order (what the tests compare with Drake's)."""
-        n = len(self._parent)
+        n = len(self._kin.parent)
         R, p = np.empty((n, 3, 3)), np.empty((n, 3))
-        _forward_kinematics(
-            np.asarray(q, dtype=float),
-            self._parent,
-            self._jtype,
-            self._qindex,
-            self._axis,
-            self._R_PF,
-            self._p_PF,
-            self._R_MC,
-            self._p_MC,
-            R,
-            p,
-        )
+        _forward_kinematics(np.asarray(q, dtype=float), *self._kin, R, p)
         return R[self._body_slot], p[self._body_slot]
 
     def world_spheres(self, q: np.ndarray, leaves: bool = True) -> tuple[np.ndarray, np.ndarray]:
@@ -381,14 +258,7 @@ class SphereChecker:
     def _arrays(self) -> tuple:
         g = self._grid
         return (
-            self._parent,
-            self._jtype,
-            self._qindex,
-            self._axis,
-            self._R_PF,
-            self._p_PF,
-            self._R_MC,
-            self._p_MC,
+            *self._kin,
             self._body_slot,
             self._nodes,
             self._kids,
@@ -404,19 +274,160 @@ class SphereChecker:
             self._env_pad,
             self._pairs,
             self._pair_pad,
-            self._table_joints,
-            self._table_rates,
-            self._table_lo,
-            self._table_step,
-            self._table_start,
-            self._table_values,
-            g[0],
-            g[1],
-            g[2],
-            g[3],
-            g[4],
-            g[5],
+            *self._tables,
+            *g,
         )
+
+
+def _robot_covers(plant, inspector, robot_bodies: list, fit: SphereFit) -> tuple:
+    """The sphere trees of the robot's bodies with collision geometry, in the bodies' frames: the nodes, the
+    children, the roots and each body's first root, the bodies (indices) and their rows of the sphere
+    table."""
+    nodes, kids, roots, root_start, body_rows, table = [], [], [], [0], [], []
+    for bidx in robot_bodies:
+        body = plant.get_body(bidx)
+        covers, hull_volume = [], 0.0
+        for gid in plant.GetCollisionGeometriesForBody(body):
+            shape = inspector.GetShape(gid)
+            if isinstance(shape, HalfSpace):
+                raise UnsupportedModel(f"robot body {body.name()}: a HalfSpace cannot be covered by spheres")
+            try:
+                cover = cover_shape(shape, fit)
+            except ValueError as exc:
+                raise UnsupportedModel(f"robot body {body.name()}: {exc}") from exc
+            X_BG = inspector.GetPoseInFrame(gid)
+            covers.append(cover.transformed(X_BG.rotation().matrix(), X_BG.translation()))
+            hull_volume += _shape_volume(shape)
+        if not covers:
+            continue
+        body_rows.append(int(bidx))
+        leaves = 0
+        for cover in covers:
+            offset = sum(len(n) for n in nodes)
+            nodes.append(cover.spheres)
+            k = cover.children.copy()
+            k[k[:, 1] > 0, 0] += offset
+            kids.append(k)
+            roots.extend(range(offset, offset + cover.roots))
+            leaves += len(cover.leaves)
+        root_start.append(len(roots))
+        leaf_volume = sum(float(np.sum(4 / 3 * np.pi * c.leaves[:, 3] ** 3)) for c in covers)
+        table.append((body.name(), root_start[-1] - root_start[-2], leaves, leaf_volume, hull_volume))
+    return nodes, kids, roots, root_start, body_rows, table
+
+
+def _kinematic_tree(plant) -> tuple[list[int], dict[int, int], KinematicTree]:
+    """The plant's bodies parent before child (body indices), each one's slot in that order, and the tree's
+    arrays."""
+    inboard = {}
+    for m in range(plant.num_model_instances()):
+        for j in plant.GetJointIndices(ModelInstanceIndex(m)):
+            joint = plant.get_joint(j)
+            inboard[int(joint.child_body().index())] = joint
+    depth = {0: 0}
+
+    def depth_of(b: int) -> int:
+        if b not in depth:
+            if b not in inboard:
+                raise UnsupportedModel(f"body {plant.get_body(BodyIndex(b)).name()}: no inboard joint")
+            depth[b] = depth_of(int(inboard[b].parent_body().index())) + 1
+        return depth[b]
+
+    bodies = list(range(plant.num_bodies()))
+    order = sorted(bodies, key=depth_of)
+    slot = {b: k for k, b in enumerate(order)}
+    n = len(order)
+    parent = np.full(n, -1, dtype=np.int64)
+    jtype = np.zeros(n, dtype=np.int64)
+    qindex = np.zeros(n, dtype=np.int64)
+    axis = np.zeros((n, 3))
+    R_PF = np.tile(np.eye(3), (n, 1, 1))
+    p_PF = np.zeros((n, 3))
+    R_MC = np.tile(np.eye(3), (n, 1, 1))
+    p_MC = np.zeros((n, 3))
+    for k, b in enumerate(order):
+        if b == 0:
+            continue
+        joint = inboard[b]
+        parent[k] = slot[int(joint.parent_body().index())]
+        X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
+        X_MC = joint.frame_on_child().GetFixedPoseInBodyFrame().inverse()
+        if isinstance(joint, WeldJoint):
+            X_PF = X_PF @ joint.X_FM()
+            jtype[k] = _WELD
+        elif isinstance(joint, RevoluteJoint):
+            jtype[k], axis[k] = _REVOLUTE, joint.revolute_axis()
+            qindex[k] = joint.position_start()
+        elif isinstance(joint, PrismaticJoint):
+            jtype[k], axis[k] = _PRISMATIC, joint.translation_axis()
+            qindex[k] = joint.position_start()
+        else:
+            raise UnsupportedModel(
+                f"joint {joint.name()}: a {type(joint).__name__}; the compiled check supports "
+                "revolute, prismatic and welded joints"
+            )
+        R_PF[k], p_PF[k] = X_PF.rotation().matrix(), X_PF.translation()
+        R_MC[k], p_MC[k] = X_MC.rotation().matrix(), X_MC.translation()
+    return order, slot, KinematicTree(parent, jtype, qindex, axis, R_PF, p_PF, R_MC, p_MC)
+
+
+def _pair_tables(checker: SceneGraphCollisionChecker, bodies: list, inspector, pairs: np.ndarray):
+    """Distance tables for the body pairs that only one or two joints move apart (the Panda's wrist: link5
+    against link7 and the hand, which come within centimetres of each other everywhere, where spheres cannot
+    tell), and the bodies' and pairs' motion bounds (None where the plant's are not known). Each table holds
+    Drake's distance between the pair on a grid over those joints; the distance anywhere else is bounded
+    through the pair's motion bounds (m per unit of each joint): |d(q) − d(g)| <= Σ_i L_i |q_i − g_i| at the
+    nearest grid node g."""
+    plant = checker.plant()
+    n_pairs = len(pairs)
+    table_joints = np.full((n_pairs, 2), -1, dtype=np.int64)
+    table_rates = np.zeros((n_pairs, 2))
+    table_lo = np.zeros((n_pairs, 2))
+    table_step = np.ones((n_pairs, 2))
+    table_start = np.zeros(n_pairs + 1, dtype=np.int64)
+    rates = pair_rates = None  # motion bounds (m per unit of each joint) of the bodies and pairs
+    values = []
+    try:
+        instance = checker.robot_model_instances()[0]
+        lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
+        bounds = motion_bounds(plant, inspector, instance, lower, upper)
+    except (ValueError, RuntimeError) as exc:
+        logger.debug("no pair distance tables: %s", exc)
+        return (
+            PairTables(table_joints, table_rates, table_lo, table_step, table_start, np.zeros(0)),
+            None,
+            None,
+        )
+    row_of = {int(b): r for r, b in enumerate(bounds.bodies)}
+    rows = [row_of.get(int(b.index())) for b in bodies]
+    if all(r is not None for r in rows):
+        rates = np.ascontiguousarray(bounds.rates[rows])
+        pair_rates = np.array([bounds.pair_rates(rows[i], rows[j]) for i, j in pairs]).reshape(
+            -1, plant.num_positions()
+        )
+    context = checker.MakeStandaloneModelContext()
+    for e, (i, j) in enumerate(pairs):
+        a, b = bodies[i], bodies[j]
+        ra, rb = row_of.get(int(a.index())), row_of.get(int(b.index()))
+        if ra is None or rb is None:
+            table_start[e + 1] = table_start[e]
+            continue
+        pair = bounds.pair_rates(ra, rb)
+        joints = np.flatnonzero(bounds.ancestors[ra] ^ bounds.ancestors[rb])
+        if not 1 <= len(joints) <= 2 or not np.all(np.isfinite(lower[joints]) & np.isfinite(upper[joints])):
+            table_start[e + 1] = table_start[e]
+            continue
+        table = _pair_table(checker, context, a, b, joints, lower, upper)
+        k = len(joints)
+        table_joints[e, :k] = joints
+        table_rates[e, :k] = pair[joints]
+        table_lo[e, :k] = lower[joints]
+        table_step[e, :k] = (upper[joints] - lower[joints]) / (_TABLE_NODES - 1)
+        values.append(table.ravel())
+        table_start[e + 1] = table_start[e] + table.size
+    table_values = np.concatenate(values) if values else np.zeros(0)
+    tables = PairTables(table_joints, table_rates, table_lo, table_step, table_start, table_values)
+    return tables, rates, pair_rates
 
 
 _TABLE_NODES = 128

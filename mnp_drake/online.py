@@ -19,7 +19,7 @@ from typing import Any, NamedTuple, Protocol
 import numpy as np
 
 from mnp_drake.collision import CollisionWorld, as_world
-from mnp_drake.options import NeuralPlannerOptions
+from mnp_drake.options import NeuralPlannerOptions, StepOptions
 from mnp_drake.paths import is_feasible, remove_duplicates, simplify
 from mnp_drake.planning import (
     Planner,
@@ -109,6 +109,8 @@ class OnlinePlanner(Planner):
         if self.world is not None:
             self._check_world(self.world)
         self.repair = Repair(options.repair, options.seed)
+        self.checks = CountedChecks()
+        self.steps = BidirectionalSteps(sampler, options.steps, self.checks)
         self._cloud_cache: tuple[CollisionWorld, np.ndarray] | None = None
 
     def _check_world(self, world: CollisionWorld) -> None:
@@ -184,7 +186,7 @@ class OnlinePlanner(Planner):
         failure = problem.endpoint_failure(self.name, stats, budget.elapsed())
         if failure is not None:
             return failure
-        if self.edges_free(world, problem.start[None], problem.goal[None], stats)[
+        if self.checks.edges_free(world, problem.start[None], problem.goal[None], stats)[
             0
         ]:  # Algorithm 1's first check
             path = np.stack([problem.start, problem.goal])
@@ -202,26 +204,39 @@ class OnlinePlanner(Planner):
         while stats.passes < self.options.steps.sampled_passes + int(ranked) and (
             stats.passes == 0 or budget.left() > 0
         ):
-            raw, stats.connected = self.bidirectional(
+            raw, stats.connected = self.steps.bidirectional(
                 world, latent, problem.start, problem.goal, stats, budget, ranked=ranked and stats.passes == 0
             )
             stats.passes += 1
-            path = self.simplify(world, raw, stats, budget)
-            if self.feasible(world, path, stats):
+            path = self.checks.simplify(world, raw, stats, budget)
+            if self.checks.feasible(world, path, stats):
                 return result(PlanStatus.SOLVED, self.shortcut(world, path, stats, budget), raw)
         if not self.repair.repairs:
             return result(PlanStatus.INFEASIBLE_PATH, path, raw)
         if budget.left() <= 0:
             return result(PlanStatus.TIMEOUT, path, raw)
         t_replan = time.perf_counter()
-        path = self.repair.replan(self, world, latent, path, stats, budget)
+        path = self.repair.replan(self.steps, world, latent, path, stats, budget)
         stats.replan_time += time.perf_counter() - t_replan
-        if path is not None and self.feasible(world, path, stats):
+        if path is not None and self.checks.feasible(world, path, stats):
             return result(PlanStatus.SOLVED, self.shortcut(world, path, stats, budget), raw)
         return result(PlanStatus.TIMEOUT if budget.left() <= 0 else PlanStatus.FAILED, path, raw)
 
-    # --- the checks, counted
-    # ------------------------------------------------------------------------------------
+    def shortcut(
+        self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: Budget
+    ) -> np.ndarray:
+        """A feasible ``path`` shortened by the repair's shortcutting where the budget allows."""
+        before = stats.edge_checks
+        shorter = self.repair.shortcut(world, path, stats, budget)
+        if not np.array_equal(shorter, path) and not self.checks.feasible(world, shorter, stats):
+            shorter = path
+        stats.shortcut_edge_checks += stats.edge_checks - before
+        return shorter
+
+
+class CountedChecks:
+    """The world's checks as the online planner makes them, each counted (and timed) in the query's stats."""
+
     def edges_free(
         self, world: CollisionWorld, starts: np.ndarray, ends: np.ndarray, stats: PlanStats
     ) -> np.ndarray:
@@ -255,19 +270,14 @@ class OnlinePlanner(Planner):
         stats.collision_time += time.perf_counter() - t
         return out
 
-    def shortcut(
-        self, world: CollisionWorld, path: np.ndarray, stats: PlanStats, budget: Budget
-    ) -> np.ndarray:
-        """A feasible ``path`` shortened by the repair's shortcutting where the budget allows."""
-        before = stats.edge_checks
-        shorter = self.repair.shortcut(world, path, stats, budget)
-        if not np.array_equal(shorter, path) and not self.feasible(world, shorter, stats):
-            shorter = path
-        stats.shortcut_edge_checks += stats.edge_checks - before
-        return shorter
 
-    # --- Algorithms 1 and 2
-    # -----------------------------------------------------------------------------------
+class BidirectionalSteps:
+    """Algorithms 1 and 2 over a sampler: the two trees' alternating steps, each keeping the first candidate
+    whose edge is free."""
+
+    def __init__(self, sampler: Sampler, options: StepOptions, checks: CountedChecks) -> None:
+        self.sampler, self.options, self.checks = sampler, options, checks
+
     def bidirectional(
         self,
         world: CollisionWorld,
@@ -283,11 +293,11 @@ class OnlinePlanner(Planner):
         the two paths connected (if not, the waypoints are the two paths joined end to end)."""
         tau_a, tau_b = [start], [goal]
         forward = True  # tau_a grows from the start
-        for _ in range(iterations or self.options.steps.max_iterations):
+        for _ in range(iterations or self.options.max_iterations):
             if budget.left() <= 0:
                 break
             tau_a.append(self.steer(world, latent, tau_a[-1], tau_b[-1], stats, ranked))
-            if self.edges_free(world, tau_a[-1][None], tau_b[-1][None], stats)[0]:
+            if self.checks.edges_free(world, tau_a[-1][None], tau_b[-1][None], stats)[0]:
                 tau_a, tau_b = (tau_a, tau_b) if forward else (tau_b, tau_a)
                 return np.stack(tau_a + tau_b[::-1]), True
             tau_a, tau_b = tau_b, tau_a
@@ -308,7 +318,7 @@ class OnlinePlanner(Planner):
         if all collide, the first candidate (Replan repairs that edge later). With a screen, the candidates
         predicted to connect are checked first, ``shortest_of`` per call; the rest ``check_batch`` per call,
         tier by tier."""
-        steps = self.options.steps
+        steps = self.options
         stats.steps += 1
         t = time.perf_counter()
         candidates, screen = self.sampler.propose(latent, current, target, steps.max_samples, ranked)
@@ -351,11 +361,11 @@ class OnlinePlanner(Planner):
         ``shortest_of`` > 1 the one with the shortest current -> candidate -> ``target``; None if all
         collide."""
         hits = np.flatnonzero(
-            self.edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats)
+            self.checks.edges_free(world, np.repeat(current[None], len(chunk), axis=0), chunk, stats)
         )
         if not hits.size:
             return None
-        if self.options.steps.shortest_of == 1:
+        if self.options.shortest_of == 1:
             return chunk[hits[0]]
         via = np.linalg.norm(chunk[hits] - current, axis=1) + np.linalg.norm(target - chunk[hits], axis=1)
         return chunk[hits[np.argmin(via)]]

@@ -19,7 +19,7 @@ from mnp_drake.paths import remove_duplicates, segment_feasibility
 from mnp_drake.planning import PlanningProblem, PlanStats
 
 if TYPE_CHECKING:
-    from mnp_drake.online import Budget, OnlinePlanner
+    from mnp_drake.online import BidirectionalSteps, Budget
 
 REPAIR_PLANNERS: dict[Replanner, type[OmplPlanner]] = {
     Replanner.RRT_CONNECT: RRTConnect,
@@ -52,7 +52,7 @@ class Repair:
 
     def replan(
         self,
-        planner: OnlinePlanner,
+        steps: BidirectionalSteps,
         world: CollisionWorld,
         latent: Any,
         path: np.ndarray,
@@ -66,12 +66,12 @@ class Repair:
         free[0] = free[-1] = True
         path = path[free]
         if self.options.replanner in (Replanner.NEURAL, Replanner.HYBRID):
-            path = self._neural(planner, world, latent, path, stats, budget)
+            path = self._neural(steps, world, latent, path, stats, budget)
             if self.options.replanner is Replanner.NEURAL:
                 return path
         ok = segment_feasibility(world, path)
         if self.options.repair_roots > 1 and np.count_nonzero(~ok) == 1:
-            return self._gap(planner, world, path, int(np.flatnonzero(~ok)[0]), stats, budget)
+            return self._gap(steps, world, path, int(np.flatnonzero(~ok)[0]), stats, budget)
         pieces = [path[:1]]
         for i in range(len(path) - 1):
             if ok[i]:
@@ -88,11 +88,11 @@ class Repair:
             if not result:
                 return None
             pieces.append(result.path[1:])
-        return planner.simplify(world, np.concatenate(pieces), stats, budget)
+        return steps.checks.simplify(world, np.concatenate(pieces), stats, budget)
 
     def _neural(
         self,
-        planner: OnlinePlanner,
+        steps: BidirectionalSteps,
         world: CollisionWorld,
         latent: Any,
         path: np.ndarray,
@@ -112,17 +112,17 @@ class Repair:
                     pieces.append(path[i + 1 : i + 2])
                     continue
                 stats.replanned_segments += 1
-                sub, _ = planner.bidirectional(world, latent, path[i], path[i + 1], stats, budget)
+                sub, _ = steps.bidirectional(world, latent, path[i], path[i + 1], stats, budget)
                 keep = world.are_free(sub)
                 stats.config_checks += len(sub)
                 keep[0] = keep[-1] = True
                 pieces.append(sub[keep][1:])
-            path = planner.simplify(world, np.concatenate(pieces), stats, budget)
+            path = steps.checks.simplify(world, np.concatenate(pieces), stats, budget)
         return path
 
     def _gap(
         self,
-        planner: OnlinePlanner,
+        steps: BidirectionalSteps,
         world: CollisionWorld,
         path: np.ndarray,
         i: int,
@@ -150,7 +150,7 @@ class Repair:
         k = int(np.flatnonzero((goals == result.path[-1]).all(axis=1))[0])
         tail = path[i + 1 :][::-1][: after[k] + 1][::-1]
         joined = np.concatenate([path[: before[j] + 1], result.path, tail])
-        return planner.simplify(world, remove_duplicates(joined), stats, budget)
+        return steps.checks.simplify(world, remove_duplicates(joined), stats, budget)
 
 
 def roots_along(run: np.ndarray, spacing: float, limit: int) -> tuple[np.ndarray, np.ndarray]:

@@ -144,3 +144,17 @@ models:
     shortcut_steps: 50
     screen_edge_points: 4
     sampled_passes: 3
+  traps2d:
+    robot: point2d
+    family: traps2d
+    mnp: mnp_traps2d.pt
+    mpnet: mpnet_traps2d.pt
+    sigma_scale: 1.5
+    rank_candidates: true
+    weight_temperature: .inf
+    card: point2d/traps2d.md
+    uninformed:
+      step: 0.2266675984088746
+      sigma: 0.43930580754012855
+      sigma_scale: 1.5
+      rank_candidates: true

@@ -268,9 +268,9 @@ def test_steps_whose_candidates_all_collide_are_counted():
         NeuralPlannerOptions.from_fields(seed=0),
     )
     z, stats = torch.zeros(1, 0), PlanStats()
-    planner.steer(world, z, np.array([-10.0, -10.0]), np.array([-10.0, 10.0]), stats)  # open space
+    planner.steps.steer(world, z, np.array([-10.0, -10.0]), np.array([-10.0, 10.0]), stats)  # open space
     assert stats.steps == 1 and stats.blocked_steps == 0
-    inside = planner.steer(
+    inside = planner.steps.steer(
         world, z, np.array([0.0, 0.0]), np.array([10.0, 0.0]), stats
     )  # from inside the block
     assert (stats.steps, stats.blocked_steps) == (2, 1) and inside.shape == (2,)
@@ -560,7 +560,7 @@ def test_cspace_labels_are_the_checkers_in_one_pass_and_the_cspace_objective_tra
     calls, check = [], world.edges_are_free
     world.edges_are_free = lambda a, b: (calls.append(b.copy()), check(a, b))[1]
     with torch.inference_mode():  # the first group one per Drake call, then batches, up to the first free one
-        step = screened.with_options().steer(world, screened.encode(cloud), current, near, PlanStats())
+        step = screened.with_options().steps.steer(world, screened.encode(cloud), current, near, PlanStats())
     del world.edges_are_free
     starts = list(range(likely_free)) + list(range(likely_free, 40, screened.options.steps.check_batch))
     first_free = int(np.flatnonzero(free)[0]) if free.any() else 39

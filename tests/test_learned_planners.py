@@ -362,8 +362,8 @@ def test_a_step_keeps_its_shortest_free_candidate_and_tries_clipped_ones_last():
         drawn = first.with_options(seed=i).sample_next(no_cloud, q.start, q.goal, 40)
         free = world.edges_are_free(np.repeat(q.start[None], 40, axis=0), drawn)
         assert free.any()
-        a = first.with_options(seed=i).steer(world, z, q.start, q.goal, PlanStats())
-        b = shortest.with_options(seed=i).steer(world, z, q.start, q.goal, PlanStats())
+        a = first.with_options(seed=i).steps.steer(world, z, q.start, q.goal, PlanStats())
+        b = shortest.with_options(seed=i).steps.steer(world, z, q.start, q.goal, PlanStats())
         np.testing.assert_array_equal(
             a, drawn[np.flatnonzero(free)[0]]
         )  # the paper's rule: the first free one
