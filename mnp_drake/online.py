@@ -186,9 +186,8 @@ class OnlinePlanner(Planner):
         failure = problem.endpoint_failure(self.name, stats, budget.elapsed())
         if failure is not None:
             return failure
-        if self.checks.edges_free(world, problem.start[None], problem.goal[None], stats)[
-            0
-        ]:  # Algorithm 1's first check
+        straight = self.checks.edges_free(world, problem.start[None], problem.goal[None], stats)[0]
+        if straight:  # Algorithm 1's first check
             path = np.stack([problem.start, problem.goal])
             return result(PlanStatus.SOLVED, path, path)
         t = time.perf_counter()

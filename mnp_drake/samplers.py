@@ -117,7 +117,7 @@ class _TorchSampler:
 
     def _screen(
         self, model: MNPModel | None, z: Any, current: np.ndarray, x: torch.Tensor, target: np.ndarray
-    ):
+    ) -> HeadScreen | None:
         if model is None:
             return None
         return HeadScreen(
