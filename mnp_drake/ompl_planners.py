@@ -264,8 +264,7 @@ class OmplPlanner(Planner):
     ) -> PlanResult:
         """Plan from any of ``starts`` (S, d) to any of ``goals`` (G, d), all collision-free configurations:
         the tree planners grow from every start (one tree with S roots) and toward every goal. The path begins
-        at one of ``starts`` and ends at one of ``goals``, exactly. A learned planner's repair uses it to grow
-        RRT from the whole free part of its path rather than from the two ends of a colliding segment."""
+        at one of ``starts`` and ends at one of ``goals``, exactly."""
         t0 = time.perf_counter()
         d = world.robot.dim
         starts, goals = (np.asarray(a, dtype=float) for a in (starts, goals))

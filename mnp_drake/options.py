@@ -116,20 +116,16 @@ class RepairOptions:
     Attributes:
         replanner: how colliding segments are repaired (:class:`Replanner`).
         neural_replan_attempts: rounds of neural replanning (``NEURAL`` and ``HYBRID``).
-        repair_roots: an OMPL repair of a path with one colliding segment grows its trees from up to this many
-            free configurations of the path on each side of it; 1: from the segment's two ends (the paper).
         shortcut_steps: attempts of OMPL's shortcutting on the found path (one edge check each), the result
             kept only where it re-checks free; 0: PathSimplify alone (the paper).
     """
 
     replanner: Replanner = Replanner.RRT
     neural_replan_attempts: int = 10
-    repair_roots: int = 1
     shortcut_steps: int = 0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "replanner", Replanner(self.replanner))
-        _positive(self, "repair_roots")
         if self.neural_replan_attempts < 0 or self.shortcut_steps < 0:
             raise ValueError(
                 "neural_replan_attempts, shortcut_steps: expected non-negative integers, got "

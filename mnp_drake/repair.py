@@ -15,7 +15,7 @@ import numpy as np
 from mnp_drake.collision import CollisionWorld
 from mnp_drake.ompl_planners import BKPIECE, LBKPIECE, RRT, OmplOptions, OmplPlanner, RRTConnect, shortcut
 from mnp_drake.options import RepairOptions, Replanner
-from mnp_drake.paths import remove_duplicates, segment_feasibility
+from mnp_drake.paths import segment_feasibility
 from mnp_drake.planning import PlanningProblem, PlanStats
 
 if TYPE_CHECKING:
@@ -70,8 +70,6 @@ class Repair:
             if self.options.replanner is Replanner.NEURAL:
                 return path
         ok = segment_feasibility(world, path)
-        if self.options.repair_roots > 1 and np.count_nonzero(~ok) == 1:
-            return self._gap(steps, world, path, int(np.flatnonzero(~ok)[0]), stats, budget)
         pieces = [path[:1]]
         for i in range(len(path) - 1):
             if ok[i]:
@@ -119,52 +117,3 @@ class Repair:
                 pieces.append(sub[keep][1:])
             path = steps.checks.simplify(world, np.concatenate(pieces), stats, budget)
         return path
-
-    def _gap(
-        self,
-        steps: BidirectionalSteps,
-        world: CollisionWorld,
-        path: np.ndarray,
-        i: int,
-        stats: PlanStats,
-        budget: Budget,
-    ) -> np.ndarray | None:
-        """Repair the one colliding segment ``i`` of ``path`` (waypoints free) by the repair planner grown
-        from the free path on both sides of it (``repair_roots``)."""
-        if budget.left() <= 0:
-            return None
-        stats.replanned_segments += 1
-        robot = world.robot
-        # OMPL's own default range, where neither sets one: a fifth of the joint-limit box's diagonal
-        spacing = self.planner.extension_range(robot) or 0.2 * float(
-            np.linalg.norm(robot.upper_array - robot.lower_array)
-        )
-        starts, before = roots_along(path[: i + 1], spacing, self.options.repair_roots)
-        goals, after = roots_along(path[i + 1 :][::-1], spacing, self.options.repair_roots)
-        result = self.planner.connect(world, starts, goals, time_limit=max(budget.left(), 1e-3))
-        stats.edge_checks += result.stats.edge_checks
-        stats.config_checks += result.stats.config_checks
-        if not result:
-            return None
-        j = int(np.flatnonzero((starts == result.path[0]).all(axis=1))[0])
-        k = int(np.flatnonzero((goals == result.path[-1]).all(axis=1))[0])
-        tail = path[i + 1 :][::-1][: after[k] + 1][::-1]
-        joined = np.concatenate([path[: before[j] + 1], result.path, tail])
-        return steps.checks.simplify(world, remove_duplicates(joined), stats, budget)
-
-
-def roots_along(run: np.ndarray, spacing: float, limit: int) -> tuple[np.ndarray, np.ndarray]:
-    """Configurations along the polyline ``run`` (W, d), from its first waypoint to its last: each segment's
-    start and points at most ``spacing`` apart on it, and the last waypoint; at most ``limit`` of them (evenly
-    thinned, the last waypoint always kept). Returns the configurations (R, d) and, for each, the index of the
-    waypoint it follows (so ``run[: m + 1]`` then the configuration is the polyline up to it)."""
-    points, follows = [], []
-    for m in range(len(run) - 1):
-        n = max(1, int(np.ceil(np.linalg.norm(run[m + 1] - run[m]) / spacing)))
-        for t in np.arange(n) / n:
-            points.append(run[m] + t * (run[m + 1] - run[m]))
-            follows.append(m)
-    points.append(run[-1])
-    follows.append(len(run) - 1)
-    keep = np.unique(np.round(np.linspace(len(points) - 1, 0, min(limit, len(points)))).astype(int))
-    return np.stack(points)[keep], np.asarray(follows)[keep]

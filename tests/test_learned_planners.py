@@ -83,22 +83,21 @@ def test_mnp_origin_reports_infeasible_paths_as_a_status():
         Replanner.BKPIECE,
         Replanner.LBKPIECE,
     ):  # an untrained network: the repair does the work
-        for roots in (1, 16):  # from the colliding segment's ends, or from the free path on both sides of it
-            repaired = origin.with_options(replanner=replanner, time_limit=10.0, repair_roots=roots)
-            replanned = 0
-            for q in sample_queries(world, 3, seed=0):
-                result = repaired.plan(q.start, q.goal)
-                assert result, result.status
-                assert (
-                    is_feasible(fine, result.path)
-                    and np.array_equal(result.path[0], q.start)
-                    and np.array_equal(result.path[-1], q.goal)
-                )
-                replanned += result.stats.replanned_segments
-            assert replanned >= 1
+        repaired = origin.with_options(replanner=replanner, time_limit=10.0)
+        replanned = 0
+        for q in sample_queries(world, 3, seed=0):
+            result = repaired.plan(q.start, q.goal)
+            assert result, result.status
+            assert (
+                is_feasible(fine, result.path)
+                and np.array_equal(result.path[0], q.start)
+                and np.array_equal(result.path[-1], q.goal)
+            )
+            replanned += result.stats.replanned_segments
+        assert replanned >= 1
     assert repaired.name == "MNP(LBKPIECE)" and origin.name == "MNP(Origin)"
-    with pytest.raises(ValueError, match="repair_roots"):
-        NeuralPlannerOptions.from_fields(repair_roots=0)
+    with pytest.raises(ValueError, match="neural_replan_attempts"):
+        NeuralPlannerOptions.from_fields(neural_replan_attempts=-1)
 
 
 def test_shortcutting_never_lengthens_a_path_and_it_still_rechecks_free(tiny_checkpoint):
@@ -183,21 +182,6 @@ def test_trees_that_connect_through_a_colliding_step_get_another_pass():
         else:
             assert b.stats.passes == 4
     assert retried >= 1
-
-
-def test_repair_roots_lie_along_the_free_path():
-    from mnp_drake.repair import roots_along
-
-    run = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 2.0]])
-    roots, follows = roots_along(run, 0.5, 100)
-    assert len(roots) == 2 + 4 + 1 and np.array_equal(roots[-1], run[-1]) and follows[-1] == 2
-    for q, m in zip(
-        roots, follows
-    ):  # each lies on the segment after waypoint m (the last: on the last waypoint)
-        a, b = run[m], run[min(m + 1, len(run) - 1)]
-        assert np.isclose(np.linalg.norm(q - a) + np.linalg.norm(b - q), np.linalg.norm(b - a))
-    thinned, _ = roots_along(run, 0.5, 3)
-    assert len(thinned) == 3 and np.array_equal(thinned[-1], run[-1]) and np.array_equal(thinned[0], run[0])
 
 
 def test_budget_stops_an_unsolvable_query():
