@@ -1,23 +1,11 @@
-# The shipped models: name -> robot folder, scene family trained on, and checkpoint files in that folder.
-# MnpPlanner.from_pretrained(name, checker) / MPNetPlanner.from_pretrained(name, checker) read this.
-# `replanner` (optional): the repair from_pretrained plans with (default rrt); the Panda's models name lbkpiece,
-# the repair that solved the most MotionBenchMaker problems (README, the real Panda). publish keeps it.
-# `check_batch` (optional, default 4): candidates edge-checked per Drake call; the Panda's models check one at a
-# time, since each of its edge checks costs milliseconds on one thread.
-# `shortcut_steps` (optional, default 0): OMPL's shortcutting after MNP's and its ablation's PathSimplify (README,
-# the paper's table). `sampled_passes` (optional, default 1): bidirectional passes in sampled order, each with fresh
-# trees, until one gives a free path, before giving up or repairing (a ranked sampling gets a ranked pass first);
-# point2d's, link2's and rigid2d's 3 were chosen on their seen splits, and panda_mbm's 10 let MNP(Origin) spend its
-# budget where a pass is blocked (README, the real Panda). publish keeps both.
-# `shortest_of` and `clipped_last` (optional, default 1 and false): how a step chooses among its free candidates;
-# point2d's model, trained on RRT-Connect's paths, sets 2 and true, which keep its paths within 1.10x BIT*'s.
-# `screen_edge_points` (optional, default 8): configurations of each segment at which the screen asks the model's
-# configuration-space head; rigid2d's 4 gave shorter paths, fewer edge checks and less time on 1000 unseen queries
-# (README, the paper's table). publish keeps these three.
-# `sigma_scale`, `weight_temperature` (optional, default 1) and `rank_candidates` (optional, default true): MNP's
-# sampling, tuned by publish on seen environments (the fewest edge checks within a point of the best success and
-# 10 % of the shortest paths);
-# `uninformed`: the network-free ablation's Gaussian (fitted to the training tuples), its spread and order.
+# The shipped models: name -> robot folder, scene family trained on, checkpoint files in that folder, model card,
+# and the model's profile (mnp_drake.models.ModelProfile, read by model_profile):
+# - MNP's sampling: `sigma_scale`, `weight_temperature` (default 1) and `rank_candidates` (default true), tuned
+#   by `mnp-drake publish` on seen environments;
+# - the planner fields a model sets (`replanner`, `shortcut_steps`, `sampled_passes`, `check_batch`,
+#   `shortest_of`, `clipped_last`, `screen_edge_points`; the defaults otherwise), chosen by benchmarks and kept by
+#   publish; docs/design.md gives the measurement behind each;
+# - `uninformed`: the network-free ablation's Gaussian (fitted to the training tuples), its spread and order.
 models:
   link2:
     robot: link2
