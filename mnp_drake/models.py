@@ -105,9 +105,12 @@ PLANNER_KEYS = (
     "check_batch",
     "shortest_of",
     "clipped_last",
+    "screen_candidates",
     "screen_edge_points",
 )
 """The online planner's fields a profile may set, for MNP and its ablation alike."""
+_FLAGS = ("clipped_last", "screen_candidates")
+"""The :data:`PLANNER_KEYS` that are true or false; ``replanner`` is a name, the rest are counts."""
 
 
 @dataclass(frozen=True)
@@ -159,9 +162,9 @@ class ModelProfile:
         sampling = _sampling(entry, SAMPLING_KEYS, where)
         planner = {k: entry[k] for k in PLANNER_KEYS if k in entry}
         for key, value in planner.items():
-            if key == "clipped_last" and not isinstance(value, bool):
+            if key in _FLAGS and not isinstance(value, bool):
                 raise ValueError(f"{key}: expected true or false in {where}, got {value!r}")
-            if key not in ("replanner", "clipped_last") and (
+            if key not in ("replanner", *_FLAGS) and (
                 isinstance(value, bool) or not isinstance(value, int)
             ):
                 raise ValueError(f"{key}: expected an integer in {where}, got {value!r}")

@@ -3,8 +3,8 @@
 # - MNP's sampling: `sigma_scale`, `weight_temperature` (default 1) and `rank_candidates` (default true), tuned
 #   by `mnp-drake publish` on seen environments;
 # - the planner fields a model sets (`replanner`, `shortcut_steps`, `sampled_passes`, `check_batch`,
-#   `shortest_of`, `clipped_last`, `screen_edge_points`; the defaults otherwise), chosen by benchmarks and kept by
-#   publish; docs/design.md gives the measurement behind each;
+#   `shortest_of`, `clipped_last`, `screen_candidates`, `screen_edge_points`; the defaults otherwise), chosen
+#   by benchmarks and kept by publish; docs/design.md gives the measurement behind each;
 # - `uninformed`: the network-free ablation's Gaussian (fitted to the training tuples), its spread and order.
 models:
   link2:
@@ -146,3 +146,4 @@ models:
       sigma: 0.43930580754012855
       sigma_scale: 1.5
       rank_candidates: true
+    screen_candidates: false
