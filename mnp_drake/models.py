@@ -164,9 +164,7 @@ class ModelProfile:
         for key, value in planner.items():
             if key in _FLAGS and not isinstance(value, bool):
                 raise ValueError(f"{key}: expected true or false in {where}, got {value!r}")
-            if key not in ("replanner", *_FLAGS) and (
-                isinstance(value, bool) or not isinstance(value, int)
-            ):
+            if key not in ("replanner", *_FLAGS) and (isinstance(value, bool) or not isinstance(value, int)):
                 raise ValueError(f"{key}: expected an integer in {where}, got {value!r}")
         try:
             NeuralPlannerOptions.from_fields(**planner)
