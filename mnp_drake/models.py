@@ -17,12 +17,16 @@ from mnp_drake.options import NeuralPlannerOptions, SamplingOptions
 from mnp_drake.robot import RobotSpec, available_robots, get_robot, robots_root
 
 
+def _is_checkpoint_path(name: str | Path) -> bool:
+    return isinstance(name, Path) or str(name).endswith(".pt")
+
+
 def shipped_model_name(name: str | Path) -> str | None:
     """The shipped model a name means: a model name as it is, a robot name its model for the robot's default
     family (``panda`` → ``panda_cubes``); None for a checkpoint path or an unknown name."""
     models = pretrained_models()
     key = str(name)
-    if isinstance(name, Path) or key.endswith(".pt"):
+    if _is_checkpoint_path(name):
         return None
     if key in models:
         return key
@@ -31,6 +35,18 @@ def shipped_model_name(name: str | Path) -> str | None:
         return None
     default_family = get_robot(key).default_family if key in available_robots() else None
     return family_model(key, default_family) or mine[0]
+
+
+def _shipped(name: str | Path, field: str = "name") -> str:
+    """The shipped model ``name`` means (see :func:`shipped_model_name`); ValueError naming ``field`` for a
+    name that means none."""
+    key = shipped_model_name(name)
+    if key is None:
+        raise ValueError(
+            f"{field}: no shipped model {str(name)!r}; expected one of {', '.join(pretrained_models())}, a "
+            "robot with one, or a .pt path"
+        )
+    return key
 
 
 def family_model(robot: str, family: str | None) -> str | None:
@@ -140,7 +156,7 @@ class ModelProfile:
         if kind not in ("mnp", "uninformed"):
             raise ValueError(f"kind: expected mnp, uninformed or mpnet, got {kind!r}")
         sampling = self.sampling if kind == "mnp" else self.uninformed_sampling
-        return NeuralPlannerOptions.from_fields(sampling=sampling).updated(**dict(self.planner))
+        return NeuralPlannerOptions(sampling=sampling).updated(**dict(self.planner))
 
     def to_entry(self) -> dict:
         """The profile as a ``models.yaml`` entry (and a checkpoint's ``profile``) records it."""
@@ -202,16 +218,19 @@ def _legacy_profile(data: dict) -> dict:
     return entry
 
 
+def _checkpoint_profile(data: dict, name: str | Path) -> ModelProfile:
+    entry = dict(data.get("profile") or _legacy_profile(data))
+    if "uninformed" not in entry and data.get("uninformed") is not None:
+        entry["uninformed"] = data["uninformed"]
+    return ModelProfile.from_entry(entry, f"checkpoint {name}")
+
+
 def model_profile(name: str | Path) -> ModelProfile:
     """The profile of a shipped model (as :func:`shipped_model_name` reads ``name``) or of a checkpoint path
     (what ``publish`` recorded in it, else the ablation fit training recorded and the defaults). A name that
     is neither gives the defaults."""
-    if isinstance(name, Path) or str(name).endswith(".pt"):
-        data = load_checkpoint(name).data
-        entry = dict(data.get("profile") or _legacy_profile(data))
-        if "uninformed" not in entry and data.get("uninformed") is not None:
-            entry["uninformed"] = data["uninformed"]
-        return ModelProfile.from_entry(entry, f"checkpoint {name}")
+    if _is_checkpoint_path(name):
+        return _checkpoint_profile(load_checkpoint(name).data, name)
     model = shipped_model_name(name)
     if model is None:
         return ModelProfile()
@@ -221,13 +240,16 @@ def model_profile(name: str | Path) -> ModelProfile:
 def uninformed_fit(name: str | Path) -> tuple[RobotSpec, UninformedSampler]:
     """The robot and the ablation's fitted Gaussian of a shipped model or a checkpoint path; ValueError where
     none is recorded."""
-    profile = model_profile(name)
+    if _is_checkpoint_path(name):
+        checkpoint = load_checkpoint(name)
+        robot, profile = checkpoint.robot, _checkpoint_profile(checkpoint.data, name)
+    else:
+        model = _shipped(name)
+        robot, profile = pretrained_models()[model]["robot"], model_profile(model)
     if profile.uninformed is None:
         raise ValueError(
             f"name: {name} records no uninformed calibration (train or publish it with this version)"
         )
-    model = shipped_model_name(name)
-    robot = pretrained_models()[model]["robot"] if model else load_checkpoint(name).robot
     return get_robot(robot), profile.uninformed
 
 
@@ -247,17 +269,10 @@ def pretrained_models() -> dict[str, dict]:
 def load_pretrained(name: str | Path, kind: str) -> Checkpoint:
     """The ``kind`` network (``mnp`` or ``mpnet``) of a shipped model (as :func:`shipped_model_name` reads
     ``name``) or of a checkpoint path; ValueError for an unknown name or a model without that network."""
-    models = pretrained_models()
-    if isinstance(name, Path) or str(name).endswith(".pt"):
+    if _is_checkpoint_path(name):
         return load_checkpoint(name, kind=kind)
-    key = shipped_model_name(name)
-    if key is None:
-        raise ValueError(
-            f"name: no shipped model {str(name)!r}; expected one of {', '.join(models)}, a robot with one, "
-            "or "
-            "a .pt path"
-        )
-    entry = models[key]
+    key = _shipped(name)
+    entry = pretrained_models()[key]
     if kind not in entry:
         raise ValueError(f"name: the shipped model {key!r} has no {kind} network")
     resource = robots_root() / entry["robot"] / entry[kind]
@@ -268,18 +283,13 @@ def load_pretrained(name: str | Path, kind: str) -> Checkpoint:
 def check_model_robot(model: str | Path, robot: RobotSpec, field: str = "model") -> None:
     """ValueError naming ``field`` unless ``model`` (a shipped model name or a checkpoint path) was trained
     for ``robot``: its name, joints and joint limits."""
-    if isinstance(model, Path) or str(model).endswith(".pt"):
+    if _is_checkpoint_path(model):
         try:
             load_checkpoint(model, robot=robot)
         except ValueError as exc:
             raise ValueError(f"{field}: {exc}") from None
         return
-    key = shipped_model_name(model)
-    if key is None:
-        raise ValueError(
-            f"{field}: no shipped model {str(model)!r}; expected one of {', '.join(pretrained_models())}, a "
-            "robot with one, or a .pt path"
-        )
+    key = _shipped(model, field)
     trained = pretrained_models()[key]["robot"]
     if trained != robot.name:
         raise ValueError(

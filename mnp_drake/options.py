@@ -1,10 +1,9 @@
 """The options of the learned planners, nested by the part of the online planner each one sets.
 
-``NeuralPlannerOptions.from_fields(steps=StepOptions(max_samples=20),
-repair=RepairOptions(replanner="none"))`` builds them part by part; :meth:`NeuralPlannerOptions.from_fields`
-and :meth:`NeuralPlannerOptions.updated` take the fields by their own names (``sigma_scale=2.0,
-replanner="none"``), each routed to its part, as a model profile, the command line and ``with_options`` give
-them.
+``NeuralPlannerOptions(steps=StepOptions(max_samples=20), repair=RepairOptions(replanner="none"))`` builds
+them part by part; :meth:`NeuralPlannerOptions.from_fields` and :meth:`NeuralPlannerOptions.updated` take the
+fields by their own names (``sigma_scale=2.0, replanner="none"``), each routed to its part, as a model
+profile, the command line and ``with_options`` give them.
 """
 
 from __future__ import annotations

@@ -257,11 +257,11 @@ def blocked_state(
 def _check_point_robot(world: CollisionWorld) -> None:
     if world.robot.joint_names != ("x", "y") or world.robot.workspace_dim != 2:
         raise ValueError(
-            f"world: blocked states need the 2-D point robot (joints x, y), got {world.robot.name} with "
+            f"world: these queries need the 2-D point robot (joints x, y), got {world.robot.name} with "
             f"joints {world.robot.joint_names}"
         )
     if world.scene is None or not all(o.kind is ShapeKind.BOX for o in world.scene.obstacles):
-        raise ValueError("world: blocked states need a scene of box obstacles")
+        raise ValueError("world: these queries need a scene of box obstacles")
 
 
 BLOCKED_GAP = (0.5, 3.0)

@@ -248,4 +248,4 @@ class GaussianSampler(_TorchSampler):
             x = x[inside_first(x)]
         x = np.clip(x, -1.0, 1.0)
         screen = self._screen(self.screen, latent, current, torch.from_numpy(x.astype(np.float32)), target)
-        return Proposal(np.clip(robot.denormalize(x), robot.lower_array, robot.upper_array), screen)
+        return Proposal(in_joints(robot, x), screen)

@@ -22,16 +22,18 @@ def test_public_names_import_from_the_package_and_the_import_stays_cheap():
     )
 
 
+def _imports(path: Path):
+    """(node, imported module names) for every import statement of the Python file ``path``."""
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            yield node, [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            yield node, [node.module or ""]
+
+
 def test_inference_code_never_imports_training():
     for path in PACKAGE.glob("*.py"):
-        for node in ast.walk(ast.parse(path.read_text())):
-            names = (
-                [a.name for a in node.names]
-                if isinstance(node, ast.Import)
-                else [node.module or ""]
-                if isinstance(node, ast.ImportFrom)
-                else []
-            )
+        for _, names in _imports(path):
             assert not any(n.startswith("mnp_drake.training") for n in names), f"{path.name} imports {names}"
 
 
@@ -86,14 +88,7 @@ def test_no_module_imports_a_later_stage():
     modules = {p.stem for p in PACKAGE.glob("*.py")}
     assert modules == set(STAGES), f"give every module a stage: {sorted(modules ^ set(STAGES))}"
     for path in PACKAGE.glob("*.py"):
-        for node in ast.walk(ast.parse(path.read_text())):
-            names = (
-                [a.name for a in node.names]
-                if isinstance(node, ast.Import)
-                else [node.module or ""]
-                if isinstance(node, ast.ImportFrom)
-                else []
-            )
+        for node, names in _imports(path):
             for name in names:
                 other = name.split(".")[1] if name.startswith("mnp_drake.") else None
                 if other in STAGES:
@@ -107,14 +102,7 @@ def test_nothing_installed_imports_the_experiments():
     root = Path(__file__).parents[1]
     for folder in (PACKAGE, root / "training", root / "robots", root / "scripts", root / "examples"):
         for path in folder.rglob("*.py"):
-            for node in ast.walk(ast.parse(path.read_text())):
-                names = (
-                    [a.name for a in node.names]
-                    if isinstance(node, ast.Import)
-                    else [node.module or ""]
-                    if isinstance(node, ast.ImportFrom)
-                    else []
-                )
+            for _, names in _imports(path):
                 assert not any(n.split(".")[0] == "experiments" for n in names), f"{path} imports {names}"
 
 
