@@ -594,6 +594,12 @@ class _Processes:
         dist.all_reduce(t)
         return float(t.item()) / self.world
 
+    def wait_for_all(self) -> None:
+        """Return once every process has come this far (a rank that left while rank 0 still wrote the run
+        folder could abort the others' connections)."""
+        if self.world > 1:
+            dist.barrier()
+
     def leave(self) -> None:
         if self.started:
             dist.destroy_process_group()
@@ -630,7 +636,9 @@ def train(config: TrainConfig, dataset: ExpertDataset, out_dir: str | Path, *, p
     """
     processes = _Processes.join()
     try:
-        return _train(config, dataset, Path(out_dir), progress and processes.rank == 0, processes)
+        best = _train(config, dataset, Path(out_dir), progress and processes.rank == 0, processes)
+        processes.wait_for_all()
+        return best
     finally:
         processes.leave()
 
@@ -724,6 +732,11 @@ def _train(
         f"{config.kind} {robot.name} ({dataset.family})",
         time.perf_counter(),
     )
+
+    def per_step(total: float) -> float:
+        """An epoch's running total a step, averaged over the processes' shards (a collective call)."""
+        return processes.mean(total / steps_per_epoch)
+
     for epoch in bar:
         if since_best >= config.patience:
             break
@@ -793,7 +806,8 @@ def _train(
             optimizer.step()
             scheduler.step()
             running += loss.item()
-        train_loss = processes.mean(running / steps_per_epoch)
+
+        train_loss = per_step(running)
         val_loss = evaluate(model, val_envs) if val_envs else None
         val_modes = (
             evaluate_modes(
@@ -815,19 +829,19 @@ def _train(
                 "seconds": seconds,
                 "samples_per_second": steps_per_epoch * batch / seconds,
                 "processes": processes.world,
-                "occupancy_bce": running_occ / steps_per_epoch if occupancy else None,
+                "occupancy_bce": per_step(running_occ) if occupancy else None,
                 "validation_occupancy_bce": evaluate_scene_head(model, val_envs, "occupancy")
                 if occupancy and val_envs
                 else None,
-                "probe_bce": running_probe / steps_per_epoch if probes else None,
+                "probe_bce": per_step(running_probe) if probes else None,
                 "validation_probe_bce": evaluate_probes(model, val_envs) if probes and val_envs else None,
-                "cspace_bce": running_cspace / steps_per_epoch if cspace else None,
+                "cspace_bce": per_step(running_cspace) if cspace else None,
                 "validation_cspace_bce": evaluate_scene_head(model, val_envs, "cspace")
                 if cspace and val_envs
                 else None,
-                "colliding_mode_weight": running_modes / steps_per_epoch if modes else None,
+                "colliding_mode_weight": per_step(running_modes) if modes else None,
                 "validation_colliding_mode_weight": val_modes,
-                "wta": running_wta / steps_per_epoch if wta else None,
+                "wta": per_step(running_wta) if wta else None,
             }
         )
         # the planning net's objective on held-out environments picks best.pt (and counts patience)
