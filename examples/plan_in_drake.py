@@ -1,7 +1,7 @@
 """MnpPlanner inside a plain Drake script: the script builds its own RobotDiagram (our Panda model and its own
 obstacles) and its own SceneGraphCollisionChecker; the planner takes the checker, reads a point cloud off the
-obstacle geometry, and returns a PiecewisePolynomial; the smooth trajectory is simulated headless among the
-script's own obstacles and replayed to HTML.
+obstacle geometry, and returns a result whose trajectory is a PiecewisePolynomial q(t), timed under the
+Panda's limits; it is simulated headless among the script's own obstacles and replayed to HTML.
 
     python examples/plan_in_drake.py [REPLAY.html]
 """
@@ -17,7 +17,6 @@ from pydrake.multibody.plant import CoulombFriction
 from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 
 from mnp_drake import MnpPlanner, get_robot, simulate
-from mnp_drake.collision import world_from_checker
 
 
 def main(replay: str = "plan_in_drake.html") -> None:
@@ -54,18 +53,16 @@ def main(replay: str = "plan_in_drake.html") -> None:
         f"network calls: {result.stats.network_calls}, collision checks: {result.stats.collision_checks}, "
         f"replanned segments: {result.stats.replanned_segments}"
     )
-    trajectory = result.trajectory  # a PiecewisePolynomial over arc length
+    trajectory = result.trajectory  # q(t) in seconds: corners blended and re-checked, timed under the limits
     samples = np.linspace(trajectory.start_time(), trajectory.end_time(), 2000)
-    free = all(checker.CheckConfigCollisionFree(trajectory.value(s).ravel()) for s in samples)
+    free = all(checker.CheckConfigCollisionFree(trajectory.value(t).ravel()) for t in samples)
     print(f"trajectory: {type(trajectory).__name__}, 2000 samples re-checked free: {free}")
-    world = world_from_checker(get_robot("panda"), checker)
-    smooth = result.smooth_trajectory(world.robot, world)
-    stop = result.timed_trajectory(world.robot)
+    stop = result.timed_trajectory()
     print(
-        f"smooth trajectory: {smooth.end_time():.2f} s under the Panda's limits ({stop.end_time():.2f} s "
+        f"trajectory: {trajectory.end_time():.2f} s under the Panda's limits ({stop.end_time():.2f} s "
         "stopping at every waypoint)"
     )
-    report = simulate(world, smooth, html=replay, path=result.path)
+    report = simulate(result.world, trajectory, html=replay, path=result.path)
     print(
         f"simulated among the script's obstacles: tracking error {report.max_tracking_error:.1e} rad, "
         f"collision-free {report.collision_free}; replay: {replay}"

@@ -120,6 +120,12 @@ def add_description_arguments(group) -> None:
         action="store_true",
         help="with --robot-model: links without collision geometry collide with their visual geometry",
     )
+    group.add_argument(
+        "--auto-collision-filters",
+        action="store_true",
+        help="with --robot-model and no SRDF: never check the link pairs in collision at the zero "
+        "configuration or in 95%% of random ones (MoveIt Setup Assistant's default and always pairs)",
+    )
 
 
 def _pairs(values: list[str], flag: str, number: bool) -> dict:
@@ -147,6 +153,7 @@ def description_facts(args: argparse.Namespace) -> dict:
         "joints": getattr(args, "joints", None),
         "group": getattr(args, "group", None),
         "collision_from_visual": getattr(args, "collision_from_visual", False),
+        "auto_collision_filters": getattr(args, "auto_collision_filters", False),
     }
 
 
@@ -540,7 +547,7 @@ def _simulate_args(p: argparse.ArgumentParser) -> None:
         "--timing",
         choices=["smooth", "stop"],
         default="smooth",
-        help="smooth: corners blended (collision-checked) and timed by Toppra (default); stop: at rest at "
+        help="smooth: corners blended (collision-checked) and timed by TOPP-RA (default); stop: at rest at "
         "every waypoint",
     )
     p.add_argument(
@@ -580,7 +587,7 @@ def _simulate(args: argparse.Namespace) -> int:
         timing_text = (
             f"smooth, {timing.corners} corners ({timing.shrunk} blends shrunk, {timing.stopped} stops), "
             "largest "
-            f"limit ratio {max(timing.velocity_ratio, timing.acceleration_ratio):.3f} at 1 kHz, "
+            f"limit ratio {max(timing.velocity_ratio, timing.acceleration_ratio):.3f}, "
             f"computed in {1e3 * timing.compute_time:.0f} ms"
         )
     else:
@@ -699,7 +706,7 @@ def _demo(args: argparse.Namespace) -> int:
         steps.close()
         print("\n".join(lines))
         return 1
-    trajectory = result.smooth_trajectory(world.robot, world)
+    trajectory = result.trajectory
     report = simulate(world, trajectory, html=args.html, path=result.path, point_cloud=cloud)
     steps.update()
     steps.close()

@@ -348,7 +348,9 @@ class OmplPlanner(Planner):
                 stats.converged_at = now
                 break
         if not pdef.hasExactSolution():
-            return PlanResult(PlanStatus.TIMEOUT, None, time.perf_counter() - t0, self.name, stats=stats)
+            return PlanResult(
+                PlanStatus.TIMEOUT, None, time.perf_counter() - t0, self.name, stats=stats, world=world
+            )
         solution = pdef.getSolutionPath()
         raw = np.array([state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())])
         path = raw
@@ -373,7 +375,13 @@ class OmplPlanner(Planner):
             stats.iterations = int(planner.numIterations())
         stats.raw_length = path_length(raw)
         return PlanResult(
-            PlanStatus.SOLVED, path, time.perf_counter() - t0, self.name, raw_path=raw, stats=stats
+            PlanStatus.SOLVED,
+            path,
+            time.perf_counter() - t0,
+            self.name,
+            raw_path=raw,
+            stats=stats,
+            world=world,
         )
 
 

@@ -181,7 +181,9 @@ class OnlinePlanner(Planner):
         stats, world = PlanStats(), problem.world
 
         def result(status: PlanStatus, path: np.ndarray | None, raw: np.ndarray | None) -> PlanResult:
-            return PlanResult(status, path, budget.elapsed(), self.name, raw_path=raw, stats=stats)
+            return PlanResult(
+                status, path, budget.elapsed(), self.name, raw_path=raw, stats=stats, world=world
+            )
 
         failure = problem.endpoint_failure(self.name, stats, budget.elapsed())
         if failure is not None:

@@ -5,12 +5,15 @@ from __future__ import annotations
 
 import abc
 import enum
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
+from pydrake.trajectories import PiecewisePolynomial
 
 from mnp_drake.collision import CollisionWorld, describe_pairs
 from mnp_drake.paths import path_length
+from mnp_drake.robot import RobotSpec
 from mnp_drake.trajectory import (
     SmoothOptions,
     TrajectoryOptions,
@@ -92,7 +95,13 @@ class PlanningProblem:
             pairs = []
         detail = describe_pairs(pairs[:3]) or "pairs not measurable"
         return PlanResult(
-            status, None, elapsed, planner, stats=stats, message=f"{which} in collision: {detail}"
+            status,
+            None,
+            elapsed,
+            planner,
+            stats=stats,
+            message=f"{which} in collision: {detail}",
+            world=self.world,
         )
 
 
@@ -162,6 +171,8 @@ class PlanResult:
         stats: counters and time split.
         message: why a query could not be planned, where there is more to say than the status (for a start or
             goal in collision: the closest colliding pairs and their signed distances).
+        world: the world it was planned in (its robot's limits time :attr:`trajectory`, its checks re-check
+            the blends); None for a result made by hand.
     """
 
     status: PlanStatus
@@ -171,35 +182,57 @@ class PlanResult:
     raw_path: np.ndarray | None = None
     stats: PlanStats = field(default_factory=PlanStats)
     message: str = ""
+    world: CollisionWorld | None = field(default=None, repr=False, compare=False)
 
     def __bool__(self) -> bool:
         return self.status is PlanStatus.SOLVED
 
-    @property
-    def trajectory(self):
-        """The path as a ``pydrake.trajectories.PiecewisePolynomial`` over arc length (untimed), or None
-        without a path; see :meth:`timed_trajectory` for one timed under the robot's limits."""
+    @functools.cached_property
+    def trajectory(self) -> PiecewisePolynomial | None:
+        """The path as the robot would run it: q(t), t in seconds from 0, a ``PiecewisePolynomial`` with its
+        corners blended (each blend re-checked in the world), timed under the robot's velocity and
+        acceleration limits, at rest at both ends (:meth:`smooth_trajectory` at its defaults, computed on
+        first access, outside ``planning_time``). None without a path. :attr:`path_trajectory` is the path
+        over arc length."""
+        if self.path is None:
+            return None
+        if self.world is None:
+            raise ValueError(
+                "world: this result has no world to time its trajectory under; call "
+                "smooth_trajectory(robot) or use path_trajectory"
+            )
+        return self.smooth_trajectory()
 
+    @property
+    def path_trajectory(self) -> PiecewisePolynomial | None:
+        """The path as a ``PiecewisePolynomial`` over its arc length (untimed, a first-order hold through the
+        waypoints), or None without a path."""
         return None if self.path is None else path_trajectory(self.path)
 
-    def smooth_trajectory(self, robot, world=None, options=None):
-        """The path's corners blended (collision-checked against ``world`` where given) and timed by Toppra
-        under the robot's limits, at rest at both ends (see :func:`mnp_drake.trajectory.smooth_trajectory`);
-        None without a path."""
+    def smooth_trajectory(
+        self, robot: RobotSpec | None = None, world: CollisionWorld | None = None, options=None
+    ) -> PiecewisePolynomial | None:
+        """The path's corners blended (collision-checked against ``world``; default: the result's world) and
+        timed under ``robot`` 's limits (default: the world's robot), at rest at both ends (see
+        :func:`mnp_drake.trajectory.smooth_trajectory`); None without a path."""
+        if self.path is None:
+            return None
+        world = self.world if world is None else world
+        robot = robot or (world.robot if world is not None else None)
+        if robot is None:
+            raise ValueError("robot: expected a RobotSpec (this result has no world to take it from)")
+        return smooth_trajectory(self.path, robot, world, options or SmoothOptions())[0]
 
-        return (
-            None
-            if self.path is None
-            else smooth_trajectory(self.path, robot, world, options or SmoothOptions())[0]
-        )
-
-    def timed_trajectory(self, robot, options=None):
-        """The path timed under ``robot`` 's (a RobotSpec) velocity and acceleration limits, stopping at each
-        waypoint (see :func:`mnp_drake.trajectory.timed_trajectory`); None without a path."""
-
-        return (
-            None if self.path is None else timed_trajectory(self.path, robot, options or TrajectoryOptions())
-        )
+    def timed_trajectory(self, robot: RobotSpec | None = None, options=None) -> PiecewisePolynomial | None:
+        """The path timed under ``robot`` 's velocity and acceleration limits (default: the result's world's
+        robot), stopping at each waypoint (see :func:`mnp_drake.trajectory.timed_trajectory`); None without a
+        path."""
+        if self.path is None:
+            return None
+        robot = robot or (self.world.robot if self.world is not None else None)
+        if robot is None:
+            raise ValueError("robot: expected a RobotSpec (this result has no world to take it from)")
+        return timed_trajectory(self.path, robot, options or TrajectoryOptions())
 
     @property
     def length(self) -> float:

@@ -29,6 +29,7 @@ from pydrake.multibody.tree import Joint, ModelInstanceIndex, PrismaticJoint, Re
 
 from mnp_drake.descriptions import DescriptionOptions, drake_readable_description
 from mnp_drake.kinematics import motion_bounds
+from mnp_drake.self_collision import auto_collision_filters
 
 logger = logging.getLogger(__name__)
 
@@ -55,6 +56,7 @@ _SPEC_KEYS = {
     "group",
     "continuous_range",
     "collision_from_visual",
+    "auto_collision_filters",
 }
 DEFAULT_CLOUD_POINTS = {2: 1400, 3: 1000}
 """The paper's obstacle-cloud sizes by workspace dimension (a robot YAML's ``cloud_points`` overrides
@@ -536,7 +538,9 @@ def robot_from_model(
 
     A description as ROS users have it is repaired in a cached copy (:mod:`mnp_drake.descriptions`: xacro with
     ``xacro_args``, ``package://`` URIs with ``package_paths``, undefined materials, STL/DAE meshes;
-    ``collision_from_visual``). The planning group is ``joints`` (names), or the SRDF's ``group``, else every
+    ``collision_from_visual``). With ``auto_collision_filters``, the body pairs in collision at the default
+    configuration or nearly always are never checked (:mod:`mnp_drake.self_collision`), for a description
+    that ships no SRDF. The planning group is ``joints`` (names), or the SRDF's ``group``, else every
     movable joint; the others are welded at their ``welded_joints`` value or at zero clipped into their
     limits, a mimic joint at its leader's position times its multiplier plus its offset. A continuous joint is
     planned over [-continuous_range, continuous_range] (default pi).
@@ -585,6 +589,15 @@ def robot_from_model(
             raise ValueError(f"welded_joints: {model_path.name} has no joint {name!r}")
         _weld_joint(plant, plant.GetJointByName(name, instance), position)
     plant.Finalize()
+    if facts.get("auto_collision_filters"):
+        _, lower, upper, _, _ = _planned_joints(
+            plant, instance, model_path, float(facts.get("continuous_range", DEFAULT_CONTINUOUS_RANGE))
+        )
+        padding = float(
+            facts.get("self_collision_padding", facts.get("env_collision_padding", DEFAULT_PADDING))
+        )
+        found = auto_collision_filters(builder.Build(), plant, scene_graph, lower, upper, padding, parsed)
+        facts["collision_filters"] = [*(facts.get("collision_filters") or []), *found]
     return _spec_from_plant(
         plant,
         scene_graph.model_inspector(),

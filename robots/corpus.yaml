@@ -1,7 +1,7 @@
 # Real robot descriptions the project is tried on, as their users have them: the URDFs and meshes of the
 # example-robot-data package (installed with the test extra), each with the options a user gives on the command
 # line (--srdf where the package ships one, --base-frame for a model whose base floats, --joints for the planning group of a robot with more joints
-# than an arm). `quick: true` entries run in the default test suite; the rest behind the `corpus` marker.
+# than an arm, --auto-collision-filters for one that ships no SRDF). `quick: true` entries run in the default test suite; the rest behind the `corpus` marker.
 # `python scripts/robot_corpus.py` measures every entry for the results page. `known_issue` says why an entry does not
 # yet pass the whole check (its test is an expected failure until that is fixed).
 package: example-robot-data
@@ -24,7 +24,7 @@ robots:
      joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2]}
   - {name: tiago_arm, vendor: PAL Robotics, model: tiago_description/robots/tiago.urdf, base_frame: base_footprint,
      joints: [torso_lift_joint, arm_1_joint, arm_2_joint, arm_3_joint, arm_4_joint, arm_5_joint, arm_6_joint, arm_7_joint],
-     known_issue: no SRDF ships; PAL's own YAML of ignored collision pairs is not read}
+     auto_collision_filters: true}
   - {name: pr2_right_arm, vendor: Willow Garage, model: pr2_description/urdf/pr2.urdf,
      srdf: pr2_description/srdf/pr2_manipulation.srdf, base_frame: base_footprint,
      joints: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint,

@@ -41,7 +41,11 @@ def main() -> None:
     for entry in corpus["robots"]:
         if args.names and entry["name"] not in args.names:
             continue
-        facts = {k: v for k, v in entry.items() if k in ("base_frame", "joints", "welded_joints")}
+        facts = {
+            k: v
+            for k, v in entry.items()
+            if k in ("base_frame", "joints", "welded_joints", "auto_collision_filters")
+        }
         if "srdf" in entry:
             facts["srdf"] = root / entry["srdf"]
         start = time.perf_counter()

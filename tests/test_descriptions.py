@@ -183,3 +183,38 @@ def test_a_link_without_collision_geometry_can_collide_with_its_visual_geometry(
     with pytest.raises(ValueError, match="no collision geometry"):
         robot_from_model(urdf)
     assert robot_from_model(urdf, {"collision_from_visual": True}).joint_names == ("j",)
+
+
+def _overlapping_arm(urdf: Path) -> Path:
+    """A chain whose sphere ``c`` always overlaps link ``a`` (their meshes meet at a's top, two joints apart),
+    and whose rod ``d`` hits ``a`` only when the three upper joints fold it down."""
+    no_offset = '<origin xyz="0 0 0"/>'
+    body = (
+        '<link name="world"/>'
+        + _link("a")
+        + f'<link name="b">{INERTIAL}</link>'
+        + f'<link name="c">{INERTIAL}<collision><geometry><sphere radius="0.1"/></geometry>'
+        "</collision></link>" + f'<link name="d">{INERTIAL}<collision><origin xyz="0 0 0.35"/>'
+        '<geometry><box size="0.05 0.05 0.5"/></geometry></collision></link>'
+        + _joint("j1", "world", "a").replace('<origin xyz="0 0 0.3"/>', no_offset)
+        + _joint("j2", "a", "b")
+        + _joint("j3", "b", "c").replace('<origin xyz="0 0 0.3"/>', no_offset)
+        + _joint("j4", "c", "d").replace('<origin xyz="0 0 0.3"/>', no_offset)
+    )
+    return _write(urdf, body)
+
+
+def test_auto_collision_filters_leave_the_always_colliding_pair_unchecked_and_keep_the_sometimes_one(
+    tmp_path,
+):
+    urdf = _overlapping_arm(tmp_path / "arm.urdf")
+    plain = make_world(get_robot(str(urdf)), collision="drake")
+    assert not plain.is_free(np.zeros(4))  # a and c overlap wherever the arm is
+    spec = get_robot(robot_reference(urdf, auto_collision_filters=True))
+    assert ("a", "c") in spec.collision_filters
+    assert not any("d" in pair for pair in spec.collision_filters)
+    world = make_world(spec, collision="drake")
+    assert world.is_free(np.zeros(4))
+    folded = np.array([0.0, 1.5, 1.5, 0.14])  # the rod points down into a
+    assert not world.is_free(folded)
+    assert {frozenset(p[:2]) for p in world.colliding_pairs(folded)} == {frozenset(("a", "d"))}

@@ -45,7 +45,17 @@ def test_mnp_rrt_solves_every_robot_and_rechecks_free(robot, tiny_checkpoint):
         np.testing.assert_array_equal(result.path[-1], q.goal)
         assert is_feasible(fine, result.path)
         assert result.stats.network_calls >= 1 and result.stats.collision_checks >= 1
-        assert isinstance(result.trajectory, PiecewisePolynomial)
+        trajectory = result.trajectory  # timed: starts at rest at the start, ends at rest at the goal
+        assert isinstance(trajectory, PiecewisePolynomial) and trajectory.end_time() > 0
+        np.testing.assert_allclose(trajectory.value(0.0).ravel(), q.start, atol=1e-9)
+        np.testing.assert_allclose(trajectory.value(trajectory.end_time()).ravel(), q.goal, atol=1e-9)
+        for t in (0.0, trajectory.end_time()):
+            assert np.linalg.norm(trajectory.EvalDerivative(t, 1)) < 1e-9
+        ts = np.linspace(0.0, trajectory.end_time(), 500)
+        speed = np.abs(trajectory.MakeDerivative(1).vector_values(ts))
+        assert np.all(speed <= np.asarray(world.robot.velocity_limits)[:, None] * (1 + 1e-6))
+        assert isinstance(result.path_trajectory, PiecewisePolynomial)
+        assert result.path_trajectory.end_time() == pytest.approx(result.length)
         assert result.planner == "MNP(RRT)"
 
 

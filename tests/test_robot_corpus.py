@@ -30,7 +30,11 @@ ENTRIES = [pytest.param(e, id=e["name"], marks=_marks(e)) for e in CORPUS["robot
 @pytest.mark.parametrize("entry", ENTRIES)
 def test_a_real_description_loads_plans_and_simulates(entry, tmp_path, monkeypatch):
     monkeypatch.setenv("MNP_DRAKE_CACHE", str(tmp_path / "cache"))
-    facts = {k: v for k, v in entry.items() if k in ("base_frame", "joints", "welded_joints")}
+    facts = {
+        k: v
+        for k, v in entry.items()
+        if k in ("base_frame", "joints", "welded_joints", "auto_collision_filters")
+    }
     if "srdf" in entry:
         facts["srdf"] = ROOT / entry["srdf"]
     spec = get_robot(robot_reference(ROOT / entry["model"], **facts))

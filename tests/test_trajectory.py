@@ -28,7 +28,7 @@ def test_a_right_angle_is_blended_within_the_deviation_and_within_every_limit():
         and np.linalg.norm(trajectory.EvalDerivative(ts[-1], 1)) < 1e-6
     )
     # the closest the trajectory comes to the corner: at most the deviation, and it does cut it
-    closest = np.min(np.linalg.norm(qs - path[1], axis=1))
+    closest = np.min(np.linalg.norm(_samples(trajectory, 20000.0)[1] - path[1], axis=1))
     assert 0.3 < closest <= 0.5 + 1e-6
     # never farther from the polyline than the deviation
     off = np.minimum(
