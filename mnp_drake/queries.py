@@ -298,12 +298,16 @@ def blocked_queries(
 
 
 def trap_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0) -> list[Query]:
-    """Queries of a ``traps2d`` environment: the start in the back third of one trap, the goal in the back
-    third of the other (both free, the straight line between them blocked), alternating which trap holds the
-    start.
+    """Queries of a ``traps2d`` or ``traps2d_wide`` environment: the start in the back third of one trap, the
+    goal in the back third of the other (both free, the straight line between them blocked), alternating
+    which trap holds the start; for the planar rigid body (joints x, y, theta), each end's heading uniform in
+    its limits.
     ValueError where no such query is found in 1000 draws."""
-    _check_point_robot(world)
+    rotates = world.robot.joint_names == ("x", "y", "theta") and world.robot.workspace_dim == 2
+    if not rotates:
+        _check_point_robot(world)
     rng = np.random.default_rng(seed)
+    lower, upper = world.robot.lower_array, world.robot.upper_array
     walls = {o.name: np.asarray(o.position[:2]) for o in world.scene.obstacles if o.name.startswith("trap")}
 
     def back_third(trap: str) -> np.ndarray:
@@ -312,7 +316,8 @@ def trap_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.
         into = (centre - back) / np.linalg.norm(centre - back)
         across = (left - right) / np.linalg.norm(left - right)
         half_width, depth = np.linalg.norm(left - right) / 2 - 1.0, 2 * np.linalg.norm(centre - back) - 1.0
-        return back + into * rng.uniform(1.0, 1.0 + depth / 3) + across * rng.uniform(-0.8, 0.8) * half_width
+        xy = back + into * rng.uniform(1.0, 1.0 + depth / 3) + across * rng.uniform(-0.8, 0.8) * half_width
+        return np.append(xy, rng.uniform(lower[2], upper[2])) if rotates else xy
 
     queries: list[Query] = []
     for n in range(num_queries):
@@ -327,7 +332,7 @@ def trap_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.
     return queries
 
 
-FAMILY_QUERIES = {"panda_mbm": grasp_queries, "traps2d": trap_queries}
+FAMILY_QUERIES = {"panda_mbm": grasp_queries, "traps2d": trap_queries, "traps2d_wide": trap_queries}
 """Query samplers of the scene families whose queries are not uniform (family name -> sampler)."""
 
 

@@ -574,8 +574,21 @@ class Traps2D(SceneFamily):
         return obstacles
 
 
+class WideTraps2D(Traps2D):
+    """:class:`Traps2D` for the planar rigid body (4 x 2 m): traps 7-10 m wide and 12-16 m deep, their slots
+    4-5 m wide (a slot 3-4 m wide, which the body passes only turned along it, left RRT-Connect at 0.86 of the
+    queries in 5 s)."""
+
+    name = "traps2d_wide"
+    robots = ("rigid2d",)
+    width = (7.0, 10.0)
+    depth = (12.0, 16.0)
+    slot = (4.0, 5.0)
+
+
 FAMILIES: dict[str, SceneFamily] = {
-    f.name: f for f in (Simple2D(), Complex3D(), Traps2D(), PandaCubes(), PandaShelves(), PandaMBM())
+    f.name: f
+    for f in (Simple2D(), Complex3D(), Traps2D(), WideTraps2D(), PandaCubes(), PandaShelves(), PandaMBM())
 }
 
 

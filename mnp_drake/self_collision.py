@@ -8,10 +8,13 @@ collision. :func:`auto_collision_filters` returns the pairs that are
 - in collision at the default configuration (every planned joint at zero, clipped into its limits): MoveIt's
   "default" pairs, and
 - in collision in at least ``always_fraction`` of ``samples`` uniform random configurations: its "always"
-  pairs.
+  pairs;
+- never touching in any sample, but within the padding in at least ``near_fraction`` of them: links that sit
+  a few millimetres apart across a joint, which the padding alone makes collide. (MoveIt leaves every pair
+  that never touched unchecked, its "never" pairs; here only those the padding would otherwise fail.)
 
-Pairs that collide only sometimes stay checked: they are the self-collisions a planner must avoid. "In
-collision" is a signed distance below the self-collision padding. The result is cached on disk under the hash
+Every other pair stays checked: they are the self-collisions a planner must avoid. "In collision" is a signed
+distance below the self-collision padding; "touching", below zero. The result is cached on disk under the hash
 of the model file and the options (see :func:`mnp_drake.meshes.cache_dir`).
 """
 
@@ -25,6 +28,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
 from mnp_drake.files import atomic_write_text
 from mnp_drake.meshes import cache_dir
@@ -39,30 +43,36 @@ class CollisionMatrixOptions:
     Attributes:
         samples: uniform random configurations drawn within the joint limits.
         always_fraction: a pair colliding in at least this fraction of them is never checked.
+        near_fraction: a pair that never touches but is within the padding in at least this fraction of them
+            is never checked.
         seed: the sampler's seed.
     """
 
     samples: int = 1000
     always_fraction: float = 0.95
+    near_fraction: float = 0.1
     seed: int = 0
 
     def __post_init__(self) -> None:
         if not (isinstance(self.samples, int) and self.samples >= 1):
             raise ValueError(f"samples: expected an integer >= 1, got {self.samples!r}")
-        if not (0 < self.always_fraction <= 1):
-            raise ValueError(f"always_fraction: expected a fraction in (0, 1], got {self.always_fraction!r}")
+        for name in ("always_fraction", "near_fraction"):
+            if not (0 < getattr(self, name) <= 1):
+                raise ValueError(f"{name}: expected a fraction in (0, 1], got {getattr(self, name)!r}")
 
 
-def _colliding_body_pairs(plant, query_port, context, padding: float) -> set[tuple[str, str]]:
+def _close_body_pairs(plant, query_port, context, padding: float) -> dict[tuple[str, str], float]:
+    """The body pairs closer than ``padding`` (m), each with its least signed distance."""
     query = query_port.Eval(context)
     inspector = query.inspector()
-    pairs = set()
+    pairs: dict[tuple[str, str], float] = {}
     for pair in query.ComputeSignedDistancePairwiseClosestPoints(max(padding, 0.0)):
         if pair.distance >= padding:
             continue
         a, b = (plant.GetBodyFromFrameId(inspector.GetFrameId(g)).name() for g in (pair.id_A, pair.id_B))
         if a != b:
-            pairs.add(tuple(sorted((a, b))))
+            key = tuple(sorted((a, b)))
+            pairs[key] = min(pairs.get(key, np.inf), float(pair.distance))
     return pairs
 
 
@@ -91,33 +101,44 @@ def auto_collision_filters(
     sg_context = scene_graph.GetMyContextFromRoot(context)
     port = scene_graph.get_query_output_port()
 
-    def colliding(q: np.ndarray) -> set[tuple[str, str]]:
+    def close(q: np.ndarray) -> dict[tuple[str, str], float]:
         plant.SetPositions(plant_context, q)
-        return _colliding_body_pairs(plant, port, sg_context, padding)
+        return _close_body_pairs(plant, port, sg_context, padding)
 
-    default = colliding(np.clip(np.zeros(len(lower)), lower, upper))
+    default = set(close(np.clip(np.zeros(len(lower)), lower, upper)))
     rng = np.random.default_rng(options.seed)
-    counts = Counter()
-    for q in rng.uniform(lower, upper, (options.samples, len(lower))):
-        counts.update(colliding(q))
-    always = {p for p, n in counts.items() if n >= options.always_fraction * options.samples}
-    pairs = tuple(sorted(default | always))
+    colliding, touching = Counter(), Counter()
+    for q in tqdm(
+        rng.uniform(lower, upper, (options.samples, len(lower))), desc="self-collision matrix", leave=False
+    ):
+        pairs = close(q)
+        colliding.update(pairs.keys())
+        touching.update(p for p, d in pairs.items() if d < 0)
+    always = {p for p, n in colliding.items() if n >= options.always_fraction * options.samples}
+    near = {
+        p for p, n in colliding.items() if touching[p] == 0 and n >= options.near_fraction * options.samples
+    }
+    pairs = tuple(sorted(default | always | near))
     logger.info(
         "%s: %d self-collision pairs left unchecked (%d in collision at the default configuration, %d in "
-        "%.0f%% of %d random ones): %s",
+        "%.0f%% of %d random ones, %d never touching but within the padding in %.0f%%): %s",
         Path(model_path).name,
         len(pairs),
         len(default),
         len(always),
         100 * options.always_fraction,
         options.samples,
+        len(near),
+        100 * options.near_fraction,
         ", ".join(f"{a}-{b}" for a, b in pairs),
     )
     record = {
         "pairs": [list(p) for p in pairs],
         "default": sorted(map(list, default)),
         "always": sorted(map(list, always)),
-        "fractions": {f"{a} {b}": n / options.samples for (a, b), n in sorted(counts.items())},
+        "near": sorted(map(list, near)),
+        "colliding": {f"{a} {b}": n / options.samples for (a, b), n in sorted(colliding.items())},
+        "touching": {f"{a} {b}": n / options.samples for (a, b), n in sorted(touching.items())},
     }
     path.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_text(path, json.dumps(record, indent=1))

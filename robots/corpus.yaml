@@ -24,7 +24,7 @@ robots:
      joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2]}
   - {name: tiago_arm, vendor: PAL Robotics, model: tiago_description/robots/tiago.urdf, base_frame: base_footprint,
      joints: [torso_lift_joint, arm_1_joint, arm_2_joint, arm_3_joint, arm_4_joint, arm_5_joint, arm_6_joint, arm_7_joint],
-     auto_collision_filters: true}
+     auto_collision_filters: true, known_issue: the URDF's effort limits cannot hold the arm against gravity}
   - {name: pr2_right_arm, vendor: Willow Garage, model: pr2_description/urdf/pr2.urdf,
      srdf: pr2_description/srdf/pr2_manipulation.srdf, base_frame: base_footprint,
      joints: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint,

@@ -53,6 +53,7 @@ STAGES = {
     "meshes": 1,
     "spheres": 1,
     "descriptions": 1,
+    "self_collision": 1,
     "collision": 2,
     "certified": 2,
     "paths": 2,
