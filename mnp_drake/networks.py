@@ -120,6 +120,17 @@ def _mlp(sizes: list[int], *, final_activation: bool, dropout: float = 0.0) -> n
     return nn.Sequential(*layers)
 
 
+def _prelu_layers(mlp: nn.Sequential) -> tuple[tuple[torch.Tensor, torch.Tensor, torch.Tensor], ...]:
+    """The (weight, bias, PReLU weight) of each layer of an MLP of :func:`_mlp` with an activation after
+    every layer and no dropout: the parameters themselves, so they follow training and ``load_state_dict``."""
+    layers = list(mlp)
+    if len(layers) % 2 or not all(
+        isinstance(a, nn.Linear) and isinstance(b, nn.PReLU) for a, b in zip(layers[::2], layers[1::2])
+    ):
+        raise ValueError("mlp: expected Linear and PReLU layers, alternating")
+    return tuple((a.weight, a.bias, b.weight) for a, b in zip(layers[::2], layers[1::2]))
+
+
 class Enet(nn.Module):
     """PointNet-style encoder: a shared per-point MLP, max-pool over points, an MLP to the latent.
 
@@ -169,6 +180,7 @@ class Pnet(nn.Module):
         super().__init__()
         self.dim, self.k, self.eps = config.dim, config.num_components, float(config.sigma_eps)
         self.body = _mlp([config.latent_dim + 2 * config.dim, *config.pnet_hidden], final_activation=True)
+        self._layers = _prelu_layers(self.body)
         last = config.pnet_hidden[-1]
         self.logits = nn.Linear(last, self.k)
         self.means = nn.Linear(last, self.k * self.dim)
@@ -176,7 +188,12 @@ class Pnet(nn.Module):
 
     def features(self, z: torch.Tensor, current: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
         """The planning MLP's last hidden layer (B, pnet_hidden[-1]), which the mixture's heads read."""
-        return self.body(torch.cat([z, current, goal], dim=1))
+        # the layers applied as functions: nn.Module's per-call machinery cost as much as the arithmetic at
+        # a planning step's batch of one
+        x = torch.cat([z, current, goal], dim=1)
+        for weight, bias, slope in self._layers:
+            x = nn.functional.prelu(nn.functional.linear(x, weight, bias), slope)
+        return x
 
     def forward(
         self, z: torch.Tensor, current: torch.Tensor, goal: torch.Tensor
@@ -186,9 +203,10 @@ class Pnet(nn.Module):
     def mixture(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """The mixture (log_weights, means, sigmas) from the planning MLP's features h (B,
         pnet_hidden[-1])."""
-        log_w = torch.log_softmax(self.logits(h), dim=1)
-        means = self.means(h).view(-1, self.k, self.dim)
-        sigmas = nn.functional.elu(self.sigmas(h)) + 1.0 + self.eps
+        linear = nn.functional.linear
+        log_w = torch.log_softmax(linear(h, self.logits.weight, self.logits.bias), dim=1)
+        means = linear(h, self.means.weight, self.means.bias).view(-1, self.k, self.dim)
+        sigmas = nn.functional.elu(linear(h, self.sigmas.weight, self.sigmas.bias)) + 1.0 + self.eps
         return log_w, means, sigmas
 
 

@@ -575,14 +575,15 @@ class Traps2D(SceneFamily):
 
 
 class WideTraps2D(Traps2D):
-    """:class:`Traps2D` for the planar rigid body (4 x 2 m): traps 7-10 m wide and 12-16 m deep, their slots
+    """:class:`Traps2D` for the planar rigid body (4 x 2 m): traps 7-10 m wide and 8-11 m deep, their slots
     4-5 m wide (a slot 3-4 m wide, which the body passes only turned along it, left RRT-Connect at 0.86 of the
-    queries in 5 s)."""
+    queries in 5 s), the pair short enough to leave the body room to turn between each mouth and the
+    workspace's edge."""
 
     name = "traps2d_wide"
     robots = ("rigid2d",)
     width = (7.0, 10.0)
-    depth = (12.0, 16.0)
+    depth = (8.0, 11.0)
     slot = (4.0, 5.0)
 
 

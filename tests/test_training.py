@@ -760,6 +760,33 @@ def test_mixture_log_likelihood_matches_a_direct_computation():
     assert float(mixture_log_likelihood(log_w, means, sigmas, x)) == pytest.approx(np.log(direct), rel=1e-5)
 
 
+def test_pnet_applies_its_layers_as_the_modules_do_after_a_training_step_and_a_state_load():
+    torch.manual_seed(0)
+    model = MNPModel(mnp_config("tiny", dim=3, workspace_dim=3, cloud_scale=20.0))
+    pnet = model.pnet
+    z, current, goal = torch.randn(5, 8), torch.rand(5, 3), torch.rand(5, 3)
+
+    def modules(z, current, goal):  # the nn.Module path the layers stand for
+        h = pnet.body(torch.cat([z, current, goal], dim=1))
+        return torch.log_softmax(pnet.logits(h), dim=1), pnet.means(h), pnet.sigmas(h)
+
+    optimizer = torch.optim.SGD(pnet.parameters(), lr=0.1)
+    pnet.features(z, current, goal).sum().backward()
+    assert all(p.grad is not None for p in pnet.body.parameters())
+    optimizer.step()
+    other = MNPModel(mnp_config("tiny", dim=3, workspace_dim=3, cloud_scale=20.0))
+    other.load_state_dict(model.state_dict())
+    for net in (pnet, other.pnet):
+        with torch.no_grad():
+            torch.testing.assert_close(
+                net.features(z, current, goal), net.body(torch.cat([z, current, goal], 1))
+            )
+    log_w, means, _ = pnet(z, current, goal)
+    reference = modules(z, current, goal)
+    torch.testing.assert_close(log_w, reference[0])
+    torch.testing.assert_close(means.reshape(5, -1), reference[1])
+
+
 def test_enet_takes_any_number_of_points():
     model = MNPModel(mnp_config("tiny", dim=3, workspace_dim=3, cloud_scale=20.0))
     for n in (1, 50, 1000):

@@ -3,7 +3,7 @@ config:
   family: traps2d_wide
   env_start: 0
   env_stop: 900
-  paths_per_env: 6
+  paths_per_env: 10
   planner: rrtconnect
   time_limit: 2.0
   simplify_time: 0.1

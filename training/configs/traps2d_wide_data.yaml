@@ -5,7 +5,7 @@ robot: rigid2d
 family: traps2d_wide
 env_start: 0
 env_stop: 900
-paths_per_env: 6
+paths_per_env: 10
 planner: rrtconnect
 time_limit: 2.0
 convergence: null
