@@ -150,7 +150,7 @@ class SmoothReport:
             the result, exact on every polynomial piece (at most 1 + 1e-9); stretch: the factor the time was
             stretched by where the TOPP-RA grid let a limit slip between its points (1: none); corners:
             interior waypoints; shrunk: blends that collided and were made smaller; stopped: corners the
-            trajectory stops at; compute_time: s.
+            trajectory stops at; compute_time: s (not counting the first call's import of ``toppra``).
     """
 
     duration: float
@@ -382,6 +382,8 @@ def smooth_trajectory(
     time is stretched uniformly by the factor that brings it back (velocity scales by 1/k, acceleration by
     1/k²). Returns (trajectory, :class:`SmoothReport`).
     """
+    import toppra.algorithm  # noqa: F401  (about a second on first import, with scipy and matplotlib; not timed)
+
     start = time.perf_counter()
     path = remove_duplicates(as_path(path, robot.dim))
     if len(path) < 2:
