@@ -54,7 +54,7 @@ def path_trajectory(path: np.ndarray) -> PiecewisePolynomial:
 
 def _segment_profile(length: float, v_max: float, a_max: float) -> list[tuple[float, float, float]]:
     """Knots (t, s, ṡ) of the rest-to-rest time-optimal profile of a segment of ``length``."""
-    if length * a_max >= v_max**2:  # reaches v_max: trapezoid
+    if length * a_max > v_max**2 * (1 + 1e-9):  # reaches v_max with time to cruise: trapezoid
         t_acc = v_max / a_max
         d_acc = 0.5 * v_max * t_acc
         t_cruise = (length - 2 * d_acc) / v_max
@@ -380,7 +380,9 @@ def smooth_trajectory(
     blends composed with the quadratic s(t) of each grid interval), C¹. Its largest velocity and
     acceleration are found exactly on every piece; where a limit slips between the TOPP-RA grid points, the
     time is stretched uniformly by the factor that brings it back (velocity scales by 1/k, acceleration by
-    1/k²). Returns (trajectory, :class:`SmoothReport`).
+    1/k²). Where that is slower than stopping at every corner (blends so tight that TOPP-RA's grid costs
+    more than they save), the result is :func:`timed_trajectory` 's, every corner a stop. Returns
+    (trajectory, :class:`SmoothReport`).
     """
     import toppra.algorithm  # noqa: F401  (about a second on first import, with scipy and matplotlib; not timed)
 
@@ -398,6 +400,7 @@ def smooth_trajectory(
     for i in range(1, len(path) - 1):
         if turns[i] > 1e-9:
             lengths[i] = min(4 * options.deviation / turns[i], 0.45 * segment[i - 1], 0.45 * segment[i])
+    lengths[lengths < 1e-9] = 0.0  # a blend too small to matter is a sharp corner
     lengths, shrunk = _checked_blend_lengths(path, lengths, world, options.blend_attempts)
     sharp = [i for i in range(1, len(path) - 1) if lengths[i] == 0 and turns[i] > 1e-9]
     v = np.asarray(robot.velocity_limits) * options.velocity_scale
@@ -419,7 +422,25 @@ def smooth_trajectory(
         breaks = breaks * stretch
         coeffs = coeffs / stretch ** np.arange(5)[None, :, None]
         ratios = _peak_ratios(breaks, coeffs, v, a)
-    trajectory = _piecewise_polynomial(breaks, coeffs)
+    stop = timed_trajectory(
+        path, robot, TrajectoryOptions(options.velocity_scale, options.acceleration_scale)
+    )
+    if stop.end_time() < breaks[-1]:  # blends too tight to pay for the grid's slack: stop at the corners
+        ts = np.asarray(stop.get_segment_times())
+        peak_v = np.abs(stop.MakeDerivative(1).vector_values(ts)).max(axis=1)  # extremes at knots
+        peak_a = np.abs(stop.MakeDerivative(2).vector_values((ts[:-1] + ts[1:]) / 2)).max(axis=1)  # const
+        trajectory = stop
+        breaks, ratios, stretch = (
+            np.array([0.0, stop.end_time()]),
+            (
+                float(np.max(peak_v / v)),
+                float(np.max(peak_a / a)),
+            ),
+            1.0,
+        )
+        sharp = [i for i in range(1, len(path) - 1) if turns[i] > 1e-9]
+    else:
+        trajectory = _piecewise_polynomial(breaks, coeffs)
     report = SmoothReport(
         float(breaks[-1]),
         ratios[0],

@@ -74,3 +74,19 @@ def test_a_planned_panda_query_simulates_collision_free_on_its_smooth_trajectory
     assert max(report.velocity_ratio, report.acceleration_ratio) <= 1 + 1e-6
     sim = simulate(world, trajectory)
     assert sim.collision_free and sim.max_tracking_error < 0.05
+
+
+def test_the_smooth_trajectory_is_never_slower_than_stopping_at_every_corner():
+    spec = get_robot("point2d")  # 10 m/s, 20 m/s²: the diagonal's length times its acceleration is its speed²
+    path = np.array([[-5.0, -5.0], [5.0, -5.0], [5.0, 5.0], [0.0, 0.0], [-3.0, 4.0]])
+    stop = timed_trajectory(path, spec)
+    assert np.all(np.diff(stop.get_segment_times()) > 0)
+    for deviation in (0.0, 0.1, 0.5, 3.0):
+        trajectory, report = smooth_trajectory(path, spec, options=SmoothOptions(deviation=deviation))
+        assert report.duration <= stop.end_time() + 1e-9
+        assert max(report.velocity_ratio, report.acceleration_ratio) <= 1 + 1e-6
+        np.testing.assert_allclose(trajectory.value(trajectory.end_time()).ravel(), path[-1], atol=1e-9)
+    assert (
+        smooth_trajectory(path, spec, options=SmoothOptions(deviation=3.0))[1].duration
+        < 0.8 * stop.end_time()
+    )
