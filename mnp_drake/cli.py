@@ -503,6 +503,10 @@ def _plan(args: argparse.Namespace) -> int:
             f"  length {result.length:.3f}, {len(result.path)} waypoints, {stats.edge_checks} edge and "
             f"{stats.config_checks} configuration checks"
         )
+        print(
+            f"  trajectory {result.trajectory.end_time():.2f} s (corners blended and re-checked, timed under "
+            "the robot's limits)"
+        )
         if stats.network_calls:
             print(
                 f"  {stats.network_calls} network calls ({1e3 * stats.network_time:.1f} ms), collision "

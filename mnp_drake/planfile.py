@@ -3,7 +3,7 @@
 {"format": "mnp_drake.plan", "version": 1, "robot": "panda", "welded_joints": {...},   # optional
  "problem": {...one problem of the problem-file format, with its single query...},
  "planner": "BIT*", "status": "solved", "planning_time": 0.41, "length": 3.2,
- "path": [[...], ...]}
+ "path": [[...], ...], "duration": 2.1}   # duration: optional, the smooth trajectory's seconds
 """
 
 from __future__ import annotations
@@ -36,6 +36,8 @@ class PlanRecord:
     planning_time: float
     path: np.ndarray | None
     welded_joints: tuple[tuple[str, float], ...] = ()
+    duration: float | None = None
+    """Seconds of the result's (smooth) trajectory, where it had one; ``simulate`` times the path again."""
 
     @classmethod
     def from_result(cls, robot: RobotSpec, problem: SceneProblem, result: PlanResult) -> PlanRecord:
@@ -47,6 +49,7 @@ class PlanRecord:
             result.planning_time,
             result.path,
             robot.welded_joints,
+            float(result.trajectory.end_time()) if result and result.world is not None else None,
         )
 
     def robot_spec(self) -> RobotSpec:
@@ -68,6 +71,7 @@ def save_plan(record: PlanRecord, path: str | os.PathLike) -> None:
         "planning_time": record.planning_time,
         "length": None if record.path is None else path_length(record.path),
         "path": None if record.path is None else np.asarray(record.path).tolist(),
+        **({} if record.duration is None else {"duration": record.duration}),
     }
     atomic_write_text(path, json.dumps(out, indent=1))
 
@@ -94,9 +98,10 @@ def load_plan(path: str | os.PathLike) -> PlanRecord:
         "length",
         "path",
     }
-    if not expected <= set(raw) <= expected | {"welded_joints"}:
+    if not expected <= set(raw) <= expected | {"welded_joints", "duration"}:
         raise ValueError(
-            f"{path}: expected keys {sorted(expected)} (and optionally welded_joints), got {sorted(raw)}"
+            f"{path}: expected keys {sorted(expected)} (and optionally welded_joints, duration), got "
+            f"{sorted(raw)}"
         )
     problems = problems_from_dict(
         {
@@ -128,4 +133,5 @@ def load_plan(path: str | os.PathLike) -> PlanRecord:
         float(raw["planning_time"]),
         plan_path,
         problems.welded_joints,
+        None if raw.get("duration") is None else float(raw["duration"]),
     )

@@ -279,6 +279,7 @@ def test_plan_file_round_trips(tmp_path):
     np.testing.assert_array_equal(back.path, result.path)
     assert back.status is PlanStatus.SOLVED and back.problem.scene == world.scene
     assert back.robot_spec() == world.robot  # the fingers' opening comes back with the plan
+    assert back.duration == pytest.approx(result.trajectory.end_time()) and back.duration > 0
     wide = world.robot.with_welded_joints({"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065})
     save_plan(PlanRecord.from_result(wide, problem, result), tmp_path / "wide.json")
     assert load_plan(tmp_path / "wide.json").robot_spec() == wide
