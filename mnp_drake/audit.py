@@ -88,12 +88,16 @@ class AuditReport:
     def lines(self) -> list[str]:
         out = [f"latent Z: spread across environments {100 * self.latent_spread:.2f}% of its magnitude"]
         for name, rate in self.success.items():
+            length = (
+                f"path length {self.relative_length[name]:.3f}x Uninformed(Origin)'s (the "
+                f"{self.common_solved} queries all solved)"
+                if self.common_solved
+                else "no query solved by all, so no path lengths to compare"
+            )
             out.append(
                 f"{name}: success {rate:.3f} over {self.queries} queries, mean edge checks "
                 f"{self.edge_checks[name]:.1f}, "
-                f"steps whose candidates all collided {100 * self.blocked_steps[name]:.1f}%, path length "
-                f"{self.relative_length[name]:.3f}x Uninformed(Origin)'s (the {self.common_solved} queries "
-                "all solved)"
+                f"steps whose candidates all collided {100 * self.blocked_steps[name]:.1f}%, {length}"
             )
         if self.query_heavy_components is not None:
             out.append(

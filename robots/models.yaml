@@ -147,3 +147,17 @@ models:
       sigma_scale: 1.5
       rank_candidates: true
     screen_candidates: false
+  traps2d_wide:
+    robot: rigid2d
+    family: traps2d_wide
+    mnp: mnp_traps2d_wide.pt
+    mpnet: mpnet_traps2d_wide.pt
+    sigma_scale: 2.0
+    rank_candidates: true
+    weight_temperature: 1.0
+    card: rigid2d/traps2d_wide.md
+    uninformed:
+      step: 0.31581244126645636
+      sigma: 0.32394969730105855
+      sigma_scale: 1.5
+      rank_candidates: false
