@@ -161,3 +161,4 @@ models:
       sigma: 0.32394969730105855
       sigma_scale: 1.5
       rank_candidates: false
+    screen_candidates: false
