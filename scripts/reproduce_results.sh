@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The full benchmark behind docs/results.md: the paper's tables for the five small robots, the Panda table, the
-# multimodality study, the MotionBenchMaker sets, the baseline table and the MotionBenchMaker validity count.
+# trap families' unseen splits, the multimodality study, the MotionBenchMaker sets, the baseline table and the MotionBenchMaker validity count.
 # The benchmark steps resume if interrupted.
 #
 #   scripts/reproduce_results.sh PATH/TO/motionbenchmaker/panda [OUT_DIR]
@@ -16,6 +16,13 @@ mnp-drake benchmark --robots point2d rigid2d link2 link3 point3d --envs 5 --quer
 mnp-drake benchmark --robots panda --model panda=panda_cubes --envs 5 --queries 4 --workers 2 \
   --planners mnp_origin mnp mpnet_hr bitstar_40 bitstar_10 --learned-time-limit 1 --baseline-time-limit 20 \
   --out "$OUT/panda_cubes"
+
+for m in "point2d traps2d" "rigid2d traps2d_wide"; do
+  set -- $m
+  mnp-drake benchmark --robots "$1" --family "$2" --planners mnp_origin mnp uninformed_origin uninformed mpnet_hr \
+    rrtconnect --model "$1=$2" --splits unseen --envs 100 --queries 10 --learned-time-limit 1 \
+    --baseline-time-limit 1 --workers 2 --out "$OUT/$2_unseen100"
+done
 
 mnp-drake multimodality --png "$OUT/multimodality.png" --envs 100 --states 50 | tee "$OUT/multimodality.txt"
 mnp-drake multimodality --sigma-scale 16 --png "$OUT/multimodality_sigma16.png" --envs 100 --states 50 \
