@@ -87,11 +87,14 @@ def auto_collision_filters(
     options: CollisionMatrixOptions = CollisionMatrixOptions(),
 ) -> tuple[tuple[str, str], ...]:
     """The body pairs of the robot alone in ``diagram`` (its finalized ``plant`` and ``scene_graph``; the
-    plant's positions are the planned joints, within ``lower``/``upper``) that collide at the default
-    configuration or in ``always_fraction`` of random ones, at signed distance below ``padding`` (m). Cached
-    under the hash of ``model_path`` 's content and the arguments."""
+    plant's positions are the planned joints, within ``lower``/``upper``) to leave unchecked: those closer
+    than ``padding`` (m) at the default configuration or in ``always_fraction`` of the random ones, and those
+    that never touch but come that close in ``near_fraction`` of them (see the module docstring). Cached under
+    the hash of ``model_path`` (the repaired copy, whose folder is named by the hash of its meshes) and the
+    arguments."""
     lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
-    digest = hashlib.sha256(Path(model_path).read_bytes())
+    digest = hashlib.sha256(str(Path(model_path).resolve()).encode())
+    digest.update(Path(model_path).read_bytes())
     digest.update(json.dumps([lower.tolist(), upper.tolist(), padding, repr(options)]).encode())
     path = cache_dir() / "collision_matrix" / f"{digest.hexdigest()[:24]}.json"
     if path.is_file():
