@@ -218,10 +218,7 @@ class PlanResult:
         if self.path is None:
             return None
         world = self.world if world is None else world
-        robot = robot or (world.robot if world is not None else None)
-        if robot is None:
-            raise ValueError("robot: expected a RobotSpec (this result has no world to take it from)")
-        return smooth_trajectory(self.path, robot, world, options or SmoothOptions())[0]
+        return smooth_trajectory(self.path, _robot_of(robot, world), world, options or SmoothOptions())[0]
 
     def timed_trajectory(self, robot: RobotSpec | None = None, options=None) -> PiecewisePolynomial | None:
         """The path timed under ``robot`` 's velocity and acceleration limits (default: the result's world's
@@ -229,15 +226,21 @@ class PlanResult:
         path."""
         if self.path is None:
             return None
-        robot = robot or (self.world.robot if self.world is not None else None)
-        if robot is None:
-            raise ValueError("robot: expected a RobotSpec (this result has no world to take it from)")
-        return timed_trajectory(self.path, robot, options or TrajectoryOptions())
+        return timed_trajectory(self.path, _robot_of(robot, self.world), options or TrajectoryOptions())
 
     @property
     def length(self) -> float:
         """Path length in the configuration metric (Euclidean), NaN without a path."""
         return float("nan") if self.path is None else path_length(self.path)
+
+
+def _robot_of(robot: RobotSpec | None, world: CollisionWorld | None) -> RobotSpec:
+    """``robot``, or the world's robot where it is None; ValueError where neither is given."""
+    if robot is not None:
+        return robot
+    if world is None:
+        raise ValueError("robot: expected a RobotSpec (this result has no world to take it from)")
+    return world.robot
 
 
 class Planner(abc.ABC):

@@ -593,10 +593,9 @@ def robot_from_model(
         _, lower, upper, _, _ = _planned_joints(
             plant, instance, model_path, float(facts.get("continuous_range", DEFAULT_CONTINUOUS_RANGE))
         )
-        padding = float(
-            facts.get("self_collision_padding", facts.get("env_collision_padding", DEFAULT_PADDING))
+        found = auto_collision_filters(
+            builder.Build(), plant, scene_graph, lower, upper, _self_padding(facts), parsed
         )
-        found = auto_collision_filters(builder.Build(), plant, scene_graph, lower, upper, padding, parsed)
         facts["collision_filters"] = [*(facts.get("collision_filters") or []), *found]
     return _spec_from_plant(
         plant,
@@ -626,6 +625,11 @@ def robot_from_plant(
     return _spec_from_plant(
         plant, scene_graph_inspector, instance, facts, model_path=None, name=label, reference=label
     )
+
+
+def _self_padding(facts: Mapping[str, object]) -> float:
+    """The robot YAML's ``self_collision_padding`` (m), defaulting to its environment padding."""
+    return float(facts.get("self_collision_padding", facts.get("env_collision_padding", DEFAULT_PADDING)))
 
 
 def _welded_joints(facts: Mapping[str, object]) -> tuple[tuple[str, float], ...]:
@@ -681,7 +685,7 @@ def _spec_from_plant(
             )
         filters += kept
     env_pad = float(facts.get("env_collision_padding", DEFAULT_PADDING))
-    self_pad = float(facts.get("self_collision_padding", facts.get("env_collision_padding", DEFAULT_PADDING)))
+    self_pad = _self_padding(facts)
     step, reach = _step_and_reach(
         plant, instance, inspector, np.asarray(lower), np.asarray(upper), 2.0 * max(env_pad, 1e-3)
     )

@@ -429,20 +429,13 @@ def smooth_trajectory(
         ts = np.asarray(stop.get_segment_times())
         peak_v = np.abs(stop.MakeDerivative(1).vector_values(ts)).max(axis=1)  # extremes at knots
         peak_a = np.abs(stop.MakeDerivative(2).vector_values((ts[:-1] + ts[1:]) / 2)).max(axis=1)  # const
-        trajectory = stop
-        breaks, ratios, stretch = (
-            np.array([0.0, stop.end_time()]),
-            (
-                float(np.max(peak_v / v)),
-                float(np.max(peak_a / a)),
-            ),
-            1.0,
-        )
+        trajectory, stretch = stop, 1.0
+        ratios = (float(np.max(peak_v / v)), float(np.max(peak_a / a)))
         sharp = [i for i in range(1, len(path) - 1) if turns[i] > 1e-9]
     else:
         trajectory = _piecewise_polynomial(breaks, coeffs)
     report = SmoothReport(
-        float(breaks[-1]),
+        float(trajectory.end_time()),
         ratios[0],
         ratios[1],
         float(stretch),
