@@ -183,7 +183,23 @@ class CollisionWorld:
 
     def is_free(self, q: np.ndarray) -> bool:
         """Whether configuration ``q`` (d,) is collision-free."""
-        return bool(self.are_free(np.asarray(q, dtype=float)[None])[0])
+        fast = self._fast if self.collision is Collision.SPHERES else None
+        if fast is None:
+            return bool(self.are_free(np.asarray(q, dtype=float)[None])[0])
+        q = self._one(q, "q")
+        self.configurations_checked += 1
+        code = fast.config_code(q)
+        if code == UNKNOWN:
+            self.drake_configurations += 1
+            return bool(self.checker.CheckConfigCollisionFree(q))
+        return code == FREE
+
+    def _one(self, q: np.ndarray, name: str) -> np.ndarray:
+        """``q`` as a contiguous float64 (d,) array; a ValueError naming ``name`` if it is not d long."""
+        q = np.ascontiguousarray(q, dtype=float)
+        if q.shape != (self.robot.dim,):
+            raise ValueError(f"{name}: expected a configuration of shape ({self.robot.dim},), got {q.shape}")
+        return q
 
     def are_free(self, qs: np.ndarray) -> np.ndarray:
         """Collision-free flags, shape (n,) bool, for configurations ``qs`` (n, d), in one batch."""
@@ -211,8 +227,16 @@ class CollisionWorld:
 
     def edge_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight segment a→b (and both ends) is free, by the world's ``edge_check``."""
-        a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-        return bool(self.edges_are_free(a[None], b[None])[0])
+        fast = self._fast if self.collision is Collision.SPHERES else None
+        if fast is None or self.edge_check is EdgeCheck.CERTIFIED:
+            a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+            return bool(self.edges_are_free(a[None], b[None])[0])
+        a, b = self._one(a, "a"), self._one(b, "b")
+        code, configurations = fast.edge_code(a, b, self.edge_step_size())
+        if code == UNKNOWN:  # the batch path asks Drake about the configurations the spheres left
+            return bool(self.edges_are_free(a[None], b[None])[0])
+        self.configurations_checked += configurations
+        return code == FREE
 
     def edges_are_free(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
         """Flags (n,) bool for the edges starts[i]→ends[i] (each (n, d)), in one batch. Fixed-step edges are

@@ -29,6 +29,8 @@ from typing import NamedTuple
 
 import numba
 import numpy as np
+from numba.core import types as nbtypes
+from numba.experimental import structref
 from pydrake.geometry import Box, Capsule, Convex, Cylinder, Ellipsoid, HalfSpace, Mesh, Role, Sphere
 from pydrake.multibody.tree import BodyIndex, ModelInstanceIndex, PrismaticJoint, RevoluteJoint, WeldJoint
 from pydrake.planning import SceneGraphCollisionChecker
@@ -184,6 +186,7 @@ class SphereChecker:
             float(np.median(self._bound[:, 3])),
         )
         self.dim = plant.num_positions()
+        self._model = _packed_model(self._arrays())
 
     def _moved_by_robot(self, body) -> bool:
         """Whether a joint that is not a weld lies between the world and ``body``."""
@@ -220,7 +223,18 @@ class SphereChecker:
         """:data:`FREE`, :data:`COLLIDING` or :data:`UNKNOWN` (int8, shape (n,)) for configurations ``qs`` (n,
         d)."""
         qs = np.ascontiguousarray(qs, dtype=float).reshape(-1, self.dim)
-        return _classify_edges(qs, qs, 1.0, True, *self._arrays())[0]
+        return _classify_model(qs, qs, 1.0, True, self._model)[0]
+
+    def config_code(self, q: np.ndarray) -> int:
+        """The code of one configuration ``q`` (d,) float64, contiguous (the caller's one-query path: no
+        arrays are made or returned)."""
+        return _config_code(q, self._model)
+
+    def edge_code(self, a: np.ndarray, b: np.ndarray, step: float) -> tuple[int, int]:
+        """The code of one edge a→b (each (d,) float64, contiguous) at ``step``, and the number of its
+        configurations at Drake's interpolation. The configurations an UNKNOWN edge leaves to Drake come from
+        :meth:`classify_edges`."""
+        return _edge_code(a, b, step, self._model)
 
     def classify_edges(
         self, starts: np.ndarray, ends: np.ndarray, step: float
@@ -232,7 +246,7 @@ class SphereChecker:
         fractions along the edge (k,)."""
         starts = np.ascontiguousarray(starts, dtype=float).reshape(-1, self.dim)
         ends = np.ascontiguousarray(ends, dtype=float).reshape(-1, self.dim)
-        return _classify_edges(starts, ends, float(step), False, *self._arrays())
+        return _classify_model(starts, ends, float(step), False, self._model)
 
     @property
     def can_certify(self) -> bool:
@@ -725,7 +739,7 @@ def _distance_bounds(kind, R, p, param, planes, p0, p1, x, y, z):
     return best, 1e300
 
 
-_STACK = 1 << 14
+_STACK = 1 << 10
 """Entries of a kernel's descent stack; a descent that would overflow it answers UNKNOWN (Drake decides)."""
 
 
@@ -1248,3 +1262,228 @@ def _certified_edges(
             t = min(1.0, t + advance)
         codes[e] = code
     return codes
+
+
+# -----------------------------------------------------------------------------------------------------
+# the model's arrays as one numba object
+
+
+@structref.register
+class _KernelModelType(nbtypes.StructRef):
+    def preprocess_fields(self, fields):
+        return tuple((name, nbtypes.unliteral(typ)) for name, typ in fields)
+
+
+class _KernelModel(structref.StructRefProxy):
+    """The arrays a kernel reads (:data:`_MODEL_FIELDS`), held by one numba object, so that a call from
+    Python unboxes one argument instead of 35 (about 1 us instead of 6 a call)."""
+
+
+structref.define_boxing(_KernelModelType, _KernelModel)
+
+_TYPES = {
+    "I1": (nbtypes.int64[::1], np.int64, 1),
+    "I2": (nbtypes.int64[:, ::1], np.int64, 2),
+    "F0": (nbtypes.float64, float, 0),
+    "F1": (nbtypes.float64[::1], np.float64, 1),
+    "F2": (nbtypes.float64[:, ::1], np.float64, 2),
+    "F3": (nbtypes.float64[:, :, ::1], np.float64, 3),
+}
+_MODEL_FIELDS = (
+    ("parent", "I1"),
+    ("jtype", "I1"),
+    ("qindex", "I1"),
+    ("axis", "F2"),
+    ("R_PF", "F3"),
+    ("p_PF", "F2"),
+    ("R_MC", "F3"),
+    ("p_MC", "F2"),
+    ("body_slot", "I1"),
+    ("nodes", "F2"),
+    ("kids", "I2"),
+    ("roots", "I1"),
+    ("root_start", "I1"),
+    ("bound", "F2"),
+    ("kinds", "I1"),
+    ("oR", "F3"),
+    ("op", "F2"),
+    ("oparam", "F2"),
+    ("planes", "F2"),
+    ("plane_start", "I1"),
+    ("env_pad", "F2"),
+    ("pairs", "I2"),
+    ("pair_pad", "F1"),
+    ("t_joints", "I2"),
+    ("t_rates", "F2"),
+    ("t_lo", "F2"),
+    ("t_step", "F2"),
+    ("t_start", "I1"),
+    ("t_values", "F1"),
+    ("g_lo", "F1"),
+    ("g_size", "F0"),
+    ("g_counts", "I1"),
+    ("g_start", "I1"),
+    ("g_items", "I1"),
+    ("unbounded", "I1"),
+)
+"""The kernels' model arrays in argument order: (name, kind), the kind a key of ``_TYPES``."""
+_MODEL_TYPE = _KernelModelType([(name, _TYPES[kind][0]) for name, kind in _MODEL_FIELDS])
+
+
+def _packed_model(arrays: tuple) -> _KernelModel:
+    """``arrays`` (:meth:`SphereChecker._arrays`'s order) as one :class:`_KernelModel`."""
+    if len(arrays) != len(_MODEL_FIELDS):
+        raise ValueError(f"arrays: expected {len(_MODEL_FIELDS)} model arrays, got {len(arrays)}")
+    values = []
+    for (name, kind), a in zip(_MODEL_FIELDS, arrays):
+        _, dtype, ndim = _TYPES[kind]
+        if ndim == 0:
+            values.append(float(a))
+            continue
+        a = np.ascontiguousarray(a, dtype=dtype)
+        if a.ndim != ndim:
+            raise ValueError(f"{name}: expected a {ndim}-d array, got shape {a.shape}")
+        values.append(a)
+    return _pack(*values)
+
+
+@numba.njit(cache=True)
+def _pack(
+    parent,
+    jtype,
+    qindex,
+    axis,
+    R_PF,
+    p_PF,
+    R_MC,
+    p_MC,
+    body_slot,
+    nodes,
+    kids,
+    roots,
+    root_start,
+    bound,
+    kinds,
+    oR,
+    op,
+    oparam,
+    planes,
+    plane_start,
+    env_pad,
+    pairs,
+    pair_pad,
+    t_joints,
+    t_rates,
+    t_lo,
+    t_step,
+    t_start,
+    t_values,
+    g_lo,
+    g_size,
+    g_counts,
+    g_start,
+    g_items,
+    unbounded,
+):
+    m = structref.new(_MODEL_TYPE)
+    m.parent = parent
+    m.jtype = jtype
+    m.qindex = qindex
+    m.axis = axis
+    m.R_PF = R_PF
+    m.p_PF = p_PF
+    m.R_MC = R_MC
+    m.p_MC = p_MC
+    m.body_slot = body_slot
+    m.nodes = nodes
+    m.kids = kids
+    m.roots = roots
+    m.root_start = root_start
+    m.bound = bound
+    m.kinds = kinds
+    m.oR = oR
+    m.op = op
+    m.oparam = oparam
+    m.planes = planes
+    m.plane_start = plane_start
+    m.env_pad = env_pad
+    m.pairs = pairs
+    m.pair_pad = pair_pad
+    m.t_joints = t_joints
+    m.t_rates = t_rates
+    m.t_lo = t_lo
+    m.t_step = t_step
+    m.t_start = t_start
+    m.t_values = t_values
+    m.g_lo = g_lo
+    m.g_size = g_size
+    m.g_counts = g_counts
+    m.g_start = g_start
+    m.g_items = g_items
+    m.unbounded = unbounded
+    return m
+
+
+@numba.njit(cache=True)
+def _classify_model(starts, ends, step, single, m):
+    """:func:`_classify_edges` on a packed model."""
+    return _classify_edges(
+        starts,
+        ends,
+        step,
+        single,
+        m.parent,
+        m.jtype,
+        m.qindex,
+        m.axis,
+        m.R_PF,
+        m.p_PF,
+        m.R_MC,
+        m.p_MC,
+        m.body_slot,
+        m.nodes,
+        m.kids,
+        m.roots,
+        m.root_start,
+        m.bound,
+        m.kinds,
+        m.oR,
+        m.op,
+        m.oparam,
+        m.planes,
+        m.plane_start,
+        m.env_pad,
+        m.pairs,
+        m.pair_pad,
+        m.t_joints,
+        m.t_rates,
+        m.t_lo,
+        m.t_step,
+        m.t_start,
+        m.t_values,
+        m.g_lo,
+        m.g_size,
+        m.g_counts,
+        m.g_start,
+        m.g_items,
+        m.unbounded,
+    )
+
+
+@numba.njit(cache=True)
+def _config_code(q, m):
+    """The code of one configuration ``q`` (d,) (contiguous)."""
+    qs = q.reshape(1, q.shape[0])
+    return _classify_model(qs, qs, 1.0, True, m)[0][0]
+
+
+@numba.njit(cache=True)
+def _edge_code(a, b, step, m):
+    """The code of one edge a→b (each (d,), contiguous) at ``step``, and its configurations at Drake's
+    interpolation (both ends included)."""
+    d = a.shape[0]
+    codes = _classify_model(a.reshape(1, d), b.reshape(1, d), step, False, m)[0]
+    length = 0.0
+    for j in range(d):
+        length += (b[j] - a[j]) ** 2
+    return codes[0], max(1, int(math.ceil(math.sqrt(length) / step))) + 1

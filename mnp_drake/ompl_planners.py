@@ -138,7 +138,7 @@ class _DrakeMotionValidator(ob.MotionValidator):
 
 
 def state_to_array(state: ob.State, dim: int) -> np.ndarray:
-    return np.fromiter((state[i] for i in range(dim)), dtype=float, count=dim)
+    return np.array([state[i] for i in range(dim)])
 
 
 def _fill_state(state: ob.State, q: np.ndarray) -> None:

@@ -20,7 +20,7 @@ import numpy as np
 import torch
 
 from mnp_drake.models import UninformedSampler
-from mnp_drake.networks import MNPModel, MPNetModel, mixture_log_likelihood, sample_mixture, temper_weights
+from mnp_drake.networks import MNPModel, MPNetModel, temper_weights
 from mnp_drake.online import Proposal
 from mnp_drake.options import SamplingOptions
 from mnp_drake.robot import RobotSpec
@@ -40,6 +40,28 @@ def inside_first(x: np.ndarray) -> np.ndarray:
     """The order (S,) that puts normalized candidates (S, d) inside the joint limits before those outside,
     each group in its given order."""
     return np.argsort((np.abs(x) > 1.0).any(axis=1), kind="stable")
+
+
+def sample_one_mixture(
+    log_w: torch.Tensor, means: np.ndarray, sigmas: np.ndarray, n: int, generator: torch.Generator
+) -> np.ndarray:
+    """:func:`~mnp_drake.networks.sample_mixture` for one mixture (log weights (K,) as a tensor, means (K, d)
+    and sigmas (K,) float32): the same draws from ``generator`` and the same float32 samples (n, d), with the
+    arithmetic in numpy, which costs a tenth of torch's per-operation overhead at a step's few samples."""
+    comp = torch.multinomial(log_w.exp()[None], n, replacement=True, generator=generator)[0].numpy()
+    noise = torch.randn(1, n, means.shape[1], generator=generator, dtype=torch.float32)[0].numpy()
+    return means[comp] + sigmas[comp][:, None] * noise
+
+
+def likeliest_first(log_w: np.ndarray, means: np.ndarray, sigmas: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """The order (S,) of samples x (S, d) by their log-likelihood under one mixture (log weights (K,), means
+    (K, d), sigmas (K,)), most likely first (equal ones in their given order): the order of
+    :func:`~mnp_drake.networks.mixture_log_likelihood`, computed in numpy."""
+    sq = ((x[:, None, :] - means[None]) ** 2).sum(axis=2)  # (S, K)
+    terms = log_w - x.shape[1] * np.log(sigmas) - 0.5 * sq / sigmas**2
+    top = terms.max(axis=1, keepdims=True)
+    ll = top[:, 0] + np.log(np.exp(terms - top).sum(axis=1))
+    return np.argsort(-ll, kind="stable")
 
 
 def screen_tiers(
@@ -157,20 +179,18 @@ class MixtureSampler(_TorchSampler):
     def propose(self, latent: Any, current: np.ndarray, target: np.ndarray, n: int, ranked: bool) -> Proposal:
         s = self.sampling
         with torch.inference_mode():
-            log_w, means, sigmas = self.mixture(latent, current, target)
-            weights = temper_weights(log_w, s.weight_temperature)
-            x = sample_mixture(weights, means, sigmas * s.sigma_scale, n, generator=self.generator)[0]
-            if ranked:  # most likely first under the learned (unwidened) mixture
-                x_in = x.clamp(-1.0, 1.0)
-                ll = mixture_log_likelihood(
-                    log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), x_in
-                )
-                x = x[torch.argsort(ll, descending=True)]
-            if s.clipped_last:
-                x = x[torch.from_numpy(inside_first(x.numpy()))]
-            x = x.clamp(-1.0, 1.0)
-        screen = self._screen(self.model if self.screens else None, latent, current, x, target)
-        return Proposal(in_joints(self.robot, x.numpy()), screen)
+            log_w, means, sigmas = (t[0].numpy() for t in self.mixture(latent, current, target))
+            weights = temper_weights(torch.from_numpy(log_w), s.weight_temperature)
+        x = sample_one_mixture(weights, means, sigmas * s.sigma_scale, n, self.generator)
+        if ranked:  # most likely first under the learned (unwidened) mixture
+            x = x[likeliest_first(log_w, means, sigmas, np.clip(x, -1.0, 1.0))]
+        if s.clipped_last:
+            x = x[inside_first(x)]
+        x = np.clip(x, -1.0, 1.0)
+        screen = self._screen(
+            self.model if self.screens else None, latent, current, torch.from_numpy(x), target
+        )
+        return Proposal(in_joints(self.robot, x), screen)
 
 
 class DropoutSampler(_TorchSampler):

@@ -129,8 +129,18 @@ def test_fast_answers_equal_drakes_on_random_configurations_and_edges(robot, fam
     ends = np.clip(
         starts + rng.normal(size=starts.shape) * 0.05 * span, fast.robot.lower_array, fast.robot.upper_array
     )
-    np.testing.assert_array_equal(fast.edges_are_free(starts, ends), drake.edges_are_free(starts, ends))
+    expected_edges = drake.edges_are_free(starts, ends)
+    np.testing.assert_array_equal(fast.edges_are_free(starts, ends), expected_edges)
     assert fast.drake_configurations < fast.configurations_checked
+    # the one-query paths (what OMPL's callbacks call) answer and count as the batch does
+    counted = fast.configurations_checked
+    one = [fast.is_free(q) for q in qs[:100]]
+    np.testing.assert_array_equal(one, drake.are_free(qs[:100]))
+    assert fast.configurations_checked == counted + 100
+    counted = fast.configurations_checked
+    one = [fast.edge_is_free(a, b) for a, b in zip(starts, ends)]
+    np.testing.assert_array_equal(one, expected_edges)
+    assert fast.configurations_checked <= counted + drake._edge_configurations(starts, ends)
 
 
 def test_configurations_in_contact_are_left_to_drake_and_answered_as_drake_does():
@@ -145,6 +155,18 @@ def test_configurations_in_contact_are_left_to_drake_and_answered_as_drake_does(
     codes = fast.sphere_checker().classify(qs)
     assert (codes == UNKNOWN).any() and (codes == FREE).any() and (codes == COLLIDING).any()
     np.testing.assert_array_equal(fast.are_free(qs), drake.are_free(qs))
+    np.testing.assert_array_equal([fast.is_free(q) for q in qs], drake.are_free(qs))
+    before = fast.drake_configurations
+    fast.is_free(qs[np.flatnonzero(codes == UNKNOWN)[0]])
+    assert fast.drake_configurations == before + 1
+
+
+def test_a_configuration_of_the_wrong_size_is_a_value_error_naming_it():
+    world = make_world("point2d", make_scene("simple2d", 0), parallelism=1)
+    with pytest.raises(ValueError, match=r"q: expected a configuration of shape \(2,\)"):
+        world.is_free(np.zeros(3))
+    with pytest.raises(ValueError, match="b: expected a configuration"):
+        world.edge_is_free(np.zeros(2), np.zeros(1))
 
 
 def test_an_edge_that_crosses_an_obstacle_between_its_ends_is_not_free():

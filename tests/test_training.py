@@ -21,6 +21,7 @@ from mnp_drake.networks import (
     temper_weights,
 )
 from mnp_drake.robot import get_robot
+from mnp_drake.samplers import likeliest_first, sample_one_mixture
 from mnp_drake.serialization import from_dict, load_yaml, to_dict
 from mnp_drake.training.dataset import (
     EnvironmentData,
@@ -758,6 +759,28 @@ def test_mixture_log_likelihood_matches_a_direct_computation():
         for w, m, s in zip([0.3, 0.7], means[0], [0.5, 2.0])
     )
     assert float(mixture_log_likelihood(log_w, means, sigmas, x)) == pytest.approx(np.log(direct), rel=1e-5)
+
+
+def test_the_planners_one_mixture_sampling_and_ranking_are_torchs_own():
+    """The sampler's numpy path draws the same samples as sample_mixture from the same generator, and ranks
+    them in mixture_log_likelihood's order."""
+    gen = torch.Generator().manual_seed(3)
+    for _ in range(50):
+        k, d, n = 5, 3, 40
+        log_w = torch.log_softmax(torch.randn(1, k, generator=gen), dim=1)
+        means = torch.rand(1, k, d, generator=gen) * 2 - 1
+        sigmas = torch.rand(1, k, generator=gen) * 0.3 + 0.01
+        seed = int(torch.randint(2**31, (1,), generator=gen))
+        expected = sample_mixture(log_w, means, sigmas * 1.5, n, torch.Generator().manual_seed(seed))[0]
+        got = sample_one_mixture(
+            log_w[0], means[0].numpy(), sigmas[0].numpy() * 1.5, n, torch.Generator().manual_seed(seed)
+        )
+        np.testing.assert_array_equal(got, expected.numpy())
+        ll = mixture_log_likelihood(
+            log_w.expand(n, -1), means.expand(n, -1, -1), sigmas.expand(n, -1), expected
+        )
+        order = likeliest_first(log_w[0].numpy(), means[0].numpy(), sigmas[0].numpy(), got)
+        assert np.all(np.diff(ll.numpy()[order]) <= 1e-6 * np.abs(ll.numpy()[order][1:]))
 
 
 def test_pnet_applies_its_layers_as_the_modules_do_after_a_training_step_and_a_state_load():
