@@ -298,26 +298,32 @@ def blocked_queries(
 
 
 def trap_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.Generator = 0) -> list[Query]:
-    """Queries of a ``traps2d`` or ``traps2d_wide`` environment: the start in the back third of one trap, the
-    goal in the back third of the other (both free, the straight line between them blocked), alternating
-    which trap holds the start; for the planar rigid body (joints x, y, theta), each end's heading uniform in
-    its limits.
+    """Queries of a trap environment (``traps2d``, ``traps2d_wide``, ``traps3d``): the start in the back third
+    of one trap, the goal in the back third of the other (both free, the straight line between them
+    blocked), alternating which trap holds the start; for the planar rigid body (joints x, y, theta), each
+    end's heading uniform in its limits.
     ValueError where no such query is found in 1000 draws."""
-    rotates = world.robot.joint_names == ("x", "y", "theta") and world.robot.workspace_dim == 2
-    if not rotates:
-        _check_point_robot(world)
+    wd = world.robot.workspace_dim
+    rotates = world.robot.joint_names == ("x", "y", "theta") and wd == 2
+    if not rotates and world.robot.joint_names != ("x", "y", "z")[:wd]:
+        raise ValueError(
+            "world: trap queries need a point robot (joints x, y or x, y, z) or the planar rigid body (x, y, "
+            f"theta), got {world.robot.name} with joints {world.robot.joint_names}"
+        )
     rng = np.random.default_rng(seed)
     lower, upper = world.robot.lower_array, world.robot.upper_array
-    walls = {o.name: np.asarray(o.position[:2]) for o in world.scene.obstacles if o.name.startswith("trap")}
+    walls = {o.name: np.asarray(o.position[:wd]) for o in world.scene.obstacles if o.name.startswith("trap")}
 
     def back_third(trap: str) -> np.ndarray:
         back, left, right = (walls[f"{trap}_{part}"] for part in ("back", "left", "right"))
         centre = (left + right) / 2
         into = (centre - back) / np.linalg.norm(centre - back)
-        across = (left - right) / np.linalg.norm(left - right)
         half_width, depth = np.linalg.norm(left - right) / 2 - 1.0, 2 * np.linalg.norm(centre - back) - 1.0
-        xy = back + into * rng.uniform(1.0, 1.0 + depth / 3) + across * rng.uniform(-0.8, 0.8) * half_width
-        return np.append(xy, rng.uniform(lower[2], upper[2])) if rotates else xy
+        p = back + into * rng.uniform(1.0, 1.0 + depth / 3)
+        across = [left - right] + ([walls[f"{trap}_top"] - walls[f"{trap}_bottom"]] if wd == 3 else [])
+        for direction in across:
+            p = p + direction / np.linalg.norm(direction) * rng.uniform(-0.8, 0.8) * half_width
+        return np.append(p, rng.uniform(lower[2], upper[2])) if rotates else p
 
     queries: list[Query] = []
     for n in range(num_queries):
@@ -332,7 +338,12 @@ def trap_queries(world: CollisionWorld, num_queries: int, seed: int | np.random.
     return queries
 
 
-FAMILY_QUERIES = {"panda_mbm": grasp_queries, "traps2d": trap_queries, "traps2d_wide": trap_queries}
+FAMILY_QUERIES = {
+    "panda_mbm": grasp_queries,
+    "traps2d": trap_queries,
+    "traps2d_wide": trap_queries,
+    "traps3d": trap_queries,
+}
 """Query samplers of the scene families whose queries are not uniform (family name -> sampler)."""
 
 

@@ -587,9 +587,80 @@ class WideTraps2D(Traps2D):
     slot = (4.0, 5.0)
 
 
+class Traps3D(SceneFamily):
+    """:class:`Traps2D` in three dimensions, for the 3-D point: two box-shaped cups back to back along a
+    random axis, their mouths facing away from each other and narrowed to a square hole 2.5-3.5 m wide (walls
+    1 m thick). A query starts at the back of one cup and ends at the back of the other, so the way leaves
+    through one hole, goes round the outside and enters the other. The cups' width, depth, gap and hole are
+    random, with three 3 m cubes of clutter clear of them, in [-20, 20]³.
+    Queries come from :func:`mnp_drake.queries.trap_queries`."""
+
+    name = "traps3d"
+    robots = ("point3d",)
+    workspace_dim = 3
+    num_blocks = 3
+    width = (6.0, 9.0)
+    depth = (10.0, 14.0)
+    gap = (2.0, 5.0)
+    slot = (2.5, 3.5)
+    wall = 1.0
+
+    def _generate(self, rng: np.random.Generator) -> list[Obstacle]:
+        obstacles: list[Obstacle] = []
+        frame = np.eye(3)[rng.permutation(3)]  # the cups' axis and the two directions across it
+        axis, side, up = frame
+        centre = rng.uniform(-1.0, 1.0, size=3) + side * rng.uniform(-5.0, 5.0) + up * rng.uniform(-5.0, 5.0)
+        gap, w = float(rng.uniform(*self.gap)), self.wall
+        for k, sign in enumerate((-1.0, 1.0)):  # cup0 opens toward -axis, cup1 toward +axis
+            width, depth = float(rng.uniform(*self.width)), float(rng.uniform(*self.depth))
+            opening = sign * axis
+            back = centre + opening * (gap / 2 + w / 2)
+            c = back + opening * (w / 2 + depth / 2)
+            hole = float(rng.uniform(*self.slot))
+            lip = (width - hole) / 2
+            mouth = c + opening * (depth / 2 - w / 2)
+            # (centre, extent along side, along up, along the axis)
+            walls = {
+                "back": (back, width + 2 * w, width + 2 * w, w),
+                "left": (c + side * (width / 2 + w / 2), w, width + 2 * w, depth),
+                "right": (c - side * (width / 2 + w / 2), w, width + 2 * w, depth),
+                "top": (c + up * (width / 2 + w / 2), width, w, depth),
+                "bottom": (c - up * (width / 2 + w / 2), width, w, depth),
+                "lipleft": (mouth + side * (hole / 2 + lip / 2), lip, width, w),
+                "lipright": (mouth - side * (hole / 2 + lip / 2), lip, width, w),
+                "liptop": (mouth + up * (hole / 2 + lip / 2), hole, lip, w),
+                "lipbottom": (mouth - up * (hole / 2 + lip / 2), hole, lip, w),
+            }
+            for part, (position, across, high, along) in walls.items():
+                size = side * across + up * high + axis * along
+                obstacles.append(
+                    box_obstacle(f"trap{k}_{part}", tuple(map(float, position)), tuple(map(float, size)))
+                )
+        corners = np.array(
+            [np.asarray(o.position) + sign * np.asarray(o.size) / 2 for o in obstacles for sign in (-1, 1)]
+        )
+        lo, hi = corners.min(axis=0) - 4.0, corners.max(axis=0) + 4.0  # clutter stays clear of the cups
+        walls_made = len(obstacles)
+        while len(obstacles) < walls_made + self.num_blocks:
+            c = rng.uniform(-18.0, 18.0, size=3)
+            if np.any(c + 1.5 < lo) or np.any(c - 1.5 > hi):
+                name = f"block{len(obstacles) - walls_made}"
+                obstacles.append(box_obstacle(name, tuple(map(float, c)), (3.0, 3.0, 3.0)))
+        return obstacles
+
+
 FAMILIES: dict[str, SceneFamily] = {
     f.name: f
-    for f in (Simple2D(), Complex3D(), Traps2D(), WideTraps2D(), PandaCubes(), PandaShelves(), PandaMBM())
+    for f in (
+        Simple2D(),
+        Complex3D(),
+        Traps2D(),
+        WideTraps2D(),
+        Traps3D(),
+        PandaCubes(),
+        PandaShelves(),
+        PandaMBM(),
+    )
 }
 
 

@@ -9,7 +9,7 @@ For each shipped robot in environment 0 of its family (and the Panda in ``panda_
 planner-like edge (free start, 2-15 % of the joint-limit diagonal long) at the robot's edge step, for
 ``collision="drake"`` and ``collision="spheres"`` (the sphere model, plus Drake on what it cannot decide),
 their ratio, the share of configurations Drake was asked about, and how many answers differ (there must be
-none).
+none). Then one configuration or edge a call (what OMPL's callbacks ask), microseconds a call from Python.
 """
 
 from __future__ import annotations
@@ -71,6 +71,24 @@ def row(label: str, spec, scene, n_configs: int, n_edges: int) -> str:
         f"{te_drake / te_fast:.1f}x | "
         f"{edge_share:.3f} | {int(np.sum(got != expected)) + int(np.sum(edges_got != edges_expected))} |"
     )
+
+
+def one_query_row(label: str, spec, scene, n_configs: int, n_edges: int) -> str:
+    """One configuration or edge a call (``is_free``, ``edge_is_free``), as OMPL's callbacks and the
+    online planner's single checks ask: microseconds a call from Python, Drake against spheres."""
+    drake = make_world(spec, scene, parallelism=1, collision="drake")
+    fast = make_world(spec, scene, parallelism=1)
+    rng = np.random.default_rng(2)
+    qs = spec.sample_uniform(rng, n_configs)
+    starts, ends = planner_like_edges(drake, n_edges, rng, oversample=20)
+    fast.is_free(qs[0]), fast.edge_is_free(starts[0], ends[0])
+    us = {}
+    for name, world in (("drake", drake), ("spheres", fast)):
+        _, t = timed(lambda w=world: [w.is_free(q) for q in qs])
+        _, te = timed(lambda w=world: [w.edge_is_free(a, b) for a, b in zip(starts, ends)])
+        us[name] = (1e6 * t / len(qs), 1e6 * te / len(starts))
+    (dc, de), (fc, fe) = us["drake"], us["spheres"]
+    return f"| {label} | {dc:.1f} | {fc:.2f} | {dc / fc:.1f}x | {de:,.0f} | {fe:,.1f} | {de / fe:.1f}x |"
 
 
 def certified_row(label: str, spec, scene, n_edges: int) -> str:
@@ -154,6 +172,21 @@ def main() -> None:
         print(line, flush=True)
         certified.append(line)
     lines += certified
+    one = [
+        "",
+        "| robot / scene | Drake us/call, one configuration | spheres | ratio | Drake us/call, one edge | "
+        "spheres | ratio |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    print("\n".join(one), flush=True)
+    for label, spec, scene in cases[: len(available_robots()) + 1]:
+        if label == spec.name:
+            label = f"{spec.name} / {spec.default_family} 0"
+        n = args.configs // 10 if spec.name != "panda" else args.configs // 40
+        line = one_query_row(label, spec, scene, n, args.edges)
+        print(line, flush=True)
+        one.append(line)
+    lines += one
     if args.out is not None:
         args.out.write_text("\n".join(lines) + "\n")
 

@@ -228,7 +228,10 @@ def test_an_expert_job_names_its_query_sampler():
         GenerateConfig(robot="point2d", family="simple2d", queries="corners")
 
 
-@pytest.mark.parametrize(("family_name", "robot_name"), [("traps2d", "point2d"), ("traps2d_wide", "rigid2d")])
+@pytest.mark.parametrize(
+    ("family_name", "robot_name"),
+    [("traps2d", "point2d"), ("traps2d_wide", "rigid2d"), ("traps3d", "point3d")],
+)
 def test_trap_queries_lead_away_from_the_goal_and_defeat_the_scene_blind_gaussian(family_name, robot_name):
     from mnp_drake.learned_planners import UninformedPlanner
     from mnp_drake.models import uninformed_fit
@@ -246,11 +249,12 @@ def test_trap_queries_lead_away_from_the_goal_and_defeat_the_scene_blind_gaussia
         for q in family_queries(world, 3, seed=np.random.default_rng([0, env, 2])):
             queries += 1
             # start and goal lie behind different back walls, and the straight line between them is blocked
-            backs = [np.asarray(traps[t].position[:2]) for t in ("trap0", "trap1")]
-            nearest = [int(np.argmin([np.linalg.norm(p[:2] - b) for b in backs])) for p in (q.start, q.goal)]
+            wd = world.robot.workspace_dim
+            backs = [np.asarray(traps[t].position[:wd]) for t in ("trap0", "trap1")]
+            nearest = [int(np.argmin([np.linalg.norm(p[:wd] - b) for b in backs])) for p in (q.start, q.goal)]
             assert nearest[0] != nearest[1] and not world.edge_is_free(q.start, q.goal)
             if (
-                robot_name == "point2d"
+                robot_name != "rigid2d"
             ):  # the rigid body's RRT-Connect takes seconds: its data shows it solves
                 assert RRTConnect(OmplOptions(time_limit=10.0, seed=env), world=world).plan(q.start, q.goal)
             # MNP(Origin)'s planner with the scene-blind Gaussian, bounded by its steps, not by the clock
