@@ -23,6 +23,7 @@ models:
       rank_candidates: true
     shortcut_steps: 50
     sampled_passes: 3
+    screen_candidates: false
   link3:
     robot: link3
     family: simple2d
@@ -100,6 +101,7 @@ models:
     sampled_passes: 3
     shortest_of: 2
     clipped_last: true
+    screen_candidates: false
   point3d:
     robot: point3d
     family: complex3d
@@ -130,8 +132,8 @@ models:
       sigma_scale: 2.0
       rank_candidates: true
     shortcut_steps: 50
-    screen_edge_points: 4
     sampled_passes: 3
+    screen_candidates: false
   traps2d:
     robot: point2d
     family: traps2d
