@@ -27,7 +27,14 @@ from pydrake.planning import (
 )
 
 from mnp_drake.certified import MIN_GAP, CertifiedEdgeChecker
-from mnp_drake.fastcheck import COLLIDING, FREE, UNKNOWN, SphereChecker, UnsupportedModel
+from mnp_drake.fastcheck import (
+    COLLIDING,
+    FREE,
+    UNKNOWN,
+    SphereChecker,
+    UnsupportedModel,
+    edge_configurations,
+)
 from mnp_drake.robot import RobotSpec, get_robot, robot_from_plant
 from mnp_drake.scenes import Obstacle, Scene, ShapeKind
 
@@ -289,10 +296,7 @@ class CollisionWorld:
         self.configurations_checked += self._edge_configurations(starts, ends)
 
     def _edge_configurations(self, starts: np.ndarray, ends: np.ndarray) -> int:
-        steps = np.maximum(
-            1.0, np.ceil(np.linalg.norm(ends - starts, axis=1) / self.checker.edge_step_size())
-        )
-        return int(steps.sum()) + len(steps)
+        return edge_configurations(starts, ends, self.edge_step_size())
 
     def edge_step_size(self) -> float:
         return float(self.checker.edge_step_size())

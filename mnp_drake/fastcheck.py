@@ -1276,7 +1276,7 @@ class _KernelModelType(nbtypes.StructRef):
 
 class _KernelModel(structref.StructRefProxy):
     """The arrays a kernel reads (:data:`_MODEL_FIELDS`), held by one numba object, so that a call from
-    Python unboxes one argument instead of 35 (about 1 us instead of 6 a call)."""
+    Python unboxes one argument instead of 35."""
 
 
 structref.define_boxing(_KernelModelType, _KernelModel)
@@ -1487,3 +1487,16 @@ def _edge_code(a, b, step, m):
     for j in range(d):
         length += (b[j] - a[j]) ** 2
     return codes[0], max(1, int(math.ceil(math.sqrt(length) / step))) + 1
+
+
+@numba.njit(cache=True)
+def edge_configurations(starts, ends, step):
+    """The configurations Drake's interpolation checks on the edges starts[i]→ends[i] (each (m, d)) at
+    ``step``: ``max(1, ceil(|b − a| / step)) + 1`` an edge, summed."""
+    total = 0
+    for e in range(starts.shape[0]):
+        length = 0.0
+        for j in range(starts.shape[1]):
+            length += (ends[e, j] - starts[e, j]) ** 2
+        total += max(1, int(math.ceil(math.sqrt(length) / step))) + 1
+    return total

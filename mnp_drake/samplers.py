@@ -47,7 +47,7 @@ def sample_one_mixture(
 ) -> np.ndarray:
     """:func:`~mnp_drake.networks.sample_mixture` for one mixture (log weights (K,) as a tensor, means (K, d)
     and sigmas (K,) float32): the same draws from ``generator`` and the same float32 samples (n, d), with the
-    arithmetic in numpy, which costs a tenth of torch's per-operation overhead at a step's few samples."""
+    arithmetic in numpy, whose operations cost less than torch's on a step's few samples."""
     comp = torch.multinomial(log_w.exp()[None], n, replacement=True, generator=generator)[0].numpy()
     noise = torch.randn(1, n, means.shape[1], generator=generator, dtype=torch.float32)[0].numpy()
     return means[comp] + sigmas[comp][:, None] * noise
