@@ -23,7 +23,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from mnp_drake.collision import CollisionWorld, as_world
-from mnp_drake.paths import path_length, remove_duplicates, simplify
+from mnp_drake.paths import is_feasible, path_length, remove_duplicates, simplify
 from mnp_drake.planning import (
     Planner,
     PlanningProblem,
@@ -363,9 +363,16 @@ class OmplPlanner(Planner):
                 solution = _path_geometric(si, path)
             simplifier = og.PathSimplifier(si)
             simplifier.simplify(solution, self.options.simplify_time)
-            path = np.array(
+            simplified = np.array(
                 [state_to_array(solution.getState(i), d) for i in range(solution.getStateCount())]
             )
+            # OMPL's simplifier may return a path it could not repair ("may slightly touch on an invalid
+            # region"); the path before it is free edge by edge
+            stats.edge_checks += len(simplified) - 1
+            if is_feasible(world, simplified):
+                path = simplified
+            else:
+                logger.info("%s: OMPL's simplified path collides; the path before it is kept", self.name)
         # OMPL keeps the exact start and goal states; make them exact to the last bit anyway.
         start = starts[np.argmin(np.linalg.norm(starts - raw[0], axis=1))]
         goal = goals[np.argmin(np.linalg.norm(goals - raw[-1], axis=1))]

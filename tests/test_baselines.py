@@ -137,6 +137,35 @@ def test_shortcut_shortens_a_free_path_and_keeps_its_ends():
     assert np.array_equal(shortcut(world, result.raw_path, 0, stats), result.raw_path)
 
 
+def test_a_simplified_path_that_collides_is_not_returned(monkeypatch):
+    """OMPL's PathSimplifier can return a path it failed to repair ("may slightly touch on an invalid
+    region"); the planner then keeps the path before it, which is free edge by edge."""
+    from mnp_drake import ompl_planners
+    from mnp_drake.scenes import Scene, box_obstacle
+
+    world = make_world(
+        "point2d", Scene((box_obstacle("wall", (0.0, 0.0, 0.0), (1.0, 12.0, 1.0)),)), parallelism=1
+    )
+    real = ompl_planners.og.PathSimplifier
+
+    class IntoTheWall:  # the real simplifier, then a waypoint moved into the wall
+        def __init__(self, si):
+            self._simplifier = real(si)
+
+        def simplify(self, path, seconds):
+            self._simplifier.simplify(path, seconds)
+            state = path.getState(path.getStateCount() // 2)
+            state[0], state[1] = 0.0, 0.0
+            return True
+
+    monkeypatch.setattr(ompl_planners.og, "PathSimplifier", IntoTheWall)
+    result = RRTConnect(OmplOptions(seed=1)).plan(
+        PlanningProblem(world, [-4.0, 0.0], [4.0, 0.0]), time_limit=5.0
+    )
+    assert result and is_feasible(world, result.path)
+    assert np.array_equal(result.path, result.raw_path)
+
+
 def test_bad_time_limit_raises():
     q = query_for("point2d")
     with pytest.raises(ValueError, match="time_limit"):
