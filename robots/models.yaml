@@ -164,3 +164,17 @@ models:
       sigma_scale: 1.5
       rank_candidates: false
     screen_candidates: false
+  traps3d:
+    robot: point3d
+    family: traps3d
+    mnp: mnp_traps3d.pt
+    mpnet: mpnet_traps3d.pt
+    sigma_scale: 1.5
+    rank_candidates: true
+    weight_temperature: 1.0
+    card: point3d/traps3d.md
+    uninformed:
+      step: 0.26150655037237264
+      sigma: 0.3147057910934884
+      sigma_scale: 1.5
+      rank_candidates: true
