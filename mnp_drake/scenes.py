@@ -513,6 +513,28 @@ class PandaMBM(SceneFamily):
         return obstacles
 
 
+def clutter_clear_of(
+    walls: list[Obstacle], num_blocks: int, dim: int, height: float, rng: np.random.Generator
+) -> list[Obstacle]:
+    """``num_blocks`` 3 m cubes (squares ``height`` tall in 2-D) with centres uniform in [-18, 18]^dim, each
+    drawn until it lies outside the box 4 m around ``walls`` (so that no clutter narrows a trap's mouth)."""
+    corners = np.array(
+        [
+            np.asarray(o.position[:dim]) + sign * np.asarray(o.size[:dim]) / 2
+            for o in walls
+            for sign in (-1, 1)
+        ]
+    )
+    lo, hi = corners.min(axis=0) - 4.0, corners.max(axis=0) + 4.0
+    blocks: list[Obstacle] = []
+    while len(blocks) < num_blocks:
+        c = rng.uniform(-18.0, 18.0, size=dim)
+        if np.any(c + 1.5 < lo) or np.any(c - 1.5 > hi):
+            centre = (float(c[0]), float(c[1]), float(c[2]) if dim == 3 else 0.0)
+            blocks.append(box_obstacle(f"block{len(blocks)}", centre, (3.0, 3.0, height)))
+    return blocks
+
+
 class Traps2D(SceneFamily):
     """Two traps back to back, their mouths facing away from each other and narrowed to a slot 2-3 m wide: a
     query starts at the back of one trap and ends at the back of the other, so both ends of the way lead away
@@ -557,21 +579,7 @@ class Traps2D(SceneFamily):
                 size = np.abs(side * across + axis * along)
                 xyz = (float(position[0]), float(position[1]), 0.0)
                 obstacles.append(box_obstacle(f"trap{k}_{part}", xyz, (*size, self.height)))
-        corners = np.array(
-            [
-                np.asarray(o.position[:2]) + sign * np.asarray(o.size[:2]) / 2
-                for o in obstacles
-                for sign in (-1, 1)
-            ]
-        )
-        lo, hi = corners.min(axis=0) - 4.0, corners.max(axis=0) + 4.0  # clutter stays clear of the traps
-        walls = len(obstacles)
-        while len(obstacles) < walls + self.num_blocks:
-            c = rng.uniform(-18.0, 18.0, size=2)
-            if np.any(c + 1.5 < lo) or np.any(c - 1.5 > hi):
-                name = f"block{len(obstacles) - walls}"
-                obstacles.append(box_obstacle(name, (float(c[0]), float(c[1]), 0.0), (3.0, 3.0, self.height)))
-        return obstacles
+        return obstacles + clutter_clear_of(obstacles, self.num_blocks, 2, self.height, rng)
 
 
 class WideTraps2D(Traps2D):
@@ -636,17 +644,7 @@ class Traps3D(SceneFamily):
                 obstacles.append(
                     box_obstacle(f"trap{k}_{part}", tuple(map(float, position)), tuple(map(float, size)))
                 )
-        corners = np.array(
-            [np.asarray(o.position) + sign * np.asarray(o.size) / 2 for o in obstacles for sign in (-1, 1)]
-        )
-        lo, hi = corners.min(axis=0) - 4.0, corners.max(axis=0) + 4.0  # clutter stays clear of the cups
-        walls_made = len(obstacles)
-        while len(obstacles) < walls_made + self.num_blocks:
-            c = rng.uniform(-18.0, 18.0, size=3)
-            if np.any(c + 1.5 < lo) or np.any(c - 1.5 > hi):
-                name = f"block{len(obstacles) - walls_made}"
-                obstacles.append(box_obstacle(name, tuple(map(float, c)), (3.0, 3.0, 3.0)))
-        return obstacles
+        return obstacles + clutter_clear_of(obstacles, self.num_blocks, 3, 3.0, rng)
 
 
 FAMILIES: dict[str, SceneFamily] = {
