@@ -516,8 +516,8 @@ class PandaMBM(SceneFamily):
 def clutter_clear_of(
     walls: list[Obstacle], num_blocks: int, dim: int, height: float, rng: np.random.Generator
 ) -> list[Obstacle]:
-    """``num_blocks`` 3 m cubes (squares ``height`` tall in 2-D) with centres uniform in [-18, 18]^dim, each
-    drawn until it lies outside the box 4 m around ``walls`` (so that no clutter narrows a trap's mouth)."""
+    """``num_blocks`` boxes 3 x 3 m across and ``height`` tall, centres uniform in [-18, 18]^dim (z = 0 in
+    2-D), each drawn until it lies outside the box 4 m around ``walls`` (so no clutter narrows a mouth)."""
     corners = np.array(
         [
             np.asarray(o.position[:dim]) + sign * np.asarray(o.size[:dim]) / 2
