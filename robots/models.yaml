@@ -178,3 +178,4 @@ models:
       sigma: 0.3147057910934884
       sigma_scale: 1.5
       rank_candidates: true
+    screen_candidates: false
