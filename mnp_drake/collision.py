@@ -156,6 +156,8 @@ class CollisionWorld:
         self.collision = Collision(self.collision)
         # built (and its kernels loaded) with the world, so that no planner's clock pays for it
         self.sphere_checker()
+        lower = np.ascontiguousarray(self.robot.lower_array, dtype=float)[None]
+        edge_configurations(lower, lower, 1.0)
 
     def sphere_checker(self):
         """The world's :class:`~mnp_drake.fastcheck.SphereChecker` (made on first use), or None where the
@@ -169,7 +171,10 @@ class CollisionWorld:
                         "the checker measures or interpolates configurations in its own way"
                     )
                 self._fast = SphereChecker(self.checker)
-                self._fast.classify(self.robot.lower_array[None])
+                q = np.ascontiguousarray(self.robot.lower_array, dtype=float)
+                self._fast.classify(q[None])  # the kernels compiled (or loaded) here, off every clock
+                self._fast.config_code(q)
+                self._fast.edge_code(q, q, 1.0)
             except UnsupportedModel as exc:
                 logger.info("collision checks by Drake alone: %s", exc)
                 self.collision = Collision.DRAKE
@@ -296,6 +301,7 @@ class CollisionWorld:
         self.configurations_checked += self._edge_configurations(starts, ends)
 
     def _edge_configurations(self, starts: np.ndarray, ends: np.ndarray) -> int:
+        starts, ends = (np.ascontiguousarray(a, dtype=float) for a in (starts, ends))
         return edge_configurations(starts, ends, self.edge_step_size())
 
     def edge_step_size(self) -> float:
