@@ -126,6 +126,17 @@ def certified_row(label: str, spec, scene, n_edges: int) -> str:
     )
 
 
+def table(header: str, cases: list, make_row) -> str:
+    """One Markdown table: ``header``, its separator and ``make_row(label, spec, scene)`` for each case, each
+    line printed as it is made."""
+    lines = [header, "|" + "---|" * (header.count("|") - 1)]
+    print("\n" + "\n".join(lines), flush=True)
+    for case in cases:
+        lines.append(make_row(*case))
+        print(lines[-1], flush=True)
+    return "\n".join(lines)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -135,60 +146,42 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=None, help="also write the table to this markdown file")
     args = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    lines = [
-        "| robot / scene | leaf spheres | Drake us/config | spheres us/config | ratio | Drake share | "
-        "Drake us/edge | spheres us/edge | ratio | Drake share | answers that differ |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
-    ]
-    print("\n".join(lines), flush=True)
-    cases = [
-        (name, get_robot(name), make_scene(get_robot(name).default_family, 0)) for name in available_robots()
-    ]
+    robots = [get_robot(name) for name in available_robots()]
+    cases = [(f"{r.name} / {r.default_family} 0", r, make_scene(r.default_family, 0)) for r in robots]
     panda = get_robot("panda")
     cases.append(("panda / panda_mbm 0", panda, make_scene("panda_mbm", 0)))
+    robots_and_mbm = cases[:]
     for n in (10, 100, 1000):
         cases.append((f"panda / {n} random 4 cm boxes", panda, clutter(n, np.random.default_rng(n))))
-    for label, spec, scene in cases:
-        if label == spec.name:
-            label = f"{spec.name} / {spec.default_family} 0"
-        line = row(
-            label, spec, scene, args.configs if spec.name != "panda" else args.configs // 4, args.edges
-        )
-        print(line, flush=True)
-        lines.append(line)
-    certified = [
-        "",
-        "| robot / scene | edges | certified, spheres us/edge | certified, Drake us/edge | fixed step, "
-        "spheres | "
-        "fixed step, Drake | proven by the spheres alone | free (spheres / Drake certified) | free but "
-        "colliding finely |",
-        "|---|---|---|---|---|---|---|---|---|",
+    big = args.configs // 4  # the Panda's configurations in a batch
+    one, one_panda = args.configs // 10, args.configs // 40  # configurations one a call
+    tables = [
+        table(
+            "| robot / scene | leaf spheres | Drake us/config | spheres us/config | ratio | Drake share | "
+            "Drake us/edge | spheres us/edge | ratio | Drake share | answers that differ |",
+            cases,
+            lambda label, spec, scene: row(
+                label, spec, scene, args.configs if spec.name != "panda" else big, args.edges
+            ),
+        ),
+        table(
+            "| robot / scene | edges | certified, spheres us/edge | certified, Drake us/edge | fixed step, "
+            "spheres | fixed step, Drake | proven by the spheres alone | free (spheres / Drake certified) | "
+            "free but colliding finely |",
+            robots_and_mbm,
+            lambda label, spec, scene: certified_row(label, spec, scene, args.edges),
+        ),
+        table(
+            "| robot / scene | Drake us/call, one configuration | spheres | ratio | Drake us/call, one "
+            "edge | spheres | ratio |",
+            robots_and_mbm,
+            lambda label, spec, scene: one_query_row(
+                label, spec, scene, one if spec.name != "panda" else one_panda, args.edges
+            ),
+        ),
     ]
-    print("\n".join(certified), flush=True)
-    for label, spec, scene in cases[: len(available_robots()) + 1]:
-        if label == spec.name:
-            label = f"{spec.name} / {spec.default_family} 0"
-        line = certified_row(label, spec, scene, args.edges)
-        print(line, flush=True)
-        certified.append(line)
-    lines += certified
-    one = [
-        "",
-        "| robot / scene | Drake us/call, one configuration | spheres | ratio | Drake us/call, one edge | "
-        "spheres | ratio |",
-        "|---|---|---|---|---|---|---|",
-    ]
-    print("\n".join(one), flush=True)
-    for label, spec, scene in cases[: len(available_robots()) + 1]:
-        if label == spec.name:
-            label = f"{spec.name} / {spec.default_family} 0"
-        n = args.configs // 10 if spec.name != "panda" else args.configs // 40
-        line = one_query_row(label, spec, scene, n, args.edges)
-        print(line, flush=True)
-        one.append(line)
-    lines += one
     if args.out is not None:
-        args.out.write_text("\n".join(lines) + "\n")
+        args.out.write_text("\n\n".join(tables) + "\n")
 
 
 if __name__ == "__main__":
