@@ -1481,12 +1481,9 @@ def _config_code(q, m):
 def _edge_code(a, b, step, m):
     """The code of one edge a→b (each (d,), contiguous) at ``step``, and its configurations at Drake's
     interpolation (both ends included)."""
-    d = a.shape[0]
-    codes = _classify_model(a.reshape(1, d), b.reshape(1, d), step, False, m)[0]
-    length = 0.0
-    for j in range(d):
-        length += (b[j] - a[j]) ** 2
-    return codes[0], max(1, int(math.ceil(math.sqrt(length) / step))) + 1
+    starts, ends = a.reshape(1, a.shape[0]), b.reshape(1, b.shape[0])
+    codes = _classify_model(starts, ends, step, False, m)[0]
+    return codes[0], edge_configurations(starts, ends, step)
 
 
 @numba.njit(cache=True)

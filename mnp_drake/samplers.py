@@ -179,8 +179,9 @@ class MixtureSampler(_TorchSampler):
     def propose(self, latent: Any, current: np.ndarray, target: np.ndarray, n: int, ranked: bool) -> Proposal:
         s = self.sampling
         with torch.inference_mode():
-            log_w, means, sigmas = (t[0].numpy() for t in self.mixture(latent, current, target))
-            weights = temper_weights(torch.from_numpy(log_w), s.weight_temperature)
+            log_w, means, sigmas = (t[0] for t in self.mixture(latent, current, target))
+            weights = temper_weights(log_w, s.weight_temperature)
+        log_w, means, sigmas = log_w.numpy(), means.numpy(), sigmas.numpy()
         x = sample_one_mixture(weights, means, sigmas * s.sigma_scale, n, self.generator)
         if ranked:  # most likely first under the learned (unwidened) mixture
             x = x[likeliest_first(log_w, means, sigmas, np.clip(x, -1.0, 1.0))]
